@@ -1,0 +1,65 @@
+//! Subcommands: each parses its own settings and calls into the library.
+
+mod dataset;
+mod net;
+mod simulate;
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Debug, Parser)]
+#[command(
+    name = "maip",
+    version,
+    about = "MAIP: multi-agent interactive prediction at urban intersections"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run SUMO on a scenario for one seed and record an episode of 5 Hz frames.
+    Simulate(simulate::Args),
+    /// Build a data set (every split's seeds) or print the statistics of one.
+    #[command(subcommand)]
+    Dataset(dataset::Command),
+    /// Rebuild a scenario's SUMO network from its plain-XML sources with netconvert.
+    BuildNet(net::Args),
+    /// Run the prediction service (not built yet: see README).
+    Serve,
+}
+
+/// Options every SUMO-running command takes.
+#[derive(Debug, clap::Args)]
+pub struct SumoArgs {
+    /// SUMO installation directory; defaults to $SUMO_HOME.
+    #[arg(long, env = "SUMO_HOME")]
+    sumo_home: Option<PathBuf>,
+    /// Scenario directory.
+    #[arg(long, default_value = "scenarios/intersection")]
+    scenario: PathBuf,
+}
+
+impl SumoArgs {
+    fn load(&self) -> anyhow::Result<(maip::sim::Sumo, maip::scenario::Scenario)> {
+        let sumo = maip::sim::Sumo::locate(self.sumo_home.as_deref())?;
+        let scenario = maip::scenario::Scenario::load(&self.scenario)?;
+        Ok((sumo, scenario))
+    }
+}
+
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Simulate(a) => simulate::run(a),
+        Command::Dataset(c) => dataset::run(c),
+        Command::BuildNet(a) => net::run(a),
+        Command::Serve => anyhow::bail!(
+            "the prediction service is not built yet. What exists today: `maip simulate` (one SUMO \
+             episode), `maip dataset build` / `maip dataset stats` (the 5 Hz data set) and \
+             `maip build-net`; see README.md"
+        ),
+    }
+}

@@ -1,0 +1,10 @@
+//! Data sets: episodes on disk, per-vehicle windows, splits by seed, statistics.
+
+pub mod build;
+pub mod format;
+pub mod situations;
+pub mod stats;
+pub mod windows;
+
+pub use build::{Manifest, build};
+pub use windows::{Window, WindowSpec, windows};

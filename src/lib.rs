@@ -1,0 +1,13 @@
+//! maip: Multi-agent Interactive Prediction (MAIP) at urban intersections, from SUMO data to a
+//! prediction service.
+//!
+//! Layout: [`scene`] holds the domain types; [`scenario`] a scenario directory; [`map`] SUMO
+//! network geometry; [`sim`] runs SUMO and records episodes; [`dataset`] stores episodes and cuts
+//! them into per-vehicle windows.
+#![forbid(unsafe_code)]
+
+pub mod dataset;
+pub mod map;
+pub mod scenario;
+pub mod scene;
+pub mod sim;

@@ -1,0 +1,481 @@
+//! Reading a SUMO network (`.net.xml`, as netconvert writes it) into plain Rust values.
+//!
+//! Only what maip uses is kept: edges and their lanes (centre lines, widths, lengths), junction
+//! positions, connections (movement direction, traffic-light link index) and the static
+//! traffic-light programs.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::scene::Movement;
+
+#[derive(Debug, thiserror::Error)]
+pub enum NetError {
+    #[error("cannot read SUMO network {path}: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("SUMO network {path} is not valid: {source}")]
+    Xml {
+        path: String,
+        source: quick_xml::DeError,
+    },
+    #[error("SUMO network: lane {lane} has a malformed shape {shape:?}")]
+    Shape { lane: String, shape: String },
+}
+
+/// What an edge is for, from its `function` attribute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EdgeFunction {
+    Normal,
+    /// A path through a junction (`:C_1`).
+    Internal,
+    /// A pedestrian crossing (`:C_c0`).
+    Crossing,
+    /// A pedestrian walking area at a junction corner (`:C_w0`).
+    WalkingArea,
+}
+
+#[derive(Debug, Clone)]
+pub struct Edge {
+    pub id: String,
+    pub function: EdgeFunction,
+    /// Junction ids; `None` for internal edges.
+    pub from: Option<String>,
+    pub to: Option<String>,
+    /// For a crossing: the road edges it crosses.
+    pub crossing_edges: Vec<String>,
+    /// Lane ids, by lane index (0 = rightmost).
+    pub lanes: Vec<String>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Lane {
+    pub id: String,
+    pub edge: String,
+    pub index: usize,
+    /// m.
+    pub length: f64,
+    /// m.
+    pub width: f64,
+    /// Centre line, m.
+    pub shape: Vec<[f64; 2]>,
+    /// Only pedestrians may use it (a sidewalk).
+    pub pedestrian_only: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct Junction {
+    pub id: String,
+    pub kind: String,
+    pub x: f64,
+    pub y: f64,
+}
+
+/// A connection between two lanes, possibly through an internal lane (`via`).
+#[derive(Debug, Clone)]
+pub struct Connection {
+    pub from: String,
+    pub to: String,
+    pub from_lane: usize,
+    pub to_lane: usize,
+    pub via: Option<String>,
+    /// Traffic light and link index controlling it.
+    pub tl: Option<String>,
+    pub link_index: Option<usize>,
+    /// SUMO's direction code: s, l, r, t, L, R, invalid.
+    pub dir: String,
+}
+
+#[derive(Debug, Clone)]
+pub struct Phase {
+    /// s.
+    pub duration: f64,
+    /// One character per link index.
+    pub state: String,
+    pub name: Option<String>,
+}
+
+#[derive(Debug, Clone)]
+pub struct TlLogic {
+    pub id: String,
+    pub program_id: String,
+    pub phases: Vec<Phase>,
+}
+
+#[derive(Debug, Clone)]
+pub struct Net {
+    pub edges: BTreeMap<String, Edge>,
+    pub lanes: BTreeMap<String, Lane>,
+    pub junctions: BTreeMap<String, Junction>,
+    pub connections: Vec<Connection>,
+    pub tl_logics: Vec<TlLogic>,
+}
+
+impl Net {
+    pub fn from_file(path: &Path) -> Result<Self, NetError> {
+        let text = std::fs::read_to_string(path).map_err(|source| NetError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        Self::from_xml(&text).map_err(|e| match e {
+            NetError::Xml { source, .. } => NetError::Xml {
+                path: path.display().to_string(),
+                source,
+            },
+            other => other,
+        })
+    }
+
+    pub fn from_xml(text: &str) -> Result<Self, NetError> {
+        let raw: raw::Net = quick_xml::de::from_str(text).map_err(|source| NetError::Xml {
+            path: "<string>".into(),
+            source,
+        })?;
+        let mut edges = BTreeMap::new();
+        let mut lanes = BTreeMap::new();
+        for e in raw.edges {
+            let function = match e.function.as_deref() {
+                Some("internal") => EdgeFunction::Internal,
+                Some("crossing") => EdgeFunction::Crossing,
+                Some("walkingarea") => EdgeFunction::WalkingArea,
+                _ => EdgeFunction::Normal,
+            };
+            let mut lane_ids = Vec::with_capacity(e.lanes.len());
+            for l in e.lanes {
+                let shape = parse_shape(&l.shape).ok_or_else(|| NetError::Shape {
+                    lane: l.id.clone(),
+                    shape: l.shape.clone(),
+                })?;
+                let pedestrian_only = l.allow.as_deref() == Some("pedestrian");
+                lane_ids.push(l.id.clone());
+                lanes.insert(
+                    l.id.clone(),
+                    Lane {
+                        id: l.id,
+                        edge: e.id.clone(),
+                        index: l.index,
+                        length: l.length,
+                        width: l.width.unwrap_or(3.2),
+                        shape,
+                        pedestrian_only,
+                    },
+                );
+            }
+            edges.insert(
+                e.id.clone(),
+                Edge {
+                    id: e.id,
+                    function,
+                    from: e.from,
+                    to: e.to,
+                    crossing_edges: e
+                        .crossing_edges
+                        .map(|s| s.split_whitespace().map(str::to_owned).collect())
+                        .unwrap_or_default(),
+                    lanes: lane_ids,
+                },
+            );
+        }
+        let junctions = raw
+            .junctions
+            .into_iter()
+            .map(|j| {
+                (
+                    j.id.clone(),
+                    Junction {
+                        id: j.id,
+                        kind: j.kind,
+                        x: j.x,
+                        y: j.y,
+                    },
+                )
+            })
+            .collect();
+        let connections = raw
+            .connections
+            .into_iter()
+            .map(|c| Connection {
+                from: c.from,
+                to: c.to,
+                from_lane: c.from_lane,
+                to_lane: c.to_lane,
+                via: c.via,
+                tl: c.tl,
+                link_index: c.link_index,
+                dir: c.dir,
+            })
+            .collect();
+        let tl_logics = raw
+            .tl_logics
+            .into_iter()
+            .map(|t| TlLogic {
+                id: t.id,
+                program_id: t.program_id,
+                phases: t
+                    .phases
+                    .into_iter()
+                    .map(|p| Phase {
+                        duration: p.duration,
+                        state: p.state,
+                        name: p.name,
+                    })
+                    .collect(),
+            })
+            .collect();
+        Ok(Self {
+            edges,
+            lanes,
+            junctions,
+            connections,
+            tl_logics,
+        })
+    }
+
+    /// The movement from one road edge into the next, from their connections' direction.
+    pub fn movement(&self, from_edge: &str, to_edge: &str) -> Option<Movement> {
+        self.connections
+            .iter()
+            .filter(|c| c.from == from_edge && c.to == to_edge)
+            .find_map(|c| Movement::from_sumo_dir(&c.dir))
+    }
+
+    /// The road edges that end at `junction` (its approaches), in id order.
+    pub fn incoming_edges(&self, junction: &str) -> impl Iterator<Item = &Edge> {
+        self.edges.values().filter(move |e| {
+            e.function == EdgeFunction::Normal && e.to.as_deref() == Some(junction)
+        })
+    }
+
+    /// Crossings at `junction`.
+    pub fn crossings(&self) -> impl Iterator<Item = &Edge> {
+        self.edges
+            .values()
+            .filter(|e| e.function == EdgeFunction::Crossing)
+    }
+
+    pub fn tl_logic(&self, id: &str) -> Option<&TlLogic> {
+        self.tl_logics.iter().find(|t| t.id == id)
+    }
+
+    /// Direction of travel at the end of an edge's first vehicle lane, radians from +x.
+    pub fn heading_at_end(&self, edge: &str) -> Option<f64> {
+        let e = self.edges.get(edge)?;
+        let lane = e
+            .lanes
+            .iter()
+            .filter_map(|l| self.lanes.get(l))
+            .find(|l| !l.pedestrian_only)?;
+        let n = lane.shape.len();
+        let [x0, y0] = lane.shape[n - 2];
+        let [x1, y1] = lane.shape[n - 1];
+        Some((y1 - y0).atan2(x1 - x0))
+    }
+}
+
+/// `"x1,y1 x2,y2 ..."` → points; at least two.
+fn parse_shape(s: &str) -> Option<Vec<[f64; 2]>> {
+    let pts = s
+        .split_whitespace()
+        .map(|p| {
+            let (x, y) = p.split_once(',')?;
+            // A shape point may carry a third (z) coordinate: "x,y,z".
+            let y = y.split(',').next()?;
+            Some([x.parse().ok()?, y.parse().ok()?])
+        })
+        .collect::<Option<Vec<_>>>()?;
+    (pts.len() >= 2).then_some(pts)
+}
+
+/// The XML as serde sees it.
+mod raw {
+    use super::Deserialize;
+
+    #[derive(Deserialize)]
+    pub struct Net {
+        #[serde(rename = "edge", default)]
+        pub edges: Vec<Edge>,
+        #[serde(rename = "tlLogic", default)]
+        pub tl_logics: Vec<TlLogic>,
+        #[serde(rename = "junction", default)]
+        pub junctions: Vec<Junction>,
+        #[serde(rename = "connection", default)]
+        pub connections: Vec<Connection>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Edge {
+        #[serde(rename = "@id")]
+        pub id: String,
+        #[serde(rename = "@function")]
+        pub function: Option<String>,
+        #[serde(rename = "@from")]
+        pub from: Option<String>,
+        #[serde(rename = "@to")]
+        pub to: Option<String>,
+        #[serde(rename = "@crossingEdges")]
+        pub crossing_edges: Option<String>,
+        #[serde(rename = "lane", default)]
+        pub lanes: Vec<Lane>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Lane {
+        #[serde(rename = "@id")]
+        pub id: String,
+        #[serde(rename = "@index")]
+        pub index: usize,
+        #[serde(rename = "@length")]
+        pub length: f64,
+        #[serde(rename = "@width")]
+        pub width: Option<f64>,
+        #[serde(rename = "@shape")]
+        pub shape: String,
+        #[serde(rename = "@allow")]
+        pub allow: Option<String>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Junction {
+        #[serde(rename = "@id")]
+        pub id: String,
+        #[serde(rename = "@type")]
+        pub kind: String,
+        #[serde(rename = "@x")]
+        pub x: f64,
+        #[serde(rename = "@y")]
+        pub y: f64,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Connection {
+        #[serde(rename = "@from")]
+        pub from: String,
+        #[serde(rename = "@to")]
+        pub to: String,
+        #[serde(rename = "@fromLane")]
+        pub from_lane: usize,
+        #[serde(rename = "@toLane")]
+        pub to_lane: usize,
+        #[serde(rename = "@via")]
+        pub via: Option<String>,
+        #[serde(rename = "@tl")]
+        pub tl: Option<String>,
+        #[serde(rename = "@linkIndex")]
+        pub link_index: Option<usize>,
+        #[serde(rename = "@dir")]
+        pub dir: String,
+    }
+
+    #[derive(Deserialize)]
+    pub struct TlLogic {
+        #[serde(rename = "@id")]
+        pub id: String,
+        #[serde(rename = "@programID")]
+        pub program_id: String,
+        #[serde(rename = "phase", default)]
+        pub phases: Vec<Phase>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Phase {
+        #[serde(rename = "@duration")]
+        pub duration: f64,
+        #[serde(rename = "@state")]
+        pub state: String,
+        #[serde(rename = "@name")]
+        pub name: Option<String>,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A cut-down net in netconvert's layout: one approach, one crossing, one signal.
+    pub(crate) const TINY_NET: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<net version="1.20" junctionCornerDetail="5" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">
+    <location netOffset="0.00,0.00" convBoundary="-120.00,-120.00,120.00,120.00" origBoundary="-120.00,-120.00,120.00,120.00" projParameter="!"/>
+    <edge id=":C_0" function="internal">
+        <lane id=":C_0_0" index="0" speed="6.51" length="9.03" shape="-8.00,13.60 -13.60,8.00"/>
+    </edge>
+    <edge id=":C_c0" function="crossing" crossingEdges="C2N N2C">
+        <lane id=":C_c0_0" index="0" allow="pedestrian" speed="2.78" length="23.20" width="4.00" shape="-11.60,11.60 11.60,11.60"/>
+    </edge>
+    <edge id="N2C" from="N" to="C" priority="2" type="urban3">
+        <lane id="N2C_0" index="0" allow="pedestrian" speed="13.89" length="106.40" width="2.00" shape="-10.60,120.00 -10.60,13.60"/>
+        <lane id="N2C_1" index="1" disallow="pedestrian" speed="13.89" length="106.40" width="3.20" shape="-8.00,120.00 -8.00,13.60"/>
+    </edge>
+    <edge id="C2W" from="C" to="W" priority="2" type="urban3">
+        <lane id="C2W_1" index="1" disallow="pedestrian" speed="13.89" length="106.40" width="3.20" shape="-13.60,8.00 -120.00,8.00"/>
+    </edge>
+    <tlLogic id="C" type="static" programID="0" offset="0">
+        <phase duration="31" state="gG" name="NS green"/>
+        <phase duration="3"  state="gy"/>
+    </tlLogic>
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="N2C_0 N2C_1" intLanes=":C_0_0" shape="-13.6,13.6 13.6,13.6">
+        <request index="0" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="N" type="dead_end" x="0.00" y="120.00" incLanes="" intLanes="" shape="0,120"/>
+    <connection from="N2C" to="C2W" fromLane="1" toLane="1" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="o"/>
+    <connection from=":C_0" to="C2W" fromLane="0" toLane="1" dir="r" state="M"/>
+</net>"#;
+
+    #[test]
+    fn parses_edges_lanes_connections_and_programs() {
+        let net = Net::from_xml(TINY_NET).unwrap();
+        assert_eq!(net.edges.len(), 4);
+        assert_eq!(net.edges[":C_0"].function, EdgeFunction::Internal);
+        let crossing = &net.edges[":C_c0"];
+        assert_eq!(crossing.function, EdgeFunction::Crossing);
+        assert_eq!(crossing.crossing_edges, ["C2N", "N2C"]);
+        let sidewalk = &net.lanes["N2C_0"];
+        assert!(sidewalk.pedestrian_only);
+        assert_eq!(sidewalk.width, 2.0);
+        let lane = &net.lanes["N2C_1"];
+        assert_eq!(lane.shape, vec![[-8.0, 120.0], [-8.0, 13.6]]);
+        assert!((lane.length - 106.4).abs() < 1e-9);
+        assert_eq!(net.junctions["C"].kind, "traffic_light");
+        assert_eq!(net.connections.len(), 2);
+        assert_eq!(net.connections[0].link_index, Some(0));
+        assert_eq!(net.connections[1].tl, None);
+        let tl = net.tl_logic("C").unwrap();
+        assert_eq!(tl.phases.len(), 2);
+        assert_eq!(tl.phases[1].state, "gy");
+        assert_eq!(tl.phases[0].name.as_deref(), Some("NS green"));
+    }
+
+    #[test]
+    fn movement_and_heading() {
+        let net = Net::from_xml(TINY_NET).unwrap();
+        assert_eq!(net.movement("N2C", "C2W"), Some(Movement::Right));
+        assert_eq!(net.movement("N2C", "C2N"), None);
+        let heading = net.heading_at_end("N2C").unwrap();
+        assert!(
+            (heading + std::f64::consts::FRAC_PI_2).abs() < 1e-9,
+            "southbound"
+        );
+        assert_eq!(
+            net.incoming_edges("C")
+                .map(|e| e.id.as_str())
+                .collect::<Vec<_>>(),
+            ["N2C"]
+        );
+    }
+
+    #[test]
+    fn rejects_malformed_shapes_and_xml() {
+        let bad = TINY_NET.replace("-8.00,120.00 -8.00,13.60", "-8.00;120.00");
+        assert!(matches!(
+            Net::from_xml(&bad),
+            Err(NetError::Shape { lane, .. }) if lane == "N2C_1"
+        ));
+        assert!(matches!(
+            Net::from_xml("<net><edge id=\"x\">"),
+            Err(NetError::Xml { .. })
+        ));
+    }
+}
