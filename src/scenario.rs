@@ -138,16 +138,16 @@ impl Scenario {
                 what,
             })
         };
-        if !(self.aoi_half_size_m > 0.0) {
+        if !positive(self.aoi_half_size_m) {
             return bad(format!(
                 "aoi_half_size_m must be > 0, got {}",
                 self.aoi_half_size_m
             ));
         }
-        if !(self.warmup_s >= 0.0 && self.splits.episode_s > 0.0) {
+        if self.warmup_s.is_nan() || self.warmup_s < 0.0 || !positive(self.splits.episode_s) {
             return bad("warmup_s must be >= 0 and splits.episode_s > 0".into());
         }
-        if self.density.values().any(|&d| !(d > 0.0)) {
+        if self.density.values().any(|&d| !positive(d)) {
             return bad("every density scale must be > 0".into());
         }
         let mut seen = BTreeMap::new();
@@ -178,6 +178,11 @@ impl Scenario {
                 known: self.density.keys().cloned().collect::<Vec<_>>().join(", "),
             })
     }
+}
+
+/// `x > 0`, false for NaN.
+fn positive(x: f64) -> bool {
+    x > 0.0
 }
 
 #[cfg(test)]

@@ -7,7 +7,7 @@
 //! |---|---|
 //! | unprotected left turn | a left-turner, stopped in the junction (or at the head of its lane, d < 3 m) while its signal is not red, with an oncoming vehicle (opposite approach, not turning left) moving faster than 1 m/s in the junction or within 40 m of it |
 //! | pedestrian yield | stopped in the junction or at the head of its lane (d < 10 m), its signal not red (or a right-turner, which no signal holds), with a pedestrian on a crosswalk over its approach or its exit edge |
-//! | right-turn merge | a right-turner stopped in the junction or at the head of its lane (d < 5 m), waiting for a gap (not a pedestrian yield) |
+//! | right-turn merge | a right-turner slower than 2 m/s in the junction or at the head of its lane (d < 8 m) while a vehicle bound for the same exit edge (the cross street's straight traffic) approaches faster than 1 m/s or is in the junction |
 //! | stop at red | stopped at the head of its lane (d < 8 m), not turning right, its signal red or yellow |
 //! | queue | stopped on an approach less than 10 m behind the vehicle ahead |
 //!
@@ -21,6 +21,8 @@ use crate::map::{Net, SignalGroups};
 use crate::scene::{Frame, Movement, SignalColour, Vehicle};
 
 const STOPPED: f64 = 0.5;
+/// A right-turner waiting to merge creeps up to the conflict point: below this it is waiting.
+const MERGE_CREEP: f64 = 2.0;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -112,8 +114,15 @@ impl Classifier {
         let mut internal_from = BTreeMap::new();
         let mut exit = BTreeMap::new();
         for c in &net.connections {
+            let to_road = net
+                .edges
+                .get(&c.to)
+                .is_some_and(|e| e.function == EdgeFunction::Normal);
             if incoming.contains(&c.from.as_str()) {
-                if let Some(m) = crate::scene::Movement::from_sumo_dir(&c.dir) {
+                // Sidewalk lanes connect to walking areas, also with dir "s": not an exit.
+                if let Some(m) = crate::scene::Movement::from_sumo_dir(&c.dir)
+                    && to_road
+                {
                     exit.insert((c.from.clone(), m), c.to.clone());
                 }
                 if let Some(e) = c.via.as_deref().and_then(lane_edge) {
@@ -177,7 +186,8 @@ impl Classifier {
     /// The situations `v` is in at `frame`.
     pub fn classify(&self, frame: &Frame, v: &Vehicle) -> Vec<Situation> {
         let mut out = Vec::new();
-        if v.speed >= STOPPED {
+        let creeping_right = v.movement == Movement::Right && v.speed < MERGE_CREEP;
+        if v.speed >= STOPPED && !creeping_right {
             return out;
         }
         let place = self.place(v);
@@ -233,7 +243,22 @@ impl Classifier {
         if pedestrian {
             out.push(Situation::PedestrianYield);
         }
-        if v.movement == Movement::Right && at_front(5.0) && !pedestrian {
+        if v.movement == Movement::Right && at_front(8.0) && {
+            // A vehicle bound for the same exit edge (the cross street's straight traffic)
+            // is coming: the right-turner waits for a gap in it.
+            let exit = self.exit.get(&(approach.to_owned(), v.movement));
+            frame.vehicles.iter().any(|o| {
+                o.id != v.id
+                    && o.speed > 1.0
+                    && match self.place(o) {
+                        Place::Junction { edge } | Place::Approach { edge, .. } => {
+                            edge != approach
+                                && self.exit.get(&(edge.to_owned(), o.movement)) == exit
+                        }
+                        Place::Away => false,
+                    }
+            })
+        } {
             out.push(Situation::RightTurnMerge);
         }
         if let Place::Approach { to_stop, .. } = place {
@@ -348,11 +373,16 @@ mod tests {
         );
         assert_eq!(c.classify(&f, &first), [Situation::StopAtRed]);
         assert_eq!(c.classify(&f, &second), [Situation::Queue]);
-        // Right turns are not signal-controlled: a stopped right-turner waits for a gap.
-        assert_eq!(c.classify(&f, &right), [Situation::RightTurnMerge]);
+        // Right turns are not held by the signal; with no cross traffic there is no gap to
+        // wait for.
+        assert!(c.classify(&f, &right).is_empty());
         // Moving vehicles are in none.
         let moving = at("m", "N2C_2", 50.0, 10.0, Movement::Straight);
         assert!(c.classify(&f, &moving).is_empty());
+        // E2C's lane 1 goes straight into C2W, where the right-turner merges.
+        let cross = at("x", "E2C_1", 80.0, 9.0, Movement::Straight);
+        let f = frame(vec![right.clone(), cross], SignalColour::Red, vec![]);
+        assert_eq!(c.classify(&f, &right), [Situation::RightTurnMerge]);
     }
 
     #[test]

@@ -245,7 +245,7 @@ impl FrameBuilder<'_> {
                 id: v.id,
                 x: round(x, 1e4),
                 y: round(y, 1e4),
-                yaw: round(yaw, 1e6),
+                yaw: round_yaw(yaw),
                 speed: v.speed,
                 accel: v.accel,
                 length: fp.length,
@@ -308,4 +308,14 @@ impl FrameBuilder<'_> {
 
 fn round(v: f64, scale: f64) -> f64 {
     (v * scale).round() / scale
+}
+
+/// Yaw rounded to 1e-6 rad, still in (-π, π] (rounding can push it just past π).
+fn round_yaw(yaw: f64) -> f64 {
+    let r = round(yaw, 1e6);
+    if r > std::f64::consts::PI {
+        round(r - 2.0 * std::f64::consts::PI, 1e6)
+    } else {
+        r
+    }
 }

@@ -1,0 +1,123 @@
+//! The intersection scenario as built: the committed net is what netconvert makes of the plain
+//! XML sources, and its lanes and signal program are the paper's scene.
+
+mod common;
+
+use std::collections::BTreeSet;
+
+use maip::map::{Net, SignalGroups};
+use maip::scene::Movement;
+
+/// netconvert's output without its leading comment (which holds a time stamp and paths).
+fn without_header(xml: &str) -> &str {
+    let end = xml.find("-->").expect("netconvert writes a header comment");
+    &xml[end + 3..]
+}
+
+#[test]
+fn committed_net_is_rebuilt_from_the_sources() {
+    let s = common::scenario();
+    let dir = tempfile::tempdir().unwrap();
+    let fresh = dir.path().join("fresh.net.xml");
+    common::sumo().build_net(&s.netccfg, &fresh).unwrap();
+    let fresh = std::fs::read_to_string(fresh).unwrap();
+    let committed = std::fs::read_to_string(&s.net).unwrap();
+    assert!(
+        without_header(&fresh) == without_header(&committed),
+        "scenarios/intersection/intersection.net.xml is stale: run `maip build-net` and commit it"
+    );
+}
+
+fn net() -> Net {
+    Net::from_file(&common::scenario().net).unwrap()
+}
+
+#[test]
+fn every_approach_has_the_papers_three_lanes() {
+    let net = net();
+    let approaches: Vec<String> = net.incoming_edges("C").map(|e| e.id.clone()).collect();
+    assert_eq!(approaches, ["E2C", "N2C", "S2C", "W2C"]);
+    for a in &approaches {
+        let moves = |lane: usize| -> BTreeSet<Movement> {
+            net.connections
+                .iter()
+                .filter(|c| &c.from == a && c.from_lane == lane)
+                .filter_map(|c| Movement::from_sumo_dir(&c.dir))
+                .collect()
+        };
+        // Lane 0 is the sidewalk; 1 = L3 {F, R}, 2 = L1 {F}, 3 = L2 {F, L}.
+        assert!(net.lanes[&format!("{a}_0")].pedestrian_only, "{a} sidewalk");
+        assert_eq!(
+            moves(1),
+            BTreeSet::from([Movement::Straight, Movement::Right]),
+            "{a}"
+        );
+        assert_eq!(moves(2), BTreeSet::from([Movement::Straight]), "{a}");
+        assert_eq!(
+            moves(3),
+            BTreeSet::from([Movement::Straight, Movement::Left]),
+            "{a}"
+        );
+        // Arms of about 120 m, well beyond the 50 m half-width of the area of interest.
+        assert!(net.lanes[&format!("{a}_2")].length > 100.0);
+    }
+    let crossed: BTreeSet<String> = net
+        .crossings()
+        .flat_map(|c| c.crossing_edges.clone())
+        .collect();
+    assert_eq!(
+        crossed.len(),
+        8,
+        "four crosswalks, each over both directions of one arm"
+    );
+}
+
+#[test]
+fn signal_program_has_two_groups_permissive_lefts_and_free_rights() {
+    let net = net();
+    let s = common::scenario();
+    let groups = SignalGroups::new(&net, "C", &s.signal_groups).unwrap();
+    let logic = net.tl_logic("C").unwrap();
+    let link = |from: &str, dir: &str| -> Vec<usize> {
+        net.connections
+            .iter()
+            .filter(|c| c.from == from && c.dir == dir)
+            .filter_map(|c| c.link_index)
+            .collect()
+    };
+    let mut seen = BTreeSet::new();
+    for p in &logic.phases {
+        let state: Vec<char> = p.state.chars().collect();
+        let colours = groups.colours(&p.state).unwrap();
+        seen.insert((colours["ns"], colours["ew"]));
+        for (edge, group) in [("N2C", "ns"), ("S2C", "ns"), ("E2C", "ew"), ("W2C", "ew")] {
+            // Right turns are never held by the signal; they yield ('g', minor).
+            for i in link(edge, "r") {
+                assert_eq!(state[i], 'g', "right turn of {edge} in {:?}", p.name);
+            }
+            // Left turns are permissive: minor green with their group, never protected.
+            for i in link(edge, "l") {
+                let expected = match colours[group] {
+                    maip::scene::SignalColour::Green => 'g',
+                    maip::scene::SignalColour::Yellow => 'y',
+                    _ => 'r',
+                };
+                assert_eq!(state[i], expected, "left turn of {edge} in {:?}", p.name);
+            }
+        }
+    }
+    use maip::scene::SignalColour::*;
+    // Each group gets green, yellow and red, never green together, and an all-red clearance.
+    for combo in [
+        (Green, Red),
+        (Yellow, Red),
+        (Red, Red),
+        (Red, Green),
+        (Red, Yellow),
+    ] {
+        assert!(seen.contains(&combo), "{combo:?} missing from the program");
+    }
+    assert!(!seen.contains(&(Green, Green)));
+    let cycle: f64 = logic.phases.iter().map(|p| p.duration).sum();
+    assert!((60.0..=120.0).contains(&cycle), "cycle {cycle} s");
+}
