@@ -17,7 +17,8 @@ python="${PYTHON:-python3}"
 if [[ "${1:-}" == "--with-system-libs" ]]; then
     missing=()
     for pkg in libx11-6 libxext6 libxrender1 libgl1 libatomic1; do
-        dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
+        status="$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)"
+        [[ "$status" == "install ok installed" ]] || missing+=("$pkg")
     done
     if ((${#missing[@]})); then
         echo "installing ${missing[*]}" >&2
@@ -30,7 +31,7 @@ if [[ ! -x "$venv/bin/python" ]]; then
     echo "creating $venv" >&2
     "$python" -m venv "$venv" >&2
 fi
-installed="$("$venv/bin/python" -m pip show eclipse-sumo 2>/dev/null | sed -n 's/^Version: //p')"
+installed="$("$venv/bin/python" -m pip show eclipse-sumo 2>/dev/null | sed -n 's/^Version: //p' || true)"
 if [[ "$installed" != "$SUMO_VERSION" ]]; then
     echo "installing eclipse-sumo==$SUMO_VERSION into $venv" >&2
     "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "eclipse-sumo==$SUMO_VERSION" >&2

@@ -173,10 +173,7 @@ impl Classifier {
         if self.opposite.contains_key(edge) || self.exit.keys().any(|(e, _)| e == edge) {
             let len = self.lane_length.get(&v.lane).copied().unwrap_or(v.lane_pos);
             return Place::Approach {
-                edge: self
-                    .opposite
-                    .get_key_value(edge)
-                    .map_or(edge, |(k, _)| k.as_str()),
+                edge,
                 to_stop: len - v.lane_pos,
             };
         }

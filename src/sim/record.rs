@@ -60,8 +60,12 @@ pub fn record(
     })?;
     let tls = TlsStates::read("tls output", open(&out.tls)?, &scenario.junction)?;
 
+    let junction = net.junctions.get(&scenario.junction).ok_or_else(|| {
+        SimError::Inconsistent(format!("the net has no junction {}", scenario.junction))
+    })?;
     let builder = FrameBuilder {
         scenario,
+        aoi: (junction.x, junction.y, scenario.aoi_half_size_m),
         net: &net,
         groups: &groups,
         vtypes: &vtypes,
@@ -179,6 +183,8 @@ fn read_vtypes(scenario: &Scenario) -> Result<BTreeMap<String, Option<Footprint>
 
 struct FrameBuilder<'a> {
     scenario: &'a Scenario,
+    /// Centre and half-size of the area of interest, m.
+    aoi: (f64, f64, f64),
     net: &'a Net,
     groups: &'a SignalGroups,
     vtypes: &'a BTreeMap<String, Option<Footprint>>,
@@ -208,17 +214,7 @@ impl FrameBuilder<'_> {
     }
 
     fn frame(&mut self, step: usize, raw: FcdStep) -> Result<Frame, SimError> {
-        let junction = &self
-            .net
-            .junctions
-            .get(&self.scenario.junction)
-            .ok_or_else(|| {
-                SimError::Inconsistent(format!(
-                    "the net has no junction {}",
-                    self.scenario.junction
-                ))
-            })?;
-        let (cx, cy, half) = (junction.x, junction.y, self.scenario.aoi_half_size_m);
+        let (cx, cy, half) = self.aoi;
         let inside = |x: f64, y: f64| (x - cx).abs() <= half && (y - cy).abs() <= half;
 
         let mut vehicles = Vec::new();
