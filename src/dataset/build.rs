@@ -109,9 +109,7 @@ pub fn build(
         preset: preset.to_owned(),
         scale,
         episode_s: scenario.splits.episode_s,
-        sumo_version: sumo
-            .version()
-            .map_err(|source| BuildError::Sim { seed: 0, source })?,
+        sumo_version: sumo.version().to_owned(),
         episodes,
     };
     let path = root.join("manifest.json");

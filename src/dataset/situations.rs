@@ -14,7 +14,7 @@
 //! One vehicle can be in several at once (a left-turner yielding to oncoming traffic and to a
 //! pedestrian). An *event* is a maximal run of consecutive frames in one situation.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 use crate::map::net::EdgeFunction;
 use crate::map::{Net, SignalGroups};
@@ -70,6 +70,8 @@ enum Place<'a> {
 /// Recognises [`Situation`]s at one junction.
 pub struct Classifier {
     groups: SignalGroups,
+    /// The junction's incoming road edges.
+    approaches: BTreeSet<String>,
     lane_length: BTreeMap<String, f64>,
     /// Incoming road edges of the junction → opposite incoming edge.
     opposite: BTreeMap<String, String>,
@@ -157,6 +159,7 @@ impl Classifier {
             .collect();
         Self {
             groups,
+            approaches: incoming.iter().map(|e| e.to_string()).collect(),
             lane_length,
             opposite,
             internal_from,
@@ -170,7 +173,7 @@ impl Classifier {
         if let Some(from) = self.internal_from.get(edge) {
             return Place::Junction { edge: from };
         }
-        if self.opposite.contains_key(edge) || self.exit.keys().any(|(e, _)| e == edge) {
+        if self.approaches.contains(edge) {
             let len = self.lane_length.get(&v.lane).copied().unwrap_or(v.lane_pos);
             return Place::Approach {
                 edge,

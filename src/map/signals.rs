@@ -35,7 +35,6 @@ pub enum SignalError {
 /// The signal groups of one traffic light.
 #[derive(Debug, Clone)]
 pub struct SignalGroups {
-    tl: String,
     /// Group id → link indices of its straight movements (non-empty, sorted).
     links: BTreeMap<String, Vec<usize>>,
     /// Incoming edge → its group.
@@ -77,11 +76,7 @@ impl SignalGroups {
             idx.sort_unstable();
             links.insert(group.clone(), idx);
         }
-        let this = Self {
-            tl: tl.to_owned(),
-            links,
-            edge_group,
-        };
+        let this = Self { links, edge_group };
         for (phase, p) in logic.phases.iter().enumerate() {
             for (group, idx) in &this.links {
                 let colours = idx
@@ -98,14 +93,6 @@ impl SignalGroups {
             }
         }
         Ok(this)
-    }
-
-    pub fn traffic_light(&self) -> &str {
-        &self.tl
-    }
-
-    pub fn ids(&self) -> impl Iterator<Item = &str> {
-        self.links.keys().map(String::as_str)
     }
 
     /// The group controlling vehicles that arrive on `edge`, if any.

@@ -36,9 +36,9 @@ impl Incidents {
         }
     }
 
-    /// `--collision-output`: `<collision collider=".." victim=".." type=".." .../>`; `type`
-    /// says whether the victim is a person (`...Person` / `sharedLane` etc. vary by version), so
-    /// a victim is counted as a vehicle only when `victimType` is not a pedestrian type.
+    /// `--collision-output`: `<collision collider=".." victim=".." .../>`. Colliders and victims
+    /// can be persons; only ids for which `is_vehicle` holds (vehicles of the route output) are
+    /// flagged.
     pub fn read_collisions<R: BufRead>(
         &mut self,
         source: &str,

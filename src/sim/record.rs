@@ -60,6 +60,7 @@ pub fn record(
     })?;
     let tls = TlsStates::read("tls output", open(&out.tls)?, &scenario.junction)?;
 
+    let flagged = incidents.flagged();
     let junction = net.junctions.get(&scenario.junction).ok_or_else(|| {
         SimError::Inconsistent(format!("the net has no junction {}", scenario.junction))
     })?;
@@ -70,7 +71,7 @@ pub fn record(
         groups: &groups,
         vtypes: &vtypes,
         routes: &routes,
-        flagged: incidents.flagged(),
+        flagged: &flagged,
         tls: &tls,
         movements: BTreeMap::new(),
     };
@@ -83,7 +84,8 @@ pub fn record(
             frames.len()
         )));
     }
-    let mut flagged_vehicles: Vec<String> = incidents.flagged().into_iter().collect();
+    // Only those that were ever inside the area matter to the episode.
+    let mut flagged_vehicles: Vec<String> = flagged.into_iter().collect();
     flagged_vehicles.retain(|id| frames.iter().any(|f| f.vehicle(id).is_some()));
     Ok(Episode {
         meta: EpisodeMeta {
@@ -93,7 +95,7 @@ pub fn record(
             warmup_s: scenario.warmup_s,
             duration_s: settings.duration_s,
             dt: DT,
-            sumo_version: sumo.version()?,
+            sumo_version: sumo.version().to_owned(),
             flagged_vehicles,
             teleports: incidents.teleported.len(),
             collisions: incidents.collisions,
@@ -189,7 +191,7 @@ struct FrameBuilder<'a> {
     groups: &'a SignalGroups,
     vtypes: &'a BTreeMap<String, Option<Footprint>>,
     routes: &'a BTreeMap<String, Vec<String>>,
-    flagged: BTreeSet<String>,
+    flagged: &'a BTreeSet<String>,
     tls: &'a TlsStates,
     /// Movement per vehicle, computed once from its route.
     movements: BTreeMap<String, Movement>,

@@ -17,6 +17,8 @@ pub const PINNED_VERSION: &str = "1.28.0";
 #[derive(Debug, Clone)]
 pub struct Sumo {
     home: PathBuf,
+    /// Read from `sumo --version` once, when located.
+    version: String,
 }
 
 impl Sumo {
@@ -33,7 +35,10 @@ impl Sumo {
                 }
             },
         };
-        let this = Self { home };
+        let mut this = Self {
+            home,
+            version: String::new(),
+        };
         for bin in ["sumo", "netconvert"] {
             let p = this.bin(bin);
             if !p.is_file() {
@@ -44,19 +49,30 @@ impl Sumo {
                 )));
             }
         }
+        // Another SUMO gives other traffic for the same seed (Debian's 1.15, say): refuse it
+        // rather than record a data set nobody can reproduce.
+        this.version = this.read_version()?;
+        if this.version != PINNED_VERSION {
+            return Err(SimError::SumoNotFound(format!(
+                "{} is SUMO {}, but maip's data are made with SUMO {PINNED_VERSION}; {INSTALL_HINT}",
+                this.home.display(),
+                this.version
+            )));
+        }
         Ok(this)
     }
 
-    pub fn home(&self) -> &Path {
-        &self.home
+    /// The SUMO version, e.g. "1.28.0".
+    pub fn version(&self) -> &str {
+        &self.version
     }
 
     pub fn bin(&self, name: &str) -> PathBuf {
         self.home.join("bin").join(name)
     }
 
-    /// `sumo --version`'s first line, e.g. "Eclipse SUMO sumo 1.28.0".
-    pub fn version(&self) -> Result<String, SimError> {
+    /// The last word of `sumo --version`'s first line ("Eclipse SUMO sumo 1.28.0").
+    fn read_version(&self) -> Result<String, SimError> {
         let out = self
             .command("sumo")
             .arg("--version")
@@ -120,5 +136,23 @@ mod tests {
         let err = Sumo::locate(Some(dir.path())).unwrap_err().to_string();
         assert!(err.contains("scripts/install-sumo.sh"), "{err}");
         assert!(err.contains("bin/sumo"), "{err}");
+    }
+
+    #[test]
+    fn another_sumo_version_is_refused() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = tempfile::tempdir().unwrap();
+        let bin = dir.path().join("bin");
+        std::fs::create_dir(&bin).unwrap();
+        for name in ["sumo", "netconvert"] {
+            let p = bin.join(name);
+            std::fs::write(&p, "#!/bin/sh\necho 'Eclipse SUMO sumo Version 1.15.0'\n").unwrap();
+            std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o755)).unwrap();
+        }
+        let err = Sumo::locate(Some(dir.path())).unwrap_err().to_string();
+        assert!(
+            err.contains("is SUMO 1.15.0") && err.contains("1.28.0"),
+            "{err}"
+        );
     }
 }
