@@ -73,6 +73,10 @@ pub struct Junction {
     pub kind: String,
     pub x: f64,
     pub y: f64,
+    /// Outline polygon, m (empty for dead ends without a shape).
+    pub shape: Vec<[f64; 2]>,
+    /// Per link index: the link indices it conflicts with (SUMO's `foes` bits).
+    pub foes: Vec<Vec<usize>>,
 }
 
 /// A connection between two lanes, possibly through an internal lane (`via`).
@@ -187,6 +191,8 @@ impl Net {
                 (
                     j.id.clone(),
                     Junction {
+                        shape: j.shape.as_deref().and_then(parse_shape).unwrap_or_default(),
+                        foes: j.requests.iter().map(|r| parse_foes(&r.foes)).collect(),
                         id: j.id,
                         kind: j.kind,
                         x: j.x,
@@ -290,6 +296,16 @@ fn parse_shape(s: &str) -> Option<Vec<[f64; 2]>> {
     (pts.len() >= 2).then_some(pts)
 }
 
+/// SUMO writes a request's foes as bits, link 0 last: `"0101"` → links 0 and 2.
+fn parse_foes(bits: &str) -> Vec<usize> {
+    bits.bytes()
+        .rev()
+        .enumerate()
+        .filter(|(_, b)| *b == b'1')
+        .map(|(i, _)| i)
+        .collect()
+}
+
 /// The XML as serde sees it.
 mod raw {
     use super::Deserialize;
@@ -348,6 +364,16 @@ mod raw {
         pub x: f64,
         #[serde(rename = "@y")]
         pub y: f64,
+        #[serde(rename = "@shape")]
+        pub shape: Option<String>,
+        #[serde(rename = "request", default)]
+        pub requests: Vec<Request>,
+    }
+
+    #[derive(Deserialize)]
+    pub struct Request {
+        #[serde(rename = "@foes")]
+        pub foes: String,
     }
 
     #[derive(Deserialize)]
@@ -439,6 +465,9 @@ mod tests {
         assert_eq!(lane.shape, vec![[-8.0, 120.0], [-8.0, 13.6]]);
         assert!((lane.length - 106.4).abs() < 1e-9);
         assert_eq!(net.junctions["C"].kind, "traffic_light");
+        assert_eq!(net.junctions["C"].shape.len(), 2);
+        assert_eq!(net.junctions["C"].foes, vec![Vec::<usize>::new()]);
+        assert_eq!(parse_foes("0101"), [0, 2]);
         assert_eq!(net.connections.len(), 2);
         assert_eq!(net.connections[0].link_index, Some(0));
         assert_eq!(net.connections[1].tl, None);

@@ -1,0 +1,558 @@
+//! A map as the features see it: the junction's lanes, paths, crosswalks, stop lines and signal
+//! heads drawn on the grid, the static raster X1, and what each movement must attend to.
+//!
+//! Built once per map from the SUMO net (the server caches it per map id).
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use super::grid::{Grid, heading_at, project};
+use super::net::{EdgeFunction, Net};
+use super::signals::SignalGroups;
+use crate::scene::{Movement, SignalColour, wrap_angle};
+
+/// Codes of the static map X1 (paper §III-C1: one channel, a distinct value per class). The
+/// raster holds `code / MAX_CODE`, so values lie in [0, 1].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(u8)]
+pub enum StaticClass {
+    Background = 0,
+    Sidewalk = 1,
+    WalkingArea = 2,
+    Crosswalk = 3,
+    Junction = 4,
+    /// Incoming lane allowing straight only (the paper's L1).
+    LaneL1 = 5,
+    /// Straight and left (L2).
+    LaneL2 = 6,
+    /// Straight and right (L3).
+    LaneL3 = 7,
+    /// Incoming lane with another set of movements.
+    LaneOther = 8,
+    Outgoing = 9,
+    StopLine = 10,
+    SignalHead = 11,
+}
+
+pub const MAX_CODE: f32 = 11.0;
+
+/// A strip of road or crosswalk: centre line, width and the cells it covers with their arc
+/// length along the line.
+#[derive(Debug, Clone)]
+pub struct Strip {
+    pub line: Vec<[f64; 2]>,
+    pub width: f64,
+    pub length: f64,
+    pub cells: Vec<(usize, f32)>,
+}
+
+/// What a vehicle lane is.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Role {
+    /// Ends at the junction; its movements from the connections.
+    Incoming {
+        edge: String,
+        movements: BTreeSet<Movement>,
+    },
+    /// Part of the path of link `link` through the junction.
+    Internal { link: usize },
+    /// Leaves the junction.
+    Outgoing,
+}
+
+/// A movement through the junction: one connection from an incoming lane to an outgoing lane.
+#[derive(Debug, Clone)]
+pub struct Link {
+    pub index: usize,
+    pub from_lane: String,
+    pub to_lane: String,
+    pub movement: Movement,
+    /// Internal lanes of the path, in driving order.
+    pub path: Vec<String>,
+    /// Its signal group; `None` when no phase holds it (the free right turns).
+    pub group: Option<String>,
+    /// Cells to attend to when taking it: its path, the first 20 m of its exit lane, the last
+    /// 40 m and the paths of every conflicting movement that can have green at the same time,
+    /// and the crosswalks it crosses. Sorted, unique.
+    pub attend: Vec<usize>,
+}
+
+/// A signal head at the end of a controlled incoming lane (SUMO stores no head positions).
+#[derive(Debug, Clone)]
+pub struct SignalHead {
+    pub lane: String,
+    pub group: String,
+    pub cells: Vec<usize>,
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum LayoutError {
+    #[error("map {id}: {what}")]
+    Invalid { id: String, what: String },
+}
+
+/// Where a vehicle is on the map.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Position<'a> {
+    pub lane: &'a str,
+    /// Arc length of its centre along the lane, m.
+    pub s: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct Layout {
+    pub id: String,
+    pub grid: Grid,
+    /// Vehicle lanes (incoming, internal, outgoing) by SUMO lane id.
+    pub lanes: BTreeMap<String, Strip>,
+    pub roles: BTreeMap<String, Role>,
+    /// Links by index.
+    pub links: BTreeMap<usize, Link>,
+    pub heads: Vec<SignalHead>,
+    /// Crosswalks by crossing edge id, with the road edges they cross.
+    pub crosswalks: BTreeMap<String, (Vec<String>, Strip)>,
+    /// Stop-line cells per incoming lane.
+    pub stop_lines: BTreeMap<String, Vec<usize>>,
+    /// X1: `[H, W]`, `code / MAX_CODE`.
+    pub x1: Vec<f32>,
+}
+
+/// Paths shorter than this are still searched for exits; an exit lane is attended this far.
+const EXIT_ATTEND_M: f32 = 20.0;
+/// How far up a conflicting approach a movement looks, m.
+const CONFLICT_ATTEND_M: f32 = 40.0;
+
+impl Layout {
+    /// Lays out junction `junction` of `net` on a grid of `size` m × `size` m at `resolution`.
+    pub fn new(
+        id: &str,
+        net: &Net,
+        junction: &str,
+        groups: &SignalGroups,
+        size: f64,
+        resolution: f64,
+    ) -> Result<Self, LayoutError> {
+        let bad = |what: String| LayoutError::Invalid {
+            id: id.to_owned(),
+            what,
+        };
+        let j = net
+            .junctions
+            .get(junction)
+            .ok_or_else(|| bad(format!("no junction {junction}")))?;
+        let grid = Grid::centred(j.x, j.y, size, resolution).map_err(bad)?;
+        let tl = net.tl_logic(junction);
+        let strip = |lane: &super::net::Lane| Strip {
+            cells: grid.strip_cells(&lane.shape, 0.5 * lane.width),
+            line: lane.shape.clone(),
+            width: lane.width,
+            length: lane.length,
+        };
+
+        // Vehicle lanes and their roles.
+        let mut lanes = BTreeMap::new();
+        let mut roles = BTreeMap::new();
+        for e in net
+            .edges
+            .values()
+            .filter(|e| e.function == EdgeFunction::Normal)
+        {
+            let role = if e.to.as_deref() == Some(junction) {
+                Some(true)
+            } else if e.from.as_deref() == Some(junction) {
+                Some(false)
+            } else {
+                None
+            };
+            let Some(incoming) = role else { continue };
+            for l in e
+                .lanes
+                .iter()
+                .filter_map(|l| net.lanes.get(l))
+                .filter(|l| !l.pedestrian_only)
+            {
+                let role = if incoming {
+                    let movements = net
+                        .connections
+                        .iter()
+                        .filter(|c| c.from == e.id && c.from_lane == l.index)
+                        .filter_map(|c| Movement::from_sumo_dir(&c.dir))
+                        .collect();
+                    Role::Incoming {
+                        edge: e.id.clone(),
+                        movements,
+                    }
+                } else {
+                    Role::Outgoing
+                };
+                roles.insert(l.id.clone(), role);
+                lanes.insert(l.id.clone(), strip(l));
+            }
+        }
+
+        // Links: road connections from an incoming lane, their internal paths.
+        let lane_edge_index = |lane: &str| net.lanes.get(lane).map(|l| (l.edge.clone(), l.index));
+        let green_phases = |index: usize| -> Vec<bool> {
+            tl.map(|t| {
+                t.phases
+                    .iter()
+                    .map(|p| matches!(p.state.as_bytes().get(index), Some(b'G' | b'g')))
+                    .collect()
+            })
+            .unwrap_or_default()
+        };
+        let mut links = BTreeMap::new();
+        let mut crossing_links = BTreeMap::new();
+        for c in &net.connections {
+            let Some(index) = c.link_index.filter(|_| c.tl.as_deref() == Some(junction)) else {
+                continue;
+            };
+            if net
+                .edges
+                .get(&c.to)
+                .is_some_and(|e| e.function == EdgeFunction::Crossing)
+            {
+                crossing_links.insert(index, c.to.clone());
+                continue;
+            }
+            let from_lane = format!("{}_{}", c.from, c.from_lane);
+            if !roles.contains_key(&from_lane) {
+                continue;
+            }
+            let Some(movement) = Movement::from_sumo_dir(&c.dir) else {
+                continue;
+            };
+            let mut path = Vec::new();
+            let mut via = c.via.clone();
+            while let Some(v) = via.take() {
+                let Some((edge, idx)) = lane_edge_index(&v) else {
+                    break;
+                };
+                path.push(v.clone());
+                via = net
+                    .connections
+                    .iter()
+                    .find(|n| n.from == edge && n.from_lane == idx)
+                    .and_then(|n| n.via.clone());
+            }
+            for p in &path {
+                if let Some(l) = net.lanes.get(p) {
+                    lanes.insert(p.clone(), strip(l));
+                    roles.insert(p.clone(), Role::Internal { link: index });
+                }
+            }
+            let greens = green_phases(index);
+            let group = if greens.iter().all(|g| *g) {
+                None
+            } else {
+                groups.group_of_edge(&c.from).map(str::to_owned)
+            };
+            links.insert(
+                index,
+                Link {
+                    index,
+                    from_lane,
+                    to_lane: format!("{}_{}", c.to, c.to_lane),
+                    movement,
+                    path,
+                    group,
+                    attend: Vec::new(),
+                },
+            );
+        }
+
+        let crosswalks: BTreeMap<String, (Vec<String>, Strip)> = net
+            .crossings()
+            .filter_map(|e| {
+                let lane = net.lanes.get(e.lanes.first()?)?;
+                Some((e.id.clone(), (e.crossing_edges.clone(), strip(lane))))
+            })
+            .collect();
+
+        // Signal heads and stop lines at the end of each incoming lane.
+        let mut heads = Vec::new();
+        let mut stop_lines = BTreeMap::new();
+        for (id, role) in &roles {
+            let Role::Incoming { .. } = role else {
+                continue;
+            };
+            let s = &lanes[id];
+            let end = *s.line.last().expect("lanes have two points");
+            let h = heading_at(&s.line, s.length);
+            let at = |back: f64| [end[0] - back * h.cos(), end[1] - back * h.sin()];
+            let [x, y] = at(0.5);
+            stop_lines.insert(id.clone(), grid.oriented_box_cells(x, y, h, 1.0, s.width));
+            let group = links
+                .values()
+                .filter(|l| &l.from_lane == id)
+                .find_map(|l| l.group.clone());
+            if let Some(group) = group {
+                let [x, y] = at(-1.5);
+                heads.push(SignalHead {
+                    lane: id.clone(),
+                    group,
+                    cells: grid.oriented_box_cells(x, y, h, 1.5, 1.5),
+                });
+            }
+        }
+
+        // What each link attends to.
+        let foes = &j.foes;
+        let co_green = |a: usize, b: usize| {
+            let (ga, gb) = (green_phases(a), green_phases(b));
+            ga.iter().zip(&gb).any(|(x, y)| *x && *y)
+        };
+        let attend: BTreeMap<usize, Vec<usize>> = links
+            .keys()
+            .map(|&i| {
+                let l = &links[&i];
+                let mut cells: Vec<usize> = Vec::new();
+                let add_path = |link: &Link, cells: &mut Vec<usize>| {
+                    for p in &link.path {
+                        cells.extend(lanes[p].cells.iter().map(|(c, _)| *c));
+                    }
+                };
+                add_path(l, &mut cells);
+                if let Some(exit) = lanes.get(&l.to_lane) {
+                    cells.extend(
+                        exit.cells
+                            .iter()
+                            .filter(|(_, s)| *s <= EXIT_ATTEND_M)
+                            .map(|(c, _)| *c),
+                    );
+                }
+                for &f in foes.get(i).map(Vec::as_slice).unwrap_or_default() {
+                    if !co_green(i, f) {
+                        continue;
+                    }
+                    if let Some(foe) = links.get(&f) {
+                        let from = &lanes[&foe.from_lane];
+                        let near = from.length as f32 - CONFLICT_ATTEND_M;
+                        cells.extend(
+                            from.cells
+                                .iter()
+                                .filter(|(_, s)| *s >= near)
+                                .map(|(c, _)| *c),
+                        );
+                        add_path(foe, &mut cells);
+                    } else if let Some((_, cw)) =
+                        crossing_links.get(&f).and_then(|id| crosswalks.get(id))
+                    {
+                        cells.extend(cw.cells.iter().map(|(c, _)| *c));
+                    }
+                }
+                cells.sort_unstable();
+                cells.dedup();
+                (i, cells)
+            })
+            .collect();
+        for (i, cells) in attend {
+            links.get_mut(&i).expect("same keys").attend = cells;
+        }
+
+        let mut layout = Self {
+            id: id.to_owned(),
+            grid,
+            lanes,
+            roles,
+            links,
+            heads,
+            crosswalks,
+            stop_lines,
+            x1: Vec::new(),
+        };
+        layout.x1 = layout.draw_x1(net, j.shape.as_slice());
+        Ok(layout)
+    }
+
+    fn draw_x1(&self, net: &Net, junction_shape: &[[f64; 2]]) -> Vec<f32> {
+        let g = &self.grid;
+        let mut x1 = vec![StaticClass::Background; g.len()];
+        let mut paint = |cells: &mut dyn Iterator<Item = usize>, class: StaticClass| {
+            for c in cells {
+                x1[c] = class;
+            }
+        };
+        // Later layers cover earlier ones.
+        for l in net.lanes.values().filter(|l| l.pedestrian_only) {
+            let kind = net.edges.get(&l.edge).map(|e| e.function);
+            match kind {
+                Some(EdgeFunction::Normal) => paint(
+                    &mut g
+                        .strip_cells(&l.shape, 0.5 * l.width)
+                        .into_iter()
+                        .map(|(c, _)| c),
+                    StaticClass::Sidewalk,
+                ),
+                Some(EdgeFunction::WalkingArea) => paint(
+                    &mut g.polygon_cells(&l.shape).into_iter(),
+                    StaticClass::WalkingArea,
+                ),
+                _ => {}
+            }
+        }
+        paint(
+            &mut g.polygon_cells(junction_shape).into_iter(),
+            StaticClass::Junction,
+        );
+        for (_, cw) in self.crosswalks.values() {
+            paint(
+                &mut cw.cells.iter().map(|(c, _)| *c),
+                StaticClass::Crosswalk,
+            );
+        }
+        for (id, role) in &self.roles {
+            let class = match role {
+                Role::Outgoing => StaticClass::Outgoing,
+                Role::Internal { .. } => continue,
+                Role::Incoming { movements, .. } => lane_class(movements),
+            };
+            paint(&mut self.lanes[id].cells.iter().map(|(c, _)| *c), class);
+        }
+        for cells in self.stop_lines.values() {
+            paint(&mut cells.iter().copied(), StaticClass::StopLine);
+        }
+        for h in &self.heads {
+            paint(&mut h.cells.iter().copied(), StaticClass::SignalHead);
+        }
+        x1.into_iter().map(|c| c as u8 as f32 / MAX_CODE).collect()
+    }
+
+    /// Map matching: the vehicle lane whose strip holds `(x, y)` and whose direction there is
+    /// within 45° of `yaw`; the closest such lane (lateral offset plus 2 m per radian of
+    /// heading error). Uses only what a sensor sees — position and heading.
+    pub fn locate(&self, x: f64, y: f64, yaw: f64) -> Option<Position<'_>> {
+        let mut best: Option<(f64, Position<'_>)> = None;
+        for (id, s) in &self.lanes {
+            let Some((arc, d)) = project(&s.line, [x, y]) else {
+                continue;
+            };
+            if d > 0.5 * s.width + 0.5 {
+                continue;
+            }
+            let dh = wrap_angle(heading_at(&s.line, arc) - yaw).abs();
+            if dh > std::f64::consts::FRAC_PI_4 {
+                continue;
+            }
+            let score = d + 2.0 * dh;
+            if best.is_none_or(|(b, _)| score < b) {
+                best = Some((score, Position { lane: id, s: arc }));
+            }
+        }
+        best.map(|(_, p)| p)
+    }
+
+    /// The signal head at the end of an incoming lane.
+    pub fn head_of(&self, lane: &str) -> Option<&SignalHead> {
+        self.heads.iter().find(|h| h.lane == lane)
+    }
+
+    /// Links starting from an incoming lane.
+    pub fn links_from<'a>(&'a self, lane: &'a str) -> impl Iterator<Item = &'a Link> + 'a {
+        self.links.values().filter(move |l| l.from_lane == lane)
+    }
+
+    /// The crosswalks over a road edge.
+    pub fn crosswalks_over<'a>(&'a self, edge: &'a str) -> impl Iterator<Item = &'a Strip> + 'a {
+        self.crosswalks
+            .values()
+            .filter(move |(crossed, _)| crossed.iter().any(|e| e == edge))
+            .map(|(_, s)| s)
+    }
+
+    /// The colour a link shows, given the groups' colours; links no phase holds are green.
+    pub fn link_colour(
+        &self,
+        link: &Link,
+        signals: &BTreeMap<String, SignalColour>,
+    ) -> SignalColour {
+        match &link.group {
+            None => SignalColour::Green,
+            Some(g) => signals.get(g).copied().unwrap_or(SignalColour::Off),
+        }
+    }
+}
+
+fn lane_class(movements: &BTreeSet<Movement>) -> StaticClass {
+    use Movement::*;
+    let v: Vec<Movement> = movements.iter().copied().collect();
+    match v.as_slice() {
+        [Straight] => StaticClass::LaneL1,
+        [Straight, Left] => StaticClass::LaneL2,
+        [Straight, Right] => StaticClass::LaneL3,
+        _ => StaticClass::LaneOther,
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use std::path::Path;
+
+    pub(crate) fn shipped(resolution: f64) -> Layout {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
+        let s = crate::scenario::Scenario::load(&dir).unwrap();
+        let net = Net::from_file(&s.net).unwrap();
+        let groups = SignalGroups::new(&net, "C", &s.signal_groups).unwrap();
+        Layout::new(
+            &s.id,
+            &net,
+            "C",
+            &groups,
+            2.0 * s.aoi_half_size_m,
+            resolution,
+        )
+        .unwrap()
+    }
+
+    fn code_at(l: &Layout, x: f64, y: f64) -> u8 {
+        (l.x1[l.grid.index_of(x, y).unwrap()] * MAX_CODE).round() as u8
+    }
+
+    #[test]
+    fn static_map_classes_where_the_scene_has_them() {
+        for res in [1.0, 0.5] {
+            let l = shipped(res);
+            assert_eq!(l.x1.len(), l.grid.len());
+            // N2C lanes at x = -8.0 (L3), -4.8 (L1), -1.6 (L2), 30 m north of the centre.
+            assert_eq!(
+                code_at(&l, -8.0, 30.0),
+                StaticClass::LaneL3 as u8,
+                "res {res}"
+            );
+            assert_eq!(code_at(&l, -4.8, 30.0), StaticClass::LaneL1 as u8);
+            assert_eq!(code_at(&l, -1.6, 30.0), StaticClass::LaneL2 as u8);
+            assert_eq!(code_at(&l, 4.8, 30.0), StaticClass::Outgoing as u8);
+            assert_eq!(code_at(&l, -10.6, 30.0), StaticClass::Sidewalk as u8);
+            assert_eq!(code_at(&l, 0.0, 0.0), StaticClass::Junction as u8);
+            assert_eq!(code_at(&l, 30.0, 30.0), StaticClass::Background as u8);
+            // The north crosswalk runs at y ≈ 11.6 across the arm.
+            assert_eq!(code_at(&l, 3.0, 11.6), StaticClass::Crosswalk as u8);
+        }
+    }
+
+    #[test]
+    fn links_heads_and_matching() {
+        let l = shipped(1.0);
+        assert_eq!(l.links.len(), 20);
+        assert_eq!(l.heads.len(), 12, "one head per controlled incoming lane");
+        // Right turns are not held; the others belong to their approach's group.
+        for link in l.links.values() {
+            match link.movement {
+                Movement::Right => assert_eq!(link.group, None),
+                _ => assert!(link.group.is_some()),
+            }
+            assert!(!link.path.is_empty() && !link.attend.is_empty());
+        }
+        let p = l.locate(-4.8, 30.0, -std::f64::consts::FRAC_PI_2).unwrap();
+        assert_eq!(p.lane, "N2C_2");
+        assert!((p.s - 90.0).abs() < 1e-6);
+        // Facing the wrong way on the same spot: the outgoing lanes are elsewhere, no match.
+        assert!(l.locate(-4.8, 30.0, std::f64::consts::FRAC_PI_2).is_none());
+        assert_eq!(
+            l.locate(4.8, 30.0, std::f64::consts::FRAC_PI_2)
+                .unwrap()
+                .lane,
+            "C2N_2"
+        );
+    }
+}
