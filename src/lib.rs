@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 pub mod dataset;
+pub mod features;
 pub mod map;
 pub mod scenario;
 pub mod scene;

@@ -114,11 +114,9 @@ pub struct Frame {
 }
 
 impl Frame {
+    /// The vehicle with this id (a linear scan: live scenes need not be sorted).
     pub fn vehicle(&self, id: &str) -> Option<&Vehicle> {
-        self.vehicles
-            .binary_search_by(|v| v.id.as_str().cmp(id))
-            .ok()
-            .map(|i| &self.vehicles[i])
+        self.vehicles.iter().find(|v| v.id == id)
     }
 }
 

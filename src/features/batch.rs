@@ -1,0 +1,308 @@
+//! The one batch builder: frames + the ids to predict → the model's input tensors.
+
+use burn::tensor::{Device, Tensor, TensorData};
+
+use super::FeatureError;
+use super::dynamic::{draw_vehicle, draw_x2};
+use super::mask::mask;
+use super::state::{Normalizer, STATE_FEATURES, state_row};
+use crate::map::Layout;
+use crate::scene::Frame;
+
+/// Builds the inputs of a batch of vehicles of one scene on one map.
+#[derive(Debug, Clone)]
+pub struct FeatureBuilder<'a> {
+    layout: &'a Layout,
+    history: usize,
+    norm: Normalizer,
+}
+
+/// A batch's inputs as flat row-major buffers (B vehicles, T = T_h frames, H = W grid cells).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Batch {
+    pub ids: Vec<String>,
+    pub history: usize,
+    /// Cells per grid side (H = W).
+    pub cells: usize,
+    /// X̂2 = M ⊙ X2: `[B, T, H, W]`.
+    pub x2: Vec<f32>,
+    /// X3: `[B, T, H, W]`.
+    pub x3: Vec<f32>,
+    /// X4, normalised: `[B, T, F]`.
+    pub x4: Vec<f32>,
+}
+
+/// A batch on a device.
+#[derive(Debug, Clone)]
+pub struct BatchTensors {
+    /// `[B, T, H, W]`
+    pub x2: Tensor<4>,
+    /// `[B, T, H, W]`
+    pub x3: Tensor<4>,
+    /// `[B, T, F]`
+    pub x4: Tensor<3>,
+}
+
+impl Batch {
+    pub fn len(&self) -> usize {
+        self.ids.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.ids.is_empty()
+    }
+
+    pub fn to_tensors(&self, device: &Device) -> BatchTensors {
+        let (b, t, n) = (self.len(), self.history, self.cells);
+        let map =
+            |v: &[f32]| Tensor::<4>::from_data(TensorData::new(v.to_vec(), [b, t, n, n]), device);
+        BatchTensors {
+            x2: map(&self.x2),
+            x3: map(&self.x3),
+            x4: Tensor::<3>::from_data(
+                TensorData::new(self.x4.clone(), [b, t, STATE_FEATURES]),
+                device,
+            ),
+        }
+    }
+}
+
+impl<'a> FeatureBuilder<'a> {
+    pub fn new(layout: &'a Layout, history: usize, norm: Normalizer) -> Result<Self, FeatureError> {
+        norm.check()?;
+        Ok(Self {
+            layout,
+            history: history.max(1),
+            norm,
+        })
+    }
+
+    pub fn layout(&self) -> &Layout {
+        self.layout
+    }
+
+    /// X1 as a tensor: `[1, 1, H, W]`.
+    pub fn x1_tensor(&self, device: &Device) -> Tensor<4> {
+        let n = self.layout.grid.cells;
+        Tensor::<4>::from_data(
+            TensorData::new(self.layout.x1.clone(), [1, 1, n, n]),
+            device,
+        )
+    }
+
+    /// For slot k = 0..T_h (oldest first) of `id`, the index into `window` of the frame it is
+    /// built from: the frame itself where the vehicle is seen, else its oldest observed frame of
+    /// the run that reaches the last frame (the short-history rule).
+    fn sources(&self, window: &[Frame], id: &str) -> Result<Vec<usize>, FeatureError> {
+        let last = window.len() - 1;
+        if window[last].vehicle(id).is_none() {
+            return Err(FeatureError::UnknownVehicle(id.to_owned()));
+        }
+        let mut first = last;
+        while first > 0 && window[first - 1].vehicle(id).is_some() {
+            first -= 1;
+        }
+        let missing = self.history - window.len();
+        Ok((0..self.history)
+            .map(|k| k.saturating_sub(missing).max(first))
+            .collect())
+    }
+
+    /// The unnormalised X4 rows of `id` (for fitting the normaliser on training windows).
+    pub fn raw_states(
+        &self,
+        frames: &[Frame],
+        id: &str,
+    ) -> Result<Vec<[f32; STATE_FEATURES]>, FeatureError> {
+        let window = self.window(frames)?;
+        Ok(self
+            .sources(window, id)?
+            .into_iter()
+            .map(|s| {
+                let f = &window[s];
+                state_row(
+                    self.layout,
+                    f.vehicle(id).expect("sources point at frames with it"),
+                    &f.signals,
+                )
+            })
+            .collect())
+    }
+
+    fn window<'f>(&self, frames: &'f [Frame]) -> Result<&'f [Frame], FeatureError> {
+        if frames.is_empty() {
+            return Err(FeatureError::NoFrames);
+        }
+        Ok(&frames[frames.len().saturating_sub(self.history)..])
+    }
+
+    /// Inputs for `targets` in the scene `frames` (oldest first; the last is the current frame
+    /// t; only the last T_h are used).
+    pub fn build(&self, frames: &[Frame], targets: &[&str]) -> Result<Batch, FeatureError> {
+        let window = self.window(frames)?;
+        let (t, cells) = (self.history, self.layout.grid.cells);
+        let plane = cells * cells;
+        for (i, id) in targets.iter().enumerate() {
+            if targets[..i].contains(id) {
+                return Err(FeatureError::DuplicateVehicle((*id).to_owned()));
+            }
+        }
+        let sources = targets
+            .iter()
+            .map(|id| self.sources(window, id))
+            .collect::<Result<Vec<_>, _>>()?;
+        // X2 of each frame is shared by every vehicle: draw each needed frame once.
+        let mut x2_frames: Vec<Option<Vec<f32>>> = vec![None; window.len()];
+        for s in sources.iter().flatten() {
+            if x2_frames[*s].is_none() {
+                x2_frames[*s] = Some(draw_x2(self.layout, &window[*s]));
+            }
+        }
+        let b = targets.len();
+        let mut x2 = vec![0.0f32; b * t * plane];
+        let mut x3 = vec![0.0f32; b * t * plane];
+        let mut x4 = vec![0.0f32; b * t * STATE_FEATURES];
+        for (bi, (id, src)) in targets.iter().zip(&sources).enumerate() {
+            for (k, &s) in src.iter().enumerate() {
+                let f = &window[s];
+                let v = f.vehicle(id).expect("sources point at frames with it");
+                let at = (bi * t + k) * plane;
+                let m = mask(self.layout, v, &f.signals);
+                let dynamic = x2_frames[s].as_ref().expect("drawn above");
+                for ((o, d), m) in x2[at..at + plane].iter_mut().zip(dynamic).zip(&m) {
+                    *o = d * m;
+                }
+                draw_vehicle(self.layout, v, &mut x3[at..at + plane]);
+                let mut row = state_row(self.layout, v, &f.signals);
+                self.norm.apply(&mut row);
+                let at = (bi * t + k) * STATE_FEATURES;
+                x4[at..at + STATE_FEATURES].copy_from_slice(&row);
+            }
+        }
+        Ok(Batch {
+            ids: targets.iter().map(|s| (*s).to_owned()).collect(),
+            history: t,
+            cells,
+            x2,
+            x3,
+            x4,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dataset::windows::tests::vehicle;
+    use crate::map::layout::tests::shipped;
+    use crate::scene::{SignalColour, Vehicle};
+
+    /// A southbound car on N2C lane 2 moving 1 m per frame, and a parked one that appears late.
+    fn frames(n: usize) -> Vec<Frame> {
+        (0..n)
+            .map(|t| {
+                let mut vs = vec![Vehicle {
+                    x: -4.8,
+                    y: 45.0 - t as f64,
+                    yaw: -std::f64::consts::FRAC_PI_2,
+                    ..vehicle("a")
+                }];
+                if t + 3 >= n {
+                    vs.push(Vehicle {
+                        x: 8.0,
+                        y: -30.0,
+                        yaw: std::f64::consts::FRAC_PI_2,
+                        ..vehicle("b")
+                    });
+                }
+                Frame {
+                    step: t as u32,
+                    time: t as f64 * 0.2,
+                    vehicles: vs,
+                    pedestrians: vec![],
+                    signals: [
+                        ("ns".to_owned(), SignalColour::Green),
+                        ("ew".to_owned(), SignalColour::Red),
+                    ]
+                    .into(),
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn shapes_and_tensors() {
+        let l = shipped(1.0);
+        let fb = FeatureBuilder::new(&l, 10, Normalizer::identity()).unwrap();
+        let b = fb.build(&frames(12), &["a", "b"]).unwrap();
+        let plane = 100 * 100;
+        assert_eq!(
+            (b.x2.len(), b.x3.len(), b.x4.len()),
+            (2 * 10 * plane, 2 * 10 * plane, 2 * 10 * 7)
+        );
+        let t = b.to_tensors(&crate::features::tests::cpu());
+        assert_eq!(t.x2.dims(), [2, 10, 100, 100]);
+        assert_eq!(t.x3.dims(), [2, 10, 100, 100]);
+        assert_eq!(t.x4.dims(), [2, 10, 7]);
+        assert_eq!(
+            fb.x1_tensor(&crate::features::tests::cpu()).dims(),
+            [1, 1, 100, 100]
+        );
+        // X3 holds the vehicle (1.0) and nothing else.
+        let x3_a: f32 = b.x3[9 * plane..10 * plane].iter().sum();
+        assert!(
+            (6.0..=12.0).contains(&x3_a),
+            "a 4.5 × 1.8 m car covers ~8 cells: {x3_a}"
+        );
+        // The masked dynamic map keeps the vehicle itself (its lane is attended).
+        assert!(b.x2[9 * plane..10 * plane].iter().any(|v| *v == 1.0));
+    }
+
+    #[test]
+    fn short_histories_repeat_the_oldest_observed_frame() {
+        let l = shipped(1.0);
+        let fb = FeatureBuilder::new(&l, 10, Normalizer::identity()).unwrap();
+        let fs = frames(12);
+        let b = fb.build(&fs, &["a", "b"]).unwrap();
+        let row = |bi: usize, k: usize| &b.x4[(bi * 10 + k) * 7..(bi * 10 + k + 1) * 7];
+        // "a" is seen in all ten frames: its y falls by 1 m a frame.
+        assert_eq!(row(0, 0)[1], 45.0 - 2.0);
+        assert_eq!(row(0, 9)[1], 45.0 - 11.0);
+        // "b" is seen in the last three only: slots 0..=7 copy the oldest of those.
+        for k in 0..8 {
+            assert_eq!(row(1, k), row(1, 7));
+        }
+        // Fewer frames than T_h: padded the same way.
+        let short = fb.build(&fs[..4], &["a"]).unwrap();
+        let first = &short.x4[..7];
+        assert!(short.x4.chunks(7).take(7).all(|r| r == first));
+        assert_ne!(&short.x4[7 * 7..8 * 7], first);
+        assert_eq!(fb.raw_states(&fs[..4], "a").unwrap().len(), 10);
+    }
+
+    #[test]
+    fn bad_requests_are_errors() {
+        let l = shipped(1.0);
+        let fb = FeatureBuilder::new(&l, 10, Normalizer::identity()).unwrap();
+        assert_eq!(fb.build(&[], &["a"]), Err(FeatureError::NoFrames));
+        assert_eq!(
+            fb.build(&frames(5), &["z"]),
+            Err(FeatureError::UnknownVehicle("z".into()))
+        );
+        assert_eq!(
+            fb.build(&frames(5), &["a", "a"]),
+            Err(FeatureError::DuplicateVehicle("a".into()))
+        );
+        assert!(
+            FeatureBuilder::new(
+                &l,
+                10,
+                Normalizer {
+                    mean: vec![],
+                    std: vec![]
+                }
+            )
+            .is_err()
+        );
+    }
+}

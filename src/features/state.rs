@@ -1,0 +1,188 @@
+//! X4: the predicted vehicle's state per frame, and its normalisation.
+//!
+//! Features, in order: x, y (m, map frame), cos yaw, sin yaw (yaw enters as a unit vector so the
+//! LSTM never sees the ±π jump), speed (m/s), acceleration (m/s²), and the state of the signal
+//! that controls it — 0 red, 0.5 yellow, 1 green; 1 too when no signal holds it (past the
+//! junction, or a free right turn). The controlling signal is the head at the end of its
+//! map-matched incoming lane, or the group of the movement whose path it is on.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use super::FeatureError;
+use crate::map::layout::{Layout, Role};
+use crate::scene::{SignalColour, Vehicle};
+
+/// Columns of X4.
+pub const STATE_FEATURES: usize = 7;
+pub const STATE_NAMES: [&str; STATE_FEATURES] =
+    ["x", "y", "cos_yaw", "sin_yaw", "speed", "accel", "signal"];
+
+pub fn signal_value(c: SignalColour) -> f32 {
+    match c {
+        SignalColour::Red => 0.0,
+        SignalColour::Yellow => 0.5,
+        SignalColour::Green | SignalColour::Off => 1.0,
+    }
+}
+
+/// The colour of the signal that controls `v`, if one does.
+pub fn controlling_signal(
+    layout: &Layout,
+    v: &Vehicle,
+    signals: &BTreeMap<String, SignalColour>,
+) -> Option<SignalColour> {
+    let p = layout.locate(v.x, v.y, v.yaw)?;
+    match &layout.roles[p.lane] {
+        Role::Incoming { .. } => layout
+            .head_of(p.lane)
+            .map(|h| signals.get(&h.group).copied().unwrap_or(SignalColour::Off)),
+        Role::Internal { link } => {
+            let link = &layout.links[link];
+            link.group
+                .as_ref()
+                .map(|_| layout.link_colour(link, signals))
+        }
+        Role::Outgoing => None,
+    }
+}
+
+/// One row of X4, not normalised.
+pub fn state_row(
+    layout: &Layout,
+    v: &Vehicle,
+    signals: &BTreeMap<String, SignalColour>,
+) -> [f32; STATE_FEATURES] {
+    let signal = controlling_signal(layout, v, signals).map_or(1.0, signal_value);
+    [
+        v.x as f32,
+        v.y as f32,
+        v.yaw.cos() as f32,
+        v.yaw.sin() as f32,
+        v.speed as f32,
+        v.accel as f32,
+        signal,
+    ]
+}
+
+/// Per-feature mean and standard deviation of X4 on the training split; stored with the model.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Normalizer {
+    pub mean: Vec<f32>,
+    pub std: Vec<f32>,
+}
+
+impl Normalizer {
+    /// The identity (mean 0, std 1).
+    pub fn identity() -> Self {
+        Self {
+            mean: vec![0.0; STATE_FEATURES],
+            std: vec![1.0; STATE_FEATURES],
+        }
+    }
+
+    /// Fits on rows of X4 (computed in f64; a constant feature gets std 1, not 0).
+    pub fn fit<'a>(rows: impl IntoIterator<Item = &'a [f32; STATE_FEATURES]>) -> Self {
+        let (mut n, mut sum, mut sq) = (0usize, [0f64; STATE_FEATURES], [0f64; STATE_FEATURES]);
+        for r in rows {
+            n += 1;
+            for k in 0..STATE_FEATURES {
+                sum[k] += r[k] as f64;
+                sq[k] += (r[k] as f64).powi(2);
+            }
+        }
+        let n = n.max(1) as f64;
+        let mean: Vec<f64> = sum.iter().map(|s| s / n).collect();
+        let std = sq
+            .iter()
+            .zip(&mean)
+            .map(|(q, m)| {
+                let var = (q / n - m * m).max(0.0);
+                if var > 1e-12 { var.sqrt() as f32 } else { 1.0 }
+            })
+            .collect();
+        Self {
+            mean: mean.into_iter().map(|m| m as f32).collect(),
+            std,
+        }
+    }
+
+    pub fn check(&self) -> Result<(), FeatureError> {
+        if self.mean.len() != STATE_FEATURES || self.std.len() != STATE_FEATURES {
+            return Err(FeatureError::Normaliser {
+                got: self.mean.len().min(self.std.len()),
+                want: STATE_FEATURES,
+            });
+        }
+        Ok(())
+    }
+
+    pub fn apply(&self, row: &mut [f32]) {
+        for (k, v) in row.iter_mut().enumerate() {
+            *v = (*v - self.mean[k]) / self.std[k];
+        }
+    }
+
+    pub fn invert(&self, row: &mut [f32]) {
+        for (k, v) in row.iter_mut().enumerate() {
+            *v = *v * self.std[k] + self.mean[k];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dataset::windows::tests::vehicle;
+    use crate::map::layout::tests::shipped;
+
+    #[test]
+    fn normalisation_round_trip() {
+        let rows = [
+            [1.0, 2.0, 1.0, 0.0, 5.0, -1.0, 1.0],
+            [3.0, 6.0, 0.0, 1.0, 7.0, 1.0, 1.0],
+        ];
+        let n = Normalizer::fit(rows.iter());
+        assert_eq!(n.mean[0], 2.0);
+        assert_eq!(n.std[1], 2.0);
+        assert_eq!(n.std[6], 1.0, "constant feature");
+        let mut r = rows[1];
+        n.apply(&mut r);
+        assert_eq!(r[0], 1.0);
+        assert_eq!(r[4], 1.0);
+        n.invert(&mut r);
+        assert_eq!(r, rows[1]);
+        assert!(
+            Normalizer {
+                mean: vec![0.0; 3],
+                std: vec![1.0; 3]
+            }
+            .check()
+            .is_err()
+        );
+        let json = serde_json::to_string(&n).unwrap();
+        assert_eq!(serde_json::from_str::<Normalizer>(&json).unwrap(), n);
+    }
+
+    #[test]
+    fn the_controlling_signal() {
+        let l = shipped(1.0);
+        let s: BTreeMap<String, SignalColour> = [
+            ("ns".to_owned(), SignalColour::Red),
+            ("ew".to_owned(), SignalColour::Green),
+        ]
+        .into();
+        let mut v = vehicle("v");
+        (v.x, v.y, v.yaw) = (-4.8, 30.0, -std::f64::consts::FRAC_PI_2);
+        assert_eq!(
+            state_row(&l, &v, &s)[6],
+            0.0,
+            "N2C under the red north–south group"
+        );
+        (v.x, v.y, v.yaw) = (-30.0, -4.8, 0.0);
+        assert_eq!(state_row(&l, &v, &s)[6], 1.0, "W2C under green");
+        (v.x, v.y, v.yaw) = (4.8, 30.0, std::f64::consts::FRAC_PI_2);
+        assert_eq!(controlling_signal(&l, &v, &s), None, "leaving northwards");
+    }
+}

@@ -1,0 +1,84 @@
+//! One feature pipeline: a scene taken from a recorded data-set window and the same scene
+//! written by hand as a client would send it (no SUMO lane ids, no true movements, vehicles in
+//! another order) give identical tensors.
+
+mod common;
+
+use maip::dataset::{WindowSpec, windows};
+use maip::features::{FeatureBuilder, Normalizer};
+use maip::map::{Layout, Net, SignalGroups};
+use maip::scene::{Frame, Movement};
+use maip::sim::{RecordSettings, record};
+
+#[test]
+fn dataset_window_and_hand_written_scene_give_identical_tensors() {
+    let s = common::scenario();
+    let net = Net::from_file(&s.net).unwrap();
+    let groups = SignalGroups::new(&net, &s.junction, &s.signal_groups).unwrap();
+    let layout = Layout::new(
+        &s.id,
+        &net,
+        &s.junction,
+        &groups,
+        2.0 * s.aoi_half_size_m,
+        1.0,
+    )
+    .unwrap();
+    let settings = RecordSettings {
+        seed: 11,
+        duration_s: 60.0,
+        scale: 2.0,
+    };
+    let episode = record(&common::sumo(), &s, &settings).unwrap();
+    let spec = WindowSpec::DEFAULT;
+    let all = windows(&episode.frames, spec);
+    // A frame with several targets, some with a short history.
+    let t = all
+        .iter()
+        .map(|w| w.current)
+        .max_by_key(|&t| all.iter().filter(|w| w.current == t).count())
+        .unwrap();
+    let targets: Vec<&str> = all
+        .iter()
+        .filter(|w| w.current == t)
+        .map(|w| w.vehicle.as_str())
+        .collect();
+    assert!(targets.len() >= 3, "{targets:?}");
+
+    // Fit the normaliser on the episode's windows, as training does.
+    let plain = FeatureBuilder::new(&layout, spec.history, Normalizer::identity()).unwrap();
+    let rows: Vec<_> = all
+        .iter()
+        .step_by(7)
+        .flat_map(|w| {
+            plain
+                .raw_states(&episode.frames[..=w.current], &w.vehicle)
+                .unwrap()
+        })
+        .collect();
+    let builder = FeatureBuilder::new(&layout, spec.history, Normalizer::fit(rows.iter())).unwrap();
+
+    let from_dataset = builder.build(&episode.frames[..=t], &targets).unwrap();
+
+    let start = (t + 1).saturating_sub(spec.history);
+    let by_hand: Vec<Frame> = episode.frames[start..=t]
+        .iter()
+        .map(|f| {
+            let mut f = f.clone();
+            f.vehicles.reverse();
+            for v in &mut f.vehicles {
+                v.lane.clear();
+                v.lane_pos = 0.0;
+                v.movement = Movement::Straight;
+            }
+            for p in &mut f.pedestrians {
+                p.edge.clear();
+            }
+            f
+        })
+        .collect();
+    let from_client = builder.build(&by_hand, &targets).unwrap();
+    assert_eq!(from_dataset, from_client);
+    // And the tensors carry something: masked dynamic maps are not empty.
+    assert!(from_dataset.x2.iter().filter(|v| **v > 0.0).count() > 100);
+}
