@@ -255,7 +255,7 @@ mod tests {
             "a 4.5 × 1.8 m car covers ~8 cells: {x3_a}"
         );
         // The masked dynamic map keeps the vehicle itself (its lane is attended).
-        assert!(b.x2[9 * plane..10 * plane].iter().any(|v| *v == 1.0));
+        assert!(b.x2[9 * plane..10 * plane].contains(&1.0));
     }
 
     #[test]
