@@ -9,6 +9,7 @@
 pub mod dataset;
 pub mod features;
 pub mod map;
+pub mod render;
 pub mod scenario;
 pub mod scene;
 pub mod sim;

@@ -5,7 +5,6 @@ use anyhow::Context;
 use maip::dataset::situations::Classifier;
 use maip::dataset::stats::{SplitStats, markdown, split_stats};
 use maip::dataset::{Manifest, WindowSpec, build};
-use maip::map::{Net, SignalGroups};
 use maip::scenario::{Scenario, Split};
 
 use super::SumoArgs;
@@ -100,8 +99,7 @@ pub fn run(c: Command) -> anyhow::Result<()> {
 /// Prints the statistics as Markdown and writes them to `<data>/stats.json`.
 fn report(scenario: &Scenario, root: &std::path::Path, spec: WindowSpec) -> anyhow::Result<()> {
     let manifest = Manifest::read(root)?;
-    let net = Net::from_file(&scenario.net)?;
-    let groups = SignalGroups::new(&net, &scenario.junction, &scenario.signal_groups)?;
+    let (net, groups, _) = maip::map::load(scenario, maip::map::DEFAULT_RESOLUTION)?;
     let classifier = Classifier::new(&net, &scenario.junction, groups);
     let mut all: BTreeMap<String, SplitStats> = BTreeMap::new();
     for split in Split::ALL {

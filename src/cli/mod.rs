@@ -2,6 +2,7 @@
 
 mod dataset;
 mod net;
+mod render;
 mod simulate;
 
 use std::path::PathBuf;
@@ -28,6 +29,8 @@ enum Command {
     Dataset(dataset::Command),
     /// Rebuild a scenario's SUMO network from its plain-XML sources with netconvert.
     BuildNet(net::Args),
+    /// Draw a recorded frame: X1, X2, X2 with one vehicle's mask, X3 and a scene view (PNG).
+    Render(render::Args),
     /// Run the prediction service (not built yet: see README).
     Serve,
 }
@@ -56,6 +59,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Simulate(a) => simulate::run(a),
         Command::Dataset(c) => dataset::run(c),
         Command::BuildNet(a) => net::run(a),
+        Command::Render(a) => render::run(a),
         Command::Serve => anyhow::bail!(
             "the prediction service is not built yet. What exists today: `maip simulate` (one SUMO \
              episode), `maip dataset build` / `maip dataset stats` (the 5 Hz data set) and \

@@ -112,6 +112,10 @@ pub struct Layout {
     pub crosswalks: BTreeMap<String, (Vec<String>, Strip)>,
     /// Stop-line cells per incoming lane.
     pub stop_lines: BTreeMap<String, Vec<usize>>,
+    /// Sidewalk strips, walking-area polygons and the junction outline (for X1 and pictures).
+    pub sidewalks: Vec<Strip>,
+    pub walking_areas: Vec<Vec<[f64; 2]>>,
+    pub junction_shape: Vec<[f64; 2]>,
     /// X1: `[H, W]`, `code / MAX_CODE`.
     pub x1: Vec<f32>,
 }
@@ -290,7 +294,7 @@ impl Layout {
                 heads.push(SignalHead {
                     lane: id.clone(),
                     group,
-                    cells: grid.oriented_box_cells(x, y, h, 1.5, 1.5),
+                    cells: grid.oriented_box_cells(x, y, h, 2.0, 2.0),
                 });
             }
         }
@@ -349,6 +353,15 @@ impl Layout {
             links.get_mut(&i).expect("same keys").attend = cells;
         }
 
+        let mut sidewalks = Vec::new();
+        let mut walking_areas = Vec::new();
+        for l in net.lanes.values().filter(|l| l.pedestrian_only) {
+            match net.edges.get(&l.edge).map(|e| e.function) {
+                Some(EdgeFunction::Normal) => sidewalks.push(strip(l)),
+                Some(EdgeFunction::WalkingArea) => walking_areas.push(l.shape.clone()),
+                _ => {}
+            }
+        }
         let mut layout = Self {
             id: id.to_owned(),
             grid,
@@ -358,13 +371,16 @@ impl Layout {
             heads,
             crosswalks,
             stop_lines,
+            sidewalks,
+            walking_areas,
+            junction_shape: j.shape.clone(),
             x1: Vec::new(),
         };
-        layout.x1 = layout.draw_x1(net, j.shape.as_slice());
+        layout.x1 = layout.draw_x1();
         Ok(layout)
     }
 
-    fn draw_x1(&self, net: &Net, junction_shape: &[[f64; 2]]) -> Vec<f32> {
+    fn draw_x1(&self) -> Vec<f32> {
         let g = &self.grid;
         let mut x1 = vec![StaticClass::Background; g.len()];
         let mut paint = |cells: &mut dyn Iterator<Item = usize>, class: StaticClass| {
@@ -373,25 +389,17 @@ impl Layout {
             }
         };
         // Later layers cover earlier ones.
-        for l in net.lanes.values().filter(|l| l.pedestrian_only) {
-            let kind = net.edges.get(&l.edge).map(|e| e.function);
-            match kind {
-                Some(EdgeFunction::Normal) => paint(
-                    &mut g
-                        .strip_cells(&l.shape, 0.5 * l.width)
-                        .into_iter()
-                        .map(|(c, _)| c),
-                    StaticClass::Sidewalk,
-                ),
-                Some(EdgeFunction::WalkingArea) => paint(
-                    &mut g.polygon_cells(&l.shape).into_iter(),
-                    StaticClass::WalkingArea,
-                ),
-                _ => {}
-            }
+        for s in &self.sidewalks {
+            paint(&mut s.cells.iter().map(|(c, _)| *c), StaticClass::Sidewalk);
+        }
+        for w in &self.walking_areas {
+            paint(
+                &mut g.polygon_cells(w).into_iter(),
+                StaticClass::WalkingArea,
+            );
         }
         paint(
-            &mut g.polygon_cells(junction_shape).into_iter(),
+            &mut g.polygon_cells(&self.junction_shape).into_iter(),
             StaticClass::Junction,
         );
         for (_, cw) in self.crosswalks.values() {

@@ -1,0 +1,90 @@
+use std::path::PathBuf;
+
+use anyhow::Context;
+use maip::dataset::format;
+use maip::features::{FeatureBuilder, Normalizer, mask::mask};
+use maip::render::{grid, scene};
+use maip::scenario::Scenario;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Episode base path (without .frames.ndjson.gz).
+    #[arg(long, default_value = "data/default/test/seed-9001")]
+    episode: PathBuf,
+    /// Frame index within the episode (the current frame t).
+    #[arg(long, default_value_t = 300)]
+    frame: usize,
+    /// Vehicle whose mask and X3 are drawn; default: the one attending to most cells.
+    #[arg(long)]
+    vehicle: Option<String>,
+    #[arg(long, default_value = "scenarios/intersection")]
+    scenario: PathBuf,
+    /// Grid resolution, m per cell.
+    #[arg(long, default_value_t = maip::map::DEFAULT_RESOLUTION)]
+    resolution: f64,
+    /// History T_h in frames.
+    #[arg(long, default_value_t = maip::dataset::WindowSpec::DEFAULT.history)]
+    history: usize,
+    /// Output directory for the PNG files.
+    #[arg(long, default_value = "out/render")]
+    out: PathBuf,
+}
+
+pub fn run(a: Args) -> anyhow::Result<()> {
+    let scenario = Scenario::load(&a.scenario)?;
+    let (_, _, layout) = maip::map::load(&scenario, a.resolution)?;
+    let episode = format::read_episode(&a.episode)?;
+    let frame = episode
+        .frames
+        .get(a.frame)
+        .with_context(|| format!("the episode has {} frames", episode.frames.len()))?;
+    let vehicle = match &a.vehicle {
+        Some(id) => frame
+            .vehicle(id)
+            .with_context(|| format!("vehicle {id} is not in frame {}", a.frame))?,
+        None => frame
+            .vehicles
+            .iter()
+            .max_by_key(|v| {
+                mask(&layout, v, &frame.signals)
+                    .iter()
+                    .filter(|m| **m > 0.0)
+                    .count()
+            })
+            .context("the frame has no vehicles")?,
+    };
+    // Exactly what the model is fed: the batch builder's X̂2 and X3 of the current slot.
+    let builder = FeatureBuilder::new(&layout, a.history, Normalizer::identity())?;
+    let batch = builder.build(&episode.frames[..=a.frame], &[vehicle.id.as_str()])?;
+    let plane = layout.grid.len();
+    let current = (a.history - 1) * plane..a.history * plane;
+    let x2 = maip::features::dynamic::draw_x2(&layout, frame);
+    let m = mask(&layout, vehicle, &frame.signals);
+
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let g = &layout.grid;
+    let pictures = [
+        ("x1.png", grid::static_map(g, &layout.x1)?),
+        ("x2.png", grid::dynamic_map(g, &x2)?),
+        (
+            "x2_masked.png",
+            grid::masked_map(g, &layout.x1, &batch.x2[current.clone()], &m)?,
+        ),
+        ("x3.png", grid::dynamic_map(g, &batch.x3[current])?),
+        (
+            "scene.png",
+            scene::scene_view(&layout, frame, Some(&vehicle.id))?,
+        ),
+    ];
+    for (name, canvas) in &pictures {
+        canvas.save(&a.out.join(name))?;
+    }
+    tracing::info!(
+        out = %a.out.display(),
+        frame = a.frame,
+        time = frame.time,
+        vehicle = %vehicle.id,
+        "wrote x1.png, x2.png, x2_masked.png, x3.png, scene.png"
+    );
+    Ok(())
+}

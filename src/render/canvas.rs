@@ -1,0 +1,198 @@
+//! A thin layer over tiny-skia: world-coordinate drawing and 8×8 bitmap text.
+
+use std::path::Path;
+
+use font8x8::{BASIC_FONTS, UnicodeFonts};
+use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
+
+use super::RenderError;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rgb(pub u8, pub u8, pub u8);
+
+/// A picture of the square world area `[x0, x0 + size] × [y0, y0 + size]`, `px` pixels per metre,
+/// y up.
+pub struct Canvas {
+    pixmap: Pixmap,
+    x0: f64,
+    y0: f64,
+    size: f64,
+    px: f64,
+}
+
+impl Canvas {
+    pub fn new(
+        x0: f64,
+        y0: f64,
+        size: f64,
+        px_per_m: f64,
+        background: Rgb,
+    ) -> Result<Self, RenderError> {
+        let side = (size * px_per_m).round() as u32;
+        let mut pixmap = Pixmap::new(side, side).ok_or(RenderError::Size {
+            width: side,
+            height: side,
+        })?;
+        pixmap.fill(tiny_skia::Color::from_rgba8(
+            background.0,
+            background.1,
+            background.2,
+            255,
+        ));
+        Ok(Self {
+            pixmap,
+            x0,
+            y0,
+            size,
+            px: px_per_m,
+        })
+    }
+
+    /// World (m) → pixel.
+    pub fn to_px(&self, [x, y]: [f64; 2]) -> (f32, f32) {
+        (
+            ((x - self.x0) * self.px) as f32,
+            ((self.y0 + self.size - y) * self.px) as f32,
+        )
+    }
+
+    fn paint(c: Rgb, alpha: u8) -> Paint<'static> {
+        let mut p = Paint::default();
+        p.set_color_rgba8(c.0, c.1, c.2, alpha);
+        p.anti_alias = true;
+        p
+    }
+
+    pub fn polygon(&mut self, points: &[[f64; 2]], c: Rgb, alpha: u8) {
+        // Degenerate outlines (SUMO writes some walking areas as a line) have nothing to fill.
+        let twice_area: f64 = (0..points.len())
+            .map(|i| {
+                let (a, b) = (points[i], points[(i + 1) % points.len()]);
+                a[0] * b[1] - b[0] * a[1]
+            })
+            .sum();
+        if twice_area.abs() < 1e-9 {
+            return;
+        }
+        let mut pb = PathBuilder::new();
+        for (i, p) in points.iter().enumerate() {
+            let (x, y) = self.to_px(*p);
+            if i == 0 {
+                pb.move_to(x, y)
+            } else {
+                pb.line_to(x, y)
+            }
+        }
+        pb.close();
+        if let Some(path) = pb.finish() {
+            self.pixmap.fill_path(
+                &path,
+                &Self::paint(c, alpha),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
+    }
+
+    /// A polyline `width` metres wide.
+    pub fn line(&mut self, points: &[[f64; 2]], width_m: f64, c: Rgb, alpha: u8) {
+        let mut pb = PathBuilder::new();
+        for (i, p) in points.iter().enumerate() {
+            let (x, y) = self.to_px(*p);
+            if i == 0 {
+                pb.move_to(x, y)
+            } else {
+                pb.line_to(x, y)
+            }
+        }
+        if let Some(path) = pb.finish() {
+            let stroke = Stroke {
+                width: (width_m * self.px) as f32,
+                ..Stroke::default()
+            };
+            self.pixmap.stroke_path(
+                &path,
+                &Self::paint(c, alpha),
+                &stroke,
+                Transform::identity(),
+                None,
+            );
+        }
+    }
+
+    /// A rectangle of `length` × `width` m centred at `(x, y)`, heading `yaw`.
+    pub fn oriented_box(
+        &mut self,
+        x: f64,
+        y: f64,
+        yaw: f64,
+        length: f64,
+        width: f64,
+        c: Rgb,
+        alpha: u8,
+    ) {
+        let (co, si) = (yaw.cos(), yaw.sin());
+        let (hl, hw) = (0.5 * length, 0.5 * width);
+        let corners = [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
+            .map(|(a, b)| [x + a * co - b * si, y + a * si + b * co]);
+        self.polygon(&corners, c, alpha);
+    }
+
+    pub fn circle(&mut self, x: f64, y: f64, radius_m: f64, c: Rgb) {
+        let (px, py) = self.to_px([x, y]);
+        if let Some(path) = PathBuilder::from_circle(px, py, (radius_m * self.px) as f32) {
+            self.pixmap.fill_path(
+                &path,
+                &Self::paint(c, 255),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
+    }
+
+    /// Fills pixel-space rectangle (for grid cells and text).
+    pub fn rect_px(&mut self, x: f32, y: f32, w: f32, h: f32, c: Rgb) {
+        if let Some(r) = Rect::from_xywh(x, y, w, h) {
+            let mut p = Self::paint(c, 255);
+            p.anti_alias = false;
+            self.pixmap.fill_rect(r, &p, Transform::identity(), None);
+        }
+    }
+
+    /// Text in the 8×8 bitmap font, `scale` pixels per font pixel, top-left at world point `at`.
+    pub fn text(&mut self, at: [f64; 2], text: &str, scale: f32, c: Rgb) {
+        let (x0, y0) = self.to_px(at);
+        for (i, ch) in text.chars().enumerate() {
+            let Some(glyph) = BASIC_FONTS.get(ch) else {
+                continue;
+            };
+            for (row, bits) in glyph.iter().enumerate() {
+                for col in 0..8 {
+                    if bits & (1 << col) != 0 {
+                        let x = x0 + (i as f32 * 8.0 + col as f32) * scale;
+                        self.rect_px(x, y0 + row as f32 * scale, scale, scale, c);
+                    }
+                }
+            }
+        }
+    }
+
+    pub fn save(&self, path: &Path) -> Result<(), RenderError> {
+        self.pixmap.save_png(path).map_err(|e| RenderError::Write {
+            path: path.display().to_string(),
+            detail: e.to_string(),
+        })
+    }
+
+    pub fn width(&self) -> u32 {
+        self.pixmap.width()
+    }
+
+    /// RGBA bytes, row-major (for tests).
+    pub fn pixel(&self, x: u32, y: u32) -> Rgb {
+        let p = self.pixmap.pixel(x, y).expect("inside");
+        Rgb(p.red(), p.green(), p.blue())
+    }
+}
