@@ -121,22 +121,13 @@ impl Canvas {
         }
     }
 
-    /// A rectangle of `length` × `width` m centred at `(x, y)`, heading `yaw`.
-    pub fn oriented_box(
-        &mut self,
-        x: f64,
-        y: f64,
-        yaw: f64,
-        length: f64,
-        width: f64,
-        c: Rgb,
-        alpha: u8,
-    ) {
+    /// A rectangle of `[length, width]` m centred at `[x, y]`, heading `yaw`, opaque.
+    pub fn oriented_box(&mut self, [x, y]: [f64; 2], yaw: f64, [length, width]: [f64; 2], c: Rgb) {
         let (co, si) = (yaw.cos(), yaw.sin());
         let (hl, hw) = (0.5 * length, 0.5 * width);
         let corners = [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
             .map(|(a, b)| [x + a * co - b * si, y + a * si + b * co]);
-        self.polygon(&corners, c, alpha);
+        self.polygon(&corners, c, 255);
     }
 
     pub fn circle(&mut self, x: f64, y: f64, radius_m: f64, c: Rgb) {

@@ -75,8 +75,8 @@ pub fn scene_view(
         } else {
             Rgb(245, 245, 245)
         };
-        c.oriented_box(v.x, v.y, v.yaw, v.length, v.width, Rgb(20, 20, 20), 255);
-        c.oriented_box(v.x, v.y, v.yaw, v.length - 0.3, v.width - 0.3, colour, 255);
+        c.oriented_box([v.x, v.y], v.yaw, [v.length, v.width], Rgb(20, 20, 20));
+        c.oriented_box([v.x, v.y], v.yaw, [v.length - 0.3, v.width - 0.3], colour);
         c.text([v.x + 1.5, v.y + 1.5], &v.id, 1.0, Rgb(255, 255, 255));
     }
     c.text(
