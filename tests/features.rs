@@ -6,24 +6,13 @@ mod common;
 
 use maip::dataset::{WindowSpec, windows};
 use maip::features::{FeatureBuilder, Normalizer};
-use maip::map::{Layout, Net, SignalGroups};
 use maip::scene::{Frame, Movement};
 use maip::sim::{RecordSettings, record};
 
 #[test]
 fn dataset_window_and_hand_written_scene_give_identical_tensors() {
     let s = common::scenario();
-    let net = Net::from_file(&s.net).unwrap();
-    let groups = SignalGroups::new(&net, &s.junction, &s.signal_groups).unwrap();
-    let layout = Layout::new(
-        &s.id,
-        &net,
-        &s.junction,
-        &groups,
-        2.0 * s.aoi_half_size_m,
-        1.0,
-    )
-    .unwrap();
+    let (_, _, layout) = maip::map::load(&s, maip::map::DEFAULT_RESOLUTION).unwrap();
     let settings = RecordSettings {
         seed: 11,
         duration_s: 60.0,
@@ -47,16 +36,14 @@ fn dataset_window_and_hand_written_scene_give_identical_tensors() {
 
     // Fit the normaliser on the episode's windows, as training does.
     let plain = FeatureBuilder::new(&layout, spec.history, Normalizer::identity()).unwrap();
-    let rows: Vec<_> = all
-        .iter()
-        .step_by(7)
-        .flat_map(|w| {
-            plain
-                .raw_states(&episode.frames[..=w.current], &w.vehicle)
-                .unwrap()
-        })
-        .collect();
-    let builder = FeatureBuilder::new(&layout, spec.history, Normalizer::fit(rows.iter())).unwrap();
+    let norm = plain
+        .fit_normalizer(std::slice::from_ref(&episode), spec, 7)
+        .unwrap();
+    assert!(
+        norm.std.iter().all(|s| *s > 0.0) && norm.std[4] > 1.0,
+        "speed spread: {norm:?}"
+    );
+    let builder = FeatureBuilder::new(&layout, spec.history, norm).unwrap();
 
     let from_dataset = builder.build(&episode.frames[..=t], &targets).unwrap();
 

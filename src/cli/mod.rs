@@ -62,8 +62,8 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Render(a) => render::run(a),
         Command::Serve => anyhow::bail!(
             "the prediction service is not built yet. What exists today: `maip simulate` (one SUMO \
-             episode), `maip dataset build` / `maip dataset stats` (the 5 Hz data set) and \
-             `maip build-net`; see README.md"
+             episode), `maip dataset build` / `maip dataset stats` (the 5 Hz data set), \
+             `maip render` (pictures of the model's inputs) and `maip build-net`; see README.md"
         ),
     }
 }

@@ -52,17 +52,15 @@ impl Batch {
         self.ids.is_empty()
     }
 
-    pub fn to_tensors(&self, device: &Device) -> BatchTensors {
+    /// Moves the buffers into tensors on `device` (no copy on the CPU backends' side of
+    /// `TensorData`).
+    pub fn into_tensors(self, device: &Device) -> BatchTensors {
         let (b, t, n) = (self.len(), self.history, self.cells);
-        let map =
-            |v: &[f32]| Tensor::<4>::from_data(TensorData::new(v.to_vec(), [b, t, n, n]), device);
+        let map = |v: Vec<f32>| Tensor::<4>::from_data(TensorData::new(v, [b, t, n, n]), device);
         BatchTensors {
-            x2: map(&self.x2),
-            x3: map(&self.x3),
-            x4: Tensor::<3>::from_data(
-                TensorData::new(self.x4.clone(), [b, t, STATE_FEATURES]),
-                device,
-            ),
+            x2: map(self.x2),
+            x3: map(self.x3),
+            x4: Tensor::<3>::from_data(TensorData::new(self.x4, [b, t, STATE_FEATURES]), device),
         }
     }
 }
@@ -127,6 +125,25 @@ impl<'a> FeatureBuilder<'a> {
                 )
             })
             .collect())
+    }
+
+    /// Fits the X4 normaliser on every `every`-th window of the given (training) episodes.
+    pub fn fit_normalizer(
+        &self,
+        episodes: &[crate::scene::Episode],
+        spec: crate::dataset::WindowSpec,
+        every: usize,
+    ) -> Result<Normalizer, FeatureError> {
+        let mut rows = Vec::new();
+        for e in episodes {
+            for w in crate::dataset::windows(&e.frames, spec)
+                .iter()
+                .step_by(every.max(1))
+            {
+                rows.extend(self.raw_states(&e.frames[..=w.current], &w.vehicle)?);
+            }
+        }
+        Ok(Normalizer::fit(rows.iter()))
     }
 
     fn window<'f>(&self, frames: &'f [Frame]) -> Result<&'f [Frame], FeatureError> {
@@ -240,7 +257,7 @@ mod tests {
             (b.x2.len(), b.x3.len(), b.x4.len()),
             (2 * 10 * plane, 2 * 10 * plane, 2 * 10 * 7)
         );
-        let t = b.to_tensors(&crate::features::tests::cpu());
+        let t = b.clone().into_tensors(&crate::features::tests::cpu());
         assert_eq!(t.x2.dims(), [2, 10, 100, 100]);
         assert_eq!(t.x3.dims(), [2, 10, 100, 100]);
         assert_eq!(t.x4.dims(), [2, 10, 7]);
