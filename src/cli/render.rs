@@ -46,7 +46,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             .vehicles
             .iter()
             .max_by_key(|v| {
-                mask(&layout, v, &frame.signals)
+                attended(&layout, v, &frame.signals)
                     .iter()
                     .filter(|m| **m > 0.0)
                     .count()
@@ -59,7 +59,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let plane = layout.grid.len();
     let current = (a.history - 1) * plane..a.history * plane;
     let x2 = maip::features::dynamic::draw_x2(&layout, frame);
-    let m = mask(&layout, vehicle, &frame.signals);
+    let m = attended(&layout, vehicle, &frame.signals);
 
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let g = &layout.grid;
@@ -87,4 +87,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         "wrote x1.png, x2.png, x2_masked.png, x3.png, scene.png"
     );
     Ok(())
+}
+
+fn attended(
+    layout: &maip::map::Layout,
+    v: &maip::scene::Vehicle,
+    signals: &std::collections::BTreeMap<String, maip::scene::SignalColour>,
+) -> Vec<f32> {
+    mask(layout, v, layout.locate(v.x, v.y, v.yaw), signals)
 }

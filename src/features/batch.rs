@@ -118,9 +118,11 @@ impl<'a> FeatureBuilder<'a> {
             .into_iter()
             .map(|s| {
                 let f = &window[s];
+                let v = f.vehicle(id).expect("sources point at frames with it");
                 state_row(
                     self.layout,
-                    f.vehicle(id).expect("sources point at frames with it"),
+                    v,
+                    self.layout.locate(v.x, v.y, v.yaw),
                     &f.signals,
                 )
             })
@@ -184,13 +186,15 @@ impl<'a> FeatureBuilder<'a> {
                 let f = &window[s];
                 let v = f.vehicle(id).expect("sources point at frames with it");
                 let at = (bi * t + k) * plane;
-                let m = mask(self.layout, v, &f.signals);
+                // Map matching once per vehicle and frame: the mask and X4 both need it.
+                let pos = self.layout.locate(v.x, v.y, v.yaw);
+                let m = mask(self.layout, v, pos, &f.signals);
                 let dynamic = x2_frames[s].as_ref().expect("drawn above");
                 for ((o, d), m) in x2[at..at + plane].iter_mut().zip(dynamic).zip(&m) {
                     *o = d * m;
                 }
                 draw_vehicle(self.layout, v, &mut x3[at..at + plane]);
-                let mut row = state_row(self.layout, v, &f.signals);
+                let mut row = state_row(self.layout, v, pos, &f.signals);
                 self.norm.apply(&mut row);
                 let at = (bi * t + k) * STATE_FEATURES;
                 x4[at..at + STATE_FEATURES].copy_from_slice(&row);

@@ -22,15 +22,21 @@
 
 use std::collections::BTreeMap;
 
-use crate::map::layout::{Layout, Role};
+use crate::map::layout::{Layout, Position, Role};
 use crate::scene::{SignalColour, Vehicle};
 
 /// The corridor of rule 4, m.
 const CORRIDOR_AHEAD: f64 = 30.0;
 const CORRIDOR_WIDTH: f64 = 7.0;
 
-/// M for `v` under the signal colours `signals`: `[H, W]`, 1 = attend, 0 = masked.
-pub fn mask(layout: &Layout, v: &Vehicle, signals: &BTreeMap<String, SignalColour>) -> Vec<f32> {
+/// M for `v` at `pos` (its map-matched position, `layout.locate(..)`) under the signal colours
+/// `signals`: `[H, W]`, 1 = attend, 0 = masked.
+pub fn mask(
+    layout: &Layout,
+    v: &Vehicle,
+    pos: Option<Position<'_>>,
+    signals: &BTreeMap<String, SignalColour>,
+) -> Vec<f32> {
     let mut m = vec![0.0f32; layout.grid.len()];
     let mut set = |cells: &mut dyn Iterator<Item = usize>| {
         for c in cells {
@@ -38,7 +44,7 @@ pub fn mask(layout: &Layout, v: &Vehicle, signals: &BTreeMap<String, SignalColou
         }
     };
     let rear = |s: f64| (s - 0.5 * v.length) as f32;
-    match layout.locate(v.x, v.y, v.yaw) {
+    match pos {
         Some(p) => {
             let strip = &layout.lanes[p.lane];
             let from = rear(p.s);
@@ -117,6 +123,10 @@ mod tests {
         [("ns".to_owned(), ns), ("ew".to_owned(), ew)].into()
     }
 
+    fn mask_of(l: &Layout, v: &Vehicle, s: &BTreeMap<String, SignalColour>) -> Vec<f32> {
+        mask(l, v, l.locate(v.x, v.y, v.yaw), s)
+    }
+
     fn on(l: &Layout, m: &[f32], x: f64, y: f64) -> bool {
         m[l.grid.index_of(x, y).unwrap()] > 0.0
     }
@@ -128,7 +138,7 @@ mod tests {
     fn a_left_turner_attends_the_oncoming_lanes() {
         let l = shipped(1.0);
         // N2C lane 3 (L2, straight + left), 25 m before the junction, green.
-        let m = mask(&l, &at(-1.6, 40.0, SOUTH), &signals(SignalColour::Green));
+        let m = mask_of(&l, &at(-1.6, 40.0, SOUTH), &signals(SignalColour::Green));
         // Oncoming S2C lanes, 20 m south of the junction.
         assert!(on(&l, &m, 1.6, -30.0) && on(&l, &m, 4.8, -30.0) && on(&l, &m, 8.0, -30.0));
         // Its own lane ahead, not behind.
@@ -139,7 +149,7 @@ mod tests {
     fn with_green_ahead_it_ignores_the_lanes_behind_and_beside() {
         let l = shipped(1.0);
         // N2C lane 2 (L1, straight only).
-        let m = mask(&l, &at(-4.8, 30.0, SOUTH), &signals(SignalColour::Green));
+        let m = mask_of(&l, &at(-4.8, 30.0, SOUTH), &signals(SignalColour::Green));
         assert!(!on(&l, &m, -4.8, 40.0), "behind");
         assert!(!on(&l, &m, -8.0, 30.0) && !on(&l, &m, -1.6, 30.0), "beside");
         // Ahead through the junction to the exit.
@@ -151,7 +161,7 @@ mod tests {
     #[test]
     fn with_red_ahead_only_up_to_the_stop_line() {
         let l = shipped(1.0);
-        let m = mask(&l, &at(-4.8, 30.0, SOUTH), &signals(SignalColour::Red));
+        let m = mask_of(&l, &at(-4.8, 30.0, SOUTH), &signals(SignalColour::Red));
         assert!(on(&l, &m, -4.8, 20.0), "lane ahead");
         assert!(on(&l, &m, -4.8, 12.0), "the crosswalk in front");
         assert!(
@@ -164,7 +174,7 @@ mod tests {
     fn a_vehicle_approaching_a_crosswalk_attends_it() {
         let l = shipped(1.0);
         for colour in [SignalColour::Green, SignalColour::Red] {
-            let m = mask(&l, &at(-8.0, 25.0, SOUTH), &signals(colour));
+            let m = mask_of(&l, &at(-8.0, 25.0, SOUTH), &signals(colour));
             // The whole north crosswalk, also its far end over the outgoing lanes.
             assert!(
                 on(&l, &m, -8.0, 11.6) && on(&l, &m, 8.0, 11.6),
@@ -172,14 +182,14 @@ mod tests {
             );
         }
         // A right-turner from N2C lane 1 also sees the west crosswalk it will cross.
-        let m = mask(&l, &at(-8.0, 25.0, SOUTH), &signals(SignalColour::Red));
+        let m = mask_of(&l, &at(-8.0, 25.0, SOUTH), &signals(SignalColour::Red));
         assert!(on(&l, &m, -11.6, -8.0));
     }
 
     #[test]
     fn outside_any_lane_a_corridor_ahead() {
         let l = shipped(1.0);
-        let m = mask(&l, &at(30.0, 30.0, NORTH), &signals(SignalColour::Green));
+        let m = mask_of(&l, &at(30.0, 30.0, NORTH), &signals(SignalColour::Green));
         assert!(on(&l, &m, 30.0, 45.0) && !on(&l, &m, 30.0, 20.0));
         assert!(m.iter().filter(|c| **c > 0.0).count() > 100);
     }

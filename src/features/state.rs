@@ -11,7 +11,7 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use super::FeatureError;
-use crate::map::layout::{Layout, Role};
+use crate::map::layout::{Layout, Position, Role};
 use crate::scene::{SignalColour, Vehicle};
 
 /// Columns of X4.
@@ -27,13 +27,14 @@ pub fn signal_value(c: SignalColour) -> f32 {
     }
 }
 
-/// The colour of the signal that controls `v`, if one does.
+/// The colour of the signal that controls a vehicle at `pos` (its map-matched position), if one
+/// does.
 pub fn controlling_signal(
     layout: &Layout,
-    v: &Vehicle,
+    pos: Option<Position<'_>>,
     signals: &BTreeMap<String, SignalColour>,
 ) -> Option<SignalColour> {
-    let p = layout.locate(v.x, v.y, v.yaw)?;
+    let p = pos?;
     match &layout.roles[p.lane] {
         Role::Incoming { .. } => layout
             .head_of(p.lane)
@@ -48,13 +49,14 @@ pub fn controlling_signal(
     }
 }
 
-/// One row of X4, not normalised.
+/// One row of X4, not normalised; `pos` is `layout.locate(..)` of `v`.
 pub fn state_row(
     layout: &Layout,
     v: &Vehicle,
+    pos: Option<Position<'_>>,
     signals: &BTreeMap<String, SignalColour>,
 ) -> [f32; STATE_FEATURES] {
-    let signal = controlling_signal(layout, v, signals).map_or(1.0, signal_value);
+    let signal = controlling_signal(layout, pos, signals).map_or(1.0, signal_value);
     [
         v.x as f32,
         v.y as f32,
@@ -176,13 +178,21 @@ mod tests {
         let mut v = vehicle("v");
         (v.x, v.y, v.yaw) = (-4.8, 30.0, -std::f64::consts::FRAC_PI_2);
         assert_eq!(
-            state_row(&l, &v, &s)[6],
+            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), &s)[6],
             0.0,
             "N2C under the red north–south group"
         );
         (v.x, v.y, v.yaw) = (-30.0, -4.8, 0.0);
-        assert_eq!(state_row(&l, &v, &s)[6], 1.0, "W2C under green");
+        assert_eq!(
+            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), &s)[6],
+            1.0,
+            "W2C under green"
+        );
         (v.x, v.y, v.yaw) = (4.8, 30.0, std::f64::consts::FRAC_PI_2);
-        assert_eq!(controlling_signal(&l, &v, &s), None, "leaving northwards");
+        assert_eq!(
+            controlling_signal(&l, l.locate(v.x, v.y, v.yaw), &s),
+            None,
+            "leaving northwards"
+        );
     }
 }
