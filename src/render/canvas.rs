@@ -74,15 +74,7 @@ impl Canvas {
         if twice_area.abs() < 1e-9 {
             return;
         }
-        let mut pb = PathBuilder::new();
-        for (i, p) in points.iter().enumerate() {
-            let (x, y) = self.to_px(*p);
-            if i == 0 {
-                pb.move_to(x, y)
-            } else {
-                pb.line_to(x, y)
-            }
-        }
+        let mut pb = self.trace(points);
         pb.close();
         if let Some(path) = pb.finish() {
             self.pixmap.fill_path(
@@ -95,8 +87,8 @@ impl Canvas {
         }
     }
 
-    /// A polyline `width` metres wide.
-    pub fn line(&mut self, points: &[[f64; 2]], width_m: f64, c: Rgb, alpha: u8) {
+    /// A path through the points, in pixels.
+    fn trace(&self, points: &[[f64; 2]]) -> PathBuilder {
         let mut pb = PathBuilder::new();
         for (i, p) in points.iter().enumerate() {
             let (x, y) = self.to_px(*p);
@@ -106,6 +98,12 @@ impl Canvas {
                 pb.line_to(x, y)
             }
         }
+        pb
+    }
+
+    /// A polyline `width` metres wide.
+    pub fn line(&mut self, points: &[[f64; 2]], width_m: f64, c: Rgb, alpha: u8) {
+        let pb = self.trace(points);
         if let Some(path) = pb.finish() {
             let stroke = Stroke {
                 width: (width_m * self.px) as f32,
