@@ -1,112 +1,13 @@
 //! All model inputs (X̂2, X3, X4 for every vehicle, T_h = 10) of a 6- and a 29-vehicle scene,
 //! on the shipped map at the default 1 m grid; and the same batch moved into burn tensors.
-//!
-//! The scenes are laid out on the map's real lanes: vehicles spread over the twelve approach
-//! lanes and the paths through the junction, each moving 8 m/s along its lane for ten frames,
-//! with pedestrians on the crosswalks and the north–south group green.
 
-use std::collections::BTreeMap;
+mod common;
+
 use std::hint::black_box;
-use std::path::Path;
 
+use common::{layout, scene};
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use maip::features::{FeatureBuilder, Normalizer};
-use maip::map::Layout;
-use maip::map::grid::heading_at;
-use maip::map::layout::Role;
-use maip::scene::{Frame, Movement, Pedestrian, SignalColour, Vehicle};
-
-fn layout() -> Layout {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
-    let s = maip::scenario::Scenario::load(&dir).unwrap();
-    maip::map::load(&s, maip::map::DEFAULT_RESOLUTION)
-        .unwrap()
-        .2
-}
-
-/// `n` vehicles over T_h = 10 frames.
-fn scene(layout: &Layout, n: usize) -> Vec<Frame> {
-    let lanes: Vec<(&String, bool)> = layout
-        .roles
-        .iter()
-        .filter_map(|(id, r)| match r {
-            Role::Incoming { .. } => Some((id, false)),
-            Role::Internal { .. } => Some((id, true)),
-            Role::Outgoing => None,
-        })
-        .collect();
-    let signals: BTreeMap<String, SignalColour> = [
-        ("ns".to_owned(), SignalColour::Green),
-        ("ew".to_owned(), SignalColour::Red),
-    ]
-    .into();
-    (0..10)
-        .map(|t| {
-            let vehicles = (0..n)
-                .map(|k| {
-                    let (lane, internal) = lanes[k % lanes.len()];
-                    let strip = &layout.lanes[lane];
-                    let base = if internal {
-                        0.5 * strip.length
-                    } else {
-                        strip.length - 12.0 - 9.0 * (k / lanes.len()) as f64
-                    };
-                    let s = (base - 1.6 * (9 - t) as f64).clamp(0.0, strip.length);
-                    let [x, y] = point_at(&strip.line, s);
-                    Vehicle {
-                        id: format!("v{k}"),
-                        x,
-                        y,
-                        yaw: heading_at(&strip.line, s),
-                        speed: 8.0,
-                        accel: 0.0,
-                        length: 4.5,
-                        width: 1.8,
-                        lane: String::new(),
-                        lane_pos: 0.0,
-                        movement: Movement::Straight,
-                        flagged: false,
-                    }
-                })
-                .collect();
-            let pedestrians = layout
-                .crosswalks
-                .values()
-                .map(|(_, s)| point_at(&s.line, 0.3 * s.length + 0.1 * t as f64))
-                .enumerate()
-                .map(|(i, [x, y])| Pedestrian {
-                    id: format!("p{i}"),
-                    x,
-                    y,
-                    edge: String::new(),
-                })
-                .collect();
-            Frame {
-                step: t as u32,
-                time: 0.2 * t as f64,
-                vehicles,
-                pedestrians,
-                signals: signals.clone(),
-            }
-        })
-        .collect()
-}
-
-fn point_at(line: &[[f64; 2]], s: f64) -> [f64; 2] {
-    let mut start = 0.0;
-    for w in line.windows(2) {
-        let len = ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt();
-        if s <= start + len {
-            let f = (s - start) / len;
-            return [
-                w[0][0] + f * (w[1][0] - w[0][0]),
-                w[0][1] + f * (w[1][1] - w[0][1]),
-            ];
-        }
-        start += len;
-    }
-    *line.last().unwrap()
-}
 
 fn inputs(c: &mut Criterion) {
     let layout = layout();

@@ -9,7 +9,9 @@
 pub mod dataset;
 pub mod features;
 pub mod map;
+pub mod model;
 pub mod render;
 pub mod scenario;
 pub mod scene;
 pub mod sim;
+pub mod train;

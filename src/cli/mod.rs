@@ -4,6 +4,7 @@ mod dataset;
 mod net;
 mod render;
 mod simulate;
+mod train;
 
 use std::path::PathBuf;
 
@@ -31,6 +32,8 @@ enum Command {
     BuildNet(net::Args),
     /// Draw a recorded frame: X1, X2, X2 with one vehicle's mask, X3 and a scene view (PNG).
     Render(render::Args),
+    /// Train a model (MAIP or a comparison variant) on a data set and write its artifact.
+    Train(train::Args),
     /// Run the prediction service (not built yet: see README).
     Serve,
 }
@@ -60,6 +63,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Dataset(c) => dataset::run(c),
         Command::BuildNet(a) => net::run(a),
         Command::Render(a) => render::run(a),
+        Command::Train(a) => train::run(a),
         Command::Serve => anyhow::bail!(
             "the prediction service is not built yet. What exists today: `maip simulate` (one SUMO \
              episode), `maip dataset build` / `maip dataset stats` (the 5 Hz data set), \

@@ -52,6 +52,19 @@ impl Batch {
         self.ids.is_empty()
     }
 
+    /// Appends `other`'s vehicles (built with the same T_h and grid) after this batch's.
+    pub fn extend(&mut self, other: Batch) {
+        assert_eq!(
+            (self.history, self.cells),
+            (other.history, other.cells),
+            "batches of one builder"
+        );
+        self.ids.extend(other.ids);
+        self.x2.extend(other.x2);
+        self.x3.extend(other.x3);
+        self.x4.extend(other.x4);
+    }
+
     /// Moves the buffers into tensors on `device` (no copy on the CPU backends' side of
     /// `TensorData`).
     pub fn into_tensors(self, device: &Device) -> BatchTensors {

@@ -20,9 +20,11 @@ mod batch;
 pub mod dynamic;
 pub mod mask;
 pub mod state;
+pub mod target;
 
 pub use batch::{Batch, BatchTensors, FeatureBuilder};
 pub use state::{Normalizer, STATE_FEATURES};
+pub use target::{TARGET_CHANNELS, TargetScale};
 
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum FeatureError {
@@ -34,6 +36,8 @@ pub enum FeatureError {
     DuplicateVehicle(String),
     #[error("normaliser has {got} features, the state has {want}")]
     Normaliser { got: usize, want: usize },
+    #[error("target scale {0:?} must be finite and positive")]
+    TargetScale(target::TargetScale),
 }
 
 #[cfg(test)]

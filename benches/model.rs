@@ -1,0 +1,100 @@
+//! The network's cost on the CPU: K = 20 sampled futures for every vehicle of a 6- and a
+//! 29-vehicle scene (decoder only, static branch cached, inputs already built), on NdArray (the
+//! service's CPU backend) and flex; and one Adam step on a batch of 64 (training samples/s =
+//! 64 / time). Sizes are the paper's at the default 1 m grid (100 × 100 cells); the weights
+//! are fresh (the cost does not depend on their values).
+
+mod common;
+
+use std::hint::black_box;
+
+use burn::optim::{AdamConfig, GradientsParams};
+use burn::tensor::Device;
+use common::{layout, scene};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use maip::features::{FeatureBuilder, Normalizer, TargetScale};
+use maip::model::loss::loss;
+use maip::model::sample::normal;
+use maip::model::{ModelConfig, ModelKind, Sampler};
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+
+#[allow(deprecated)] // NdArray is the design's serving backend; burn 0.22 deprecates it
+fn backends() -> [(&'static str, Device); 2] {
+    [("ndarray", Device::ndarray()), ("flex", Device::flex())]
+}
+
+fn inference(c: &mut Criterion) {
+    let layout = layout();
+    let norm = Normalizer::identity();
+    let builder = FeatureBuilder::new(&layout, 10, norm.clone()).unwrap();
+    for kind in [ModelKind::Maip, ModelKind::MaipRecursive] {
+        let config = ModelConfig::of(kind);
+        for (name, device) in backends() {
+            let model = config.init(&device);
+            let sampler = Sampler {
+                model: &model,
+                normalizer: &norm,
+                scale: TargetScale::IDENTITY,
+                horizon: config.horizon,
+            };
+            let st = model.static_features(builder.x1_tensor(&device));
+            for n in [6, 29] {
+                let frames = scene(&layout, n);
+                let ids: Vec<String> = frames[9].vehicles.iter().map(|v| v.id.clone()).collect();
+                let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
+                let batch = builder.build(&frames, &ids).unwrap();
+                let mut rng = StdRng::seed_from_u64(1);
+                c.bench_function(&format!("{kind}/{name}/{n} vehicles, K=20"), |b| {
+                    b.iter_batched(
+                        || batch.clone(),
+                        |batch| black_box(sampler.sample(&st, batch, 20, &mut rng, &device)),
+                        BatchSize::LargeInput,
+                    )
+                });
+            }
+        }
+    }
+}
+
+fn training(c: &mut Criterion) {
+    let layout = layout();
+    let builder = FeatureBuilder::new(&layout, 10, Normalizer::identity()).unwrap();
+    let frames = scene(&layout, 29);
+    let ids: Vec<String> = frames[9].vehicles.iter().map(|v| v.id.clone()).collect();
+    let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
+    // 64 samples: the 29-vehicle scene's batch, twice and a bit.
+    let mut batch = builder.build(&frames, &ids).unwrap();
+    batch.extend(builder.build(&frames, &ids).unwrap());
+    batch.extend(builder.build(&frames, &ids[..6]).unwrap());
+    let config = ModelConfig::new();
+    let mut group = c.benchmark_group("train step");
+    group.sample_size(10);
+    for (name, device) in backends() {
+        let device = device.autodiff();
+        let mut model = config.init(&device);
+        let mut optim = AdamConfig::new().init();
+        let x1 = builder.x1_tensor(&device);
+        let mut rng = StdRng::seed_from_u64(1);
+        group.bench_function(format!("maip/{name}/batch 64"), |b| {
+            b.iter_batched(
+                || batch.clone(),
+                |batch| {
+                    let y = normal(&mut rng, batch.len(), config.horizon * 2, &device);
+                    let eps = normal(&mut rng, batch.len(), config.latent, &device);
+                    let t = batch.into_tensors(&device);
+                    let st = model.static_features(x1.clone());
+                    let x_out = model.encode(&st, t.x2, t.x3, t.x4);
+                    let l = loss(&model, x_out, y, eps, 1.0);
+                    let grads = GradientsParams::from_grads(l.total.backward(), &model);
+                    model = optim.step(1e-3, model.clone(), grads);
+                },
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, inference, training);
+criterion_main!(benches);

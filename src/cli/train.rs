@@ -1,0 +1,88 @@
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use anyhow::Context;
+use maip::model::ModelKind;
+use maip::scenario::Scenario;
+use maip::train::{TrainConfig, TrainJob, train};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Which network: maip, cnn-lstm, cnn-cvae or maip-recursive.
+    #[arg(long, default_value = "maip")]
+    model: ModelKind,
+    /// Training settings: `full` (the shipped models) or `smoke` (minutes, for CI).
+    #[arg(long, default_value = "full")]
+    preset: String,
+    /// Data set directory (from `maip dataset build`).
+    #[arg(long, default_value = "data/default")]
+    data: PathBuf,
+    /// Scenario directory (its map is rasterised for X1..X3).
+    #[arg(long, default_value = "scenarios/intersection")]
+    scenario: PathBuf,
+    /// Artifact directory; defaults to models/<model>.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Where the resumable state goes; defaults to data/checkpoints/<model>-<preset>-seed<seed>.
+    #[arg(long)]
+    checkpoint_dir: Option<PathBuf>,
+    /// Continue the run in --checkpoint-dir (same settings) instead of starting over.
+    #[arg(long)]
+    resume: bool,
+    #[arg(long, default_value_t = 42)]
+    seed: u64,
+    /// Override the preset's maximum number of epochs.
+    #[arg(long)]
+    epochs: Option<usize>,
+    /// Override the preset's β (weight of the KL term in eq. 5).
+    #[arg(long)]
+    beta: Option<f64>,
+    /// Override the preset's learning rate.
+    #[arg(long)]
+    lr: Option<f64>,
+}
+
+pub fn run(a: Args) -> anyhow::Result<()> {
+    let scenario = Scenario::load(&a.scenario)?;
+    let mut config = TrainConfig::preset(&a.preset, a.model)?.with_seed(a.seed);
+    if let Some(e) = a.epochs {
+        config.max_epochs = e;
+    }
+    if let Some(b) = a.beta {
+        config.model.beta = b;
+    }
+    if let Some(lr) = a.lr {
+        config.learning_rate = lr;
+    }
+    let out = a
+        .out
+        .unwrap_or_else(|| PathBuf::from("models").join(a.model.name()));
+    let checkpoint = a.checkpoint_dir.unwrap_or_else(|| {
+        PathBuf::from("data/checkpoints").join(format!("{}-{}-seed{}", a.model, a.preset, a.seed))
+    });
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let job = TrainJob {
+        config,
+        preset: a.preset,
+        dataset: &a.data,
+        scenario: &scenario,
+        out: &out,
+        checkpoint: &checkpoint,
+        resume: a.resume,
+        progress: std::io::stderr().is_terminal(),
+        command,
+    };
+    let summary = train(&job).with_context(|| format!("training {}", a.model))?;
+    let best = &summary.history[summary.best_epoch.max(1) - 1];
+    tracing::info!(
+        out = %out.display(),
+        epochs = summary.epochs_run,
+        best_epoch = summary.best_epoch,
+        val_loss = format!("{:.4}", best.val_loss),
+        wall_s = format!("{:.0}", summary.wall_s),
+        samples_per_s = format!("{:.0}", summary.samples_per_s),
+        stopped = %summary.stopped,
+        "model written"
+    );
+    Ok(())
+}

@@ -1,0 +1,229 @@
+//! The trained model as it ships: a directory with `model.json` (configuration, feature
+//! statistics, the maps it was trained on, a training summary) and `weights.bpk` (burnpack).
+//! Loading it needs nothing from the training code.
+
+use std::path::{Path, PathBuf};
+
+use burn::module::Module;
+use burn::tensor::Device;
+use serde::{Deserialize, Serialize};
+
+use super::config::ModelConfig;
+use super::network::Maip;
+use super::sample::Sampler;
+use crate::features::{Normalizer, TargetScale};
+use crate::map::Layout;
+
+/// Bumped when `model.json` changes incompatibly.
+pub const FORMAT_VERSION: u32 = 1;
+const META: &str = "model.json";
+const WEIGHTS: &str = "weights.bpk";
+
+#[derive(Debug, thiserror::Error)]
+pub enum ArtifactError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path}: {source}")]
+    Json {
+        path: PathBuf,
+        source: serde_json::Error,
+    },
+    #[error("{path}: format version {got}, this build reads {FORMAT_VERSION}")]
+    Format { path: PathBuf, got: u32 },
+    #[error("{path}: invalid model: {detail}")]
+    Invalid { path: PathBuf, detail: String },
+    #[error("{path}: weights: {detail}")]
+    Weights { path: PathBuf, detail: String },
+    #[error("map {id:?} does not match the one the model was trained on: {detail}")]
+    MapMismatch { id: String, detail: String },
+}
+
+/// A map a model was trained on, with a fingerprint of its rasterised X1 so that a server can
+/// check it rasterises the map the same way.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MapInfo {
+    pub id: String,
+    pub resolution_m: f64,
+    pub cells: usize,
+    /// FNV-1a over X1's f32 cells (little endian), hex.
+    pub x1_fnv1a: String,
+}
+
+impl MapInfo {
+    pub fn of(id: &str, layout: &Layout) -> Self {
+        Self {
+            id: id.to_owned(),
+            resolution_m: layout.grid.resolution,
+            cells: layout.grid.cells,
+            x1_fnv1a: format!("{:016x}", fnv1a(&layout.x1)),
+        }
+    }
+
+    /// Whether `layout` rasterises to the X1 this model was trained on.
+    pub fn check(&self, layout: &Layout) -> Result<(), ArtifactError> {
+        let got = Self::of(&self.id, layout);
+        if got != *self {
+            return Err(ArtifactError::MapMismatch {
+                id: self.id.clone(),
+                detail: format!(
+                    "trained on {} cells of {} m (X1 {}), given {} cells of {} m (X1 {})",
+                    self.cells,
+                    self.resolution_m,
+                    self.x1_fnv1a,
+                    got.cells,
+                    got.resolution_m,
+                    got.x1_fnv1a
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
+fn fnv1a(cells: &[f32]) -> u64 {
+    cells
+        .iter()
+        .flat_map(|c| c.to_le_bytes())
+        .fold(0xcbf2_9ce4_8422_2325, |h, b| {
+            (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+        })
+}
+
+/// How the model was trained and how well (filled in by `maip train`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrainingSummary {
+    /// The command line that made this artifact.
+    pub command: String,
+    pub preset: String,
+    pub seed: u64,
+    pub dataset: String,
+    pub train_windows: usize,
+    pub validation_windows: usize,
+    pub batch_size: usize,
+    pub learning_rate: f64,
+    pub epochs_run: usize,
+    pub best_epoch: usize,
+    /// Per epoch: mean training loss (eq. 5), validation loss and its two terms.
+    pub history: Vec<EpochSummary>,
+    pub wall_s: f64,
+    pub samples_per_s: f64,
+    pub backend: String,
+    pub stopped: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EpochSummary {
+    pub epoch: usize,
+    pub train_loss: f64,
+    pub val_loss: f64,
+    pub val_recon: f64,
+    pub val_kl: f64,
+    pub wall_s: f64,
+}
+
+/// `model.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ArtifactMeta {
+    pub format: u32,
+    /// e.g. "maip"
+    pub name: String,
+    /// Distinguishes trainings of the same model (date and data set, set by `maip train`).
+    pub version: String,
+    pub model: ModelConfig,
+    pub normalizer: Normalizer,
+    pub target_scale: TargetScale,
+    /// Seconds between frames.
+    pub dt: f64,
+    pub maps: Vec<MapInfo>,
+    pub training: Option<TrainingSummary>,
+}
+
+/// A loaded model: its metadata and weights on a device.
+#[derive(Debug, Clone)]
+pub struct Artifact {
+    pub meta: ArtifactMeta,
+    pub model: Maip,
+}
+
+impl Artifact {
+    /// Writes `dir/model.json` and `dir/weights.bpk` (creating `dir`).
+    pub fn save(meta: &ArtifactMeta, model: Maip, dir: &Path) -> Result<(), ArtifactError> {
+        std::fs::create_dir_all(dir).map_err(|source| ArtifactError::Io {
+            path: dir.to_owned(),
+            source,
+        })?;
+        let path = dir.join(META);
+        let text = serde_json::to_string_pretty(meta).map_err(|source| ArtifactError::Json {
+            path: path.clone(),
+            source,
+        })?;
+        std::fs::write(&path, text + "\n").map_err(|source| ArtifactError::Io { path, source })?;
+        let path = dir.join(WEIGHTS);
+        model.save_file(&path).map_err(|e| ArtifactError::Weights {
+            path,
+            detail: e.to_string(),
+        })
+    }
+
+    pub fn read_meta(dir: &Path) -> Result<ArtifactMeta, ArtifactError> {
+        let path = dir.join(META);
+        let text = std::fs::read_to_string(&path).map_err(|source| ArtifactError::Io {
+            path: path.clone(),
+            source,
+        })?;
+        let meta: ArtifactMeta =
+            serde_json::from_str(&text).map_err(|source| ArtifactError::Json {
+                path: path.clone(),
+                source,
+            })?;
+        if meta.format != FORMAT_VERSION {
+            return Err(ArtifactError::Format {
+                path,
+                got: meta.format,
+            });
+        }
+        let invalid = |detail: String| ArtifactError::Invalid {
+            path: path.clone(),
+            detail,
+        };
+        meta.model.check().map_err(invalid)?;
+        meta.normalizer
+            .check()
+            .map_err(|e| invalid(e.to_string()))?;
+        meta.target_scale
+            .check()
+            .map_err(|e| invalid(e.to_string()))?;
+        Ok(meta)
+    }
+
+    /// Loads `dir` onto `device` (any backend: the weights are backend-independent).
+    pub fn load(dir: &Path, device: &Device) -> Result<Self, ArtifactError> {
+        let meta = Self::read_meta(dir)?;
+        let path = dir.join(WEIGHTS);
+        let model =
+            meta.model
+                .init(device)
+                .try_load_file(&path)
+                .map_err(|e| ArtifactError::Weights {
+                    path,
+                    detail: e.to_string(),
+                })?;
+        Ok(Self { meta, model })
+    }
+
+    pub fn sampler(&self) -> Sampler<'_> {
+        Sampler {
+            model: &self.model,
+            normalizer: &self.meta.normalizer,
+            scale: self.meta.target_scale,
+            horizon: self.meta.model.horizon,
+        }
+    }
+
+    pub fn map(&self, id: &str) -> Option<&MapInfo> {
+        self.meta.maps.iter().find(|m| m.id == id)
+    }
+}

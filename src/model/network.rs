@@ -1,0 +1,260 @@
+//! The MAIP network (Fig. 3, eq. 4) and its CVAE head (eq. 5), as burn modules.
+//!
+//! Shapes: B vehicles, T = T_h frames, H = W = grid cells, F = X4's columns, S = output frames
+//! per pass (T_p, or 1 for the recursive variant), L = latent size.
+//!
+//! ```text
+//! X1 [1|B,1,H,W] ─CNN1─FC1─┐
+//! X̂2 [B,T,H,W]  ─CNN2─FC2─┤
+//! X3 [B,T,H,W]  ─CNN3─FC3─┼─ Σ [B,8] ─FC5─ X_out [B,16] ─┬─ decoder(X_out, z) → [B, S·2]
+//! X4 [B,T,F]    ─LSTM─FC4─┘                             └─ encoder(X_out, Y) → μ, log σ² [B,L]
+//! ```
+//!
+//! X1 is the same for every vehicle of a map, so `static_features` runs CNN1 → FC1 once and
+//! every later pass broadcasts its [1, 8] row; `encode_full` is the uncached pass it must equal.
+
+use burn::module::Module;
+use burn::nn::conv::{Conv2d, Conv2dConfig};
+use burn::nn::{Linear, LinearConfig, Lstm, LstmConfig, PaddingConfig2d};
+use burn::tensor::activation::relu;
+use burn::tensor::{Device, Tensor};
+
+use super::config::ModelConfig;
+
+/// A 3×3 convolution stack (stride 2, ReLU) followed by its fully connected layer:
+/// `g(W_i f_i(X_i) + b_i)`.
+#[derive(Module, Debug)]
+pub struct ConvBranch {
+    convs: Vec<Conv2d>,
+    fc: Linear,
+}
+
+impl ConvBranch {
+    fn new(in_channels: usize, c: &ModelConfig, device: &Device) -> Self {
+        let k = c.kernel_size;
+        let mut convs = Vec::with_capacity(c.conv_channels.len());
+        let mut channels = in_channels;
+        for &out in &c.conv_channels {
+            convs.push(
+                Conv2dConfig::new([channels, out], [k, k])
+                    .with_stride([2, 2])
+                    .with_padding(PaddingConfig2d::Explicit(k / 2, k / 2, k / 2, k / 2))
+                    .init(device),
+            );
+            channels = out;
+        }
+        let n = c.conv_out_cells();
+        Self {
+            convs,
+            fc: LinearConfig::new(channels * n * n, c.branch_units).init(device),
+        }
+    }
+
+    /// `[N, C, H, W]` → `[N, branch_units]`.
+    pub fn forward(&self, x: Tensor<4>) -> Tensor<2> {
+        let x = self.convs.iter().fold(x, |x, conv| relu(conv.forward(x)));
+        let [n, c, h, w] = x.dims();
+        relu(self.fc.forward(x.reshape([n, c * h * w])))
+    }
+}
+
+/// X4's branch: the LSTM's last hidden state (MAIP) or two fully connected layers over the
+/// flattened history (CNN-CVAE), then FC4.
+#[derive(Module, Debug)]
+pub struct StateBranch {
+    lstm: Option<Lstm>,
+    flat: Option<Linear>,
+    fc: Linear,
+}
+
+impl StateBranch {
+    fn new(c: &ModelConfig, device: &Device) -> Self {
+        let (lstm, flat, width) = if c.kind.uses_lstm() {
+            let lstm = LstmConfig::new(c.state_features, c.lstm_hidden, true).init(device);
+            (Some(lstm), None, c.lstm_hidden)
+        } else {
+            let flat = LinearConfig::new(c.history * c.state_features, c.cvae_hidden).init(device);
+            (None, Some(flat), c.cvae_hidden)
+        };
+        Self {
+            lstm,
+            flat,
+            fc: LinearConfig::new(width, c.branch_units).init(device),
+        }
+    }
+
+    /// `[B, T, F]` → `[B, branch_units]`.
+    pub fn forward(&self, x4: Tensor<3>) -> Tensor<2> {
+        let h = match (&self.lstm, &self.flat) {
+            (Some(lstm), _) => lstm.forward(x4, None).1.hidden,
+            (None, Some(flat)) => {
+                let [b, t, f] = x4.dims();
+                relu(flat.forward(x4.reshape([b, t * f])))
+            }
+            (None, None) => unreachable!("StateBranch::new builds one of the two"),
+        };
+        relu(self.fc.forward(h))
+    }
+}
+
+/// Two fully connected layers of `hidden` units (ReLU) and a linear output layer.
+#[derive(Module, Debug)]
+pub struct Mlp {
+    hidden: Vec<Linear>,
+    out: Linear,
+}
+
+impl Mlp {
+    fn new(input: usize, hidden: usize, output: usize, device: &Device) -> Self {
+        Self {
+            hidden: vec![
+                LinearConfig::new(input, hidden).init(device),
+                LinearConfig::new(hidden, hidden).init(device),
+            ],
+            out: LinearConfig::new(hidden, output).init(device),
+        }
+    }
+
+    pub fn forward(&self, x: Tensor<2>) -> Tensor<2> {
+        let x = self.hidden.iter().fold(x, |x, l| relu(l.forward(x)));
+        self.out.forward(x)
+    }
+}
+
+/// The cached output of the static branch, `g(W1 f1(X1) + b1)`: `[1, branch_units]`.
+#[derive(Debug, Clone)]
+pub struct StaticFeatures(pub Tensor<2>);
+
+/// What the CVAE's encoder gives for a batch: the latent's mean and log-variance, `[B, L]`.
+#[derive(Debug, Clone)]
+pub struct Posterior {
+    pub mean: Tensor<2>,
+    pub log_var: Tensor<2>,
+}
+
+/// MAIP and its variants (which parts exist is decided by `ModelConfig::kind`).
+#[derive(Module, Debug)]
+pub struct Maip {
+    cnn1: ConvBranch,
+    cnn2: ConvBranch,
+    cnn3: ConvBranch,
+    state: StateBranch,
+    fc5: Linear,
+    /// Q(z | X_out, Y) → [μ, log σ²] (generative variants only; unused at inference).
+    encoder: Option<Mlp>,
+    /// P(Y | X_out, z) (or X_out alone for the deterministic CNN-LSTM) → `[B, S·2]`.
+    decoder: Mlp,
+    latent: usize,
+    steps: usize,
+}
+
+impl ModelConfig {
+    /// Builds the network with fresh weights (seed the device first for reproducible ones).
+    pub fn init(&self, device: &Device) -> Maip {
+        let steps = self.net_steps();
+        let latent = if self.kind.generative() {
+            self.latent
+        } else {
+            0
+        };
+        let encoder = self.kind.generative().then(|| {
+            Mlp::new(
+                self.fused_units + steps * 2,
+                self.cvae_hidden,
+                2 * latent,
+                device,
+            )
+        });
+        Maip {
+            cnn1: ConvBranch::new(1, self, device),
+            cnn2: ConvBranch::new(self.history, self, device),
+            cnn3: ConvBranch::new(self.history, self, device),
+            state: StateBranch::new(self, device),
+            fc5: LinearConfig::new(self.branch_units, self.fused_units).init(device),
+            encoder,
+            decoder: Mlp::new(
+                self.fused_units + latent,
+                self.cvae_hidden,
+                steps * 2,
+                device,
+            ),
+            latent,
+            steps,
+        }
+    }
+}
+
+impl Maip {
+    /// Latent size (0 for the deterministic variant).
+    pub fn latent(&self) -> usize {
+        self.latent
+    }
+
+    /// Frames output per pass.
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+
+    /// CNN1 → FC1 over the map's X1 `[1, 1, H, W]`, computed once per map.
+    pub fn static_features(&self, x1: Tensor<4>) -> StaticFeatures {
+        StaticFeatures(self.cnn1.forward(x1))
+    }
+
+    /// The dynamic maps' part of eq. 4's sum, FC1 (cached) + FC2 + FC3: `[B, branch_units]`.
+    /// It does not depend on X4, so a recursive rollout computes it once.
+    pub fn map_features(&self, st: &StaticFeatures, x2: Tensor<4>, x3: Tensor<4>) -> Tensor<2> {
+        let b = x2.dims()[0];
+        let s1 = st.0.clone().expand([b as i64, -1]);
+        s1 + self.cnn2.forward(x2) + self.cnn3.forward(x3)
+    }
+
+    /// X_out = g(W5 (maps + FC4(h(X4))) + b5): `[B, fused_units]`.
+    pub fn fuse(&self, maps: Tensor<2>, x4: Tensor<3>) -> Tensor<2> {
+        relu(self.fc5.forward(maps + self.state.forward(x4)))
+    }
+
+    /// X_out with the static branch cached.
+    pub fn encode(
+        &self,
+        st: &StaticFeatures,
+        x2: Tensor<4>,
+        x3: Tensor<4>,
+        x4: Tensor<3>,
+    ) -> Tensor<2> {
+        self.fuse(self.map_features(st, x2, x3), x4)
+    }
+
+    /// X_out running CNN1 on a per-vehicle X1 `[B, 1, H, W]` (the uncached pass).
+    pub fn encode_full(
+        &self,
+        x1: Tensor<4>,
+        x2: Tensor<4>,
+        x3: Tensor<4>,
+        x4: Tensor<3>,
+    ) -> Tensor<2> {
+        let maps = self.cnn1.forward(x1) + self.cnn2.forward(x2) + self.cnn3.forward(x3);
+        self.fuse(maps, x4)
+    }
+
+    /// Q(z | X_out, Y): `x_out [B, fused]`, `y [B, S·2]` → μ, log σ² `[B, L]`. `None` for the
+    /// deterministic variant.
+    pub fn posterior(&self, x_out: Tensor<2>, y: Tensor<2>) -> Option<Posterior> {
+        let enc = self.encoder.as_ref()?;
+        let h = enc.forward(Tensor::cat(vec![x_out, y], 1));
+        let l = self.latent;
+        Some(Posterior {
+            mean: h.clone().narrow(1, 0, l),
+            log_var: h.narrow(1, l, l),
+        })
+    }
+
+    /// The decoder: `x_out [N, fused]` and `z [N, L]` (ignored, may be `None`, for the
+    /// deterministic variant) → `[N, S·2]`, per frame (Δspeed, Δyaw) in target units.
+    pub fn decode(&self, x_out: Tensor<2>, z: Option<Tensor<2>>) -> Tensor<2> {
+        let input = match z {
+            Some(z) if self.latent > 0 => Tensor::cat(vec![x_out, z], 1),
+            _ => x_out,
+        };
+        self.decoder.forward(input)
+    }
+}

@@ -1,0 +1,189 @@
+//! The network on small random inputs: shapes, the cached static branch, eq. 5's KL term,
+//! save → load, and learning.
+
+use burn::module::Module;
+use burn::optim::{AdamConfig, GradientsParams};
+use burn::tensor::{Device, Distribution, Tensor, TensorData};
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+
+use super::loss::{kl_divergence, loss};
+use super::sample::normal;
+use super::*;
+use crate::features::tests::cpu;
+
+/// A small grid keeps these fast; every size but the grid is the paper's.
+fn small(kind: ModelKind) -> ModelConfig {
+    ModelConfig::of(kind).with_grid_cells(20)
+}
+
+struct Inputs {
+    x1: Tensor<4>,
+    x2: Tensor<4>,
+    x3: Tensor<4>,
+    x4: Tensor<3>,
+}
+
+fn inputs(c: &ModelConfig, b: usize, device: &Device) -> Inputs {
+    let n = c.grid_cells;
+    let d = Distribution::Uniform(0.0, 1.0);
+    Inputs {
+        x1: Tensor::random([1, 1, n, n], d, device),
+        x2: Tensor::random([b, c.history, n, n], d, device),
+        x3: Tensor::random([b, c.history, n, n], d, device),
+        x4: Tensor::random(
+            [b, c.history, c.state_features],
+            Distribution::Normal(0.0, 1.0),
+            device,
+        ),
+    }
+}
+
+fn max_abs_diff<const D: usize>(a: Tensor<D>, b: Tensor<D>) -> f32 {
+    (a - b).abs().max().into_scalar::<f32>()
+}
+
+#[test]
+fn shapes_through_every_layer_of_every_variant() {
+    let device = cpu();
+    for kind in ModelKind::ALL {
+        let c = small(kind);
+        let m = c.init(&device);
+        let i = inputs(&c, 3, &device);
+        let st = m.static_features(i.x1);
+        assert_eq!(st.0.dims(), [1, 8]);
+        let maps = m.map_features(&st, i.x2, i.x3);
+        assert_eq!(maps.dims(), [3, 8]);
+        let x_out = m.fuse(maps, i.x4);
+        assert_eq!(x_out.dims(), [3, 16], "{kind}");
+        let steps = c.net_steps();
+        let y = Tensor::<2>::zeros([3, steps * 2], &device);
+        match m.posterior(x_out.clone(), y) {
+            Some(p) => {
+                assert!(kind.generative());
+                assert_eq!(p.mean.dims(), [3, 2]);
+                assert_eq!(p.log_var.dims(), [3, 2]);
+                let z = Tensor::<2>::zeros([3, 2], &device);
+                assert_eq!(m.decode(x_out, Some(z)).dims(), [3, steps * 2]);
+            }
+            None => {
+                assert_eq!(kind, ModelKind::CnnLstm);
+                assert_eq!(m.decode(x_out, None).dims(), [3, steps * 2]);
+            }
+        }
+    }
+}
+
+#[test]
+fn cached_static_branch_equals_the_full_pass() {
+    let device = cpu();
+    let c = small(ModelKind::Maip);
+    let m = c.init(&device);
+    let i = inputs(&c, 4, &device);
+    let st = m.static_features(i.x1.clone());
+    let cached = m.encode(&st, i.x2.clone(), i.x3.clone(), i.x4.clone());
+    let x1 = i.x1.repeat_dim(0, 4);
+    let full = m.encode_full(x1, i.x2, i.x3, i.x4);
+    assert!(max_abs_diff(cached, full) < 1e-6);
+}
+
+#[test]
+fn kl_term_equals_its_closed_form() {
+    let device = cpu();
+    let (mu, lv) = ([0.5f32, -1.0, 0.0, 2.0], [0.0f32, 0.3, -0.7, 1.1]);
+    let post = Posterior {
+        mean: Tensor::from_data(TensorData::new(mu.to_vec(), [2, 2]), &device),
+        log_var: Tensor::from_data(TensorData::new(lv.to_vec(), [2, 2]), &device),
+    };
+    // KL(N(μ, σ²) ‖ N(0, 1)) = ½ (σ² + μ² − 1 − log σ²) per dimension; batch mean of the sums.
+    let want: f64 = mu
+        .iter()
+        .zip(&lv)
+        .map(|(&m, &l)| 0.5 * ((l as f64).exp() + (m as f64).powi(2) - 1.0 - l as f64))
+        .sum::<f64>()
+        / 2.0;
+    let got = kl_divergence(&post).into_scalar::<f32>() as f64;
+    assert!((got - want).abs() < 1e-5, "{got} vs {want}");
+    let zero = Posterior {
+        mean: Tensor::zeros([3, 2], &device),
+        log_var: Tensor::zeros([3, 2], &device),
+    };
+    assert!(kl_divergence(&zero).into_scalar::<f32>().abs() < 1e-7);
+}
+
+#[test]
+fn save_then_load_gives_identical_outputs() {
+    let device = cpu();
+    for kind in [ModelKind::Maip, ModelKind::CnnCvae] {
+        let c = small(kind);
+        device.seed(7);
+        let m = c.init(&device);
+        let i = inputs(&c, 2, &device);
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("w.bpk");
+        m.clone().save_file(&path).unwrap();
+        device.seed(8); // different fresh weights, then overwritten by the file
+        let back = c.init(&device).try_load_file(&path).unwrap();
+        let st = m.static_features(i.x1.clone());
+        let a = m.encode(&st, i.x2.clone(), i.x3.clone(), i.x4.clone());
+        let st = back.static_features(i.x1);
+        let b = back.encode(&st, i.x2, i.x3, i.x4);
+        assert_eq!(a.into_data(), b.into_data(), "{kind}");
+    }
+}
+
+/// Steps of Adam on one fixed batch; returns the loss before and after.
+fn overfit(kind: ModelKind, device: &Device, seed: u64, steps: usize) -> (f32, f32, Maip) {
+    let c = small(kind);
+    device.seed(seed);
+    let mut m = c.init(device);
+    let i = inputs(&c, 8, device);
+    let y = Tensor::<2>::random(
+        [8, c.net_steps() * 2],
+        Distribution::Normal(0.0, 1.0),
+        device,
+    );
+    let mut optim = AdamConfig::new().init();
+    let mut rng = StdRng::seed_from_u64(seed);
+    let mut first = None;
+    let mut last = 0.0;
+    for _ in 0..steps {
+        let st = m.static_features(i.x1.clone());
+        let x_out = m.encode(&st, i.x2.clone(), i.x3.clone(), i.x4.clone());
+        let eps = normal(&mut rng, 8, 2, device);
+        let l = loss(&m, x_out, y.clone(), eps, c.beta);
+        last = l.recon.clone().into_scalar::<f32>();
+        first.get_or_insert(last);
+        let grads = GradientsParams::from_grads(l.total.backward(), &m);
+        m = optim.step(3e-3, m, grads);
+    }
+    (first.unwrap(), last, m)
+}
+
+#[test]
+fn loss_falls_when_overfitting_a_tiny_batch() {
+    let device = cpu().autodiff();
+    for kind in [ModelKind::Maip, ModelKind::CnnLstm] {
+        let (first, last, _) = overfit(kind, &device, 1, 150);
+        assert!(last < 0.5 * first, "{kind}: {first} → {last}");
+    }
+}
+
+#[test]
+fn same_seed_gives_the_same_weights() {
+    let device = cpu().autodiff();
+    let c = small(ModelKind::Maip);
+    let probe = inputs(&c, 3, &cpu());
+    let out = |m: Maip| -> TensorData {
+        let m = m.valid();
+        let st = m.static_features(probe.x1.clone());
+        m.encode(&st, probe.x2.clone(), probe.x3.clone(), probe.x4.clone())
+            .into_data()
+    };
+    let (_, _, a) = overfit(ModelKind::Maip, &device, 5, 5);
+    let (_, _, b) = overfit(ModelKind::Maip, &device, 5, 5);
+    let (_, _, c) = overfit(ModelKind::Maip, &device, 6, 5);
+    let (a, b, c) = (out(a), out(b), out(c));
+    assert_eq!(a, b);
+    assert_ne!(a, c);
+}

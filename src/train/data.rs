@@ -1,0 +1,136 @@
+//! Training and validation samples: every `stride`-th window of a split, turned into batches
+//! by the same [`FeatureBuilder`] the server uses, with their labels.
+
+use crate::dataset::{WindowSpec, windows};
+use crate::features::target::{TARGET_CHANNELS, TargetScale, encode, label_rows};
+use crate::features::{Batch, FeatureBuilder, FeatureError, Normalizer};
+use crate::scene::Episode;
+
+/// One window: a vehicle of an episode at a current frame.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Sample {
+    pub episode: usize,
+    pub current: usize,
+    pub vehicle: String,
+}
+
+/// The windows of a split.
+#[derive(Debug)]
+pub struct WindowSet {
+    pub episodes: Vec<Episode>,
+    pub samples: Vec<Sample>,
+    pub spec: WindowSpec,
+}
+
+/// A batch's inputs and labels `[B, T_p · 2]` (target units).
+#[derive(Debug)]
+pub struct LabelledBatch {
+    pub inputs: Batch,
+    pub labels: Vec<f32>,
+}
+
+impl WindowSet {
+    /// Every `stride`-th window (in frame order) of each episode, at most `limit` in all.
+    /// Windows of one vehicle 0.2 s apart are nearly the same sample, so a stride loses little.
+    pub fn new(
+        episodes: Vec<Episode>,
+        spec: WindowSpec,
+        stride: usize,
+        limit: Option<usize>,
+    ) -> Self {
+        let mut samples = Vec::new();
+        for (e, ep) in episodes.iter().enumerate() {
+            for w in windows(&ep.frames, spec).into_iter().step_by(stride.max(1)) {
+                samples.push(Sample {
+                    episode: e,
+                    current: w.current,
+                    vehicle: w.vehicle,
+                });
+            }
+        }
+        if let Some(n) = limit {
+            // Spread a limited set over the whole split, not its first minutes.
+            let step = samples.len().div_ceil(n.max(1)).max(1);
+            samples = samples.into_iter().step_by(step).take(n).collect();
+        }
+        Self {
+            episodes,
+            samples,
+            spec,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.samples.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.samples.is_empty()
+    }
+
+    /// Raw label rows of the first `steps` frames of every `every`-th sample (for fitting the
+    /// target scale).
+    pub fn label_rows(&self, every: usize, steps: usize) -> Vec<[f32; TARGET_CHANNELS]> {
+        self.samples
+            .iter()
+            .step_by(every.max(1))
+            .flat_map(|s| self.raw_labels(s).into_iter().take(steps))
+            .collect()
+    }
+
+    fn raw_labels(&self, s: &Sample) -> Vec<[f32; TARGET_CHANNELS]> {
+        let frames = &self.episodes[s.episode].frames;
+        let now = frames[s.current]
+            .vehicle(&s.vehicle)
+            .expect("a window's vehicle is in its current frame");
+        let future: Vec<_> = (1..=self.spec.future)
+            .map(|k| {
+                frames[s.current + k]
+                    .vehicle(&s.vehicle)
+                    .expect("a window's vehicle is in its future frames")
+            })
+            .collect();
+        label_rows(now, &future)
+    }
+
+    /// X4's normaliser fitted on every `every`-th sample.
+    pub fn fit_normalizer(
+        &self,
+        builder: &FeatureBuilder<'_>,
+        every: usize,
+    ) -> Result<Normalizer, FeatureError> {
+        let mut rows = Vec::new();
+        for s in self.samples.iter().step_by(every.max(1)) {
+            let frames = &self.episodes[s.episode].frames[..=s.current];
+            rows.extend(builder.raw_states(frames, &s.vehicle)?);
+        }
+        Ok(Normalizer::fit(rows.iter()))
+    }
+
+    /// The batch of the samples at `indices`, labelled with their first `steps` future frames
+    /// (T_p, or 1 for the recursive variant).
+    pub fn batch(
+        &self,
+        builder: &FeatureBuilder<'_>,
+        scale: TargetScale,
+        steps: usize,
+        indices: &[usize],
+    ) -> Result<LabelledBatch, FeatureError> {
+        let mut inputs: Option<Batch> = None;
+        let mut labels = Vec::with_capacity(indices.len() * steps * TARGET_CHANNELS);
+        for &i in indices {
+            let s = &self.samples[i];
+            let frames = &self.episodes[s.episode].frames[..=s.current];
+            let one = builder.build(frames, &[&s.vehicle])?;
+            match &mut inputs {
+                Some(b) => b.extend(one),
+                None => inputs = Some(one),
+            }
+            labels.extend(encode(&self.raw_labels(s)[..steps], scale));
+        }
+        Ok(LabelledBatch {
+            inputs: inputs.ok_or(FeatureError::NoFrames)?,
+            labels,
+        })
+    }
+}

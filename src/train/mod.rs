@@ -1,0 +1,456 @@
+//! `maip train`: fits a [`ModelKind`](crate::model::ModelKind) on a data set's training split
+//! with Adam, validates each epoch, keeps the best weights as a shipped
+//! [`Artifact`](crate::model::Artifact), stops early, and resumes from its checkpoint.
+//!
+//! Runs on burn's flex CPU backend under autodiff (its convolution backward is ~3× NdArray's
+//! here). Deterministic for a seed: the weights' initialisation, the batch order and the
+//! reparameterisation noise all derive from it, per epoch, so a resumed run continues the
+//! same sequence.
+
+mod checkpoint;
+pub mod data;
+
+use std::path::{Path, PathBuf};
+use std::sync::mpsc;
+use std::time::Instant;
+
+use burn::config::Config;
+use burn::module::Module;
+use burn::optim::grad_clipping::GradientClippingConfig;
+use burn::optim::{AdamConfig, GradientsParams};
+use burn::tensor::{Device, Tensor, TensorData};
+use indicatif::{ProgressBar, ProgressStyle};
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+use rand::seq::SliceRandom;
+
+use crate::dataset::{Manifest, WindowSpec};
+use crate::features::{FeatureBuilder, FeatureError, Normalizer, TARGET_CHANNELS, TargetScale};
+use crate::model::artifact::{ArtifactMeta, EpochSummary, FORMAT_VERSION};
+use crate::model::loss::loss;
+use crate::model::sample::normal;
+use crate::model::{
+    Artifact, ArtifactError, Maip, MapInfo, ModelConfig, ModelKind, TrainingSummary,
+};
+use crate::scenario::{Scenario, Split};
+use crate::scene::DT;
+use checkpoint::{Checkpoint, State};
+use data::{LabelledBatch, WindowSet};
+
+#[derive(Debug, thiserror::Error)]
+pub enum TrainError {
+    #[error(transparent)]
+    Dataset(#[from] crate::dataset::build::BuildError),
+    #[error(transparent)]
+    Map(#[from] crate::map::MapError),
+    #[error(transparent)]
+    Features(#[from] FeatureError),
+    #[error(transparent)]
+    Artifact(#[from] ArtifactError),
+    #[error("checkpoint {path}: {detail}")]
+    Checkpoint { path: PathBuf, detail: String },
+    #[error("invalid training settings: {0}")]
+    Settings(String),
+    #[error("the {0} split has no windows")]
+    Empty(&'static str),
+    #[error("the training loss is not finite at epoch {epoch}, batch {batch}")]
+    Diverged { epoch: usize, batch: usize },
+}
+
+/// Everything that decides a training run.
+#[derive(Config, Debug, PartialEq)]
+pub struct TrainConfig {
+    pub model: ModelConfig,
+    #[config(default = 64)]
+    pub batch_size: usize,
+    #[config(default = 1e-3)]
+    pub learning_rate: f64,
+    /// Gradients are clipped to this L2 norm.
+    #[config(default = 5.0)]
+    pub grad_clip: f32,
+    #[config(default = 10)]
+    pub max_epochs: usize,
+    /// Epochs without a better validation loss before stopping.
+    #[config(default = 2)]
+    pub patience: usize,
+    /// Use every n-th training window (consecutive ones are 0.2 s apart and nearly equal).
+    #[config(default = 3)]
+    pub train_stride: usize,
+    #[config(default = 4)]
+    pub val_stride: usize,
+    /// At most this many training / validation windows (spread over the split).
+    pub train_limit: Option<usize>,
+    pub val_limit: Option<usize>,
+    #[config(default = 42)]
+    pub seed: u64,
+}
+
+impl TrainConfig {
+    /// Names of the presets `maip train --preset` takes.
+    pub const PRESETS: [&str; 2] = ["full", "smoke"];
+
+    /// `full`: the shipped model's training. `smoke`: end to end in well under 3 minutes on
+    /// two cores (a 2 m grid, a few hundred windows, two epochs), for CI.
+    pub fn preset(name: &str, kind: ModelKind) -> Result<Self, TrainError> {
+        let model = ModelConfig::of(kind);
+        match name {
+            "full" => Ok(Self::new(model)),
+            "smoke" => Ok(Self::new(model.with_resolution_m(2.0))
+                .with_batch_size(32)
+                .with_max_epochs(2)
+                .with_train_limit(Some(384))
+                .with_val_limit(Some(96))),
+            other => Err(TrainError::Settings(format!(
+                "unknown preset {other:?}; one of {}",
+                Self::PRESETS.join(", ")
+            ))),
+        }
+    }
+
+    fn check(&self) -> Result<(), TrainError> {
+        self.model.check().map_err(TrainError::Settings)?;
+        if self.batch_size == 0 || self.max_epochs == 0 {
+            return Err(TrainError::Settings(
+                "batch_size and max_epochs must be positive".into(),
+            ));
+        }
+        if !(self.learning_rate.is_finite() && self.learning_rate > 0.0) {
+            return Err(TrainError::Settings(format!(
+                "learning rate must be positive, got {}",
+                self.learning_rate
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// A training run: settings and where things are.
+#[derive(Debug, Clone)]
+pub struct TrainJob<'a> {
+    pub config: TrainConfig,
+    pub preset: String,
+    pub dataset: &'a Path,
+    pub scenario: &'a Scenario,
+    /// The artifact directory (best weights so far, rewritten when validation improves).
+    pub out: &'a Path,
+    pub checkpoint: &'a Path,
+    /// Continue from `checkpoint` if it holds a run of the same settings.
+    pub resume: bool,
+    pub progress: bool,
+    /// Recorded in the artifact.
+    pub command: String,
+}
+
+/// The training device: flex on the CPU, with autodiff.
+pub fn training_device() -> Device {
+    Device::flex().autodiff()
+}
+
+/// An epoch's RNG for the batch order and the noise, from the run's seed.
+fn epoch_rng(seed: u64, epoch: usize, stream: u64) -> StdRng {
+    StdRng::seed_from_u64(
+        seed ^ (epoch as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15) ^ stream.rotate_left(32),
+    )
+}
+
+fn labels_tensor(b: &LabelledBatch, steps: usize, device: &Device) -> Tensor<2> {
+    let n = b.inputs.len();
+    Tensor::from_data(
+        TensorData::new(b.labels.clone(), [n, steps * TARGET_CHANNELS]),
+        device,
+    )
+}
+
+fn scalar(t: Tensor<1>) -> f64 {
+    t.into_scalar::<f32>() as f64
+}
+
+/// Mean loss and its terms over a window set.
+#[derive(Debug, Clone, Copy, Default)]
+struct Eval {
+    total: f64,
+    recon: f64,
+    kl: f64,
+}
+
+struct Run<'a> {
+    config: &'a TrainConfig,
+    builder: FeatureBuilder<'a>,
+    scale: TargetScale,
+    steps: usize,
+}
+
+impl Run<'_> {
+    /// Validation loss, with fixed noise so epochs compare.
+    fn evaluate(&self, model: &Maip, set: &WindowSet, device: &Device) -> Result<Eval, TrainError> {
+        let x1 = self.builder.x1_tensor(device);
+        let st = model.static_features(x1);
+        let mut rng = epoch_rng(self.config.seed, 0, 2);
+        let (mut sum, mut n) = (Eval::default(), 0usize);
+        let idx: Vec<usize> = (0..set.len()).collect();
+        for chunk in idx.chunks(256) {
+            let b = set.batch(&self.builder, self.scale, self.steps, chunk)?;
+            let y = labels_tensor(&b, self.steps, device);
+            let t = b.inputs.into_tensors(device);
+            let x_out = model.encode(&st, t.x2, t.x3, t.x4);
+            let eps = normal(&mut rng, chunk.len(), model.latent().max(1), device);
+            let l = loss(model, x_out, y, eps, self.config.model.beta);
+            let w = chunk.len() as f64;
+            sum.total += scalar(l.total) * w;
+            sum.recon += scalar(l.recon) * w;
+            sum.kl += scalar(l.kl) * w;
+            n += chunk.len();
+        }
+        let n = n.max(1) as f64;
+        Ok(Eval {
+            total: sum.total / n,
+            recon: sum.recon / n,
+            kl: sum.kl / n,
+        })
+    }
+}
+
+/// Trains, writes the best model to `job.out`, and returns its training summary.
+pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
+    let started = Instant::now();
+    let mut config = job.config.clone();
+    config.check()?;
+    let manifest = Manifest::read(job.dataset)?;
+    let (_net, _groups, layout) = crate::map::load(job.scenario, config.model.resolution_m)?;
+    config.model.grid_cells = layout.grid.cells;
+    let spec = WindowSpec::new(config.model.history, config.model.horizon)
+        .map_err(TrainError::Settings)?;
+    let steps = config.model.net_steps();
+
+    let train_set = WindowSet::new(
+        manifest.load_split(job.dataset, Split::Train)?,
+        spec,
+        config.train_stride,
+        config.train_limit,
+    );
+    let val_set = WindowSet::new(
+        manifest.load_split(job.dataset, Split::Validation)?,
+        spec,
+        config.val_stride,
+        config.val_limit,
+    );
+    if train_set.is_empty() {
+        return Err(TrainError::Empty("training"));
+    }
+    if val_set.is_empty() {
+        return Err(TrainError::Empty("validation"));
+    }
+    // Feature statistics come from the training split only.
+    let raw = FeatureBuilder::new(&layout, config.model.history, Normalizer::identity())?;
+    let normalizer = train_set.fit_normalizer(&raw, 10)?;
+    let scale = TargetScale::fit(train_set.label_rows(10, steps).iter());
+    let run = Run {
+        config: &config,
+        builder: FeatureBuilder::new(&layout, config.model.history, normalizer.clone())?,
+        scale,
+        steps,
+    };
+    tracing::info!(
+        model = %config.model.kind,
+        train_windows = train_set.len(),
+        validation_windows = val_set.len(),
+        grid = layout.grid.cells,
+        ?scale,
+        "training"
+    );
+
+    let device = training_device();
+    device.seed(config.seed);
+    let mut model = config.model.init(&device);
+    let mut optim = AdamConfig::new()
+        .with_grad_clipping(Some(GradientClippingConfig::Norm(config.grad_clip)))
+        .init();
+    let ckpt = Checkpoint::new(job.checkpoint);
+    let mut state = State::new(&config);
+    if job.resume
+        && let Some(saved) = ckpt.read_state()?
+    {
+        // Extending a run (more epochs, more patience) is what resuming is for; anything
+        // else would silently mix two trainings.
+        let same = TrainConfig {
+            max_epochs: config.max_epochs,
+            patience: config.patience,
+            ..saved.config.clone()
+        };
+        if same != config {
+            return Err(TrainError::Checkpoint {
+                path: job.checkpoint.to_owned(),
+                detail: "it was written by a run with other settings; drop --resume or use \
+                         another --checkpoint-dir"
+                    .into(),
+            });
+        }
+        model = ckpt.load_model(model)?;
+        optim = ckpt.load_optim(optim)?;
+        tracing::info!(epoch = saved.epoch, "resuming");
+        state = State {
+            config: config.clone(),
+            ..saved
+        };
+    }
+    let wall_before = state.wall_s;
+
+    let meta = |summary: Option<TrainingSummary>, best_epoch: usize| ArtifactMeta {
+        format: FORMAT_VERSION,
+        name: config.model.kind.name().to_owned(),
+        version: format!("1.0.0+seed{}.epoch{}", config.seed, best_epoch),
+        model: config.model.clone(),
+        normalizer: normalizer.clone(),
+        target_scale: scale,
+        dt: DT,
+        maps: vec![MapInfo::of(&job.scenario.id, &layout)],
+        training: summary,
+    };
+    let n_batches = train_set.len().div_ceil(config.batch_size);
+    let x1 = run.builder.x1_tensor(&device);
+    let mut stopped = format!("max_epochs {} reached", config.max_epochs);
+    while state.epoch < config.max_epochs {
+        let epoch = state.epoch + 1;
+        let epoch_start = Instant::now();
+        let mut order: Vec<usize> = (0..train_set.len()).collect();
+        order.shuffle(&mut epoch_rng(config.seed, epoch, 0));
+        let mut noise = epoch_rng(config.seed, epoch, 1);
+        let bar = if job.progress {
+            ProgressBar::new(n_batches as u64)
+        } else {
+            ProgressBar::hidden()
+        };
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{prefix} {bar:30} {pos}/{len} batches · {msg} · {elapsed_precise} < {eta_precise}",
+            )
+            .expect("a valid template"),
+        );
+        bar.set_prefix(format!("epoch {epoch}/{}", config.max_epochs));
+        let (mut loss_sum, mut seen) = (0f64, 0usize);
+        // Batches are rasterised on a second thread while the model trains on this one.
+        // The model moves into the scope and back out, updated.
+        let current = model;
+        let result = std::thread::scope(|scope| -> Result<Maip, TrainError> {
+            let mut model = current;
+            let (tx, rx) = mpsc::sync_channel::<Result<LabelledBatch, FeatureError>>(4);
+            let (run, order, train_set) = (&run, &order, &train_set);
+            scope.spawn(move || {
+                for chunk in order.chunks(run.config.batch_size) {
+                    let b = train_set.batch(&run.builder, run.scale, run.steps, chunk);
+                    if tx.send(b).is_err() {
+                        return;
+                    }
+                }
+            });
+            for (i, b) in rx.into_iter().enumerate() {
+                let b = b?;
+                let n = b.inputs.len();
+                let y = labels_tensor(&b, steps, &device);
+                let t = b.inputs.into_tensors(&device);
+                let st = model.static_features(x1.clone());
+                let x_out = model.encode(&st, t.x2, t.x3, t.x4);
+                let eps = normal(&mut noise, n, model.latent().max(1), &device);
+                let l = loss(&model, x_out, y, eps, config.model.beta);
+                let value = scalar(l.total.clone());
+                if !value.is_finite() {
+                    return Err(TrainError::Diverged { epoch, batch: i });
+                }
+                let grads = GradientsParams::from_grads(l.total.backward(), &model);
+                model = optim.step(config.learning_rate, model, grads);
+                loss_sum += value * n as f64;
+                seen += n;
+                let secs = epoch_start.elapsed().as_secs_f64();
+                bar.set_message(format!(
+                    "loss {:.4} · {:.0} samples/s",
+                    loss_sum / seen as f64,
+                    seen as f64 / secs
+                ));
+                bar.inc(1);
+                if !job.progress && (i + 1) % (n_batches / 10).max(1) == 0 {
+                    // No terminal (CI, a log file): a line per tenth of the epoch instead.
+                    tracing::info!(epoch, batch = i + 1, of = n_batches, "{}", bar.message());
+                }
+            }
+            Ok(model)
+        });
+        model = result?;
+        bar.finish_and_clear();
+        let train_s = epoch_start.elapsed().as_secs_f64();
+        state.train_s += train_s;
+        state.train_samples += seen;
+        let valid = model.valid();
+        let eval = run.evaluate(&valid, &val_set, &valid_device(&device))?;
+        let summary = EpochSummary {
+            epoch,
+            train_loss: loss_sum / seen.max(1) as f64,
+            val_loss: eval.total,
+            val_recon: eval.recon,
+            val_kl: eval.kl,
+            wall_s: epoch_start.elapsed().as_secs_f64(),
+        };
+        tracing::info!(
+            epoch,
+            train_loss = format!("{:.4}", summary.train_loss),
+            val_loss = format!("{:.4}", eval.total),
+            val_recon = format!("{:.4}", eval.recon),
+            val_kl = format!("{:.4}", eval.kl),
+            samples_per_s = format!("{:.0}", seen as f64 / train_s),
+            "epoch done"
+        );
+        state.history.push(summary);
+        state.epoch = epoch;
+        if eval.total < state.best_val - 1e-5 {
+            state.best_val = eval.total;
+            state.best_epoch = epoch;
+            state.bad_epochs = 0;
+            Artifact::save(&meta(None, epoch), valid, job.out)?;
+        } else {
+            state.bad_epochs += 1;
+        }
+        state.wall_s = wall_before + started.elapsed().as_secs_f64();
+        ckpt.save(&model, &optim, &state)?;
+        if state.bad_epochs >= config.patience {
+            stopped = format!(
+                "early stop: no better validation loss for {} epochs",
+                config.patience
+            );
+            break;
+        }
+    }
+    let summary = TrainingSummary {
+        command: job.command.clone(),
+        preset: job.preset.clone(),
+        seed: config.seed,
+        dataset: format!(
+            "{} (scenario {}, preset {}, SUMO {})",
+            job.dataset.display(),
+            manifest.scenario,
+            manifest.preset,
+            manifest.sumo_version
+        ),
+        train_windows: train_set.len(),
+        validation_windows: val_set.len(),
+        batch_size: config.batch_size,
+        learning_rate: config.learning_rate,
+        epochs_run: state.epoch,
+        best_epoch: state.best_epoch,
+        history: state.history.clone(),
+        wall_s: wall_before + started.elapsed().as_secs_f64(),
+        samples_per_s: state.train_samples as f64 / state.train_s.max(1e-9),
+        backend: "flex (autodiff), CPU".into(),
+        stopped,
+    };
+    // The best weights are on disk; rewrite their metadata with the summary.
+    let mut best = Artifact::read_meta(job.out)?;
+    best.training = Some(summary.clone());
+    best.version = meta(None, state.best_epoch).version;
+    let weights = Artifact::load(job.out, &Device::flex())?.model;
+    Artifact::save(&best, weights, job.out)?;
+    Ok(summary)
+}
+
+/// The plain device under an autodiff one (validation runs without the tape).
+fn valid_device(device: &Device) -> Device {
+    device.clone().inner()
+}

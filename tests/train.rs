@@ -1,0 +1,189 @@
+//! `maip::train` end to end on a small SUMO data set: the smoke preset trains, saves and
+//! reloads; training is deterministic for a seed; a resumed run equals an uninterrupted one.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use burn::tensor::Device;
+use maip::dataset::{Manifest, WindowSpec, build, windows};
+use maip::features::FeatureBuilder;
+use maip::model::{Artifact, ModelKind};
+use maip::scenario::{Scenario, Split};
+use maip::train::{TrainConfig, TrainJob, train};
+use rand::SeedableRng;
+
+/// One small data set for every test of this file: 150 s per split.
+fn dataset() -> &'static (PathBuf, Scenario) {
+    static DATA: OnceLock<(PathBuf, Scenario)> = OnceLock::new();
+    DATA.get_or_init(|| {
+        let (dir, s) = common::scenario_copy(|t| {
+            t.replace("episode_s = 1000.0", "episode_s = 150.0")
+                .replace("train = [1, 2, 3, 4, 5, 6, 7, 8]", "train = [1]")
+                .replace("validation = [101, 102]", "validation = [101]")
+                .replace("test = [9001, 9002]", "test = [9001]")
+        });
+        let root = Path::new(env!("CARGO_TARGET_TMPDIR")).join("train-data");
+        let _ = std::fs::remove_dir_all(&root);
+        build(&common::sumo(), &s, "default", 1.0, &root, 2, |_, _, _| {}).unwrap();
+        // The scenario's files must outlive the tests that read its map.
+        let scenario_dir = root.join("scenario");
+        std::fs::create_dir_all(&scenario_dir).unwrap();
+        for e in std::fs::read_dir(dir.path()).unwrap() {
+            let e = e.unwrap();
+            std::fs::copy(e.path(), scenario_dir.join(e.file_name())).unwrap();
+        }
+        let s = Scenario::load(&scenario_dir).unwrap();
+        (root, s)
+    })
+}
+
+fn job<'a>(config: TrainConfig, out: &'a Path, checkpoint: &'a Path, resume: bool) -> TrainJob<'a> {
+    let (root, scenario) = dataset();
+    TrainJob {
+        config,
+        preset: "smoke".into(),
+        dataset: root,
+        scenario,
+        out,
+        checkpoint,
+        resume,
+        progress: false,
+        command: "cargo test".into(),
+    }
+}
+
+fn smoke(kind: ModelKind) -> TrainConfig {
+    TrainConfig::preset("smoke", kind).unwrap()
+}
+
+#[allow(deprecated)] // NdArray is the service's CPU backend
+fn ndarray() -> Device {
+    Device::ndarray()
+}
+
+/// Every vehicle of the first test window's scene, through `artifact` with K = 20.
+fn predict(artifact: &Artifact, device: &Device) -> maip::model::Prediction {
+    let (root, scenario) = dataset();
+    let test = Manifest::read(root)
+        .unwrap()
+        .load_split(root, Split::Test)
+        .unwrap();
+    let frames = &test[0].frames;
+    let w = &windows(frames, WindowSpec::DEFAULT)[40];
+    let (_, _, layout) = maip::map::load(scenario, artifact.meta.model.resolution_m).unwrap();
+    artifact.meta.maps[0].check(&layout).unwrap();
+    let fb = FeatureBuilder::new(&layout, 10, artifact.meta.normalizer.clone()).unwrap();
+    let ids: Vec<&str> = frames[w.current]
+        .vehicles
+        .iter()
+        .map(|v| v.id.as_str())
+        .collect();
+    let batch = fb.build(&frames[..=w.current], &ids).unwrap();
+    let st = artifact.model.static_features(fb.x1_tensor(device));
+    let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+    artifact.sampler().sample(&st, batch, 20, &mut rng, device)
+}
+
+#[test]
+fn smoke_preset_trains_saves_and_reloads_on_both_cpu_backends() {
+    for kind in [ModelKind::Maip, ModelKind::MaipRecursive] {
+        let dir = tempfile::tempdir().unwrap();
+        let (out, ckpt) = (dir.path().join("model"), dir.path().join("ckpt"));
+        let summary = train(&job(smoke(kind), &out, &ckpt, false)).unwrap();
+        assert_eq!(summary.epochs_run, 2);
+        assert!(summary.history.iter().all(|e| e.val_loss.is_finite()));
+        assert!(summary.samples_per_s > 0.0);
+
+        let a = Artifact::load(&out, &ndarray()).unwrap();
+        assert_eq!(a.meta.name, kind.name());
+        assert_eq!(a.meta.training.as_ref().unwrap(), &summary);
+        let p = predict(&a, &ndarray());
+        assert_eq!((p.samples, p.steps), (20, 5));
+        assert!(p.vehicles > 0);
+        assert!(p.speed.iter().all(|v| v.is_finite() && *v >= 0.0));
+        assert!(p.yaw.iter().all(|y| y.abs() <= std::f32::consts::PI + 1e-6));
+        // z ~ N(0, I) makes the samples differ.
+        assert_ne!(p.speed(0, 0), p.speed(0, 1));
+
+        let flex = Device::flex();
+        let q = predict(&Artifact::load(&out, &flex).unwrap(), &flex);
+        let worst = p
+            .speed
+            .iter()
+            .zip(&q.speed)
+            .chain(p.yaw.iter().zip(&q.yaw))
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0f32, f32::max);
+        assert!(worst < 1e-4, "{kind}: NdArray and flex differ by {worst}");
+    }
+}
+
+#[test]
+fn deterministic_cnn_lstm_repeats_its_one_future() {
+    let dir = tempfile::tempdir().unwrap();
+    let (out, ckpt) = (dir.path().join("model"), dir.path().join("ckpt"));
+    train(&job(
+        smoke(ModelKind::CnnLstm).with_max_epochs(1),
+        &out,
+        &ckpt,
+        false,
+    ))
+    .unwrap();
+    let a = Artifact::load(&out, &ndarray()).unwrap();
+    let p = predict(&a, &ndarray());
+    assert_eq!(p.speed(0, 0), p.speed(0, 19));
+}
+
+#[test]
+fn same_seed_same_model_and_a_resumed_run_equals_an_uninterrupted_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let kind = ModelKind::CnnCvae;
+    train(&job(smoke(kind), &d.join("a"), &d.join("ca"), false)).unwrap();
+    train(&job(smoke(kind), &d.join("b"), &d.join("cb"), false)).unwrap();
+    // Stopped after one epoch, then resumed to two.
+    train(&job(
+        smoke(kind).with_max_epochs(1),
+        &d.join("c"),
+        &d.join("cc"),
+        false,
+    ))
+    .unwrap();
+    let resumed = train(&job(smoke(kind), &d.join("c"), &d.join("cc"), true)).unwrap();
+    assert_eq!(resumed.epochs_run, 2);
+    assert_eq!(resumed.history.len(), 2);
+    // A different seed trains a different model.
+    train(&job(
+        smoke(kind).with_seed(7),
+        &d.join("e"),
+        &d.join("ce"),
+        false,
+    ))
+    .unwrap();
+
+    let device = ndarray();
+    let p = |name: &str| predict(&Artifact::load(&d.join(name), &device).unwrap(), &device);
+    let a = p("a");
+    assert_eq!(a, p("b"));
+    assert_eq!(a, p("c"));
+    assert_ne!(a, p("e"));
+}
+
+#[test]
+fn resume_refuses_a_checkpoint_of_other_settings() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let c = smoke(ModelKind::Maip).with_max_epochs(1);
+    train(&job(c.clone(), &d.join("a"), &d.join("ck"), false)).unwrap();
+    let err = train(&job(
+        c.with_learning_rate(0.01),
+        &d.join("a"),
+        &d.join("ck"),
+        true,
+    ))
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("other settings"), "{err}");
+}
