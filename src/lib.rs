@@ -6,7 +6,9 @@
 //! them into per-vehicle windows.
 #![forbid(unsafe_code)]
 
+pub mod baselines;
 pub mod dataset;
+pub mod eval;
 pub mod features;
 pub mod map;
 pub mod model;

@@ -1,6 +1,7 @@
 //! Subcommands: each parses its own settings and calls into the library.
 
 mod dataset;
+mod eval;
 mod net;
 mod render;
 mod simulate;
@@ -34,6 +35,8 @@ enum Command {
     Render(render::Args),
     /// Train a model (MAIP or a comparison variant) on a data set and write its artifact.
     Train(train::Args),
+    /// Score constant velocity, IDM and trained models on the test split (Table I + ADE/FDE).
+    Eval(eval::Args),
     /// Run the prediction service (not built yet: see README).
     Serve,
 }
@@ -64,6 +67,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::BuildNet(a) => net::run(a),
         Command::Render(a) => render::run(a),
         Command::Train(a) => train::run(a),
+        Command::Eval(a) => eval::run(a),
         Command::Serve => anyhow::bail!(
             "the prediction service is not built yet. What exists today: `maip simulate` (one SUMO \
              episode), `maip dataset build` / `maip dataset stats` (the 5 Hz data set), \

@@ -40,6 +40,9 @@ pub struct Args {
     /// Override the preset's learning rate.
     #[arg(long)]
     lr: Option<f64>,
+    /// Override the preset's cap on training windows (spread over the split).
+    #[arg(long)]
+    train_limit: Option<usize>,
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
@@ -53,6 +56,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     }
     if let Some(lr) = a.lr {
         config.learning_rate = lr;
+    }
+    if let Some(n) = a.train_limit {
+        config.train_limit = Some(n);
     }
     let out = a
         .out

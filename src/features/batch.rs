@@ -130,16 +130,27 @@ impl<'a> FeatureBuilder<'a> {
             .sources(window, id)?
             .into_iter()
             .map(|s| {
-                let f = &window[s];
-                let v = f.vehicle(id).expect("sources point at frames with it");
-                state_row(
-                    self.layout,
-                    v,
-                    self.layout.locate(v.x, v.y, v.yaw),
-                    &f.signals,
-                )
+                let v = window[s]
+                    .vehicle(id)
+                    .expect("sources point at frames with it");
+                self.state(window, s, v, self.layout.locate(v.x, v.y, v.yaw))
             })
             .collect())
+    }
+
+    /// X4's row of `v` at `window[s]`, not normalised (its yaw rate from `window[s − 1]`).
+    fn state(
+        &self,
+        window: &[Frame],
+        s: usize,
+        v: &crate::scene::Vehicle,
+        pos: Option<crate::map::layout::Position<'_>>,
+    ) -> [f32; STATE_FEATURES] {
+        let previous = s
+            .checked_sub(1)
+            .and_then(|p| window[p].vehicle(&v.id))
+            .map(|p| p.yaw);
+        state_row(self.layout, v, pos, previous, &window[s].signals)
     }
 
     /// Fits the X4 normaliser on every `every`-th window of the given (training) episodes.
@@ -207,7 +218,7 @@ impl<'a> FeatureBuilder<'a> {
                     *o = d * m;
                 }
                 draw_vehicle(self.layout, v, &mut x3[at..at + plane]);
-                let mut row = state_row(self.layout, v, pos, &f.signals);
+                let mut row = self.state(window, s, v, pos);
                 self.norm.apply(&mut row);
                 let at = (bi * t + k) * STATE_FEATURES;
                 x4[at..at + STATE_FEATURES].copy_from_slice(&row);
@@ -272,12 +283,12 @@ mod tests {
         let plane = 100 * 100;
         assert_eq!(
             (b.x2.len(), b.x3.len(), b.x4.len()),
-            (2 * 10 * plane, 2 * 10 * plane, 2 * 10 * 7)
+            (2 * 10 * plane, 2 * 10 * plane, 2 * 10 * STATE_FEATURES)
         );
         let t = b.clone().into_tensors(&crate::features::tests::cpu());
         assert_eq!(t.x2.dims(), [2, 10, 100, 100]);
         assert_eq!(t.x3.dims(), [2, 10, 100, 100]);
-        assert_eq!(t.x4.dims(), [2, 10, 7]);
+        assert_eq!(t.x4.dims(), [2, 10, STATE_FEATURES]);
         assert_eq!(
             fb.x1_tensor(&crate::features::tests::cpu()).dims(),
             [1, 1, 100, 100]
@@ -298,7 +309,8 @@ mod tests {
         let fb = FeatureBuilder::new(&l, 10, Normalizer::identity()).unwrap();
         let fs = frames(12);
         let b = fb.build(&fs, &["a", "b"]).unwrap();
-        let row = |bi: usize, k: usize| &b.x4[(bi * 10 + k) * 7..(bi * 10 + k + 1) * 7];
+        const F: usize = STATE_FEATURES;
+        let row = |bi: usize, k: usize| &b.x4[(bi * 10 + k) * F..(bi * 10 + k + 1) * F];
         // "a" is seen in all ten frames: its y falls by 1 m a frame.
         assert_eq!(row(0, 0)[1], 45.0 - 2.0);
         assert_eq!(row(0, 9)[1], 45.0 - 11.0);
@@ -308,9 +320,9 @@ mod tests {
         }
         // Fewer frames than T_h: padded the same way.
         let short = fb.build(&fs[..4], &["a"]).unwrap();
-        let first = &short.x4[..7];
-        assert!(short.x4.chunks(7).take(7).all(|r| r == first));
-        assert_ne!(&short.x4[7 * 7..8 * 7], first);
+        let first = &short.x4[..F];
+        assert!(short.x4.chunks(F).take(7).all(|r| r == first));
+        assert_ne!(&short.x4[7 * F..8 * F], first);
         assert_eq!(fb.raw_states(&fs[..4], "a").unwrap().len(), 10);
     }
 

@@ -1,8 +1,10 @@
 //! X4: the predicted vehicle's state per frame, and its normalisation.
 //!
 //! Features, in order: x, y (m, map frame), cos yaw, sin yaw (yaw enters as a unit vector so the
-//! LSTM never sees the ±π jump), speed (m/s), acceleration (m/s²), and the state of the signal
-//! that controls it — 0 red, 0.5 yellow, 1 green; 1 too when no signal holds it (past the
+//! LSTM never sees the ±π jump), speed (m/s), acceleration (m/s²), yaw rate (rad/s: the wrapped
+//! yaw change since the previous frame of the scene, 0 where the vehicle was not in it — an
+//! LSTM over unit vectors hardly sees a turn of 3° a frame, and without it the model learned no
+//! yaw change at all), and the state of the signal that controls it — 0 red, 0.5 yellow, 1 green; 1 too when no signal holds it (past the
 //! junction, or a free right turn). The controlling signal is the head at the end of its
 //! map-matched incoming lane, or the group of the movement whose path it is on.
 
@@ -12,12 +14,15 @@ use serde::{Deserialize, Serialize};
 
 use super::FeatureError;
 use crate::map::layout::{Layout, Position, Role};
-use crate::scene::{SignalColour, Vehicle};
+use crate::scene::{DT, SignalColour, Vehicle, wrap_angle};
 
 /// Columns of X4.
-pub const STATE_FEATURES: usize = 7;
-pub const STATE_NAMES: [&str; STATE_FEATURES] =
-    ["x", "y", "cos_yaw", "sin_yaw", "speed", "accel", "signal"];
+pub const STATE_FEATURES: usize = 8;
+pub const STATE_NAMES: [&str; STATE_FEATURES] = [
+    "x", "y", "cos_yaw", "sin_yaw", "speed", "accel", "yaw_rate", "signal",
+];
+/// Column of the signal state (held when a prediction is fed back into X4).
+pub const SIGNAL_COLUMN: usize = 7;
 
 pub fn signal_value(c: SignalColour) -> f32 {
     match c {
@@ -49,11 +54,18 @@ pub fn controlling_signal(
     }
 }
 
-/// One row of X4, not normalised; `pos` is `layout.locate(..)` of `v`.
+/// Yaw rate (rad/s) from the yaw one frame (Δt) earlier, if the vehicle was seen then.
+pub fn yaw_rate(yaw: f64, previous: Option<f64>) -> f64 {
+    previous.map_or(0.0, |p| wrap_angle(yaw - p) / DT)
+}
+
+/// One row of X4, not normalised; `pos` is `layout.locate(..)` of `v`, `previous_yaw` its yaw
+/// in the scene's previous frame.
 pub fn state_row(
     layout: &Layout,
     v: &Vehicle,
     pos: Option<Position<'_>>,
+    previous_yaw: Option<f64>,
     signals: &BTreeMap<String, SignalColour>,
 ) -> [f32; STATE_FEATURES] {
     let signal = controlling_signal(layout, pos, signals).map_or(1.0, signal_value);
@@ -64,6 +76,7 @@ pub fn state_row(
         v.yaw.sin() as f32,
         v.speed as f32,
         v.accel as f32,
+        yaw_rate(v.yaw, previous_yaw) as f32,
         signal,
     ]
 }
@@ -140,15 +153,23 @@ mod tests {
     use crate::map::layout::tests::shipped;
 
     #[test]
+    fn yaw_rate_wraps_and_is_zero_without_a_previous_frame() {
+        use std::f64::consts::PI;
+        assert_eq!(yaw_rate(1.0, None), 0.0);
+        assert!((yaw_rate(-PI + 0.01, Some(PI - 0.01)) - 0.02 / DT).abs() < 1e-9);
+        assert!((yaw_rate(0.0, Some(0.1)) + 0.1 / DT).abs() < 1e-9);
+    }
+
+    #[test]
     fn normalisation_round_trip() {
         let rows = [
-            [1.0, 2.0, 1.0, 0.0, 5.0, -1.0, 1.0],
-            [3.0, 6.0, 0.0, 1.0, 7.0, 1.0, 1.0],
+            [1.0, 2.0, 1.0, 0.0, 5.0, -1.0, 0.5, 1.0],
+            [3.0, 6.0, 0.0, 1.0, 7.0, 1.0, -0.5, 1.0],
         ];
         let n = Normalizer::fit(rows.iter());
         assert_eq!(n.mean[0], 2.0);
         assert_eq!(n.std[1], 2.0);
-        assert_eq!(n.std[6], 1.0, "constant feature");
+        assert_eq!(n.std[SIGNAL_COLUMN], 1.0, "constant feature");
         let mut r = rows[1];
         n.apply(&mut r);
         assert_eq!(r[0], 1.0);
@@ -178,13 +199,13 @@ mod tests {
         let mut v = vehicle("v");
         (v.x, v.y, v.yaw) = (-4.8, 30.0, -std::f64::consts::FRAC_PI_2);
         assert_eq!(
-            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), &s)[6],
+            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), None, &s)[SIGNAL_COLUMN],
             0.0,
             "N2C under the red north–south group"
         );
         (v.x, v.y, v.yaw) = (-30.0, -4.8, 0.0);
         assert_eq!(
-            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), &s)[6],
+            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), None, &s)[SIGNAL_COLUMN],
             1.0,
             "W2C under green"
         );

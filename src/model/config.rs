@@ -89,7 +89,7 @@ pub struct ModelConfig {
     #[config(default = 1.0)]
     pub resolution_m: f64,
     /// Columns of X4 (`features::STATE_FEATURES`).
-    #[config(default = 7)]
+    #[config(default = 8)]
     pub state_features: usize,
     /// Output channels of each 3×3 convolution of CNN1..3 (stride 2, padding 1, ReLU). The
     /// paper gives the kernel, not the depth: four stride-2 layers take 100 cells to 7.

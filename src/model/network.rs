@@ -148,8 +148,20 @@ pub struct Maip {
     steps: usize,
 }
 
+/// burn's CPU backends draw initial weights from one process-wide generator: seeding it and
+/// drawing from it must not interleave with another thread's.
+static SEEDED_INIT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 impl ModelConfig {
-    /// Builds the network with fresh weights (seed the device first for reproducible ones).
+    /// Builds the network with fresh weights drawn from `seed`: the same seed gives the same
+    /// weights, whatever other threads do.
+    pub fn init_seeded(&self, device: &Device, seed: u64) -> Maip {
+        let _guard = SEEDED_INIT.lock().unwrap_or_else(|e| e.into_inner());
+        device.seed(seed);
+        self.init(device)
+    }
+
+    /// Builds the network with fresh weights from the device's generator as it stands.
     pub fn init(&self, device: &Device) -> Maip {
         let steps = self.net_steps();
         let latent = if self.kind.generative() {

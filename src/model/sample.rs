@@ -6,6 +6,7 @@ use rand_distr::StandardNormal;
 
 use super::network::{Maip, StaticFeatures};
 use super::trajectory::integrate;
+use crate::features::state::{SIGNAL_COLUMN, yaw_rate};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, decode};
 use crate::features::{Batch, Normalizer, STATE_FEATURES};
 use crate::scene::DT;
@@ -59,8 +60,8 @@ impl Current {
     }
 
     /// The state one frame later at `(speed, yaw)`, for feeding a prediction back into X4:
-    /// position integrated as in [`integrate`], acceleration the speed's change over Δt, the
-    /// signal held.
+    /// position integrated as in [`integrate`], acceleration and yaw rate the changes over Δt,
+    /// the signal held.
     fn advance(&self, speed: f32, yaw: f32) -> Self {
         let (x, y) = integrate(self.x() as f64, self.y() as f64, &[speed], &[yaw])[0];
         let accel = (speed - self.speed()) / DT as f32;
@@ -72,7 +73,8 @@ impl Current {
                 yaw.sin(),
                 speed,
                 accel,
-                self.row[6],
+                yaw_rate(yaw as f64, Some(self.yaw() as f64)) as f32,
+                self.row[SIGNAL_COLUMN],
             ],
         }
     }

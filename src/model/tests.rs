@@ -3,9 +3,9 @@
 
 use burn::module::Module;
 use burn::optim::{AdamConfig, GradientsParams};
-use burn::tensor::{Device, Distribution, Tensor, TensorData};
-use rand::SeedableRng;
+use burn::tensor::{Device, Tensor, TensorData};
 use rand::rngs::StdRng;
+use rand::{RngExt, SeedableRng};
 
 use super::loss::{kl_divergence, loss};
 use super::sample::normal;
@@ -24,18 +24,27 @@ struct Inputs {
     x4: Tensor<3>,
 }
 
+/// Random inputs from a host generator (burn's is shared by every test thread).
 fn inputs(c: &ModelConfig, b: usize, device: &Device) -> Inputs {
     let n = c.grid_cells;
-    let d = Distribution::Uniform(0.0, 1.0);
+    let mut rng = StdRng::seed_from_u64(b as u64);
+    let mut uniform = |shape: [usize; 4]| {
+        let v: Vec<f32> = (0..shape.iter().product::<usize>())
+            .map(|_| rng.random::<f32>())
+            .collect();
+        Tensor::<4>::from_data(TensorData::new(v, shape), device)
+    };
     Inputs {
-        x1: Tensor::random([1, 1, n, n], d, device),
-        x2: Tensor::random([b, c.history, n, n], d, device),
-        x3: Tensor::random([b, c.history, n, n], d, device),
-        x4: Tensor::random(
-            [b, c.history, c.state_features],
-            Distribution::Normal(0.0, 1.0),
+        x1: uniform([1, 1, n, n]),
+        x2: uniform([b, c.history, n, n]),
+        x3: uniform([b, c.history, n, n]),
+        x4: normal(
+            &mut StdRng::seed_from_u64(99),
+            b * c.history,
+            c.state_features,
             device,
-        ),
+        )
+        .reshape([b, c.history, c.state_features]),
     }
 }
 
@@ -116,14 +125,13 @@ fn save_then_load_gives_identical_outputs() {
     let device = cpu();
     for kind in [ModelKind::Maip, ModelKind::CnnCvae] {
         let c = small(kind);
-        device.seed(7);
-        let m = c.init(&device);
+        let m = c.init_seeded(&device, 7);
         let i = inputs(&c, 2, &device);
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("w.bpk");
         m.clone().save_file(&path).unwrap();
-        device.seed(8); // different fresh weights, then overwritten by the file
-        let back = c.init(&device).try_load_file(&path).unwrap();
+        // Different fresh weights, then overwritten by the file.
+        let back = c.init_seeded(&device, 8).try_load_file(&path).unwrap();
         let st = m.static_features(i.x1.clone());
         let a = m.encode(&st, i.x2.clone(), i.x3.clone(), i.x4.clone());
         let st = back.static_features(i.x1);
@@ -135,12 +143,12 @@ fn save_then_load_gives_identical_outputs() {
 /// Steps of Adam on one fixed batch; returns the loss before and after.
 fn overfit(kind: ModelKind, device: &Device, seed: u64, steps: usize) -> (f32, f32, Maip) {
     let c = small(kind);
-    device.seed(seed);
-    let mut m = c.init(device);
+    let mut m = c.init_seeded(device, seed);
     let i = inputs(&c, 8, device);
-    let y = Tensor::<2>::random(
-        [8, c.net_steps() * 2],
-        Distribution::Normal(0.0, 1.0),
+    let y = normal(
+        &mut StdRng::seed_from_u64(seed + 1),
+        8,
+        c.net_steps() * 2,
         device,
     );
     let mut optim = AdamConfig::new().init();

@@ -63,7 +63,8 @@ pub struct TrainConfig {
     pub model: ModelConfig,
     #[config(default = 64)]
     pub batch_size: usize,
-    #[config(default = 1e-3)]
+    /// Adam's step size. 1e-3 left yaw unlearned after 200k samples; 3e-3 learns it in 64k.
+    #[config(default = 3e-3)]
     pub learning_rate: f64,
     /// Gradients are clipped to this L2 norm.
     #[config(default = 5.0)]
@@ -260,8 +261,7 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     );
 
     let device = training_device();
-    device.seed(config.seed);
-    let mut model = config.model.init(&device);
+    let mut model = config.model.init_seeded(&device, config.seed);
     let mut optim = AdamConfig::new()
         .with_grad_clipping(Some(GradientClippingConfig::Norm(config.grad_clip)))
         .init();

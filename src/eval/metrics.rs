@@ -1,0 +1,240 @@
+//! The paper's Table I (RMSE of yaw and speed per horizon, mean ± std over samples) and the
+//! field's displacement metrics on positions integrated from speed and yaw.
+
+use serde::{Deserialize, Serialize};
+
+use crate::scene::wrap_angle;
+
+/// Distance (m) beyond which a final displacement counts as a miss.
+pub const MISS_THRESHOLD_M: f64 = 2.0;
+
+/// One vehicle's true future: T_p frames of speed (m/s), yaw (rad) and position (m).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Truth {
+    pub speed: Vec<f64>,
+    pub yaw: Vec<f64>,
+    pub xy: Vec<(f64, f64)>,
+}
+
+/// One sampled future of the same vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sampled {
+    pub speed: Vec<f64>,
+    pub yaw: Vec<f64>,
+    pub xy: Vec<(f64, f64)>,
+}
+
+/// Mean and standard deviation over the samples (std `None` for a single one).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MeanStd {
+    pub mean: f64,
+    pub std: Option<f64>,
+}
+
+impl MeanStd {
+    /// Population standard deviation over `values` (the spread of the K samples' scores).
+    pub fn of(values: &[f64]) -> Self {
+        let n = values.len().max(1) as f64;
+        let mean = values.iter().sum::<f64>() / n;
+        let std = (values.len() > 1)
+            .then(|| (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt());
+        Self { mean, std }
+    }
+}
+
+/// The scores of one method on one set of windows.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Scores {
+    pub windows: usize,
+    pub samples: usize,
+    /// Per horizon step: RMSE of yaw (degrees, wrapped difference), each sample index scored
+    /// over all windows, then mean ± std over the sample indices.
+    pub yaw_rmse_deg: Vec<MeanStd>,
+    /// Per horizon step: RMSE of speed (m/s), likewise.
+    pub speed_rmse: Vec<MeanStd>,
+    /// Mean over windows of the best sample's average displacement (m).
+    pub min_ade: f64,
+    /// Mean over windows of the best sample's final displacement (m).
+    pub min_fde: f64,
+    /// Share of windows whose best final displacement exceeds [`MISS_THRESHOLD_M`].
+    pub miss_rate: f64,
+    /// ADE and FDE of the mean of the samples' positions.
+    pub mean_ade: f64,
+    pub mean_fde: f64,
+}
+
+/// Accumulates windows; every window must come with the same number of samples.
+#[derive(Debug, Clone)]
+pub struct Accumulator {
+    samples: usize,
+    steps: usize,
+    /// `[sample][step]` sums of squared errors.
+    sq_yaw: Vec<Vec<f64>>,
+    sq_speed: Vec<Vec<f64>>,
+    windows: usize,
+    min_ade: f64,
+    min_fde: f64,
+    misses: usize,
+    mean_ade: f64,
+    mean_fde: f64,
+}
+
+fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
+    ((a.0 - b.0).powi(2) + (a.1 - b.1).powi(2)).sqrt()
+}
+
+impl Accumulator {
+    pub fn new(samples: usize, steps: usize) -> Self {
+        Self {
+            samples,
+            steps,
+            sq_yaw: vec![vec![0.0; steps]; samples],
+            sq_speed: vec![vec![0.0; steps]; samples],
+            windows: 0,
+            min_ade: 0.0,
+            min_fde: 0.0,
+            misses: 0,
+            mean_ade: 0.0,
+            mean_fde: 0.0,
+        }
+    }
+
+    pub fn add(&mut self, truth: &Truth, samples: &[Sampled]) {
+        assert_eq!(samples.len(), self.samples, "samples per window");
+        let t = self.steps;
+        let (mut best_ade, mut best_fde) = (f64::INFINITY, f64::INFINITY);
+        for (k, s) in samples.iter().enumerate() {
+            for i in 0..t {
+                let dy = wrap_angle(s.yaw[i] - truth.yaw[i]).to_degrees();
+                self.sq_yaw[k][i] += dy * dy;
+                self.sq_speed[k][i] += (s.speed[i] - truth.speed[i]).powi(2);
+            }
+            let ade = (0..t).map(|i| dist(s.xy[i], truth.xy[i])).sum::<f64>() / t as f64;
+            best_ade = best_ade.min(ade);
+            best_fde = best_fde.min(dist(s.xy[t - 1], truth.xy[t - 1]));
+        }
+        let n = samples.len() as f64;
+        let mean: Vec<(f64, f64)> = (0..t)
+            .map(|i| {
+                let (x, y) = samples
+                    .iter()
+                    .fold((0.0, 0.0), |(x, y), s| (x + s.xy[i].0, y + s.xy[i].1));
+                (x / n, y / n)
+            })
+            .collect();
+        self.mean_ade += (0..t).map(|i| dist(mean[i], truth.xy[i])).sum::<f64>() / t as f64;
+        self.mean_fde += dist(mean[t - 1], truth.xy[t - 1]);
+        self.min_ade += best_ade;
+        self.min_fde += best_fde;
+        self.misses += usize::from(best_fde > MISS_THRESHOLD_M);
+        self.windows += 1;
+    }
+
+    /// Merges another accumulator of the same shape (parallel evaluation).
+    pub fn merge(&mut self, o: &Accumulator) {
+        for k in 0..self.samples {
+            for i in 0..self.steps {
+                self.sq_yaw[k][i] += o.sq_yaw[k][i];
+                self.sq_speed[k][i] += o.sq_speed[k][i];
+            }
+        }
+        self.windows += o.windows;
+        self.min_ade += o.min_ade;
+        self.min_fde += o.min_fde;
+        self.misses += o.misses;
+        self.mean_ade += o.mean_ade;
+        self.mean_fde += o.mean_fde;
+    }
+
+    pub fn scores(&self) -> Scores {
+        let n = self.windows.max(1) as f64;
+        let per_step = |sq: &Vec<Vec<f64>>| -> Vec<MeanStd> {
+            (0..self.steps)
+                .map(|i| {
+                    let rmse: Vec<f64> = sq.iter().map(|s| (s[i] / n).sqrt()).collect();
+                    MeanStd::of(&rmse)
+                })
+                .collect()
+        };
+        Scores {
+            windows: self.windows,
+            samples: self.samples,
+            yaw_rmse_deg: per_step(&self.sq_yaw),
+            speed_rmse: per_step(&self.sq_speed),
+            min_ade: self.min_ade / n,
+            min_fde: self.min_fde / n,
+            miss_rate: self.misses as f64 / n,
+            mean_ade: self.mean_ade / n,
+            mean_fde: self.mean_fde / n,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    fn one(speed: f64, yaw: f64, x: f64) -> Sampled {
+        Sampled {
+            speed: vec![speed],
+            yaw: vec![yaw],
+            xy: vec![(x, 0.0)],
+        }
+    }
+
+    #[test]
+    fn rmse_per_sample_then_mean_and_std() {
+        let mut acc = Accumulator::new(2, 1);
+        let truth = |s| Truth {
+            speed: vec![s],
+            yaw: vec![0.0],
+            xy: vec![(0.0, 0.0)],
+        };
+        // Sample 0 errs by 1 and 3 m/s (RMSE √5), sample 1 by 0 and 0 (RMSE 0).
+        acc.add(&truth(5.0), &[one(6.0, 0.0, 0.0), one(5.0, 0.0, 0.0)]);
+        acc.add(&truth(5.0), &[one(2.0, 0.0, 0.0), one(5.0, 0.0, 0.0)]);
+        let s = acc.scores();
+        let r = 5f64.sqrt();
+        assert!((s.speed_rmse[0].mean - r / 2.0).abs() < 1e-12);
+        assert!((s.speed_rmse[0].std.unwrap() - r / 2.0).abs() < 1e-12);
+        assert_eq!(s.yaw_rmse_deg[0].mean, 0.0);
+    }
+
+    #[test]
+    fn yaw_error_wraps_around_180_degrees() {
+        let mut acc = Accumulator::new(1, 1);
+        let truth = Truth {
+            speed: vec![0.0],
+            yaw: vec![PI - 0.01],
+            xy: vec![(0.0, 0.0)],
+        };
+        acc.add(&truth, &[one(0.0, -PI + 0.01, 0.0)]);
+        let s = acc.scores();
+        assert!((s.yaw_rmse_deg[0].mean - 0.02f64.to_degrees()).abs() < 1e-9);
+        assert_eq!(s.yaw_rmse_deg[0].std, None);
+    }
+
+    #[test]
+    fn displacement_metrics_pick_the_best_sample_and_count_misses() {
+        let mut acc = Accumulator::new(2, 2);
+        let truth = Truth {
+            speed: vec![0.0; 2],
+            yaw: vec![0.0; 2],
+            xy: vec![(1.0, 0.0), (2.0, 0.0)],
+        };
+        let s = |a: f64, b: f64| Sampled {
+            speed: vec![0.0; 2],
+            yaw: vec![0.0; 2],
+            xy: vec![(a, 0.0), (b, 0.0)],
+        };
+        // Errors: sample 0 (1, 3) → ADE 2, FDE 3; sample 1 (−1, −1) → ADE 1, FDE 1.
+        acc.add(&truth, &[s(2.0, 5.0), s(0.0, 1.0)]);
+        // Mean positions (1, 3): errors (0, 1) → ADE 0.5, FDE 1.
+        let sc = acc.scores();
+        assert_eq!((sc.min_ade, sc.min_fde, sc.miss_rate), (1.0, 1.0, 0.0));
+        assert_eq!((sc.mean_ade, sc.mean_fde), (0.5, 1.0));
+        acc.add(&truth, &[s(5.0, 9.0), s(5.0, 9.0)]);
+        assert_eq!(acc.scores().miss_rate, 0.5);
+    }
+}

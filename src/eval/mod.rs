@@ -1,0 +1,270 @@
+//! `maip eval`: every method on the held-out test split, scored as in the paper's Table I and
+//! with the field's displacement metrics, overall and per situation.
+
+pub mod metrics;
+pub mod report;
+
+use std::collections::BTreeMap;
+
+use burn::tensor::Device;
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+use serde::{Deserialize, Serialize};
+
+use crate::baselines::{Future, constant_velocity, idm};
+use crate::dataset::situations::{Classifier, Situation};
+use crate::features::{FeatureBuilder, FeatureError};
+use crate::map::Layout;
+use crate::model::Artifact;
+use crate::model::trajectory::integrate;
+use crate::scene::{Episode, Frame, Vehicle};
+use metrics::{Accumulator, Sampled, Scores, Truth};
+
+/// A predictor under evaluation.
+pub enum Method {
+    ConstantVelocity,
+    Idm(idm::IdmParams),
+    /// A trained model sampled K times per vehicle.
+    Model(Box<Artifact>),
+    /// Deterministic models whose members stand for the samples (the paper's CNN-LSTM).
+    Ensemble(Vec<Artifact>),
+}
+
+impl Method {
+    pub fn name(&self) -> String {
+        match self {
+            Self::ConstantVelocity => "constant velocity".into(),
+            Self::Idm(_) => "IDM".into(),
+            Self::Model(a) => a.meta.name.clone(),
+            Self::Ensemble(m) => format!(
+                "{} (ensemble of {})",
+                m.first().map_or("?", |a| a.meta.name.as_str()),
+                m.len()
+            ),
+        }
+    }
+
+    fn samples(&self, k: usize) -> usize {
+        match self {
+            Self::ConstantVelocity | Self::Idm(_) => 1,
+            Self::Model(a) if a.model.latent() == 0 => 1,
+            Self::Model(_) => k,
+            Self::Ensemble(m) => m.len(),
+        }
+    }
+}
+
+/// The situation groups results are broken down by.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Group {
+    All,
+    UnprotectedLeftTurn,
+    RightTurnMerge,
+    PedestrianYield,
+    FollowingOrRed,
+    FreeFlow,
+}
+
+impl Group {
+    pub const ALL: [Group; 6] = [
+        Group::All,
+        Group::UnprotectedLeftTurn,
+        Group::RightTurnMerge,
+        Group::PedestrianYield,
+        Group::FollowingOrRed,
+        Group::FreeFlow,
+    ];
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Group::All => "all windows",
+            Group::UnprotectedLeftTurn => "unprotected left turn",
+            Group::RightTurnMerge => "right-turn merge",
+            Group::PedestrianYield => "yielding to a pedestrian",
+            Group::FollowingOrRed => "queued / stopped at red",
+            Group::FreeFlow => "free flow (none of the above)",
+        }
+    }
+
+    /// Groups of a window, from the data set's situation rules at its current frame.
+    pub fn of(situations: &[Situation]) -> Vec<Group> {
+        let mut g = vec![Group::All];
+        for s in situations {
+            g.push(match s {
+                Situation::UnprotectedLeftTurn => Group::UnprotectedLeftTurn,
+                Situation::RightTurnMerge => Group::RightTurnMerge,
+                Situation::PedestrianYield => Group::PedestrianYield,
+                Situation::StopAtRed | Situation::Queue => Group::FollowingOrRed,
+            });
+        }
+        if situations.is_empty() {
+            g.push(Group::FreeFlow);
+        }
+        g.dedup();
+        g
+    }
+}
+
+/// Settings of an evaluation run.
+#[derive(Debug, Clone)]
+pub struct EvalSettings {
+    /// K: samples per vehicle for the generative models.
+    pub samples: usize,
+    /// T_p in frames.
+    pub horizon: usize,
+    /// Evaluate every n-th frame of the test episodes.
+    pub frame_stride: usize,
+    pub seed: u64,
+}
+
+/// One method's scores per group.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct MethodScores {
+    pub method: String,
+    pub groups: BTreeMap<Group, Scores>,
+}
+
+/// The windows evaluated at one frame: the vehicles present, unflagged, in every one of the
+/// next T_p frames.
+fn targets(frames: &[Frame], t: usize, horizon: usize) -> Vec<&Vehicle> {
+    frames[t]
+        .vehicles
+        .iter()
+        .filter(|v| !v.flagged)
+        .filter(|v| {
+            (1..=horizon).all(|k| {
+                frames
+                    .get(t + k)
+                    .and_then(|f| f.vehicle(&v.id))
+                    .is_some_and(|w| !w.flagged)
+            })
+        })
+        .collect()
+}
+
+fn truth(frames: &[Frame], t: usize, id: &str, horizon: usize) -> Truth {
+    let fut: Vec<&Vehicle> = (1..=horizon)
+        .map(|k| frames[t + k].vehicle(id).expect("checked by targets"))
+        .collect();
+    Truth {
+        speed: fut.iter().map(|v| v.speed).collect(),
+        yaw: fut.iter().map(|v| v.yaw).collect(),
+        xy: fut.iter().map(|v| (v.x, v.y)).collect(),
+    }
+}
+
+fn sampled(v: &Vehicle, speed: &[f32], yaw: &[f32]) -> Sampled {
+    Sampled {
+        speed: speed.iter().map(|&s| s as f64).collect(),
+        yaw: yaw.iter().map(|&y| y as f64).collect(),
+        xy: integrate(v.x, v.y, speed, yaw),
+    }
+}
+
+fn from_future(v: &Vehicle, f: &Future) -> Sampled {
+    sampled(v, &f.speed, &f.yaw)
+}
+
+/// What every prediction of a run shares.
+struct Ctx<'a> {
+    layout: &'a Layout,
+    settings: &'a EvalSettings,
+    device: &'a Device,
+}
+
+/// The samples of every target at frame t, per target.
+fn predict(
+    method: &Method,
+    ctx: &Ctx<'_>,
+    frames: &[Frame],
+    t: usize,
+    ids: &[&Vehicle],
+    rng: &mut StdRng,
+) -> Result<Vec<Vec<Sampled>>, FeatureError> {
+    let (layout, s, device) = (ctx.layout, ctx.settings, ctx.device);
+    let names: Vec<&str> = ids.iter().map(|v| v.id.as_str()).collect();
+    let model =
+        |a: &Artifact, k: usize, rng: &mut StdRng| -> Result<Vec<Vec<Sampled>>, FeatureError> {
+            let fb = FeatureBuilder::new(layout, a.meta.model.history, a.meta.normalizer.clone())?;
+            let batch = fb.build(&frames[..=t], &names)?;
+            let st = a.model.static_features(fb.x1_tensor(device));
+            let p = a.sampler().sample(&st, batch, k, rng, device);
+            Ok(ids
+                .iter()
+                .enumerate()
+                .map(|(b, v)| {
+                    (0..p.samples)
+                        .map(|j| sampled(v, &p.speed(b, j)[..s.horizon], &p.yaw(b, j)[..s.horizon]))
+                        .collect()
+                })
+                .collect())
+        };
+    Ok(match method {
+        Method::ConstantVelocity => ids
+            .iter()
+            .map(|v| vec![from_future(v, &constant_velocity(v, s.horizon))])
+            .collect(),
+        Method::Idm(p) => ids
+            .iter()
+            .map(|v| {
+                vec![from_future(
+                    v,
+                    &idm::predict(p, layout, &frames[t], v, s.horizon),
+                )]
+            })
+            .collect(),
+        Method::Model(a) => model(a, method.samples(s.samples), rng)?,
+        Method::Ensemble(members) => {
+            let mut out: Vec<Vec<Sampled>> = vec![Vec::new(); ids.len()];
+            for a in members {
+                for (o, mut m) in out.iter_mut().zip(model(a, 1, rng)?) {
+                    o.append(&mut m);
+                }
+            }
+            out
+        }
+    })
+}
+
+/// Scores `method` on the test episodes.
+pub fn evaluate(
+    method: &Method,
+    layout: &Layout,
+    classifier: &Classifier,
+    episodes: &[Episode],
+    s: &EvalSettings,
+    device: &Device,
+) -> Result<MethodScores, FeatureError> {
+    let k = method.samples(s.samples);
+    let mut acc: BTreeMap<Group, Accumulator> = Group::ALL
+        .iter()
+        .map(|g| (*g, Accumulator::new(k, s.horizon)))
+        .collect();
+    let mut rng = StdRng::seed_from_u64(s.seed);
+    let ctx = Ctx {
+        layout,
+        settings: s,
+        device,
+    };
+    for ep in episodes {
+        let frames = &ep.frames;
+        for t in (0..frames.len()).step_by(s.frame_stride.max(1)) {
+            let ids = targets(frames, t, s.horizon);
+            if ids.is_empty() {
+                continue;
+            }
+            let preds = predict(method, &ctx, frames, t, &ids, &mut rng)?;
+            for (v, samples) in ids.iter().zip(&preds) {
+                let tr = truth(frames, t, &v.id, s.horizon);
+                for g in Group::of(&classifier.classify(&frames[t], v)) {
+                    acc.get_mut(&g).expect("every group").add(&tr, samples);
+                }
+            }
+        }
+    }
+    Ok(MethodScores {
+        method: method.name(),
+        groups: acc.into_iter().map(|(g, a)| (g, a.scores())).collect(),
+    })
+}
