@@ -71,7 +71,9 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Serve => anyhow::bail!(
             "the prediction service is not built yet. What exists today: `maip simulate` (one SUMO \
              episode), `maip dataset build` / `maip dataset stats` (the 5 Hz data set), \
-             `maip render` (pictures of the model's inputs) and `maip build-net`; see README.md"
+             `maip render` (pictures of the model's inputs), `maip train` (the shipped model in \
+             models/maip), `maip eval` (scores on the test split) and `maip build-net`; see \
+             README.md"
         ),
     }
 }

@@ -148,7 +148,6 @@ impl Sampler<'_> {
         let maps = self.model.map_features(st, inputs.x2, inputs.x3);
         // Samples actually computed: the deterministic variant's are all equal.
         let kc = if self.model.latent() == 0 { 1 } else { k };
-        let maps = repeat_rows(maps, kc);
         let latent = self.model.latent();
         let z = |rng: &mut _| (latent > 0).then(|| normal(rng, b * kc, latent, device));
         // Per computed row (vehicle b, sample j), the state each frame is decoded from.
@@ -173,14 +172,10 @@ impl Sampler<'_> {
             }
         };
         if self.model.steps() >= self.horizon {
-            // One pass gives all T_p frames, each decoded from the current state.
-            let x4 =
-                Tensor::<3>::from_data(TensorData::new(host_x4, [b, t, STATE_FEATURES]), device);
-            let x4 = x4
-                .unsqueeze_dim::<4>(1)
-                .expand([b, kc, t, STATE_FEATURES])
-                .reshape([b * kc, t, STATE_FEATURES]);
-            let out = to_vec(self.model.decode(self.model.fuse(maps, x4), z(rng)));
+            // One pass gives all T_p frames, each decoded from the current state. X_out does
+            // not depend on z: the encoder runs per vehicle, only the decoder per sample.
+            let x_out = repeat_rows(self.model.fuse(maps, inputs.x4), kc);
+            let out = to_vec(self.model.decode(x_out, z(rng)));
             let per = self.model.steps() * TARGET_CHANNELS;
             for step in 0..self.horizon {
                 let frame: Vec<f32> = out
@@ -192,7 +187,9 @@ impl Sampler<'_> {
             }
         } else {
             // Recursive: predict one frame, append it to X4 (oldest row dropped), repeat. X̂2
-            // and X3 stay those observed, so their branches run once.
+            // and X3 stay those observed, so their branches run once; X4 differs per sample
+            // from the second frame on.
+            let maps = repeat_rows(maps, kc);
             let mut rows: Vec<f32> = (0..b)
                 .flat_map(|i| {
                     let v = &host_x4[i * t * STATE_FEATURES..(i + 1) * t * STATE_FEATURES];

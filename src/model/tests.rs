@@ -195,3 +195,13 @@ fn same_seed_gives_the_same_weights() {
     assert_eq!(a, b);
     assert_ne!(a, c);
 }
+
+#[test]
+fn the_default_network_is_small() {
+    // CNN1 12,168 + CNN2/3 12,816 each (their first layer sees T_h = 10 channels) + LSTM
+    // 1,664 + FC4 136 + FC5 144 + encoder 772 + decoder 746.
+    let m = ModelConfig::new().init(&cpu());
+    assert_eq!(m.num_params(), 41_262);
+    let d = ModelConfig::of(ModelKind::CnnLstm).init(&cpu());
+    assert_eq!(d.num_params(), 41_262 - 772 - 2 * 16);
+}
