@@ -187,3 +187,68 @@ fn resume_refuses_a_checkpoint_of_other_settings() {
     .to_string();
     assert!(err.contains("other settings"), "{err}");
 }
+
+#[test]
+fn evaluation_of_a_tiny_model_end_to_end() {
+    use maip::baselines::idm::IdmParams;
+    use maip::dataset::situations::Classifier;
+    use maip::eval::{EvalSettings, Group, Method, evaluate, report};
+
+    let dir = tempfile::tempdir().unwrap();
+    let (out, ckpt) = (dir.path().join("model"), dir.path().join("ckpt"));
+    train(&job(
+        smoke(ModelKind::Maip).with_max_epochs(1),
+        &out,
+        &ckpt,
+        false,
+    ))
+    .unwrap();
+    let device = ndarray();
+    let (root, scenario) = dataset();
+    let manifest = Manifest::read(root).unwrap();
+    let test = manifest.load_split(root, Split::Test).unwrap();
+    let (net, groups, layout) = maip::map::load(scenario, 2.0).unwrap();
+    let classifier = Classifier::new(&net, &scenario.junction, groups);
+    let s = EvalSettings {
+        samples: 5,
+        horizon: 5,
+        frame_stride: 10,
+        seed: 1,
+    };
+    let methods = [
+        Method::ConstantVelocity,
+        Method::Idm(IdmParams::default()),
+        Method::Model(Box::new(Artifact::load(&out, &device).unwrap())),
+    ];
+    let results: Vec<_> = methods
+        .iter()
+        .map(|m| evaluate(m, &layout, &classifier, &test, &s, &device).unwrap())
+        .collect();
+    let all: Vec<_> = results.iter().map(|r| &r.groups[&Group::All]).collect();
+    assert!(all[0].windows > 50);
+    assert!(all.iter().all(|s| s.windows == all[0].windows));
+    assert_eq!((all[0].samples, all[2].samples), (1, 5));
+    for sc in &all {
+        assert!(sc.min_ade.is_finite() && sc.min_fde >= 0.0);
+        assert!(sc.speed_rmse.iter().all(|m| m.mean.is_finite()));
+        // Errors grow with the horizon for every method on real traffic.
+        assert!(sc.speed_rmse[4].mean > sc.speed_rmse[0].mean);
+    }
+    // One deterministic sample: its best is its only one, and it has no spread.
+    assert_eq!(all[0].min_fde, all[0].mean_fde);
+    assert_eq!(all[0].yaw_rmse_deg[0].std, None);
+    assert!(all[2].yaw_rmse_deg[0].std.is_some());
+    // Windows fall into the situation groups; free flow plus the situations cover them all.
+    let groups_total: usize = results[0]
+        .groups
+        .iter()
+        .filter(|(g, _)| **g != Group::All)
+        .map(|(_, s)| s.windows)
+        .sum();
+    assert!(groups_total >= all[0].windows);
+    let md = report::table_one(&results, Group::All);
+    assert!(
+        md.contains("| constant velocity | θ (°) |") && md.contains(" ± "),
+        "{md}"
+    );
+}

@@ -97,6 +97,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     println!("{}", report::displacement(&results, Group::All));
     println!("## By situation\n");
     println!("{}", report::by_group(&results));
+    println!("## Multimodality at straight-or-turn lanes\n");
+    println!("{}", report::multimodality(&results));
     if let Some(p) = a.json {
         std::fs::write(&p, serde_json::to_string_pretty(&results)?)?;
     }

@@ -25,6 +25,13 @@ pub struct Args {
     /// History T_h in frames.
     #[arg(long, default_value_t = maip::dataset::WindowSpec::DEFAULT.history)]
     history: usize,
+    /// A trained model: also draw its K sampled futures of every vehicle (red; the recorded
+    /// future white) at the frame and 1 s and 2 s later, as `predictions-<frame>.png` (Fig. 6).
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// K: samples per vehicle for `--model`.
+    #[arg(long, default_value_t = 20)]
+    k: usize,
     /// Output directory for the PNG files.
     #[arg(long, default_value = "out/render")]
     out: PathBuf,
@@ -86,6 +93,64 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         vehicle = %vehicle.id,
         "wrote x1.png, x2.png, x2_masked.png, x3.png, scene.png"
     );
+    if let Some(dir) = &a.model {
+        predictions(&a, dir, &scenario, &episode.frames)?;
+    }
+    Ok(())
+}
+
+/// Fig. 6: every vehicle's K sampled futures at three successive times.
+fn predictions(
+    a: &Args,
+    dir: &std::path::Path,
+    scenario: &Scenario,
+    frames: &[maip::scene::Frame],
+) -> anyhow::Result<()> {
+    #[allow(deprecated)] // NdArray is the service's CPU backend
+    let device = burn::tensor::Device::ndarray();
+    let art = maip::model::Artifact::load(dir, &device)?;
+    let (_, _, layout) = maip::map::load(scenario, art.meta.model.resolution_m)?;
+    let fb = FeatureBuilder::new(&layout, art.meta.model.history, art.meta.normalizer.clone())?;
+    let st = art.model.static_features(fb.x1_tensor(&device));
+    let mut rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(1);
+    let horizon = art.meta.model.horizon;
+    for t in [a.frame, a.frame + 5, a.frame + 10] {
+        let Some(frame) = frames.get(t) else { break };
+        let ids: Vec<&str> = frame
+            .vehicles
+            .iter()
+            .filter(|v| !v.flagged)
+            .map(|v| v.id.as_str())
+            .collect();
+        let mut canvas = scene::scene_view(&layout, frame, None)?;
+        if !ids.is_empty() {
+            let p =
+                art.sampler()
+                    .sample(&st, fb.build(&frames[..=t], &ids)?, a.k, &mut rng, &device);
+            for (b, id) in ids.iter().enumerate() {
+                let v = frame.vehicle(id).expect("listed from this frame");
+                for j in 0..p.samples {
+                    let mut line = vec![[v.x, v.y]];
+                    line.extend(
+                        maip::model::trajectory::integrate(v.x, v.y, p.speed(b, j), p.yaw(b, j))
+                            .into_iter()
+                            .map(|(x, y)| [x, y]),
+                    );
+                    canvas.line(&line, 0.25, maip::render::Rgb(230, 40, 40), 160);
+                }
+                let mut truth = vec![[v.x, v.y]];
+                truth.extend(
+                    (1..=horizon)
+                        .filter_map(|k| frames.get(t + k)?.vehicle(id))
+                        .map(|w| [w.x, w.y]),
+                );
+                canvas.line(&truth, 0.25, maip::render::Rgb(255, 255, 255), 220);
+            }
+        }
+        let name = format!("predictions-{t}.png");
+        canvas.save(&a.out.join(&name))?;
+        tracing::info!(file = %name, vehicles = ids.len(), "wrote");
+    }
     Ok(())
 }
 

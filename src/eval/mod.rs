@@ -2,6 +2,7 @@
 //! with the field's displacement metrics, overall and per situation.
 
 pub mod metrics;
+pub mod multimodal;
 pub mod report;
 
 use std::collections::BTreeMap;
@@ -123,6 +124,8 @@ pub struct EvalSettings {
 pub struct MethodScores {
     pub method: String,
     pub groups: BTreeMap<Group, Scores>,
+    /// Straight-or-turn lanes: do the samples cover both movements?
+    pub multimodality: multimodal::Coverage,
 }
 
 /// The windows evaluated at one frame: the vehicles present, unflagged, in every one of the
@@ -241,6 +244,7 @@ pub fn evaluate(
         .iter()
         .map(|g| (*g, Accumulator::new(k, s.horizon)))
         .collect();
+    let mut coverage = multimodal::Coverage::default();
     let mut rng = StdRng::seed_from_u64(s.seed);
     let ctx = Ctx {
         layout,
@@ -260,11 +264,16 @@ pub fn evaluate(
                 for g in Group::of(&classifier.classify(&frames[t], v)) {
                     acc.get_mut(&g).expect("every group").add(&tr, samples);
                 }
+                let later = frames[t + s.horizon].vehicle(&v.id).expect("a target");
+                if let Some(turn) = multimodal::case(layout, v, later) {
+                    coverage.add(v.movement, turn, v.yaw, samples);
+                }
             }
         }
     }
     Ok(MethodScores {
         method: method.name(),
         groups: acc.into_iter().map(|(g, a)| (g, a.scores())).collect(),
+        multimodality: coverage,
     })
 }

@@ -95,3 +95,26 @@ pub fn by_group(results: &[MethodScores]) -> String {
     }
     out
 }
+
+/// Multimodality at straight-or-turn lanes.
+pub fn multimodality(results: &[MethodScores]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "| method | cases | samples include the movement taken | samples include both movements |"
+    );
+    let _ = writeln!(out, "|---|---:|---:|---:|");
+    for r in results {
+        let c = &r.multimodality;
+        let share = |n: usize| n as f64 / c.cases.max(1) as f64;
+        let _ = writeln!(
+            out,
+            "| {} | {} | {:.3} | {:.3} |",
+            r.method,
+            c.cases,
+            share(c.taken),
+            share(c.both)
+        );
+    }
+    out
+}

@@ -101,8 +101,16 @@ impl Canvas {
         pb
     }
 
-    /// A polyline `width` metres wide.
+    /// A polyline `width` metres wide; one shorter than a pixel (a stopped vehicle's future)
+    /// draws nothing.
     pub fn line(&mut self, points: &[[f64; 2]], width_m: f64, c: Rgb, alpha: u8) {
+        let length: f64 = points
+            .windows(2)
+            .map(|w| ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt())
+            .sum();
+        if length * self.px < 1.0 {
+            return;
+        }
         let pb = self.trace(points);
         if let Some(path) = pb.finish() {
             let stroke = Stroke {
