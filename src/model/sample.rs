@@ -143,7 +143,13 @@ impl Sampler<'_> {
                 Current { row }
             })
             .collect();
-        let host_x4 = batch.x4.clone();
+        let recursive = self.model.steps() < self.horizon;
+        // The recursive rollout rewrites X4 on the host; the one-pass decode needs no copy.
+        let host_x4 = if recursive {
+            batch.x4.clone()
+        } else {
+            Vec::new()
+        };
         let inputs = batch.into_tensors(device);
         let maps = self.model.map_features(st, inputs.x2, inputs.x3);
         // Samples actually computed: the deterministic variant's are all equal.
@@ -171,7 +177,7 @@ impl Sampler<'_> {
                 }
             }
         };
-        if self.model.steps() >= self.horizon {
+        if !recursive {
             // One pass gives all T_p frames, each decoded from the current state. X_out does
             // not depend on z: the encoder runs per vehicle, only the decoder per sample.
             let x_out = repeat_rows(self.model.fuse(maps, inputs.x4), kc);
