@@ -252,3 +252,91 @@ fn evaluation_of_a_tiny_model_end_to_end() {
         "{md}"
     );
 }
+
+/// `maip eval --out` is the one command behind docs/results.md: the document must hold every
+/// section, one model row per artifact, and a verdict on each of the bar's claims.
+#[test]
+fn eval_writes_the_results_document() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut args: Vec<String> = Vec::new();
+    for (name, kind, seed) in [
+        ("maip", ModelKind::Maip, 1),
+        ("lstm-1", ModelKind::CnnLstm, 1),
+        ("lstm-2", ModelKind::CnnLstm, 2),
+    ] {
+        let out = dir.path().join(name);
+        let config = smoke(kind).with_max_epochs(1).with_seed(seed);
+        train(&job(
+            config,
+            &out,
+            &dir.path().join(format!("{name}.ckpt")),
+            false,
+        ))
+        .unwrap();
+        let flag = if kind == ModelKind::CnnLstm {
+            "--ensemble-member"
+        } else {
+            "--model"
+        };
+        args.extend([flag.to_owned(), out.display().to_string()]);
+    }
+    let (root, scenario) = dataset();
+    let (doc, json) = (
+        dir.path().join("results.md"),
+        dir.path().join("results.json"),
+    );
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+        .arg("eval")
+        .args(["--data", &root.display().to_string()])
+        .args(["--scenario", &scenario.dir.display().to_string()])
+        .args(&args)
+        .args(["--k", "4", "--frame-stride", "15", "--figure", "img/a.png"])
+        .args([
+            "--out",
+            &doc.display().to_string(),
+            "--json",
+            &json.display().to_string(),
+        ])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let md = std::fs::read_to_string(&doc).unwrap();
+    for section in [
+        "# Results",
+        "## The models",
+        "## Table I",
+        "## Displacement",
+        "## By situation",
+        "## Multimodality",
+        "## The bar",
+        "![img/a.png](img/a.png)",
+    ] {
+        assert!(md.contains(section), "{section} missing from\n{md}");
+    }
+    assert!(md.contains("| MAIP (smoke) | θ (°) |"), "{md}");
+    assert!(
+        md.contains("| CNN-LSTM (smoke), ensemble of 2 | θ (°) |"),
+        "{md}"
+    );
+    // Two ensemble members and one MAIP: three rows in the models table.
+    assert_eq!(md.matches("| smoke | 1 (1) |").count(), 3, "{md}");
+    let verdicts = md
+        .lines()
+        .filter(|l| l.ends_with(')') && (l.contains(" — holds (") || l.contains(" — **fails** (")))
+        .count();
+    // MAIP: yaw, speed, minFDE; both learned methods against constant velocity.
+    assert_eq!(verdicts, 5, "{md}");
+    let scores: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let kinds: Vec<serde_json::Value> = scores
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["kind"].clone())
+        .collect();
+    use serde_json::json;
+    assert_eq!(
+        kinds,
+        [json!(null), json!(null), json!("maip"), json!("cnn-lstm")]
+    );
+}

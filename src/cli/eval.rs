@@ -34,6 +34,13 @@ pub struct Args {
     /// Also write the scores as JSON here.
     #[arg(long)]
     json: Option<PathBuf>,
+    /// Write the whole report (how it was made, every table, the bar's verdict) as a Markdown
+    /// document here, e.g. docs/results.md, instead of printing the tables.
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Pictures the document links to (paths relative to it), e.g. `maip render --model` output.
+    #[arg(long = "figure")]
+    figures: Vec<PathBuf>,
 }
 
 #[allow(deprecated)] // NdArray is the service's CPU backend
@@ -55,14 +62,18 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let load = |p: &PathBuf| {
         Artifact::load(p, &device()).with_context(|| format!("loading {}", p.display()))
     };
+    // Each method with the artifact directories it came from.
     let mut methods = vec![Method::ConstantVelocity, Method::Idm(idm)];
+    let mut sources: Vec<Vec<PathBuf>> = vec![Vec::new(), Vec::new()];
     for p in &a.models {
         methods.push(Method::Model(Box::new(load(p)?)));
+        sources.push(vec![p.clone()]);
     }
     if !a.ensemble.is_empty() {
         methods.push(Method::Ensemble(
             a.ensemble.iter().map(load).collect::<Result<_, _>>()?,
         ));
+        sources.push(a.ensemble.clone());
     }
     let mut layouts = std::collections::BTreeMap::new();
     let (net, groups, _) = maip::map::load(&scenario, maip::map::DEFAULT_RESOLUTION)?;
@@ -73,34 +84,181 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         frame_stride: a.frame_stride,
         seed: a.seed,
     };
-    let mut results: Vec<MethodScores> = Vec::new();
     for m in &methods {
-        let res = match m {
-            Method::Model(art) => art.meta.model.resolution_m,
-            Method::Ensemble(v) => v[0].meta.model.resolution_m,
-            _ => maip::map::DEFAULT_RESOLUTION,
-        };
+        let res = resolution(m);
         let key = format!("{res}");
         if !layouts.contains_key(&key) {
-            layouts.insert(key.clone(), maip::map::load(&scenario, res)?.2);
+            layouts.insert(key, maip::map::load(&scenario, res)?.2);
         }
-        let layout = &layouts[&key];
-        let started = std::time::Instant::now();
-        let r = evaluate(m, layout, &classifier, &test, &settings, &device())
-            .with_context(|| format!("evaluating {}", m.name()))?;
-        tracing::info!(method = %r.method, secs = started.elapsed().as_secs_f64(), "evaluated");
-        results.push(r);
     }
-    println!("## Table I: RMSE on the test split\n");
-    println!("{}", report::table_one(&results, Group::All));
-    println!("## Displacement on integrated x/y\n");
-    println!("{}", report::displacement(&results, Group::All));
-    println!("## By situation\n");
-    println!("{}", report::by_group(&results));
-    println!("## Multimodality at straight-or-turn lanes\n");
-    println!("{}", report::multimodality(&results));
+    // Methods are independent: `cores` workers take them in order, the costliest (the
+    // ensemble, then the models) first, and each result goes back to its method's slot.
+    let started = std::time::Instant::now();
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut order: Vec<usize> = (0..methods.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(cost(&methods[i])));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<anyhow::Result<MethodScores>>>> = methods
+        .iter()
+        .map(|_| std::sync::Mutex::new(None))
+        .collect();
+    std::thread::scope(|scope| {
+        for _ in 0..cores.min(methods.len()) {
+            scope.spawn(|| {
+                loop {
+                    let n = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    let Some(&i) = order.get(n) else { break };
+                    let m = &methods[i];
+                    let layout = &layouts[&format!("{}", resolution(m))];
+                    let t = std::time::Instant::now();
+                    let r = evaluate(m, layout, &classifier, &test, &settings, &device())
+                        .with_context(|| format!("evaluating {}", m.name()));
+                    if let Ok(r) = &r {
+                        tracing::info!(method = %r.method, secs = t.elapsed().as_secs_f64(), "evaluated");
+                    }
+                    *slots[i].lock().expect("no panic while held") = Some(r);
+                }
+            });
+        }
+    });
+    let results = slots
+        .into_iter()
+        .map(|s| {
+            s.into_inner()
+                .expect("no panic while held")
+                .unwrap_or_else(|| Err(anyhow::anyhow!("an evaluation thread panicked")))
+        })
+        .collect::<anyhow::Result<Vec<MethodScores>>>()?;
+    let windows = results
+        .first()
+        .and_then(|r| r.groups.get(&Group::All))
+        .map_or(0, |s| s.windows);
+    let tables = format!(
+        "## Table I: RMSE on the test split\n\n{}\n## Displacement on integrated x/y (K = {})\n\n{}\n\
+         ## By situation (at 1.0 s)\n\n{}\n## Multimodality at straight-or-turn lanes\n\n{}\n\
+         ## The bar (issue 5)\n\n{}",
+        report::table_one(&results, Group::All),
+        a.k,
+        report::displacement(&results, Group::All),
+        report::by_group(&results),
+        report::multimodality(&results),
+        report::bar_markdown(&report::bar(&results)),
+    );
+    match &a.out {
+        None => println!("{tables}"),
+        Some(path) => {
+            let doc = document(
+                &a,
+                &methods,
+                &sources,
+                &test,
+                windows,
+                &tables,
+                started.elapsed(),
+            );
+            std::fs::write(path, doc).with_context(|| format!("writing {}", path.display()))?;
+            tracing::info!(out = %path.display(), "report written");
+        }
+    }
     if let Some(p) = a.json {
         std::fs::write(&p, serde_json::to_string_pretty(&results)?)?;
     }
     Ok(())
+}
+
+/// Relative cost of evaluating a method: network passes per frame.
+fn cost(m: &Method) -> usize {
+    match m {
+        Method::ConstantVelocity | Method::Idm(_) => 0,
+        Method::Model(_) => 1,
+        Method::Ensemble(v) => v.len(),
+    }
+}
+
+fn resolution(m: &Method) -> f64 {
+    match m {
+        Method::Model(art) => art.meta.model.resolution_m,
+        Method::Ensemble(v) => v[0].meta.model.resolution_m,
+        _ => maip::map::DEFAULT_RESOLUTION,
+    }
+}
+
+/// docs/results.md: how the numbers were made, then the tables.
+fn document(
+    a: &Args,
+    methods: &[Method],
+    sources: &[Vec<PathBuf>],
+    test: &[maip::scene::Episode],
+    windows: usize,
+    tables: &str,
+    took: std::time::Duration,
+) -> String {
+    use std::fmt::Write;
+    let mut d = String::new();
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let _ = writeln!(
+        d,
+        "# Results: Table I on our SUMO data, and the standard metrics\n\n\
+         Generated by `scripts/results.sh` (do not edit by hand); the evaluation itself is\n\n\
+         ```\n{command}\n```\n\n\
+         Test split of `{}`: {} episodes, {windows} windows (a vehicle at a frame with T_p = 5\n\
+         recorded future frames), every {} frame(s); K = {} samples per vehicle, seed {}.\n\
+         RMSE is per sample index over all windows, then mean ± std over the K sample indices\n\
+         (over the ensemble members for CNN-LSTM; none for the deterministic methods). Yaw\n\
+         errors are wrapped into (−180°, 180°]. Positions are integrated from (speed, yaw) at\n\
+         Δt = 0.2 s. IDM uses SUMO's car-following defaults with the desired speed fitted on\n\
+         the training split (its 95th speed percentile), the leader on the same lane or\n\
+         junction path, yaw from that lane's centre line. Evaluation took {:.0} s.\n",
+        a.data.display(),
+        test.len(),
+        a.frame_stride,
+        a.k,
+        a.seed,
+        took.as_secs_f64(),
+    );
+    let _ = writeln!(d, "## The models\n");
+    let _ = writeln!(
+        d,
+        "| method | artifact | preset | epochs (best) | training windows | wall (min) | val loss |"
+    );
+    let _ = writeln!(d, "|---|---|---|---:|---:|---:|---:|");
+    for (m, dirs) in methods.iter().zip(sources) {
+        let arts: Vec<&Artifact> = match m {
+            Method::Model(a) => vec![a.as_ref()],
+            Method::Ensemble(v) => v.iter().collect(),
+            _ => continue,
+        };
+        for (art, dir) in arts.iter().zip(dirs) {
+            let Some(t) = &art.meta.training else {
+                continue;
+            };
+            let best = t.history.iter().find(|e| e.epoch == t.best_epoch);
+            let _ = writeln!(
+                d,
+                "| {} | {} | {} | {} ({}) | {} | {:.1} | {} |",
+                m.name(),
+                format!("`{}`", dir.display()),
+                t.preset,
+                t.epochs_run,
+                t.best_epoch,
+                t.train_windows,
+                t.wall_s / 60.0,
+                best.map_or("-".into(), |e| format!("{:.4}", e.val_loss)),
+            );
+        }
+    }
+    let _ = writeln!(d, "\n{tables}");
+    if !a.figures.is_empty() {
+        let _ = writeln!(
+            d,
+            "## Fig. 6: sampled futures\n\n\
+             K = {} sampled trajectories per vehicle (red), the recorded future (white), at three\n\
+             successive times of one test episode.\n",
+            a.k
+        );
+        for f in &a.figures {
+            let _ = writeln!(d, "![{}]({})\n", f.display(), f.display());
+        }
+    }
+    d
 }

@@ -11,7 +11,8 @@ pub struct Args {
     /// Which network: maip, cnn-lstm, cnn-cvae or maip-recursive.
     #[arg(long, default_value = "maip")]
     model: ModelKind,
-    /// Training settings: `full` (the shipped models) or `smoke` (minutes, for CI).
+    /// Training settings: `full` (the shipped model), `table` (every Table I model, 3 epochs)
+    /// or `smoke` (minutes, for CI).
     #[arg(long, default_value = "full")]
     preset: String,
     /// Data set directory (from `maip dataset build`).

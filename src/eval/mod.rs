@@ -16,8 +16,8 @@ use crate::baselines::{Future, constant_velocity, idm};
 use crate::dataset::situations::{Classifier, Situation};
 use crate::features::{FeatureBuilder, FeatureError};
 use crate::map::Layout;
-use crate::model::Artifact;
 use crate::model::trajectory::integrate;
+use crate::model::{Artifact, ModelKind};
 use crate::scene::{Episode, Frame, Vehicle};
 use metrics::{Accumulator, Sampled, Scores, Truth};
 
@@ -32,16 +32,33 @@ pub enum Method {
 }
 
 impl Method {
+    /// The row label: the paper's name, and for a trained model the preset it was trained
+    /// with (so a table can hold the same network at two budgets).
     pub fn name(&self) -> String {
+        fn trained(a: &Artifact) -> String {
+            match &a.meta.training {
+                Some(t) => format!("{} ({})", a.meta.model.kind.label(), t.preset),
+                None => a.meta.model.kind.label().to_owned(),
+            }
+        }
         match self {
             Self::ConstantVelocity => "constant velocity".into(),
             Self::Idm(_) => "IDM".into(),
-            Self::Model(a) => a.meta.name.clone(),
+            Self::Model(a) => trained(a),
             Self::Ensemble(m) => format!(
-                "{} (ensemble of {})",
-                m.first().map_or("?", |a| a.meta.name.as_str()),
+                "{}, ensemble of {}",
+                m.first().map_or_else(|| "?".into(), trained),
                 m.len()
             ),
+        }
+    }
+
+    /// The network, for the learned methods.
+    pub fn kind(&self) -> Option<ModelKind> {
+        match self {
+            Self::ConstantVelocity | Self::Idm(_) => None,
+            Self::Model(a) => Some(a.meta.model.kind),
+            Self::Ensemble(m) => m.first().map(|a| a.meta.model.kind),
         }
     }
 
@@ -123,6 +140,8 @@ pub struct EvalSettings {
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct MethodScores {
     pub method: String,
+    /// The network of a learned method; `None` for constant velocity and IDM.
+    pub kind: Option<ModelKind>,
     pub groups: BTreeMap<Group, Scores>,
     /// Straight-or-turn lanes: do the samples cover both movements?
     pub multimodality: multimodal::Coverage,
@@ -273,6 +292,7 @@ pub fn evaluate(
     }
     Ok(MethodScores {
         method: method.name(),
+        kind: method.kind(),
         groups: acc.into_iter().map(|(g, a)| (g, a.scores())).collect(),
         multimodality: coverage,
     })

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use super::metrics::MeanStd;
+use super::metrics::{MeanStd, Scores};
 use super::{Group, MethodScores};
 use crate::scene::DT;
 
@@ -75,7 +75,7 @@ pub fn by_group(results: &[MethodScores]) -> String {
     let _ = writeln!(out, "|---|---|---:|---:|---:|---:|---:|---:|");
     for g in Group::ALL.into_iter().filter(|g| *g != Group::All) {
         for r in results {
-            let Some(s) = r.groups.get(&g) else {
+            let Some(s) = r.groups.get(&g).filter(|s| s.windows > 0) else {
                 continue;
             };
             let last = |v: &Vec<MeanStd>| v.last().map_or("-".into(), |m| cell(m, 2));
@@ -117,4 +117,224 @@ pub fn multimodality(results: &[MethodScores]) -> String {
         );
     }
     out
+}
+
+/// Horizons (s) at which the paper's claim is that MAIP is best.
+pub const BAR_HORIZONS_S: [f64; 3] = [0.6, 0.8, 1.0];
+
+/// One check of issue 5's bar: what was compared, and whether it held.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Check {
+    pub claim: String,
+    pub holds: bool,
+    /// The figures behind the verdict, in words.
+    pub detail: String,
+}
+
+/// The paper's claims, checked on `results` (the whole test split): every MAIP row against
+/// every method that is not MAIP — lowest yaw and speed RMSE at 0.6, 0.8 and 1.0 s, and a
+/// minFDE below constant velocity's FDE — and every learned method below constant velocity at
+/// every horizon, in both yaw and speed.
+pub fn bar(results: &[MethodScores]) -> Vec<Check> {
+    use crate::model::ModelKind;
+    fn all(r: &MethodScores) -> Option<&Scores> {
+        r.groups.get(&Group::All)
+    }
+    let mut checks = Vec::new();
+    let cv = results
+        .iter()
+        .find(|r| r.kind.is_none() && r.method == "constant velocity");
+    for m in results.iter().filter(|r| r.kind == Some(ModelKind::Maip)) {
+        let Some(ms) = all(m) else { continue };
+        let rivals: Vec<(&MethodScores, &Scores)> = results
+            .iter()
+            .filter(|r| r.kind != Some(ModelKind::Maip))
+            .filter_map(|r| all(r).map(|s| (r, s)))
+            .collect();
+        for (quantity, pick) in [
+            (
+                "yaw",
+                (|s: &Scores| &s.yaw_rmse_deg) as fn(&Scores) -> &Vec<MeanStd>,
+            ),
+            ("speed", |s: &Scores| &s.speed_rmse),
+        ] {
+            let mut lost = Vec::new();
+            for h in BAR_HORIZONS_S {
+                let step = (h / DT).round() as usize;
+                let Some(own) = pick(ms).get(step.wrapping_sub(1)) else {
+                    continue;
+                };
+                for (r, s) in &rivals {
+                    if let Some(o) = pick(s).get(step - 1)
+                        && o.mean <= own.mean
+                    {
+                        lost.push(format!(
+                            "{h:.1} s: {} {:.3} ≤ {:.3}",
+                            r.method, o.mean, own.mean
+                        ));
+                    }
+                }
+            }
+            checks.push(Check {
+                claim: format!(
+                    "{} has the lowest {quantity} RMSE at 0.6, 0.8 and 1.0 s",
+                    m.method
+                ),
+                holds: lost.is_empty(),
+                detail: if lost.is_empty() {
+                    "below every other method at each".into()
+                } else {
+                    lost.join("; ")
+                },
+            });
+        }
+        if let Some(c) = cv.and_then(all) {
+            checks.push(Check {
+                claim: format!(
+                    "{} minFDE (K = {}) is below constant velocity's FDE",
+                    m.method, ms.samples
+                ),
+                holds: ms.min_fde < c.min_fde,
+                detail: format!("{:.3} m vs {:.3} m", ms.min_fde, c.min_fde),
+            });
+        }
+    }
+    if let Some(c) = cv.and_then(all) {
+        for r in results.iter().filter(|r| r.kind.is_some()) {
+            let Some(s) = all(r) else { continue };
+            let mut lost = Vec::new();
+            for (quantity, own, base) in [
+                ("yaw", &s.yaw_rmse_deg, &c.yaw_rmse_deg),
+                ("speed", &s.speed_rmse, &c.speed_rmse),
+            ] {
+                for (k, (o, b)) in own.iter().zip(base).enumerate() {
+                    if o.mean >= b.mean {
+                        lost.push(format!(
+                            "{quantity} at {:.1} s: {:.3} ≥ {:.3}",
+                            (k + 1) as f64 * DT,
+                            o.mean,
+                            b.mean
+                        ));
+                    }
+                }
+            }
+            checks.push(Check {
+                claim: format!("{} beats constant velocity at every horizon", r.method),
+                holds: lost.is_empty(),
+                detail: if lost.is_empty() {
+                    "yaw and speed RMSE below it at 0.2 … 1.0 s".into()
+                } else {
+                    lost.join("; ")
+                },
+            });
+        }
+    }
+    checks
+}
+
+/// The checks as a Markdown list.
+pub fn bar_markdown(checks: &[Check]) -> String {
+    let mut out = String::new();
+    for c in checks {
+        let mark = if c.holds { "holds" } else { "**fails**" };
+        let _ = writeln!(out, "- {} — {mark} ({})", c.claim, c.detail);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::eval::multimodal::Coverage;
+    use crate::model::ModelKind;
+
+    /// A method whose RMSEs are `yaw` (°) and `speed` (m/s) at every horizon.
+    fn scores(
+        method: &str,
+        kind: Option<ModelKind>,
+        yaw: [f64; 5],
+        speed: [f64; 5],
+        fde: f64,
+    ) -> MethodScores {
+        let ms = |v: [f64; 5]| v.map(|mean| MeanStd { mean, std: None }).to_vec();
+        let s = Scores {
+            windows: 10,
+            samples: 1,
+            yaw_rmse_deg: ms(yaw),
+            speed_rmse: ms(speed),
+            min_ade: fde / 2.0,
+            min_fde: fde,
+            miss_rate: 0.0,
+            mean_ade: fde / 2.0,
+            mean_fde: fde,
+        };
+        MethodScores {
+            method: method.into(),
+            kind,
+            groups: [(Group::All, s)].into(),
+            multimodality: Coverage::default(),
+        }
+    }
+
+    #[test]
+    fn the_bar_holds_only_where_maip_is_below_every_other_method() {
+        let cv = scores(
+            "constant velocity",
+            None,
+            [2.0, 4.0, 6.0, 8.0, 10.0],
+            [0.4; 5],
+            0.6,
+        );
+        let lstm = scores(
+            "CNN-LSTM",
+            Some(ModelKind::CnnLstm),
+            [1.0, 2.0, 3.0, 4.0, 5.0],
+            [0.3; 5],
+            0.3,
+        );
+        // Below CNN-LSTM at 0.6 s and later in yaw, but not in speed at 1.0 s.
+        let maip = scores(
+            "MAIP",
+            Some(ModelKind::Maip),
+            [1.5, 2.5, 2.9, 3.9, 4.9],
+            [0.2, 0.2, 0.2, 0.2, 0.35],
+            0.1,
+        );
+        let checks = bar(&[cv.clone(), lstm.clone(), maip]);
+        let verdicts: Vec<(&str, bool)> =
+            checks.iter().map(|c| (c.claim.as_str(), c.holds)).collect();
+        assert_eq!(
+            verdicts,
+            [
+                ("MAIP has the lowest yaw RMSE at 0.6, 0.8 and 1.0 s", true),
+                (
+                    "MAIP has the lowest speed RMSE at 0.6, 0.8 and 1.0 s",
+                    false
+                ),
+                ("MAIP minFDE (K = 1) is below constant velocity's FDE", true),
+                ("CNN-LSTM beats constant velocity at every horizon", true),
+                ("MAIP beats constant velocity at every horizon", true),
+            ]
+        );
+        assert_eq!(checks[1].detail, "1.0 s: CNN-LSTM 0.300 ≤ 0.350");
+        // A tie is not a win, and a learned method at constant velocity's level fails.
+        let same = scores(
+            "CNN-CVAE",
+            Some(ModelKind::CnnCvae),
+            [2.0, 3.0, 4.0, 5.0, 6.0],
+            [0.4; 5],
+            0.5,
+        );
+        let checks = bar(&[cv, same]);
+        assert!(!checks[0].holds, "{:?}", checks[0]);
+        assert!(
+            checks[0].detail.starts_with("yaw at 0.2 s: 2.000 ≥ 2.000"),
+            "{}",
+            checks[0].detail
+        );
+        let md = bar_markdown(&checks);
+        assert!(
+            md.starts_with("- CNN-CVAE beats constant velocity at every horizon — **fails** (")
+        );
+    }
 }

@@ -36,6 +36,16 @@ impl ModelKind {
         }
     }
 
+    /// The paper's name for it, as Table I prints it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Maip => "MAIP",
+            Self::CnnLstm => "CNN-LSTM",
+            Self::CnnCvae => "CNN-CVAE",
+            Self::MaipRecursive => "MAIP-Recursive",
+        }
+    }
+
     /// Whether a CVAE head (latent z) is trained and sampled.
     pub fn generative(self) -> bool {
         !matches!(self, Self::CnnLstm)

@@ -88,14 +88,17 @@ pub struct TrainConfig {
 
 impl TrainConfig {
     /// Names of the presets `maip train --preset` takes.
-    pub const PRESETS: [&str; 2] = ["full", "smoke"];
+    pub const PRESETS: [&str; 3] = ["full", "table", "smoke"];
 
-    /// `full`: the shipped model's training. `smoke`: end to end in well under 3 minutes on
-    /// two cores (a 2 m grid, a few hundred windows, two epochs), for CI.
+    /// `full`: the shipped model's training (≤ 10 epochs, ~50 min on two cores). `table`: the
+    /// same with at most 3 epochs (~14 min), the one budget every learned method of Table I gets
+    /// (`scripts/train-table.sh` trains eight models). `smoke`: end to end in well under 3
+    /// minutes on two cores (a 2 m grid, a few hundred windows, two epochs), for CI.
     pub fn preset(name: &str, kind: ModelKind) -> Result<Self, TrainError> {
         let model = ModelConfig::of(kind);
         match name {
             "full" => Ok(Self::new(model)),
+            "table" => Ok(Self::new(model).with_max_epochs(3)),
             "smoke" => Ok(Self::new(model.with_resolution_m(2.0))
                 .with_batch_size(32)
                 .with_max_epochs(2)

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Regenerates docs/results.md (Table I, the displacement metrics, the per-situation breakdown,
+# multimodality and the bar's verdict) and its Fig. 6 pictures from the artifacts in models/:
+# the shipped MAIP (full preset) and every Table I model of scripts/train-table.sh (table
+# preset). Builds the data set first if data/default is missing (needs SUMO_HOME, see
+# scripts/install-sumo.sh). About 10 min on two cores.
+#
+#     scripts/results.sh
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+cargo build --release --locked
+bin=target/release/maip
+if [[ ! -f data/default/manifest.json ]]; then
+    "$bin" dataset build --out data/default
+fi
+frame=300
+"$bin" render --episode data/default/test/seed-9001 --frame "$frame" \
+    --model models/maip --k 20 --out docs/img/fig6
+figures=()
+for t in "$frame" $((frame + 5)) $((frame + 10)); do
+    figures+=(--figure "img/fig6/predictions-$t.png")
+done
+# Only the pictures of predictions are part of the document.
+rm -f docs/img/fig6/{x1,x2,x2_masked,x3,scene}.png
+"$bin" eval \
+    --model models/table/maip \
+    --model models/table/maip-recursive \
+    --model models/table/cnn-cvae \
+    --ensemble-member models/table/cnn-lstm-{1,2,3,4,5} \
+    --model models/maip \
+    --k 20 --out docs/results.md --json docs/results.json "${figures[@]}"
