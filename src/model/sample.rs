@@ -92,8 +92,28 @@ pub struct Sampler<'a> {
 
 /// Standard normal noise `[n, l]`, from `rng` (so a seed makes the sampling reproducible).
 pub fn normal(rng: &mut impl Rng, n: usize, l: usize, device: &Device) -> Tensor<2> {
-    let v: Vec<f32> = (0..n * l).map(|_| rng.sample(StandardNormal)).collect();
-    Tensor::from_data(TensorData::new(v, [n, l]), device)
+    let mut rng = FromRng(rng);
+    Tensor::from_data(TensorData::new(rng.draw(n, l), [n, l]), device)
+}
+
+/// Where the latent z comes from. `draw(rows, latent)` gives `rows × latent` standard normal
+/// values, row-major, the rows ordered (vehicle, sample) as the batch's vehicles are; the
+/// recursive variant draws once per predicted frame. A server that batches several requests
+/// draws each request's rows from its own generator, so a seeded request gets the same
+/// futures alone or batched with others.
+pub trait Noise {
+    fn draw(&mut self, rows: usize, latent: usize) -> Vec<f32>;
+}
+
+/// Noise from one random generator.
+pub struct FromRng<'a, R: Rng + ?Sized>(pub &'a mut R);
+
+impl<R: Rng + ?Sized> Noise for FromRng<'_, R> {
+    fn draw(&mut self, rows: usize, latent: usize) -> Vec<f32> {
+        (0..rows * latent)
+            .map(|_| self.0.sample(StandardNormal))
+            .collect()
+    }
 }
 
 /// `[B, C]` → `[B·K, C]`, each row repeated K times in place (row b·K + j is sample j of b).
@@ -119,6 +139,18 @@ impl Sampler<'_> {
         batch: Batch,
         k: usize,
         rng: &mut impl Rng,
+        device: &Device,
+    ) -> Prediction {
+        self.sample_with(st, batch, k, &mut FromRng(rng), device)
+    }
+
+    /// [`Self::sample`] with the latent noise from `noise`.
+    pub fn sample_with(
+        &self,
+        st: &StaticFeatures,
+        batch: Batch,
+        k: usize,
+        noise: &mut dyn Noise,
         device: &Device,
     ) -> Prediction {
         let (b, t) = (batch.len(), batch.history);
@@ -155,7 +187,15 @@ impl Sampler<'_> {
         // Samples actually computed: the deterministic variant's are all equal.
         let kc = if self.model.latent() == 0 { 1 } else { k };
         let latent = self.model.latent();
-        let z = |rng: &mut _| (latent > 0).then(|| normal(rng, b * kc, latent, device));
+        let mut z = || {
+            (latent > 0).then(|| {
+                let rows = b * kc;
+                Tensor::from_data(
+                    TensorData::new(noise.draw(rows, latent), [rows, latent]),
+                    device,
+                )
+            })
+        };
         // Per computed row (vehicle b, sample j), the state each frame is decoded from.
         let mut state: Vec<Current> = currents
             .iter()
@@ -181,7 +221,7 @@ impl Sampler<'_> {
             // One pass gives all T_p frames, each decoded from the current state. X_out does
             // not depend on z: the encoder runs per vehicle, only the decoder per sample.
             let x_out = repeat_rows(self.model.fuse(maps, inputs.x4), kc);
-            let out = to_vec(self.model.decode(x_out, z(rng)));
+            let out = to_vec(self.model.decode(x_out, z()));
             let per = self.model.steps() * TARGET_CHANNELS;
             for step in 0..self.horizon {
                 let frame: Vec<f32> = out
@@ -207,7 +247,7 @@ impl Sampler<'_> {
                     TensorData::new(rows.clone(), [b * kc, t, STATE_FEATURES]),
                     device,
                 );
-                let out = to_vec(self.model.decode(self.model.fuse(maps.clone(), x4), z(rng)));
+                let out = to_vec(self.model.decode(self.model.fuse(maps.clone(), x4), z()));
                 let per = self.model.steps() * TARGET_CHANNELS;
                 let first: Vec<f32> = out
                     .chunks(per)
