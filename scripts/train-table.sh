@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Trains every learned method of Table I with one budget (`--preset table`: the full data, at
 # most 3 epochs) into models/table/: MAIP, MAIP-Recursive, CNN-CVAE and the five CNN-LSTM
-# ensemble members (seeds 1..5). About 14 min each on two cores; a model already there is kept,
-# so an interrupted run picks up where it stopped (pass --resume through to continue a model's
-# epoch checkpoint). Logs go to data/logs/table-<name>.log.
+# ensemble members (seeds 1..5). About 14 min each on two idle cores. A finished model is
+# kept, and a model whose training was interrupted continues from its last epoch checkpoint
+# (data/checkpoints/), so running the script again picks up where it stopped. Logs go to
+# data/logs/table-<name>.log.
 #
-#     scripts/train-table.sh [--resume]
+#     scripts/train-table.sh
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 mkdir -p data/logs models/table
@@ -16,19 +17,24 @@ mkdir -p data/bin
 cp target/release/maip "$bin"
 train() { # <name> <model> <seed>
     local name="$1" model="$2" seed="$3"
-    if [[ -f "models/table/$name/model.json" ]]; then
-        echo "models/table/$name exists, kept" >&2
+    # A finished artifact carries its training summary; one written mid-run (best epoch so
+    # far) does not.
+    if grep -qs '"stopped"' "models/table/$name/model.json"; then
+        echo "models/table/$name is trained, kept" >&2
         return
     fi
-    echo "training models/table/$name" >&2
+    local resume=()
+    if [[ -f "data/checkpoints/$model-table-seed$seed/state.json" ]]; then
+        resume=(--resume)
+    fi
+    echo "training models/table/$name ${resume[*]}" >&2
     "$bin" train --model "$model" --preset table --seed "$seed" \
-        --out "models/table/$name" "${@:4}" >"data/logs/table-$name.log" 2>&1
+        --out "models/table/$name" "${resume[@]}" >>"data/logs/table-$name.log" 2>&1
 }
-extra=("$@")
-train maip maip 42 "${extra[@]}"
-train cnn-lstm-1 cnn-lstm 1 "${extra[@]}"
-train cnn-cvae cnn-cvae 42 "${extra[@]}"
-train maip-recursive maip-recursive 42 "${extra[@]}"
+train maip maip 42
+train cnn-lstm-1 cnn-lstm 1
+train cnn-cvae cnn-cvae 42
+train maip-recursive maip-recursive 42
 for seed in 2 3 4 5; do
-    train "cnn-lstm-$seed" cnn-lstm "$seed" "${extra[@]}"
+    train "cnn-lstm-$seed" cnn-lstm "$seed"
 done

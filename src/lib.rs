@@ -15,5 +15,6 @@ pub mod model;
 pub mod render;
 pub mod scenario;
 pub mod scene;
+pub mod serve;
 pub mod sim;
 pub mod train;

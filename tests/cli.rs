@@ -21,12 +21,35 @@ fn without_sumo_it_says_how_to_install_it() {
 }
 
 #[test]
-fn serve_says_what_exists_today() {
-    let out = maip().arg("serve").output().unwrap();
+fn serve_refuses_a_missing_model_and_bad_settings_by_name() {
+    let out = maip()
+        .args([
+            "serve",
+            "--model",
+            "/nonexistent/model",
+            "--http-port",
+            "0",
+            "--grpc-port",
+            "0",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("not built yet") && err.contains("maip dataset build"),
+        err.contains("loading the model /nonexistent/model"),
+        "{err}"
+    );
+    let out = maip()
+        .args(["serve", "--default-samples", "200"])
+        .env("MAIP_HTTP_PORT", "0")
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--default-samples 200 is over --max-samples 100"),
         "{err}"
     );
 }
@@ -64,7 +87,7 @@ fn train_names_the_models_and_presets_it_knows() {
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
-        err.contains("unknown preset \"huge\"; one of full, smoke"),
+        err.contains("unknown preset \"huge\"; one of full, table, smoke"),
         "{err}"
     );
 }

@@ -87,8 +87,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     for m in &methods {
         let res = resolution(m);
         let key = format!("{res}");
-        if !layouts.contains_key(&key) {
-            layouts.insert(key, maip::map::load(&scenario, res)?.2);
+        if let std::collections::btree_map::Entry::Vacant(e) = layouts.entry(key) {
+            e.insert(maip::map::load(&scenario, res)?.2);
         }
     }
     // Methods are independent: `cores` workers take them in order, the costliest (the
@@ -235,9 +235,9 @@ fn document(
             let best = t.history.iter().find(|e| e.epoch == t.best_epoch);
             let _ = writeln!(
                 d,
-                "| {} | {} | {} | {} ({}) | {} | {:.1} | {} |",
+                "| {} | `{}` | {} | {} ({}) | {} | {:.1} | {} |",
                 m.name(),
-                format!("`{}`", dir.display()),
+                dir.display(),
                 t.preset,
                 t.epochs_run,
                 t.best_epoch,

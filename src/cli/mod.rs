@@ -4,6 +4,7 @@ mod dataset;
 mod eval;
 mod net;
 mod render;
+mod serve;
 mod simulate;
 mod train;
 
@@ -37,8 +38,8 @@ enum Command {
     Train(train::Args),
     /// Score constant velocity, IDM and trained models on the test split (Table I + ADE/FDE).
     Eval(eval::Args),
-    /// Run the prediction service (not built yet: see README).
-    Serve,
+    /// Run the prediction service: HTTP/JSON and gRPC over the shipped model and map.
+    Serve(maip::serve::Settings),
 }
 
 /// Options every SUMO-running command takes.
@@ -60,6 +61,13 @@ impl SumoArgs {
     }
 }
 
+impl Cli {
+    /// Whether logs should be JSON lines (`maip serve --log-json`).
+    pub fn log_json(&self) -> bool {
+        matches!(&self.command, Command::Serve(s) if s.log_json)
+    }
+}
+
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Simulate(a) => simulate::run(a),
@@ -68,12 +76,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Render(a) => render::run(a),
         Command::Train(a) => train::run(a),
         Command::Eval(a) => eval::run(a),
-        Command::Serve => anyhow::bail!(
-            "the prediction service is not built yet. What exists today: `maip simulate` (one SUMO \
-             episode), `maip dataset build` / `maip dataset stats` (the 5 Hz data set), \
-             `maip render` (pictures of the model's inputs), `maip train` (the shipped model in \
-             models/maip), `maip eval` (scores on the test split) and `maip build-net`; see \
-             README.md"
-        ),
+        Command::Serve(s) => serve::run(s),
     }
 }

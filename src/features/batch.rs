@@ -18,7 +18,7 @@ pub struct FeatureBuilder<'a> {
 }
 
 /// A batch's inputs as flat row-major buffers (B vehicles, T = T_h frames, H = W grid cells).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct Batch {
     pub ids: Vec<String>,
     pub history: usize,

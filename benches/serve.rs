@@ -1,0 +1,97 @@
+//! The engine's cost per request, everything but the transports: validation, rasterising
+//! (X2, X3, X4), the model worker's queue and forward pass (shipped MAIP, K = 20, static
+//! branch cached) and assembling the answer (integrated x/y, per-step statistics). Scenes of 6
+//! and 29 vehicles; then 8 concurrent 6-vehicle requests with batching on (they share forward
+//! passes) and off (`max_batch_vehicles` 1: one request per pass), for the throughput ratio.
+//! `MAIP_BENCH_BACKEND=flex` runs the network on burn's flex backend instead of NdArray.
+
+mod common;
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use maip::serve::{Backend, Engine, Settings, api, maps::MapRegistry};
+
+fn backend() -> Backend {
+    match std::env::var("MAIP_BENCH_BACKEND").as_deref() {
+        Ok("flex") => Backend::Flex,
+        _ => Backend::Cpu,
+    }
+}
+
+fn engine(rt: &tokio::runtime::Runtime, max_batch_vehicles: usize) -> Engine {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut s = Settings::defaults();
+    s.backend = backend();
+    s.max_batch_vehicles = max_batch_vehicles;
+    let device = s.backend.device();
+    let artifact = maip::model::Artifact::load(&root.join("models/maip"), &device).unwrap();
+    let maps = MapRegistry::load(&[root.join("scenarios/intersection")], &artifact.meta).unwrap();
+    let e = Engine::start(artifact, device, maps, s.engine()).unwrap();
+    assert!(rt.block_on(e.wait_ready(std::time::Duration::from_secs(60))));
+    e
+}
+
+fn request(n: usize) -> api::PredictRequest {
+    let layout = common::layout();
+    api::PredictRequest {
+        map_id: "intersection".into(),
+        frames: common::scene(&layout, n)
+            .iter()
+            .map(api::Frame::from)
+            .collect(),
+        options: api::PredictOptions {
+            samples: 20,
+            vehicle_ids: Vec::new(),
+            seed: Some(1),
+        },
+    }
+}
+
+fn one_request(c: &mut Criterion) {
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let e = engine(&rt, 128);
+    let mut group = c.benchmark_group(format!("engine/{}", backend().name()));
+    for n in [6, 29] {
+        let req = request(n);
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(format!("{n} vehicles, K=20"), |b| {
+            b.iter(|| black_box(rt.block_on(e.predict(req.clone(), None)).unwrap()))
+        });
+    }
+    group.finish();
+}
+
+fn concurrent(c: &mut Criterion) {
+    let rt = tokio::runtime::Runtime::new().unwrap();
+    let mut group = c.benchmark_group(format!(
+        "engine/{}/8 concurrent × 6 vehicles",
+        backend().name()
+    ));
+    group.throughput(Throughput::Elements(48));
+    group.sample_size(20);
+    for (name, max_batch) in [("batching on", 128), ("batching off", 1)] {
+        let e = engine(&rt, max_batch);
+        let req = request(6);
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                rt.block_on(async {
+                    let handles: Vec<_> = (0..8)
+                        .map(|_| {
+                            let (e, r) = (e.clone(), req.clone());
+                            tokio::spawn(async move { e.predict(r, None).await.unwrap() })
+                        })
+                        .collect();
+                    for h in handles {
+                        black_box(h.await.unwrap());
+                    }
+                })
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, one_request, concurrent);
+criterion_main!(benches);

@@ -1,0 +1,264 @@
+//! The transport-agnostic engine: admission, validation, rasterising, the model worker's
+//! queue, deadlines, and the answer. HTTP and gRPC handlers are thin calls into it.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+use burn::tensor::Device;
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+use tokio::sync::{Semaphore, oneshot, watch};
+
+use super::api;
+use super::error::ServeError;
+use super::maps::MapRegistry;
+use super::validate::{self, Limits};
+use super::worker::{self, BatchConfig, Job};
+use crate::features::{FeatureBuilder, FeatureError, Normalizer};
+use crate::model::Artifact;
+
+/// The engine's knobs (the server's settings pass them on).
+#[derive(Debug, Clone)]
+pub struct EngineConfig {
+    pub limits: Limits,
+    /// Requests admitted at once (validating, rasterising, queued or running); more get
+    /// RESOURCE_EXHAUSTED / 429 at once.
+    pub max_concurrent_requests: usize,
+    /// Jobs waiting for the model worker; more get RESOURCE_EXHAUSTED / 429.
+    pub queue_capacity: usize,
+    pub batch: BatchConfig,
+    /// Name of the backend, for `GetModelInfo`.
+    pub backend: String,
+}
+
+struct Inner {
+    maps: MapRegistry,
+    info: api::ModelInfo,
+    limits: Limits,
+    normalizer: Normalizer,
+    permits: Arc<Semaphore>,
+    max_concurrent: usize,
+    queue: std::sync::mpsc::SyncSender<Job>,
+    ready: watch::Sender<bool>,
+    /// Seeds for requests that bring none.
+    seeds: AtomicU64,
+}
+
+/// Cheap to clone: every transport holds one.
+#[derive(Clone)]
+pub struct Engine {
+    inner: Arc<Inner>,
+}
+
+/// splitmix64: spreads consecutive counters into unrelated seeds.
+fn mix(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+fn feature_error(e: FeatureError) -> ServeError {
+    match e {
+        FeatureError::UnknownVehicle(id) => ServeError::invalid(
+            "options.vehicleIds",
+            format!("vehicle {id:?} is not in the current frame"),
+        ),
+        FeatureError::DuplicateVehicle(id) => ServeError::invalid(
+            "options.vehicleIds",
+            format!("vehicle {id:?} is listed twice"),
+        ),
+        FeatureError::NoFrames => ServeError::invalid("frames", "a scene needs at least one frame"),
+        other => ServeError::Internal(other.to_string()),
+    }
+}
+
+impl Engine {
+    /// Starts the model worker on `device`; the engine is ready once every map's static
+    /// features are cached (watch [`Engine::readiness`]).
+    pub fn start(
+        artifact: Artifact,
+        device: Device,
+        maps: MapRegistry,
+        config: EngineConfig,
+    ) -> std::io::Result<Self> {
+        let meta = &artifact.meta;
+        let info = api::ModelInfo {
+            name: meta.model.kind.name().to_owned(),
+            version: meta.version.clone(),
+            history_frames: meta.model.history as u32,
+            horizon_frames: meta.model.horizon as u32,
+            dt: meta.dt,
+            maps: maps.ids(),
+            default_samples: config.limits.default_samples,
+            max_samples: config.limits.max_samples,
+            backend: config.backend.clone(),
+        };
+        let normalizer = meta.normalizer.clone();
+        let limits = Limits {
+            history: meta.model.history,
+            ..config.limits
+        };
+        let (ready, _) = watch::channel(false);
+        let on_ready = {
+            let ready = ready.clone();
+            move || {
+                ready.send_replace(true);
+            }
+        };
+        let (queue, _worker) = worker::spawn(
+            artifact,
+            device,
+            &maps,
+            config.batch,
+            config.queue_capacity,
+            on_ready,
+        )?;
+        let start = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_nanos() as u64);
+        Ok(Self {
+            inner: Arc::new(Inner {
+                maps,
+                info,
+                limits,
+                normalizer,
+                permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
+                max_concurrent: config.max_concurrent_requests,
+                queue,
+                ready,
+                seeds: AtomicU64::new(mix(start)),
+            }),
+        })
+    }
+
+    pub fn model_info(&self) -> api::ModelInfo {
+        self.inner.info.clone()
+    }
+
+    pub fn maps(&self) -> api::ListMapsResponse {
+        api::ListMapsResponse {
+            maps: self.inner.maps.infos(),
+        }
+    }
+
+    pub fn limits(&self) -> &Limits {
+        &self.inner.limits
+    }
+
+    /// True once the model is loaded and every map's static features are cached, false again
+    /// once shutdown begins.
+    pub fn readiness(&self) -> watch::Receiver<bool> {
+        self.inner.ready.subscribe()
+    }
+
+    pub fn is_ready(&self) -> bool {
+        *self.inner.ready.borrow()
+    }
+
+    /// Readiness goes false: load balancers stop sending; admitted requests still finish.
+    pub fn begin_shutdown(&self) {
+        self.inner.ready.send_replace(false);
+    }
+
+    /// Waits until the engine is ready, at most `timeout`.
+    pub async fn wait_ready(&self, timeout: Duration) -> bool {
+        let mut rx = self.readiness();
+        tokio::time::timeout(timeout, rx.wait_for(|r| *r))
+            .await
+            .is_ok_and(|r| r.is_ok())
+    }
+
+    /// Requests admitted and not yet answered.
+    pub fn in_flight(&self) -> usize {
+        self.inner.max_concurrent - self.inner.permits.available_permits()
+    }
+
+    /// K sampled futures for every requested vehicle of the scene. `deadline`: answer
+    /// DEADLINE_EXCEEDED rather than later than this.
+    pub async fn predict(
+        &self,
+        req: api::PredictRequest,
+        deadline: Option<Instant>,
+    ) -> Result<api::PredictResponse, ServeError> {
+        let started = Instant::now();
+        let permit = self
+            .inner
+            .permits
+            .clone()
+            .try_acquire_owned()
+            .map_err(|_| {
+                metrics::counter!("maip_rejected_total", "reason" => "concurrency").increment(1);
+                ServeError::Overloaded(
+                    "the server is at its limit of concurrent requests; retry later".into(),
+                )
+            })?;
+        let map = self.inner.maps.get(&req.map_id)?;
+        let scene = validate::scene(&req, &map.signal_groups, &self.inner.limits)?;
+        let seed = scene
+            .seed
+            .unwrap_or_else(|| mix(self.inner.seeds.fetch_add(1, Ordering::Relaxed)));
+        // Rasterising is CPU work: off the async threads, in parallel with the model worker.
+        let features_started = Instant::now();
+        let (history, norm) = (self.inner.limits.history, self.inner.normalizer.clone());
+        let (map2, targets, frames) = (map.clone(), scene.targets.clone(), scene.frames);
+        let (batch, frames) = tokio::task::spawn_blocking(move || {
+            let fb = FeatureBuilder::new(&map2.layout, history, norm)?;
+            let ids: Vec<&str> = targets.iter().map(String::as_str).collect();
+            fb.build(&frames, &ids).map(|b| (b, frames))
+        })
+        .await
+        .map_err(|e| ServeError::Internal(format!("rasterising failed: {e}")))?
+        .map_err(feature_error)?;
+        let features = features_started.elapsed();
+        metrics::histogram!("maip_features_duration_seconds").record(features.as_secs_f64());
+        let (tx, rx) = oneshot::channel();
+        let job = Job {
+            map,
+            batch,
+            samples: scene.samples,
+            rng: StdRng::seed_from_u64(seed),
+            deadline,
+            enqueued: Instant::now(),
+            reply: tx,
+        };
+        self.inner.queue.try_send(job).map_err(|e| match e {
+            std::sync::mpsc::TrySendError::Full(_) => {
+                metrics::counter!("maip_rejected_total", "reason" => "queue").increment(1);
+                ServeError::Overloaded("the model queue is full; retry later".into())
+            }
+            std::sync::mpsc::TrySendError::Disconnected(_) => {
+                ServeError::Unavailable("the model worker has stopped".into())
+            }
+        })?;
+        let answer = match deadline {
+            Some(d) => tokio::time::timeout_at(d.into(), rx)
+                .await
+                .map_err(|_| ServeError::DeadlineExceeded)?,
+            None => rx.await,
+        };
+        let out = answer
+            .map_err(|_| ServeError::Internal("the model worker dropped the request".into()))??;
+        metrics::histogram!("maip_queue_duration_seconds").record(out.queue.as_secs_f64());
+        let vehicles = super::response::vehicles(&frames, &scene.targets, &out.prediction, history);
+        drop(permit);
+        Ok(api::PredictResponse {
+            map_id: req.map_id,
+            model_version: self.inner.info.version.clone(),
+            timestamp: scene.timestamp,
+            vehicles,
+            timings: api::Timings {
+                queue_ms: ms(out.queue),
+                inference_ms: ms(out.inference),
+                features_ms: ms(features),
+                total_ms: ms(started.elapsed()),
+                batch_vehicles: out.batch_vehicles as u32,
+            },
+        })
+    }
+}
+
+fn ms(d: Duration) -> f64 {
+    d.as_secs_f64() * 1e3
+}

@@ -1,0 +1,152 @@
+//! The gRPC transport (tonic): `maip.v1.Predictor`, `grpc.health.v1` and reflection. Thin:
+//! each RPC converts its message and calls the engine.
+
+pub mod codec;
+pub mod convert;
+mod stream;
+
+use std::pin::Pin;
+use std::time::{Duration, Instant};
+
+use tokio_stream::Stream;
+use tonic::{Request, Response, Status};
+
+use super::engine::Engine;
+use super::proto as pb;
+use super::telemetry;
+
+pub use stream::StreamHistory;
+
+/// The deadline a request's `grpc-timeout` header sets, a tenth early (at most 5 ms): the
+/// client's own timer started when it sent the request, so answering DEADLINE_EXCEEDED at the
+/// full timeout after receipt would reach it after it had given up.
+pub fn deadline<T>(req: &Request<T>, received: Instant) -> Option<Instant> {
+    let value = req.metadata().get("grpc-timeout")?.to_str().ok()?;
+    let timeout = parse_timeout(value)?;
+    let margin = (timeout / 10).min(Duration::from_millis(5));
+    Some(received + timeout - margin)
+}
+
+/// `grpc-timeout`: at most 8 digits and a unit (H, M, S, m, u, n).
+fn parse_timeout(v: &str) -> Option<Duration> {
+    let (digits, unit) = v.split_at(v.len().checked_sub(1)?);
+    if digits.is_empty() || digits.len() > 8 {
+        return None;
+    }
+    let n: u64 = digits.parse().ok()?;
+    Some(match unit {
+        "H" => Duration::from_secs(n * 3600),
+        "M" => Duration::from_secs(n * 60),
+        "S" => Duration::from_secs(n),
+        "m" => Duration::from_millis(n),
+        "u" => Duration::from_micros(n),
+        "n" => Duration::from_nanos(n),
+        _ => return None,
+    })
+}
+
+pub struct Predictor {
+    engine: Engine,
+}
+
+impl Predictor {
+    pub fn new(engine: Engine) -> Self {
+        Self { engine }
+    }
+}
+
+type PredictionStream =
+    Pin<Box<dyn Stream<Item = Result<pb::PredictStreamResponse, Status>> + Send>>;
+
+#[tonic::async_trait]
+impl pb::predictor_server::Predictor for Predictor {
+    async fn predict(
+        &self,
+        req: Request<pb::PredictRequest>,
+    ) -> Result<Response<pb::PredictResponse>, Status> {
+        let received = Instant::now();
+        let deadline = deadline(&req, received);
+        let result = match convert::request(req.into_inner()) {
+            Ok(r) => self.engine.predict(r, deadline).await,
+            Err(e) => Err(e),
+        };
+        telemetry::record("grpc", "Predict", result.as_ref().err(), received.elapsed());
+        Ok(Response::new(convert::response(result?)))
+    }
+
+    type PredictStreamStream = PredictionStream;
+
+    async fn predict_stream(
+        &self,
+        req: Request<tonic::Streaming<pb::PredictStreamRequest>>,
+    ) -> Result<Response<Self::PredictStreamStream>, Status> {
+        let out = stream::run(self.engine.clone(), req.into_inner());
+        Ok(Response::new(Box::pin(out)))
+    }
+
+    async fn list_maps(
+        &self,
+        _: Request<pb::ListMapsRequest>,
+    ) -> Result<Response<pb::ListMapsResponse>, Status> {
+        Ok(Response::new(convert::maps(self.engine.maps())))
+    }
+
+    async fn get_model_info(
+        &self,
+        _: Request<pb::GetModelInfoRequest>,
+    ) -> Result<Response<pb::GetModelInfoResponse>, Status> {
+        Ok(Response::new(convert::model_info(self.engine.model_info())))
+    }
+}
+
+/// The routes of the gRPC port: the predictor, health (SERVING while the engine is ready)
+/// and reflection.
+pub async fn routes(engine: Engine, max_message_bytes: usize) -> tonic::service::Routes {
+    let (reporter, health) = tonic_health::server::health_reporter();
+    let mut ready = engine.readiness();
+    tokio::spawn(async move {
+        loop {
+            let status = if *ready.borrow_and_update() {
+                tonic_health::ServingStatus::Serving
+            } else {
+                tonic_health::ServingStatus::NotServing
+            };
+            reporter
+                .set_service_status(
+                    <pb::predictor_server::PredictorServer<Predictor> as tonic::server::NamedService>::NAME,
+                    status,
+                )
+                .await;
+            reporter.set_service_status("", status).await;
+            if ready.changed().await.is_err() {
+                break;
+            }
+        }
+    });
+    let reflection = tonic_reflection::server::Builder::configure()
+        .register_encoded_file_descriptor_set(pb::FILE_DESCRIPTOR_SET)
+        .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+        .build_v1()
+        .expect("the embedded descriptor sets are valid");
+    let predictor = pb::predictor_server::PredictorServer::new(Predictor::new(engine))
+        .max_decoding_message_size(max_message_bytes);
+    tonic::service::Routes::new(predictor)
+        .add_service(health)
+        .add_service(reflection)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grpc_timeout_header_units() {
+        assert_eq!(parse_timeout("100m"), Some(Duration::from_millis(100)));
+        assert_eq!(parse_timeout("2S"), Some(Duration::from_secs(2)));
+        assert_eq!(parse_timeout("1H"), Some(Duration::from_secs(3600)));
+        assert_eq!(parse_timeout("5u"), Some(Duration::from_micros(5)));
+        assert_eq!(parse_timeout("m"), None);
+        assert_eq!(parse_timeout("123456789S"), None);
+        assert_eq!(parse_timeout("10x"), None);
+    }
+}

@@ -1,0 +1,140 @@
+//! `PredictStream`: one frame in, one prediction out. Each stream keeps its last T_h frames.
+//!
+//! The rule for gaps: a frame about DT after the previous one extends the history; a frame
+//! later than that (frames were lost) starts the history afresh from itself, so no vehicle is
+//! given a made-up past; a frame not after the previous one ends the stream with
+//! INVALID_ARGUMENT.
+
+use std::collections::VecDeque;
+use std::time::Instant;
+
+use tokio_stream::Stream;
+use tokio_stream::wrappers::ReceiverStream;
+use tonic::Status;
+
+use super::super::api;
+use super::super::engine::Engine;
+use super::super::error::ServeError;
+use super::super::proto as pb;
+use super::super::telemetry;
+use super::super::validate::DT_TOLERANCE_S;
+use super::convert;
+use crate::scene::DT;
+
+/// A stream's state: its map, options and recent frames.
+#[derive(Debug, Default)]
+pub struct StreamHistory {
+    map_id: String,
+    options: Option<api::PredictOptions>,
+    frames: VecDeque<api::Frame>,
+}
+
+impl StreamHistory {
+    /// Takes one message; gives the scene to predict now.
+    pub fn push(
+        &mut self,
+        msg: pb::PredictStreamRequest,
+        history: usize,
+    ) -> Result<api::PredictRequest, ServeError> {
+        if self.map_id.is_empty() {
+            if msg.map_id.is_empty() {
+                return Err(ServeError::invalid(
+                    "map_id",
+                    "the first message of a stream must name the map",
+                ));
+            }
+            self.map_id = msg.map_id;
+        } else if !msg.map_id.is_empty() && msg.map_id != self.map_id {
+            return Err(ServeError::invalid(
+                "map_id",
+                format!(
+                    "this stream serves map {:?}, not {:?}",
+                    self.map_id, msg.map_id
+                ),
+            ));
+        }
+        if self.options.is_none() && msg.options.is_some() {
+            self.options = Some(convert::options(msg.options));
+        }
+        let frame = convert::frame(
+            msg.frame
+                .ok_or_else(|| ServeError::invalid("frame", "must be set"))?,
+            "frame",
+        )?;
+        if !frame.timestamp.is_finite() {
+            return Err(ServeError::invalid(
+                "frame.timestamp",
+                format!("must be a finite number, got {}", frame.timestamp),
+            ));
+        }
+        if let Some(prev) = self.frames.back() {
+            let gap = frame.timestamp - prev.timestamp;
+            if gap <= 0.0 {
+                return Err(ServeError::invalid(
+                    "frame.timestamp",
+                    format!(
+                        "{} is not after the previous frame's {}",
+                        frame.timestamp, prev.timestamp
+                    ),
+                ));
+            }
+            if gap > DT + DT_TOLERANCE_S {
+                tracing::debug!(gap, "frames lost: the stream's history starts afresh");
+                self.frames.clear();
+            }
+        }
+        self.frames.push_back(frame);
+        while self.frames.len() > history {
+            self.frames.pop_front();
+        }
+        Ok(api::PredictRequest {
+            map_id: self.map_id.clone(),
+            frames: self.frames.iter().cloned().collect(),
+            options: self.options.clone().unwrap_or_default(),
+        })
+    }
+}
+
+/// Answers every frame of `inbound` in order until it ends, fails, or the client goes.
+pub fn run(
+    engine: Engine,
+    mut inbound: tonic::Streaming<pb::PredictStreamRequest>,
+) -> impl Stream<Item = Result<pb::PredictStreamResponse, Status>> {
+    let (tx, rx) = tokio::sync::mpsc::channel(4);
+    tokio::spawn(async move {
+        let mut state = StreamHistory::default();
+        let history = engine.limits().history;
+        let mut index = 0u64;
+        loop {
+            let msg = match inbound.message().await {
+                Ok(Some(m)) => m,
+                Ok(None) => break,
+                Err(status) => {
+                    let _ = tx.send(Err(status)).await;
+                    break;
+                }
+            };
+            let received = Instant::now();
+            let result = match state.push(msg, history) {
+                Ok(req) => engine.predict(req, None).await,
+                Err(e) => Err(e),
+            };
+            telemetry::record(
+                "grpc",
+                "PredictStream",
+                result.as_ref().err(),
+                received.elapsed(),
+            );
+            let reply = result.map(|r| pb::PredictStreamResponse {
+                frame_index: index,
+                prediction: Some(convert::response(r)),
+            });
+            let failed = reply.is_err();
+            if tx.send(reply.map_err(Status::from)).await.is_err() || failed {
+                break;
+            }
+            index += 1;
+        }
+    });
+    ReceiverStream::new(rx)
+}

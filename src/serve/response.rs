@@ -1,0 +1,111 @@
+//! A job's sampled (speed, yaw) futures as the API answers them: positions integrated from
+//! the current frame, per-step mean and spread over the K samples.
+
+use super::api;
+use crate::model::Prediction;
+use crate::model::trajectory::integrate;
+use crate::scene::{DT, Frame, wrap_angle};
+
+/// Frames of `id`'s history in `frames` (the run of frames that reaches the last), at most
+/// `history`.
+pub fn history_frames(frames: &[Frame], id: &str, history: usize) -> u32 {
+    frames
+        .iter()
+        .rev()
+        .take(history)
+        .take_while(|f| f.vehicle(id).is_some())
+        .count() as u32
+}
+
+/// Mean and population standard deviation.
+fn mean_std(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
+    let n = v.clone().count().max(1) as f64;
+    let mean = v.clone().sum::<f64>() / n;
+    let var = v.map(|x| (x - mean).powi(2)).sum::<f64>() / n;
+    (mean, var.sqrt())
+}
+
+/// Circular mean and standard deviation (√(−2 ln R)) of angles, rad.
+fn circular(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
+    let n = v.clone().count().max(1) as f64;
+    let (s, c) = v.fold((0.0, 0.0), |(s, c), a| (s + a.sin(), c + a.cos()));
+    let r = ((s / n).powi(2) + (c / n).powi(2)).sqrt().min(1.0);
+    (
+        wrap_angle(s.atan2(c)),
+        (-2.0 * r.max(f64::MIN_POSITIVE).ln()).sqrt(),
+    )
+}
+
+/// The vehicles of one answered job, in `targets` order (the order of the job's batch).
+pub fn vehicles(
+    frames: &[Frame],
+    targets: &[String],
+    p: &Prediction,
+    history: usize,
+) -> Vec<api::VehiclePrediction> {
+    let current = frames.last().expect("a validated scene has frames");
+    targets
+        .iter()
+        .enumerate()
+        .map(|(b, id)| {
+            let v = current
+                .vehicle(id)
+                .expect("targets are in the current frame");
+            let samples: Vec<api::Trajectory> = (0..p.samples)
+                .map(|k| {
+                    let (speed, yaw) = (p.speed(b, k), p.yaw(b, k));
+                    let xy = integrate(v.x, v.y, speed, yaw);
+                    api::Trajectory {
+                        points: (0..p.steps)
+                            .map(|s| api::TrajectoryPoint {
+                                t: (s + 1) as f64 * DT,
+                                speed: speed[s] as f64,
+                                yaw: yaw[s] as f64,
+                                x: xy[s].0,
+                                y: xy[s].1,
+                            })
+                            .collect(),
+                    }
+                })
+                .collect();
+            let stats = (0..p.steps)
+                .map(|s| {
+                    let speeds = samples.iter().map(|t| t.points[s].speed);
+                    let yaws = samples.iter().map(|t| t.points[s].yaw);
+                    let (speed_mean, speed_std) = mean_std(speeds);
+                    let (yaw_mean, yaw_std) = circular(yaws);
+                    api::StepStats {
+                        t: (s + 1) as f64 * DT,
+                        speed_mean,
+                        speed_std,
+                        yaw_mean,
+                        yaw_std,
+                    }
+                })
+                .collect();
+            api::VehiclePrediction {
+                vehicle_id: id.clone(),
+                samples,
+                stats,
+                history_frames: history_frames(frames, id, history),
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn circular_statistics_across_the_pi_seam() {
+        let pi = std::f64::consts::PI;
+        let (m, s) = circular([pi - 0.1, -pi + 0.1].into_iter());
+        assert!((m.abs() - pi).abs() < 1e-9, "{m}");
+        assert!((s - 0.1).abs() < 1e-3, "{s}");
+        let (m, s) = circular([0.3; 4].into_iter());
+        assert!((m - 0.3).abs() < 1e-12 && s < 1e-6);
+        let (m, s) = mean_std([1.0, 3.0].into_iter());
+        assert_eq!((m, s), (2.0, 1.0));
+    }
+}

@@ -1,0 +1,176 @@
+//! Both transports in one process over one engine, and their orderly end: readiness goes
+//! false, listeners stop accepting, admitted requests are answered, and after the grace
+//! period whatever is left is dropped.
+
+use std::future::Future;
+use std::net::SocketAddr;
+
+use tokio::net::TcpListener;
+use tokio::sync::watch;
+use tokio::task::JoinHandle;
+
+use super::engine::Engine;
+use super::maps::{MapLoadError, MapRegistry};
+use super::settings::Settings;
+use crate::model::{Artifact, ArtifactError};
+
+#[derive(Debug, thiserror::Error)]
+pub enum StartError {
+    #[error("settings: {0}")]
+    Settings(String),
+    #[error("loading the model {path}: {source}")]
+    Model { path: String, source: ArtifactError },
+    #[error("loading the maps: {0}")]
+    Maps(#[from] MapLoadError),
+    #[error("binding {what} on {addr}: {source}")]
+    Bind {
+        what: &'static str,
+        addr: SocketAddr,
+        source: std::io::Error,
+    },
+    #[error("starting the model worker: {0}")]
+    Worker(std::io::Error),
+}
+
+/// A started server.
+pub struct Running {
+    pub http_addr: SocketAddr,
+    pub grpc_addr: SocketAddr,
+    pub engine: Engine,
+    stop: watch::Sender<bool>,
+    http: JoinHandle<std::io::Result<()>>,
+    grpc: JoinHandle<std::io::Result<()>>,
+    grace: std::time::Duration,
+}
+
+/// Loads the model and maps, starts the engine and binds both ports. Returns at once; the
+/// engine turns ready once the model worker has cached every map's static features.
+pub async fn start(settings: &Settings) -> Result<Running, StartError> {
+    settings.check().map_err(StartError::Settings)?;
+    let _ = super::telemetry::prometheus();
+    let device = settings.backend.device();
+    let artifact =
+        Artifact::load(&settings.model, &device).map_err(|source| StartError::Model {
+            path: settings.model.display().to_string(),
+            source,
+        })?;
+    let maps = MapRegistry::load(&settings.maps, &artifact.meta)?;
+    tracing::info!(
+        model = %artifact.meta.model.kind,
+        version = %artifact.meta.version,
+        backend = settings.backend.name(),
+        maps = ?maps.ids(),
+        "model loaded"
+    );
+    let engine =
+        Engine::start(artifact, device, maps, settings.engine()).map_err(StartError::Worker)?;
+    let bind = |what: &'static str, port: u16| async move {
+        let addr = SocketAddr::new(settings.host, port);
+        TcpListener::bind(addr)
+            .await
+            .map_err(|source| StartError::Bind { what, addr, source })
+    };
+    let http_listener = bind("HTTP", settings.http_port).await?;
+    let grpc_listener = bind("gRPC", settings.grpc_port).await?;
+    let local = |l: &TcpListener, what, addr| {
+        l.local_addr()
+            .map_err(|source| StartError::Bind { what, addr, source })
+    };
+    let http_addr = local(
+        &http_listener,
+        "HTTP",
+        SocketAddr::new(settings.host, settings.http_port),
+    )?;
+    let grpc_addr = local(
+        &grpc_listener,
+        "gRPC",
+        SocketAddr::new(settings.host, settings.grpc_port),
+    )?;
+    let (stop, stopped) = watch::channel(false);
+    let until = |mut rx: watch::Receiver<bool>| async move {
+        let _ = rx.wait_for(|s| *s).await;
+    };
+    let router = super::http::router(engine.clone(), settings.max_body_bytes);
+    let http = tokio::spawn(
+        axum::serve(http_listener, router)
+            .with_graceful_shutdown(until(stopped.clone()))
+            .into_future(),
+    );
+    // gRPC on its own port, served by hyper through axum (HTTP/2 without TLS) rather than
+    // tonic's transport: tonic's server answers an expired `grpc-timeout` with CANCELLED on
+    // its own timer, racing the engine's deadline, which answers DEADLINE_EXCEEDED as gRPC
+    // defines.
+    let routes = super::grpc::routes(engine.clone(), settings.max_body_bytes).await;
+    let grpc = tokio::spawn(
+        axum::serve(grpc_listener, routes.prepare().into_axum_router())
+            .with_graceful_shutdown(until(stopped))
+            .into_future(),
+    );
+    tracing::info!(http = %http_addr, grpc = %grpc_addr, "listening");
+    Ok(Running {
+        http_addr,
+        grpc_addr,
+        engine,
+        stop,
+        http,
+        grpc,
+        grace: settings.grace_period(),
+    })
+}
+
+impl Running {
+    /// Runs until `signal` resolves, then shuts down in order.
+    pub async fn serve_until(self, signal: impl Future<Output = ()>) {
+        signal.await;
+        self.shutdown().await;
+    }
+
+    /// Readiness false, stop accepting, answer what was admitted (at most the grace period).
+    pub async fn shutdown(self) {
+        self.engine.begin_shutdown();
+        tracing::info!(in_flight = self.engine.in_flight(), "shutting down");
+        let _ = self.stop.send(true);
+        let both = async {
+            let (h, g) = tokio::join!(self.http, self.grpc);
+            if let Ok(Err(e)) = h {
+                tracing::error!(error = %e, "HTTP server");
+            }
+            if let Ok(Err(e)) = g {
+                tracing::error!(error = %e, "gRPC server");
+            }
+        };
+        if tokio::time::timeout(self.grace, both).await.is_err() {
+            tracing::warn!(
+                grace_s = self.grace.as_secs_f64(),
+                "grace period over; dropping what is left"
+            );
+        } else {
+            tracing::info!("drained");
+        }
+    }
+}
+
+/// Resolves on SIGTERM or SIGINT, logging which.
+pub async fn signal() {
+    #[cfg(unix)]
+    {
+        use tokio::signal::unix::{SignalKind, signal};
+        match (
+            signal(SignalKind::terminate()),
+            signal(SignalKind::interrupt()),
+        ) {
+            (Ok(mut term), Ok(mut int)) => {
+                tokio::select! {
+                    _ = term.recv() => tracing::info!(signal = "SIGTERM", "signal received"),
+                    _ = int.recv() => tracing::info!(signal = "SIGINT", "signal received"),
+                }
+                return;
+            }
+            (Err(e), _) | (_, Err(e)) => {
+                tracing::warn!(error = %e, "cannot watch signals; Ctrl-C only")
+            }
+        }
+    }
+    let _ = tokio::signal::ctrl_c().await;
+    tracing::info!(signal = "SIGINT", "signal received");
+}

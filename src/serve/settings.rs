@@ -1,0 +1,157 @@
+//! `maip serve`'s settings: every one a flag and a `MAIP_…` environment variable.
+
+use std::net::IpAddr;
+use std::path::PathBuf;
+use std::time::Duration;
+
+use burn::tensor::Device;
+
+use super::engine::EngineConfig;
+use super::validate::Limits;
+use super::worker::BatchConfig;
+
+/// Where the network runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Backend {
+    /// burn-ndarray on the CPU.
+    Cpu,
+    /// burn's flex CPU backend.
+    Flex,
+}
+
+impl Backend {
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Cpu => "cpu",
+            Self::Flex => "flex",
+        }
+    }
+
+    #[allow(deprecated)] // burn 0.22 deprecates NdArray in favour of flex; we serve and measure both
+    pub fn device(self) -> Device {
+        match self {
+            Self::Cpu => Device::ndarray(),
+            Self::Flex => Device::flex(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct Settings {
+    /// Address both ports listen on.
+    #[arg(long, env = "MAIP_HOST", default_value = "0.0.0.0")]
+    pub host: IpAddr,
+    /// HTTP/JSON port (0: any free port).
+    #[arg(long, env = "MAIP_HTTP_PORT", default_value_t = 8080)]
+    pub http_port: u16,
+    /// gRPC port (0: any free port).
+    #[arg(long, env = "MAIP_GRPC_PORT", default_value_t = 50051)]
+    pub grpc_port: u16,
+    /// Model artifact directory.
+    #[arg(long, env = "MAIP_MODEL", default_value = "models/maip")]
+    pub model: PathBuf,
+    /// Scenario directories whose maps are served (comma-separated in the variable).
+    #[arg(
+        long = "map",
+        env = "MAIP_MAPS",
+        value_delimiter = ',',
+        default_value = "scenarios/intersection"
+    )]
+    pub maps: Vec<PathBuf>,
+    #[arg(long, env = "MAIP_BACKEND", value_enum, default_value_t = Backend::Cpu)]
+    pub backend: Backend,
+    /// Most vehicles in one forward pass (requests are batched up to it).
+    #[arg(long, env = "MAIP_MAX_BATCH_VEHICLES", default_value_t = 128)]
+    pub max_batch_vehicles: usize,
+    /// How long the worker waits for more requests to batch, ms (0: only what is queued).
+    #[arg(long, env = "MAIP_MAX_QUEUE_DELAY_MS", default_value_t = 0)]
+    pub max_queue_delay_ms: u64,
+    /// Requests admitted at once; more are refused with 429 / RESOURCE_EXHAUSTED.
+    #[arg(long, env = "MAIP_MAX_CONCURRENT_REQUESTS", default_value_t = 64)]
+    pub max_concurrent_requests: usize,
+    /// Requests waiting for the model; more are refused with 429 / RESOURCE_EXHAUSTED.
+    #[arg(long, env = "MAIP_QUEUE_CAPACITY", default_value_t = 64)]
+    pub queue_capacity: usize,
+    /// K when a request gives none.
+    #[arg(long, env = "MAIP_DEFAULT_SAMPLES", default_value_t = 20)]
+    pub default_samples: u32,
+    #[arg(long, env = "MAIP_MAX_SAMPLES", default_value_t = 100)]
+    pub max_samples: u32,
+    /// Vehicles plus pedestrians per frame.
+    #[arg(long, env = "MAIP_MAX_ENTITIES", default_value_t = 256)]
+    pub max_entities: usize,
+    /// Largest request body (HTTP) or message (gRPC), bytes.
+    #[arg(long, env = "MAIP_MAX_BODY_BYTES", default_value_t = 4 << 20)]
+    pub max_body_bytes: usize,
+    /// After SIGTERM/SIGINT, how long in-flight requests get before the process exits, s.
+    #[arg(long, env = "MAIP_GRACE_PERIOD_S", default_value_t = 10.0)]
+    pub grace_period_s: f64,
+    /// Logs as JSON lines (else human-readable).
+    #[arg(long, env = "MAIP_LOG_JSON")]
+    pub log_json: bool,
+}
+
+impl Settings {
+    /// Every default, as `maip serve` with no flags has them.
+    pub fn defaults() -> Self {
+        #[derive(clap::Parser)]
+        struct P {
+            #[command(flatten)]
+            s: Settings,
+        }
+        <P as clap::Parser>::parse_from(["serve"]).s
+    }
+
+    pub fn check(&self) -> Result<(), String> {
+        let positive = [
+            ("max-batch-vehicles", self.max_batch_vehicles),
+            ("max-concurrent-requests", self.max_concurrent_requests),
+            ("queue-capacity", self.queue_capacity),
+            ("max-entities", self.max_entities),
+            ("max-body-bytes", self.max_body_bytes),
+            ("max-samples", self.max_samples as usize),
+            ("default-samples", self.default_samples as usize),
+        ];
+        for (name, v) in positive {
+            if v == 0 {
+                return Err(format!("--{name} must be positive"));
+            }
+        }
+        if self.default_samples > self.max_samples {
+            return Err(format!(
+                "--default-samples {} is over --max-samples {}",
+                self.default_samples, self.max_samples
+            ));
+        }
+        if !(self.grace_period_s.is_finite() && self.grace_period_s >= 0.0) {
+            return Err("--grace-period-s must be a non-negative number".into());
+        }
+        if self.maps.is_empty() {
+            return Err("give at least one --map".into());
+        }
+        Ok(())
+    }
+
+    pub fn grace_period(&self) -> Duration {
+        Duration::from_secs_f64(self.grace_period_s)
+    }
+
+    pub fn engine(&self) -> EngineConfig {
+        EngineConfig {
+            limits: Limits {
+                // The model's T_h replaces this when the engine starts.
+                history: 0,
+                max_entities: self.max_entities,
+                default_samples: self.default_samples,
+                max_samples: self.max_samples,
+            },
+            max_concurrent_requests: self.max_concurrent_requests,
+            queue_capacity: self.queue_capacity,
+            batch: BatchConfig {
+                max_batch_vehicles: self.max_batch_vehicles,
+                max_queue_delay: Duration::from_millis(self.max_queue_delay_ms),
+            },
+            backend: self.backend.name().to_owned(),
+        }
+    }
+}

@@ -1,0 +1,259 @@
+//! The model worker: one thread owns the network and the batch loop. Requests arrive as
+//! rasterised [`Job`]s on a bounded channel; the worker takes what is queued (up to
+//! `max_batch_vehicles`, waiting at most `max_queue_delay` for more), runs every vehicle of the
+//! same map and K through one forward pass, and answers each job on its oneshot channel.
+//! Jobs whose caller has gone are skipped; jobs past their deadline are answered as such.
+
+use std::collections::HashMap;
+use std::panic::AssertUnwindSafe;
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, SyncSender};
+use std::time::{Duration, Instant};
+
+use burn::tensor::Device;
+use rand::rngs::StdRng;
+use tokio::sync::oneshot;
+
+use super::error::ServeError;
+use super::maps::{MapEntry, MapRegistry};
+use crate::features::{Batch, FeatureBuilder};
+use crate::model::sample::{FromRng, Noise};
+use crate::model::{Artifact, Prediction, StaticFeatures};
+
+/// One request's vehicles, ready for the network.
+pub struct Job {
+    pub map: Arc<MapEntry>,
+    pub batch: Batch,
+    /// K.
+    pub samples: usize,
+    /// This request's own noise, so a seeded request is reproducible however it is batched.
+    pub rng: StdRng,
+    pub deadline: Option<Instant>,
+    pub enqueued: Instant,
+    pub reply: oneshot::Sender<Result<Output, ServeError>>,
+}
+
+/// What the worker answers a job with.
+#[derive(Debug)]
+pub struct Output {
+    /// `[B, K, T_p]` for this job's vehicles only.
+    pub prediction: Prediction,
+    pub queue: Duration,
+    pub inference: Duration,
+    /// Vehicles in the forward pass this job shared.
+    pub batch_vehicles: usize,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub struct BatchConfig {
+    pub max_batch_vehicles: usize,
+    /// How long to wait for more work once a job is in hand (0: take only what is queued).
+    pub max_queue_delay: Duration,
+}
+
+/// Each map's static branch (CNN1 → FC1), computed once per map.
+struct StaticCache {
+    features: HashMap<String, StaticFeatures>,
+}
+
+impl StaticCache {
+    fn get(&mut self, artifact: &Artifact, map: &MapEntry, device: &Device) -> &StaticFeatures {
+        if self.features.contains_key(&map.id) {
+            metrics::counter!("maip_static_cache_hits_total", "map" => map.id.clone()).increment(1);
+        } else {
+            metrics::counter!("maip_static_cache_misses_total", "map" => map.id.clone())
+                .increment(1);
+            self.features
+                .insert(map.id.clone(), static_features(artifact, map, device));
+        }
+        &self.features[&map.id]
+    }
+}
+
+/// A map's static features, computed afresh.
+pub fn static_features(artifact: &Artifact, map: &MapEntry, device: &Device) -> StaticFeatures {
+    let fb = FeatureBuilder::new(
+        &map.layout,
+        artifact.meta.model.history,
+        artifact.meta.normalizer.clone(),
+    )
+    .expect("the artifact's normaliser was checked on load");
+    artifact.model.static_features(fb.x1_tensor(device))
+}
+
+/// Starts the worker thread. It caches every map's static features first, then calls
+/// `on_ready`; it ends when every sender is gone.
+pub fn spawn(
+    artifact: Artifact,
+    device: Device,
+    maps: &MapRegistry,
+    config: BatchConfig,
+    queue_capacity: usize,
+    on_ready: impl FnOnce() + Send + 'static,
+) -> std::io::Result<(SyncSender<Job>, std::thread::JoinHandle<()>)> {
+    let (tx, rx) = std::sync::mpsc::sync_channel::<Job>(queue_capacity);
+    let maps: Vec<Arc<MapEntry>> = maps.iter().cloned().collect();
+    let handle = std::thread::Builder::new()
+        .name("maip-model".into())
+        .spawn(move || {
+            let mut cache = StaticCache {
+                features: HashMap::new(),
+            };
+            for m in &maps {
+                cache
+                    .features
+                    .insert(m.id.clone(), static_features(&artifact, m, &device));
+                tracing::info!(map = %m.id, "static features cached");
+            }
+            on_ready();
+            run(&artifact, &device, &mut cache, &rx, config);
+            tracing::info!("model worker stopped");
+        })?;
+    Ok((tx, handle))
+}
+
+fn run(
+    artifact: &Artifact,
+    device: &Device,
+    cache: &mut StaticCache,
+    rx: &Receiver<Job>,
+    c: BatchConfig,
+) {
+    let mut held: Option<Job> = None;
+    loop {
+        let first = match held.take() {
+            Some(j) => j,
+            None => match rx.recv() {
+                Ok(j) => j,
+                Err(_) => return,
+            },
+        };
+        let mut vehicles = first.batch.len();
+        let mut jobs = vec![first];
+        let until = Instant::now() + c.max_queue_delay;
+        while vehicles < c.max_batch_vehicles {
+            let next = if c.max_queue_delay.is_zero() {
+                rx.try_recv().ok()
+            } else {
+                rx.recv_timeout(until.saturating_duration_since(Instant::now()))
+                    .ok()
+            };
+            let Some(j) = next else { break };
+            if vehicles + j.batch.len() > c.max_batch_vehicles {
+                // Full: it leads the next batch.
+                held = Some(j);
+                break;
+            }
+            vehicles += j.batch.len();
+            jobs.push(j);
+        }
+        serve(artifact, device, cache, jobs);
+    }
+}
+
+/// Draws each job's rows from its own generator, in batch order.
+struct PerJob<'a> {
+    parts: Vec<(&'a mut StdRng, usize)>,
+}
+
+impl Noise for PerJob<'_> {
+    fn draw(&mut self, rows: usize, latent: usize) -> Vec<f32> {
+        let vehicles: usize = self.parts.iter().map(|(_, b)| b).sum();
+        let per_vehicle = rows / vehicles.max(1);
+        let mut out = Vec::with_capacity(rows * latent);
+        for (rng, b) in &mut self.parts {
+            out.extend(FromRng(&mut **rng).draw(*b * per_vehicle, latent));
+        }
+        out
+    }
+}
+
+fn serve(artifact: &Artifact, device: &Device, cache: &mut StaticCache, jobs: Vec<Job>) {
+    let now = Instant::now();
+    let mut live = Vec::with_capacity(jobs.len());
+    for j in jobs {
+        if j.reply.is_closed() {
+            metrics::counter!("maip_skipped_total", "reason" => "caller_gone").increment(1);
+        } else if j.deadline.is_some_and(|d| d <= now) {
+            metrics::counter!("maip_skipped_total", "reason" => "deadline").increment(1);
+            let _ = j.reply.send(Err(ServeError::DeadlineExceeded));
+        } else {
+            live.push(j);
+        }
+    }
+    // One forward pass per (map, K).
+    let mut groups: Vec<Vec<Job>> = Vec::new();
+    for j in live {
+        match groups
+            .iter_mut()
+            .find(|g| g[0].map.id == j.map.id && g[0].samples == j.samples)
+        {
+            Some(g) => g.push(j),
+            None => groups.push(vec![j]),
+        }
+    }
+    for group in groups {
+        run_group(artifact, device, cache, group);
+    }
+}
+
+fn run_group(artifact: &Artifact, device: &Device, cache: &mut StaticCache, mut group: Vec<Job>) {
+    let started = Instant::now();
+    let (map, k) = (group[0].map.clone(), group[0].samples);
+    let sizes: Vec<usize> = group.iter().map(|j| j.batch.len()).collect();
+    let total: usize = sizes.iter().sum();
+    let mut batch = std::mem::take(&mut group[0].batch);
+    for j in &mut group[1..] {
+        batch.extend(std::mem::take(&mut j.batch));
+    }
+    let result = {
+        let st = cache.get(artifact, &map, device).clone();
+        let mut noise = PerJob {
+            parts: group
+                .iter_mut()
+                .map(|j| &mut j.rng)
+                .zip(sizes.iter().copied())
+                .collect(),
+        };
+        // A panic inside the network must not take the worker (and every later request) down.
+        std::panic::catch_unwind(AssertUnwindSafe(|| {
+            artifact
+                .sampler()
+                .sample_with(&st, batch, k, &mut noise, device)
+        }))
+    };
+    let inference = started.elapsed();
+    metrics::histogram!("maip_inference_duration_seconds").record(inference.as_secs_f64());
+    metrics::histogram!("maip_batch_vehicles").record(total as f64);
+    let prediction = match result {
+        Ok(p) => p,
+        Err(_) => {
+            tracing::error!(vehicles = total, "the forward pass panicked");
+            for j in group {
+                let _ = j
+                    .reply
+                    .send(Err(ServeError::Internal("the forward pass failed".into())));
+            }
+            return;
+        }
+    };
+    let per = prediction.samples * prediction.steps;
+    let mut offset = 0;
+    for (j, b) in group.into_iter().zip(sizes) {
+        let range = offset * per..(offset + b) * per;
+        offset += b;
+        let out = Output {
+            prediction: Prediction {
+                vehicles: b,
+                samples: prediction.samples,
+                steps: prediction.steps,
+                speed: prediction.speed[range.clone()].to_vec(),
+                yaw: prediction.yaw[range].to_vec(),
+            },
+            queue: started.saturating_duration_since(j.enqueued),
+            inference,
+            batch_vehicles: total,
+        };
+        let _ = j.reply.send(Ok(out));
+    }
+}

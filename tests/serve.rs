@@ -1,0 +1,810 @@
+//! The prediction service end to end: real servers on ephemeral ports, the shipped model and
+//! map, scenes from a SUMO episode recorded for these tests, the same cases over HTTP and gRPC.
+
+mod common;
+
+use std::path::Path;
+use std::sync::OnceLock;
+use std::time::Duration;
+
+use maip::scene::{Episode, Frame};
+use maip::serve::grpc::convert;
+use maip::serve::proto as pb;
+use maip::serve::{Settings, api, server};
+use pb::predictor_client::PredictorClient;
+use tonic::Code;
+
+/// 40 recorded seconds of the shipped scenario (200 frames at 5 Hz).
+fn episode() -> &'static Episode {
+    static EPISODE: OnceLock<Episode> = OnceLock::new();
+    EPISODE.get_or_init(|| {
+        let settings = maip::sim::RecordSettings {
+            seed: 9001,
+            duration_s: 40.0,
+            scale: 1.0,
+        };
+        maip::sim::record(&common::sumo(), &common::scenario(), &settings).unwrap()
+    })
+}
+
+/// The frame index of the episode with the most vehicles (at least T_h frames in).
+fn busiest() -> usize {
+    let f = &episode().frames;
+    (9..f.len()).max_by_key(|&t| f[t].vehicles.len()).unwrap()
+}
+
+fn settings() -> Settings {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut s = Settings::defaults();
+    s.host = "127.0.0.1".parse().unwrap();
+    s.http_port = 0;
+    s.grpc_port = 0;
+    s.model = root.join("models/maip");
+    s.maps = vec![root.join("scenarios/intersection")];
+    s
+}
+
+async fn start(s: &Settings) -> server::Running {
+    let running = server::start(s).await.unwrap();
+    assert!(running.engine.wait_ready(Duration::from_secs(60)).await);
+    running
+}
+
+/// The scene of the T_h frames up to and including `t`.
+fn scene(t: usize, seed: Option<u64>) -> api::PredictRequest {
+    let frames: &[Frame] = &episode().frames[t + 1 - 10..=t];
+    api::PredictRequest {
+        map_id: "intersection".into(),
+        frames: frames.iter().map(api::Frame::from).collect(),
+        options: api::PredictOptions {
+            samples: 20,
+            vehicle_ids: Vec::new(),
+            seed,
+        },
+    }
+}
+
+fn http_url(r: &server::Running, path: &str) -> String {
+    format!("http://{}{path}", r.http_addr)
+}
+
+async fn channel(r: &server::Running) -> tonic::transport::Channel {
+    tonic::transport::Endpoint::from_shared(format!("http://{}", r.grpc_addr))
+        .unwrap()
+        .connect()
+        .await
+        .unwrap()
+}
+
+async fn grpc(r: &server::Running) -> PredictorClient<tonic::transport::Channel> {
+    PredictorClient::new(channel(r).await)
+}
+
+async fn post(r: &server::Running, body: &api::PredictRequest) -> reqwest::Response {
+    reqwest::Client::new()
+        .post(http_url(r, "/v1/predict"))
+        .json(body)
+        .send()
+        .await
+        .unwrap()
+}
+
+/// The prediction without the timings (which differ run to run).
+fn trajectories(mut r: api::PredictResponse) -> api::PredictResponse {
+    r.timings = api::Timings::default();
+    r
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn grpc_and_http_give_the_same_trajectories_for_a_seed() {
+    let running = start(&settings()).await;
+    let t = busiest();
+    let req = scene(t, Some(7));
+    let http: api::PredictResponse = post(&running, &req).await.json().await.unwrap();
+    let mut client = grpc(&running).await;
+    let g = client
+        .predict(convert::request_to_pb(&req))
+        .await
+        .unwrap()
+        .into_inner();
+    let g = convert::response_from_pb(g);
+    assert_eq!(trajectories(http.clone()), trajectories(g));
+
+    let current = &episode().frames[t];
+    assert_eq!(http.vehicles.len(), current.vehicles.len());
+    assert_eq!(http.timestamp, current.time);
+    for v in &http.vehicles {
+        assert_eq!(v.samples.len(), 20);
+        assert!(v.history_frames >= 1 && v.history_frames <= 10);
+        for s in &v.samples {
+            let t: Vec<f64> = s.points.iter().map(|p| p.t).collect();
+            assert_eq!(t.len(), 5);
+            assert!(
+                t.iter()
+                    .zip([0.2, 0.4, 0.6, 0.8, 1.0])
+                    .all(|(a, b)| (a - b).abs() < 1e-9)
+            );
+            assert!(
+                s.points.iter().all(|p| p.speed >= 0.0
+                    && p.x.is_finite()
+                    && p.yaw.abs() <= std::f64::consts::PI)
+            );
+        }
+        assert_eq!(v.stats.len(), 5);
+    }
+    // The same seed again: the same futures; another seed: other futures (MAIP samples z).
+    let again: api::PredictResponse = post(&running, &req).await.json().await.unwrap();
+    assert_eq!(trajectories(again), trajectories(http.clone()));
+    let other: api::PredictResponse = post(&running, &scene(t, Some(8)))
+        .await
+        .json()
+        .await
+        .unwrap();
+    assert_ne!(trajectories(other), trajectories(http));
+    running.shutdown().await;
+}
+
+/// What the server answers is what the offline pipeline (features → sampler, the static
+/// branch computed afresh) gives for the same seed: one feature pipeline, a faithful cache.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_server_equals_the_offline_pipeline_with_fresh_static_features() {
+    use maip::features::FeatureBuilder;
+    use maip::model::Artifact;
+    use rand::SeedableRng;
+
+    let s = settings();
+    let running = start(&s).await;
+    let t = busiest();
+    let req = scene(t, Some(11));
+    let served = running.engine.predict(req, None).await.unwrap();
+
+    let device = s.backend.device();
+    let artifact = Artifact::load(&s.model, &device).unwrap();
+    let scenario = maip::scenario::Scenario::load(&s.maps[0]).unwrap();
+    let (_, _, layout) = maip::map::load(&scenario, artifact.meta.model.resolution_m).unwrap();
+    let fb = FeatureBuilder::new(&layout, 10, artifact.meta.normalizer.clone()).unwrap();
+    let frames = &episode().frames[t + 1 - 10..=t];
+    let ids: Vec<&str> = frames[9].vehicles.iter().map(|v| v.id.as_str()).collect();
+    let st = artifact.model.static_features(fb.x1_tensor(&device));
+    let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+    let offline =
+        artifact
+            .sampler()
+            .sample(&st, fb.build(frames, &ids).unwrap(), 20, &mut rng, &device);
+    for (b, v) in served.vehicles.iter().enumerate() {
+        assert_eq!(v.vehicle_id, ids[b]);
+        for (k, s) in v.samples.iter().enumerate() {
+            let speed: Vec<f64> = s.points.iter().map(|p| p.speed).collect();
+            let want: Vec<f64> = offline.speed(b, k).iter().map(|&x| x as f64).collect();
+            assert_eq!(speed, want, "vehicle {b} sample {k}");
+        }
+    }
+    running.shutdown().await;
+}
+
+/// Concurrent requests share forward passes, and each seeded request still gets exactly the
+/// futures it gets alone.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn batched_requests_equal_unbatched_ones() {
+    let running = start(&settings()).await;
+    let frames: Vec<usize> = (0..8).map(|i| 20 + 15 * i).collect();
+    let mut alone = Vec::new();
+    for (i, &t) in frames.iter().enumerate() {
+        alone.push(
+            running
+                .engine
+                .predict(scene(t, Some(i as u64)), None)
+                .await
+                .unwrap(),
+        );
+    }
+    let together = futures_join(frames.iter().enumerate().map(|(i, &t)| {
+        let e = running.engine.clone();
+        async move { e.predict(scene(t, Some(i as u64)), None).await.unwrap() }
+    }))
+    .await;
+    assert!(
+        together
+            .iter()
+            .any(|r| r.timings.batch_vehicles as usize > r.vehicles.len()),
+        "some requests shared a pass"
+    );
+    for (a, b) in alone.into_iter().zip(together) {
+        let (a, b) = (trajectories(a), trajectories(b));
+        assert_eq!(a.vehicles.len(), b.vehicles.len());
+        for (va, vb) in a.vehicles.iter().zip(&b.vehicles) {
+            for (sa, sb) in va.samples.iter().zip(&vb.samples) {
+                for (pa, pb) in sa.points.iter().zip(&sb.points) {
+                    assert!((pa.speed - pb.speed).abs() < 1e-5 && (pa.yaw - pb.yaw).abs() < 1e-5);
+                }
+            }
+        }
+    }
+    running.shutdown().await;
+}
+
+/// Runs every future at once on the runtime and collects the results in order.
+async fn futures_join<F, T>(fs: impl Iterator<Item = F>) -> Vec<T>
+where
+    F: std::future::Future<Output = T> + Send + 'static,
+    T: Send + 'static,
+{
+    let handles: Vec<_> = fs.map(tokio::spawn).collect();
+    let mut out = Vec::new();
+    for h in handles {
+        out.push(h.await.unwrap());
+    }
+    out
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_stream_of_recorded_frames_gets_an_answer_per_frame() {
+    let running = start(&settings()).await;
+    let mut client = grpc(&running).await;
+    let first = 30;
+    let n = 25;
+    let frames: Vec<pb::PredictStreamRequest> = (first..first + n)
+        .map(|t| pb::PredictStreamRequest {
+            map_id: if t == first {
+                "intersection".into()
+            } else {
+                String::new()
+            },
+            frame: Some(convert::frame_to_pb(&api::Frame::from(
+                &episode().frames[t],
+            ))),
+            options: (t == first).then(|| pb::PredictOptions {
+                samples: 5,
+                vehicle_ids: vec![],
+                seed: Some(3),
+            }),
+        })
+        .collect();
+    let mut answers = client
+        .predict_stream(tokio_stream::iter(frames))
+        .await
+        .unwrap()
+        .into_inner();
+    let mut i = 0;
+    while let Some(a) = answers.message().await.unwrap() {
+        assert_eq!(a.frame_index, i as u64);
+        let p = a.prediction.unwrap();
+        let f = &episode().frames[first + i];
+        assert_eq!(p.timestamp, f.time);
+        let mut ids: Vec<&str> = p.vehicles.iter().map(|v| v.vehicle_id.as_str()).collect();
+        ids.sort();
+        let mut want: Vec<&str> = f.vehicles.iter().map(|v| v.id.as_str()).collect();
+        want.sort();
+        assert_eq!(ids, want, "frame {i}");
+        for v in &p.vehicles {
+            assert_eq!(v.samples.len(), 5);
+            // The stream's own history: never more frames than it has been sent.
+            assert!(v.history_frames as usize <= (i + 1).min(10));
+        }
+        if i >= 9 {
+            assert!(p.vehicles.iter().any(|v| v.history_frames == 10));
+        }
+        i += 1;
+    }
+    assert_eq!(i, n);
+    running.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn health_and_readiness_through_start_and_shutdown() {
+    use tonic_health::pb::health_check_response::ServingStatus;
+    use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
+
+    let running = start(&settings()).await;
+    let http = reqwest::Client::new();
+    let status = |path: &'static str| {
+        let (http, url) = (http.clone(), http_url(&running, path));
+        async move { http.get(url).send().await.unwrap().status().as_u16() }
+    };
+    assert_eq!(status("/health").await, 200);
+    assert_eq!(status("/v2/health/ready").await, 200);
+    assert_eq!(status("/v2/health/live").await, 200);
+    let mut health = HealthClient::new(channel(&running).await);
+    let check = |service: &str| HealthCheckRequest {
+        service: service.into(),
+    };
+    let serving = |s: i32| s == ServingStatus::Serving as i32;
+    assert!(serving(
+        health
+            .check(check("maip.v1.Predictor"))
+            .await
+            .unwrap()
+            .into_inner()
+            .status
+    ));
+    assert!(serving(
+        health.check(check("")).await.unwrap().into_inner().status
+    ));
+
+    // Shutdown begins: not ready any more, still alive, still answering what comes.
+    running.engine.begin_shutdown();
+    assert_eq!(status("/health").await, 503);
+    assert_eq!(status("/v2/health/ready").await, 503);
+    assert_eq!(status("/v2/health/live").await, 200);
+    let mut not_serving = false;
+    for _ in 0..50 {
+        let s = health
+            .check(check("maip.v1.Predictor"))
+            .await
+            .unwrap()
+            .into_inner()
+            .status;
+        if s == ServingStatus::NotServing as i32 {
+            not_serving = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    assert!(not_serving);
+    let addr = running.http_addr;
+    running.shutdown().await;
+    assert!(
+        tokio::net::TcpStream::connect(addr).await.is_err(),
+        "the port is closed"
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn reflection_lists_the_services() {
+    use tonic_reflection::pb::v1::ServerReflectionRequest;
+    use tonic_reflection::pb::v1::server_reflection_client::ServerReflectionClient;
+    use tonic_reflection::pb::v1::server_reflection_request::MessageRequest;
+    use tonic_reflection::pb::v1::server_reflection_response::MessageResponse;
+
+    let running = start(&settings()).await;
+    let mut client = ServerReflectionClient::new(channel(&running).await);
+    let req = ServerReflectionRequest {
+        host: String::new(),
+        message_request: Some(MessageRequest::ListServices(String::new())),
+    };
+    let mut answers = client
+        .server_reflection_info(tokio_stream::iter([req]))
+        .await
+        .unwrap()
+        .into_inner();
+    let Some(MessageResponse::ListServicesResponse(list)) =
+        answers.message().await.unwrap().unwrap().message_response
+    else {
+        panic!("not a service list");
+    };
+    let names: Vec<String> = list.service.into_iter().map(|s| s.name).collect();
+    for want in ["maip.v1.Predictor", "grpc.health.v1.Health"] {
+        assert!(names.iter().any(|n| n == want), "{names:?}");
+    }
+    running.shutdown().await;
+}
+
+/// One bad request, as both transports must refuse it.
+struct Bad {
+    name: &'static str,
+    request: api::PredictRequest,
+    http: u16,
+    grpc: Code,
+    /// A piece of the message (naming the field).
+    says: &'static str,
+}
+
+fn bad_cases() -> Vec<Bad> {
+    let t = busiest();
+    let ok = || scene(t, Some(1));
+    let with = |f: &dyn Fn(&mut api::PredictRequest)| {
+        let mut r = ok();
+        f(&mut r);
+        r
+    };
+    let last = 9;
+    vec![
+        Bad {
+            name: "unknown map",
+            request: with(&|r| r.map_id = "atlantis".into()),
+            http: 404,
+            grpc: Code::NotFound,
+            says: "\"atlantis\" is not served",
+        },
+        Bad {
+            name: "NaN",
+            request: with(&|r| r.frames[last].vehicles[0].x = f64::NAN),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[9].vehicles[0].x: must be a finite number",
+        },
+        Bad {
+            name: "infinite speed",
+            request: with(&|r| r.frames[3].vehicles[0].speed = f64::INFINITY),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[3].vehicles[0].speed",
+        },
+        Bad {
+            name: "duplicate vehicle id",
+            request: with(&|r| {
+                let v = r.frames[last].vehicles[0].clone();
+                r.frames[last].vehicles.push(v)
+            }),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "duplicate id",
+        },
+        Bad {
+            name: "timestamps not increasing",
+            request: with(&|r| r.frames[2].timestamp = r.frames[1].timestamp),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[2].timestamp",
+        },
+        Bad {
+            name: "frames 0.5 s apart",
+            request: with(&|r| r.frames[last].timestamp += 0.3),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[9].timestamp",
+        },
+        Bad {
+            name: "more frames than T_h",
+            request: {
+                let mut r = scene(t, None);
+                r.frames
+                    .insert(0, api::Frame::from(&episode().frames[t - 10]));
+                r
+            },
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "at most 10 (T_h)",
+        },
+        Bad {
+            name: "too many entities",
+            request: with(&|r| {
+                let v = r.frames[last].vehicles[0].clone();
+                for i in 0..300 {
+                    r.frames[last].vehicles.push(api::Vehicle {
+                        id: format!("x{i}"),
+                        ..v.clone()
+                    })
+                }
+            }),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "at most 256 per frame",
+        },
+        Bad {
+            name: "K out of range",
+            request: with(&|r| r.options.samples = 1000),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "options.samples",
+        },
+        Bad {
+            name: "no frames",
+            request: with(&|r| r.frames.clear()),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames: a scene needs at least one frame",
+        },
+        Bad {
+            name: "no vehicle now",
+            request: with(&|r| r.frames[last].vehicles.clear()),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "no vehicle to predict",
+        },
+        Bad {
+            name: "unknown target",
+            request: with(&|r| r.options.vehicle_ids = vec!["ghost".into()]),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "options.vehicleIds[0]",
+        },
+        Bad {
+            name: "unknown signal group",
+            request: with(&|r| {
+                r.frames[0].signals.push(api::Signal {
+                    id: "up".into(),
+                    colour: api::SignalColour::Red,
+                })
+            }),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[0].signals",
+        },
+        Bad {
+            name: "negative speed",
+            request: with(&|r| r.frames[last].vehicles[0].speed = -1.0),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "must be ≥ 0",
+        },
+    ]
+}
+
+/// The request as JSON. serde_json writes a non-finite float as null (and ours are the only
+/// nulls: absent options are skipped); proto3 JSON writes it as the string "NaN".
+fn json(r: &api::PredictRequest) -> String {
+    fn fix(v: &mut serde_json::Value) {
+        match v {
+            serde_json::Value::Object(m) => m.values_mut().for_each(fix),
+            serde_json::Value::Array(a) => a.iter_mut().for_each(fix),
+            serde_json::Value::Null => *v = serde_json::Value::String("NaN".into()),
+            _ => {}
+        }
+    }
+    let mut v = serde_json::to_value(r).unwrap();
+    fix(&mut v);
+    v.to_string()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
+    let running = start(&settings()).await;
+    let http = reqwest::Client::new();
+    let mut client = grpc(&running).await;
+    for case in bad_cases() {
+        let res = http
+            .post(http_url(&running, "/v1/predict"))
+            .header("content-type", "application/json")
+            .body(json(&case.request))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(res.status().as_u16(), case.http, "{} over HTTP", case.name);
+        let body: api::ErrorBody = res.json().await.unwrap();
+        assert!(
+            body.message.contains(case.says),
+            "{}: {}",
+            case.name,
+            body.message
+        );
+        let status = client
+            .predict(convert::request_to_pb(&case.request))
+            .await
+            .unwrap_err();
+        assert_eq!(
+            status.code(),
+            case.grpc,
+            "{} over gRPC: {}",
+            case.name,
+            status.message()
+        );
+        assert!(
+            status.message().contains(case.says),
+            "{}: {}",
+            case.name,
+            status.message()
+        );
+    }
+    // HTTP only: what is not JSON of the schema.
+    let raw = |body: String| {
+        let (http, url) = (http.clone(), http_url(&running, "/v1/predict"));
+        async move {
+            let r = http
+                .post(url)
+                .header("content-type", "application/json")
+                .body(body)
+                .send()
+                .await
+                .unwrap();
+            let code = r.status().as_u16();
+            (
+                code,
+                r.json::<api::ErrorBody>()
+                    .await
+                    .map(|b| b.message)
+                    .unwrap_or_default(),
+            )
+        }
+    };
+    let (code, msg) = raw("{\"mapId\": \"intersection\", \"frames\": [".into()).await;
+    assert_eq!(code, 400, "{msg}");
+    let (code, msg) =
+        raw("{\"mapId\": \"intersection\", \"frames\": [{\"timestamp\": \"soon\"}]}".into()).await;
+    assert_eq!(code, 400, "{msg}");
+    assert!(msg.contains("frames[0].timestamp"), "{msg}");
+    let (code, msg) = raw("{\"mapId\": \"intersection\", \"colour\": 1}".into()).await;
+    assert_eq!(code, 400);
+    assert!(msg.contains("unknown field"), "{msg}");
+    let huge = format!("{{\"mapId\": \"{}\"}}", "x".repeat(5 << 20));
+    assert_eq!(raw(huge).await.0, 413);
+    // gRPC only: bytes that are no protobuf message.
+    let status = raw_grpc(&running, vec![0xff; 16]).await;
+    assert_eq!(status.code(), Code::InvalidArgument, "{}", status.message());
+    // Nothing above harmed the server.
+    let ok = post(&running, &scene(busiest(), Some(1))).await;
+    assert_eq!(ok.status().as_u16(), 200);
+    running.shutdown().await;
+}
+
+/// Sends `body` as the Predict request message, unparsed.
+async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Status {
+    use tonic::codec::{Codec, EncodeBuf, Encoder};
+
+    #[derive(Default)]
+    struct Raw;
+    struct RawEncoder;
+    impl Encoder for RawEncoder {
+        type Item = Vec<u8>;
+        type Error = tonic::Status;
+        fn encode(&mut self, item: Vec<u8>, dst: &mut EncodeBuf<'_>) -> Result<(), tonic::Status> {
+            use bytes::BufMut;
+            dst.put_slice(&item);
+            Ok(())
+        }
+    }
+    impl Codec for Raw {
+        type Encode = Vec<u8>;
+        type Decode = pb::PredictResponse;
+        type Encoder = RawEncoder;
+        type Decoder = tonic_prost::ProstDecoder<pb::PredictResponse>;
+        fn encoder(&mut self) -> RawEncoder {
+            RawEncoder
+        }
+        fn decoder(&mut self) -> Self::Decoder {
+            tonic_prost::ProstDecoder::default()
+        }
+    }
+    let mut grpc = tonic::client::Grpc::new(channel(r).await);
+    grpc.ready().await.unwrap();
+    let path = tonic::codegen::http::uri::PathAndQuery::from_static("/maip.v1.Predictor/Predict");
+    grpc.unary(tonic::Request::new(body), path, Raw)
+        .await
+        .unwrap_err()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
+    let mut s = settings();
+    s.max_concurrent_requests = 2;
+    let running = start(&s).await;
+    let dense = scene(busiest(), None);
+    let http = reqwest::Client::new();
+    let url = http_url(&running, "/v1/predict");
+    let codes = futures_join((0..16).map(|_| {
+        let (http, url, body) = (http.clone(), url.clone(), dense.clone());
+        async move {
+            http.post(url)
+                .json(&body)
+                .send()
+                .await
+                .unwrap()
+                .status()
+                .as_u16()
+        }
+    }))
+    .await;
+    assert!(codes.iter().all(|c| *c == 200 || *c == 429), "{codes:?}");
+    assert!(codes.contains(&200) && codes.contains(&429), "{codes:?}");
+    let addr = format!("http://{}", running.grpc_addr);
+    let results = futures_join((0..16).map(|_| {
+        let (addr, req) = (addr.clone(), convert::request_to_pb(&dense));
+        async move {
+            let mut c = PredictorClient::connect(addr).await.unwrap();
+            c.predict(req).await.map(|_| ()).map_err(|s| s.code())
+        }
+    }))
+    .await;
+    assert!(
+        results
+            .iter()
+            .all(|r| matches!(r, Ok(()) | Err(Code::ResourceExhausted))),
+        "{results:?}"
+    );
+    assert!(
+        results.iter().any(|r| r.is_ok()) && results.iter().any(|r| r.is_err()),
+        "{results:?}"
+    );
+    running.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_deadline_is_honoured() {
+    let running = start(&settings()).await;
+    let mut dense = scene(busiest(), None);
+    dense.options.samples = 100;
+    let res = reqwest::Client::new()
+        .post(http_url(&running, "/v1/predict"))
+        .header("x-request-timeout-ms", "1")
+        .json(&dense)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(res.status().as_u16(), 504);
+    // tonic's client gives up on its own timer (CANCELLED) at the timeout; the server answers
+    // a little before it, so the status the client sees is the server's.
+    let mut client = grpc(&running).await;
+    let mut req = tonic::Request::new(convert::request_to_pb(&dense));
+    req.set_timeout(Duration::from_millis(40));
+    let status = client.predict(req).await.unwrap_err();
+    assert_eq!(
+        status.code(),
+        Code::DeadlineExceeded,
+        "{}",
+        status.message()
+    );
+    // A generous deadline is met, and the request takes longer than the tight one allowed
+    // (else the cases above would prove nothing).
+    let mut req = tonic::Request::new(convert::request_to_pb(&dense));
+    req.set_timeout(Duration::from_secs(30));
+    let done = client.predict(req).await.unwrap().into_inner();
+    assert!(done.timings.unwrap().total_ms > 40.0);
+    running.shutdown().await;
+}
+
+/// The real binary, as a container runs it: SIGTERM while requests are in flight; every one
+/// is answered and the process exits 0, logging JSON lines.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sigterm_drains_in_flight_requests() {
+    let free = || {
+        std::net::TcpListener::bind("127.0.0.1:0")
+            .unwrap()
+            .local_addr()
+            .unwrap()
+            .port()
+    };
+    let (http_port, grpc_port) = (free(), free());
+    let child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["serve", "--host", "127.0.0.1", "--log-json"])
+        .env("MAIP_HTTP_PORT", http_port.to_string())
+        .env("MAIP_GRPC_PORT", grpc_port.to_string())
+        .stderr(std::process::Stdio::piped())
+        .kill_on_drop(true)
+        .spawn()
+        .unwrap();
+    let http = reqwest::Client::new();
+    let base = format!("http://127.0.0.1:{http_port}");
+    let mut ready = false;
+    for _ in 0..600 {
+        if let Ok(r) = http.get(format!("{base}/v2/health/ready")).send().await
+            && r.status() == 200
+        {
+            ready = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    assert!(ready, "the server became ready");
+    let mut dense = scene(busiest(), None);
+    dense.options.samples = 100;
+    let inflight = futures_join((0..4).map(|_| {
+        let (http, url, body) = (http.clone(), format!("{base}/v1/predict"), dense.clone());
+        async move {
+            http.post(url)
+                .json(&body)
+                .send()
+                .await
+                .map(|r| r.status().as_u16())
+        }
+    }));
+    let term = async {
+        tokio::time::sleep(Duration::from_millis(60)).await;
+        let pid = child.id().unwrap().to_string();
+        assert!(
+            std::process::Command::new("kill")
+                .args(["-TERM", &pid])
+                .status()
+                .unwrap()
+                .success()
+        );
+    };
+    let (codes, ()) = tokio::join!(inflight, term);
+    let codes: Vec<u16> = codes.into_iter().map(|c| c.unwrap()).collect();
+    assert_eq!(codes, [200; 4]);
+    let out = tokio::time::timeout(Duration::from_secs(20), child.wait_with_output())
+        .await
+        .unwrap()
+        .unwrap();
+    assert!(out.status.success(), "{:?}", out.status);
+    let logs = String::from_utf8(out.stderr).unwrap();
+    let lines: Vec<serde_json::Value> = logs
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let said = |m: &str| lines.iter().any(|l| l["fields"]["message"] == m);
+    assert!(
+        said("signal received") && said("shutting down") && said("drained"),
+        "{logs}"
+    );
+}
