@@ -608,6 +608,14 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
     assert!(msg.contains("unknown field"), "{msg}");
     let huge = format!("{{\"mapId\": \"{}\"}}", "x".repeat(5 << 20));
     assert_eq!(raw(huge).await.0, 413);
+    // gRPC: a message over the limit (tonic's decoder says OUT_OF_RANGE).
+    let mut huge = scene(busiest(), None);
+    huge.map_id = "x".repeat(5 << 20);
+    let status = client
+        .predict(convert::request_to_pb(&huge))
+        .await
+        .unwrap_err();
+    assert_eq!(status.code(), Code::OutOfRange, "{}", status.message());
     // gRPC only: bytes that are no protobuf message.
     let status = raw_grpc(&running, vec![0xff; 16]).await;
     assert_eq!(status.code(), Code::InvalidArgument, "{}", status.message());

@@ -158,11 +158,17 @@ impl ModelConfig {
     pub fn init_seeded(&self, device: &Device, seed: u64) -> Maip {
         let _guard = SEEDED_INIT.lock().unwrap_or_else(|e| e.into_inner());
         device.seed(seed);
-        self.init(device)
+        self.build(device)
     }
 
-    /// Builds the network with fresh weights from the device's generator as it stands.
+    /// Builds the network with fresh weights from the device's generator as it stands (under
+    /// the same lock, so that it cannot draw between another thread's seeding and drawing).
     pub fn init(&self, device: &Device) -> Maip {
+        let _guard = SEEDED_INIT.lock().unwrap_or_else(|e| e.into_inner());
+        self.build(device)
+    }
+
+    fn build(&self, device: &Device) -> Maip {
         let steps = self.net_steps();
         let latent = if self.kind.generative() {
             self.latent
