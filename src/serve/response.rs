@@ -17,6 +17,11 @@ pub fn history_frames(frames: &[Frame], id: &str, history: usize) -> u32 {
         .count() as u32
 }
 
+/// Seconds after the current frame of future step `s` (0-based): exact multiples of DT.
+fn offset(s: usize) -> f64 {
+    (s + 1) as f64 / (1.0 / DT).round()
+}
+
 /// Mean and population standard deviation.
 fn mean_std(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
     let n = v.clone().count().max(1) as f64;
@@ -58,7 +63,7 @@ pub fn vehicles(
                     api::Trajectory {
                         points: (0..p.steps)
                             .map(|s| api::TrajectoryPoint {
-                                t: (s + 1) as f64 * DT,
+                                t: offset(s),
                                 speed: speed[s] as f64,
                                 yaw: yaw[s] as f64,
                                 x: xy[s].0,
@@ -75,7 +80,7 @@ pub fn vehicles(
                     let (speed_mean, speed_std) = mean_std(speeds);
                     let (yaw_mean, yaw_std) = circular(yaws);
                     api::StepStats {
-                        t: (s + 1) as f64 * DT,
+                        t: offset(s),
                         speed_mean,
                         speed_std,
                         yaw_mean,
