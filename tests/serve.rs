@@ -719,24 +719,44 @@ async fn a_deadline_is_honoured() {
         .await
         .unwrap();
     assert_eq!(res.status().as_u16(), 504);
-    // tonic's client gives up on its own timer (CANCELLED) at the timeout; the server answers
-    // a little before it, so the status the client sees is the server's.
+    // A generous deadline is met; a quarter of the time it took is the tight deadline below.
     let mut client = grpc(&running).await;
     let mut req = tonic::Request::new(convert::request_to_pb(&dense));
-    req.set_timeout(Duration::from_millis(40));
-    let status = client.predict(req).await.unwrap_err();
+    req.set_timeout(Duration::from_secs(30));
+    let started = std::time::Instant::now();
+    let done = client.predict(req).await.unwrap().into_inner();
+    let full = started.elapsed();
+    assert!(done.timings.unwrap().total_ms > 1.0);
+    let tight = (full / 4).max(Duration::from_millis(2));
+    // The gRPC handler reads `grpc-timeout` and answers DEADLINE_EXCEEDED (called in-process:
+    // over the wire tonic's client also runs its own timer and may report CANCELLED first).
+    use pb::predictor_server::Predictor as _;
+    let service = maip::serve::grpc::Predictor::new(running.engine.clone());
+    let mut req = tonic::Request::new(convert::request_to_pb(&dense));
+    let header = format!("{}u", tight.as_micros());
+    req.metadata_mut()
+        .insert("grpc-timeout", header.parse().unwrap());
+    let status = service.predict(req).await.unwrap_err();
     assert_eq!(
         status.code(),
         Code::DeadlineExceeded,
         "{}",
         status.message()
     );
-    // A generous deadline is met, and the request takes longer than the tight one allowed
-    // (else the cases above would prove nothing).
+    // Over the wire: the call ends at its deadline, not when the prediction would be ready.
     let mut req = tonic::Request::new(convert::request_to_pb(&dense));
-    req.set_timeout(Duration::from_secs(30));
-    let done = client.predict(req).await.unwrap().into_inner();
-    assert!(done.timings.unwrap().total_ms > 40.0);
+    req.set_timeout(tight);
+    let started = std::time::Instant::now();
+    let status = client.predict(req).await.unwrap_err();
+    assert!(
+        matches!(status.code(), Code::DeadlineExceeded | Code::Cancelled),
+        "{status:?}"
+    );
+    assert!(
+        started.elapsed() < full,
+        "{:?} vs {full:?}",
+        started.elapsed()
+    );
     running.shutdown().await;
 }
 

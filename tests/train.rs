@@ -306,6 +306,7 @@ fn eval_writes_the_results_document() {
         "## The models",
         "## Table I",
         "## Displacement",
+        "## What sampling adds",
         "## By situation",
         "## Multimodality",
         "## The bar",

@@ -135,11 +135,13 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         .map_or(0, |s| s.windows);
     let tables = format!(
         "## Table I: RMSE on the test split\n\n{}\n## Displacement on integrated x/y (K = {})\n\n{}\n\
+         ## What sampling adds (at 1.0 s)\n\n{}\n\
          ## By situation (at 1.0 s)\n\n{}\n## Multimodality at straight-or-turn lanes\n\n{}\n\
          ## The bar (issue 5)\n\n{}",
         report::table_one(&results, Group::All),
         a.k,
         report::displacement(&results, Group::All),
+        report::decomposition(&results),
         report::by_group(&results),
         report::multimodality(&results),
         report::bar_markdown(&report::bar(&results)),

@@ -61,6 +61,18 @@ pub struct Scores {
     /// ADE and FDE of the mean of the samples' positions.
     pub mean_ade: f64,
     pub mean_fde: f64,
+    /// Per horizon step: RMSE of the K samples' mean (circular for yaw), and the samples'
+    /// spread (RMS over windows of their standard deviation). For speed, the mean over
+    /// samples of each sample's MSE is exactly mean² + spread²: what sampling adds to the
+    /// paper's per-sample RMSE.
+    #[serde(default)]
+    pub mean_yaw_rmse_deg: Vec<f64>,
+    #[serde(default)]
+    pub mean_speed_rmse: Vec<f64>,
+    #[serde(default)]
+    pub spread_yaw_deg: Vec<f64>,
+    #[serde(default)]
+    pub spread_speed: Vec<f64>,
 }
 
 /// Accumulates windows; every window must come with the same number of samples.
@@ -77,6 +89,11 @@ pub struct Accumulator {
     misses: usize,
     mean_ade: f64,
     mean_fde: f64,
+    /// `[step]` sums over windows: squared error of the samples' mean, their variance.
+    sq_mean_yaw: Vec<f64>,
+    sq_mean_speed: Vec<f64>,
+    var_yaw: Vec<f64>,
+    var_speed: Vec<f64>,
 }
 
 fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
@@ -96,6 +113,10 @@ impl Accumulator {
             misses: 0,
             mean_ade: 0.0,
             mean_fde: 0.0,
+            sq_mean_yaw: vec![0.0; steps],
+            sq_mean_speed: vec![0.0; steps],
+            var_yaw: vec![0.0; steps],
+            var_speed: vec![0.0; steps],
         }
     }
 
@@ -114,6 +135,25 @@ impl Accumulator {
             best_fde = best_fde.min(dist(s.xy[t - 1], truth.xy[t - 1]));
         }
         let n = samples.len() as f64;
+        for i in 0..t {
+            let speed = samples.iter().map(|s| s.speed[i]).sum::<f64>() / n;
+            let (sin, cos) = samples.iter().fold((0.0, 0.0), |(a, b), s| {
+                (a + s.yaw[i].sin(), b + s.yaw[i].cos())
+            });
+            let yaw = sin.atan2(cos);
+            self.sq_mean_speed[i] += (speed - truth.speed[i]).powi(2);
+            self.sq_mean_yaw[i] += wrap_angle(yaw - truth.yaw[i]).to_degrees().powi(2);
+            self.var_speed[i] += samples
+                .iter()
+                .map(|s| (s.speed[i] - speed).powi(2))
+                .sum::<f64>()
+                / n;
+            self.var_yaw[i] += samples
+                .iter()
+                .map(|s| wrap_angle(s.yaw[i] - yaw).to_degrees().powi(2))
+                .sum::<f64>()
+                / n;
+        }
         let mean: Vec<(f64, f64)> = (0..t)
             .map(|i| {
                 let (x, y) = samples
@@ -144,10 +184,17 @@ impl Accumulator {
         self.misses += o.misses;
         self.mean_ade += o.mean_ade;
         self.mean_fde += o.mean_fde;
+        for i in 0..self.steps {
+            self.sq_mean_yaw[i] += o.sq_mean_yaw[i];
+            self.sq_mean_speed[i] += o.sq_mean_speed[i];
+            self.var_yaw[i] += o.var_yaw[i];
+            self.var_speed[i] += o.var_speed[i];
+        }
     }
 
     pub fn scores(&self) -> Scores {
         let n = self.windows.max(1) as f64;
+        let root = |v: &Vec<f64>| v.iter().map(|x| (x / n).sqrt()).collect::<Vec<f64>>();
         let per_step = |sq: &Vec<Vec<f64>>| -> Vec<MeanStd> {
             (0..self.steps)
                 .map(|i| {
@@ -166,6 +213,10 @@ impl Accumulator {
             miss_rate: self.misses as f64 / n,
             mean_ade: self.mean_ade / n,
             mean_fde: self.mean_fde / n,
+            mean_yaw_rmse_deg: root(&self.sq_mean_yaw),
+            mean_speed_rmse: root(&self.sq_mean_speed),
+            spread_yaw_deg: root(&self.var_yaw),
+            spread_speed: root(&self.var_speed),
         }
     }
 }
@@ -174,6 +225,34 @@ impl Accumulator {
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    /// Per-sample MSE = (error of the mean)² + spread², on a hand-computed case: truth 10 m/s,
+    /// samples 9 and 13 → per-sample squared errors 1 and 9 (mean 5), mean 11 (error² 1),
+    /// spread² 4.
+    #[test]
+    fn per_sample_error_splits_into_the_mean_and_the_spread() {
+        let truth = Truth {
+            speed: vec![10.0],
+            yaw: vec![PI - 0.01],
+            xy: vec![(0.0, 0.0)],
+        };
+        let mut acc = Accumulator::new(2, 1);
+        acc.add(
+            &truth,
+            &[one(9.0, PI - 0.02, 0.0), one(13.0, -PI + 0.02, 0.0)],
+        );
+        let s = acc.scores();
+        assert!((s.mean_speed_rmse[0] - 1.0).abs() < 1e-12);
+        assert!((s.spread_speed[0] - 2.0).abs() < 1e-12);
+        // Table I's cell is the mean of the per-sample RMSEs, (1 + 3) / 2; the identity holds
+        // for the per-sample MSEs, (1 + 9) / 2 = 1² + 2².
+        assert_eq!(s.speed_rmse[0].mean, 2.0);
+        assert!((s.mean_speed_rmse[0].powi(2) + s.spread_speed[0].powi(2) - 5.0).abs() < 1e-12);
+        // Yaw across the ±180° seam: the samples straddle it 0.04 rad apart, their circular
+        // mean is π (0.01 rad = 0.573° from the truth), each is 0.02 rad (1.146°) from it.
+        assert!((s.mean_yaw_rmse_deg[0] - 0.01f64.to_degrees()).abs() < 1e-9);
+        assert!((s.spread_yaw_deg[0] - 0.02f64.to_degrees()).abs() < 1e-9);
+    }
 
     fn one(speed: f64, yaw: f64, x: f64) -> Sampled {
         Sampled {

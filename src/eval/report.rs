@@ -65,6 +65,37 @@ pub fn displacement(results: &[MethodScores], group: Group) -> String {
     out
 }
 
+/// For the methods with several samples, at the last horizon: the paper's per-sample RMSE
+/// (mean over the samples), the RMSE of the samples' mean, and their spread. For speed the
+/// per-sample MSE is exactly mean² + spread²: the share of Table I's error that sampling adds.
+pub fn decomposition(results: &[MethodScores]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "| method | v per-sample RMSE (m/s) | v RMSE of the mean | v spread | θ per-sample RMSE (°) | θ RMSE of the mean | θ spread |"
+    );
+    let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|---:|");
+    for r in results {
+        let Some(s) = r.groups.get(&Group::All).filter(|s| s.samples > 1) else {
+            continue;
+        };
+        let last = |v: &Vec<f64>| v.last().map_or("-".into(), |x| format!("{x:.3}"));
+        let lastm = |v: &Vec<MeanStd>| v.last().map_or("-".into(), |m| format!("{:.3}", m.mean));
+        let _ = writeln!(
+            out,
+            "| {} | {} | {} | {} | {} | {} | {} |",
+            r.method,
+            lastm(&s.speed_rmse),
+            last(&s.mean_speed_rmse),
+            last(&s.spread_speed),
+            lastm(&s.yaw_rmse_deg),
+            last(&s.mean_yaw_rmse_deg),
+            last(&s.spread_yaw_deg),
+        );
+    }
+    out
+}
+
 /// Per situation group: the last horizon's RMSEs and the displacement metrics.
 pub fn by_group(results: &[MethodScores]) -> String {
     let mut out = String::new();
@@ -267,6 +298,10 @@ mod tests {
             miss_rate: 0.0,
             mean_ade: fde / 2.0,
             mean_fde: fde,
+            mean_yaw_rmse_deg: yaw.to_vec(),
+            mean_speed_rmse: speed.to_vec(),
+            spread_yaw_deg: vec![0.0; 5],
+            spread_speed: vec![0.0; 5],
         };
         MethodScores {
             method: method.into(),
