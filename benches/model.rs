@@ -37,6 +37,7 @@ fn inference(c: &mut Criterion) {
                 normalizer: &norm,
                 scale: TargetScale::IDENTITY,
                 horizon: config.horizon,
+                sparse: None,
             };
             let st = model.static_features(builder.x1_tensor(&device));
             for n in [6, 29] {

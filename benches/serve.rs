@@ -3,7 +3,9 @@
 //! branch cached) and assembling the answer (integrated x/y, per-step statistics). Scenes of 6
 //! and 29 vehicles; then 8 concurrent 6-vehicle requests with batching on (they share forward
 //! passes) and off (`max_batch_vehicles` 1: one request per pass), for the throughput ratio.
-//! `MAIP_BENCH_BACKEND=flex` runs the network on burn's flex backend instead of NdArray.
+//! `MAIP_BENCH_BACKEND=flex` (or `wgpu`, in a build with that feature) runs the network on
+//! another backend than NdArray; `MAIP_BENCH_FIRST_LAYER=dense` runs CNN2's and CNN3's first
+//! convolutions densely in burn instead of sparsely on the host.
 
 mod common;
 
@@ -14,10 +16,20 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use maip::serve::{Backend, Engine, Settings, api, maps::MapRegistry};
 
 fn backend() -> Backend {
-    match std::env::var("MAIP_BENCH_BACKEND").as_deref() {
-        Ok("flex") => Backend::Flex,
-        _ => Backend::Cpu,
-    }
+    use clap::ValueEnum;
+    std::env::var("MAIP_BENCH_BACKEND").map_or(Backend::Cpu, |b| {
+        Backend::from_str(&b, true).expect("MAIP_BENCH_BACKEND: cpu, flex or wgpu")
+    })
+}
+
+fn dense() -> bool {
+    std::env::var("MAIP_BENCH_FIRST_LAYER").as_deref() == Ok("dense")
+}
+
+/// Backend and first-layer mode, for the benchmark names.
+fn label() -> String {
+    let first = if dense() { "dense" } else { "sparse" };
+    format!("{}/{first}", backend().name())
 }
 
 fn engine(rt: &tokio::runtime::Runtime, max_batch_vehicles: usize) -> Engine {
@@ -25,7 +37,10 @@ fn engine(rt: &tokio::runtime::Runtime, max_batch_vehicles: usize) -> Engine {
     let mut s = Settings::defaults();
     s.backend = backend();
     s.max_batch_vehicles = max_batch_vehicles;
-    let device = s.backend.device();
+    if dense() {
+        s.first_layer = maip::serve::FirstLayer::Dense;
+    }
+    let device = s.backend.device().unwrap();
     let artifact = maip::model::Artifact::load(&root.join("models/maip"), &device).unwrap();
     let maps = MapRegistry::load(&[root.join("scenarios/intersection")], &artifact.meta).unwrap();
     let e = Engine::start(artifact, device, maps, s.engine()).unwrap();
@@ -52,7 +67,7 @@ fn request(n: usize) -> api::PredictRequest {
 fn one_request(c: &mut Criterion) {
     let rt = tokio::runtime::Runtime::new().unwrap();
     let e = engine(&rt, 128);
-    let mut group = c.benchmark_group(format!("engine/{}", backend().name()));
+    let mut group = c.benchmark_group(format!("engine/{}", label()));
     for n in [6, 29] {
         let req = request(n);
         group.throughput(Throughput::Elements(n as u64));
@@ -65,10 +80,7 @@ fn one_request(c: &mut Criterion) {
 
 fn concurrent(c: &mut Criterion) {
     let rt = tokio::runtime::Runtime::new().unwrap();
-    let mut group = c.benchmark_group(format!(
-        "engine/{}/8 concurrent × 6 vehicles",
-        backend().name()
-    ));
+    let mut group = c.benchmark_group(format!("engine/{}/8 concurrent × 6 vehicles", label()));
     group.throughput(Throughput::Elements(48));
     group.sample_size(20);
     for (name, max_batch) in [("batching on", 128), ("batching off", 1)] {

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # The whole test suite, as README.md gives it: installs the pinned SUMO if needed (into .venv/),
-# then builds once and runs every test of the workspace. Tests that need SUMO fail, never skip,
+# the Python example clients' packages, then builds once (with the wgpu backend) and runs every
+# test of the workspace. Tests that need SUMO fail, never skip,
 # when it is missing.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 SUMO_HOME="$(scripts/install-sumo.sh)"
 export SUMO_HOME
-cargo test --workspace --locked "$@"
+# The Python example clients' packages (tests/examples.rs runs them), into the same .venv/.
+.venv/bin/python -m pip install --quiet --disable-pip-version-check -r client/python/requirements.txt
+# With the wgpu backend, whose test runs on any Vulkan driver (CI: Mesa's lavapipe).
+cargo test --workspace --locked --features maip/wgpu "$@"

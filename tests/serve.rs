@@ -147,7 +147,7 @@ async fn grpc_and_http_give_the_same_trajectories_for_a_seed() {
 /// What the server answers is what the offline pipeline (features → sampler, the static
 /// branch computed afresh) gives for the same seed: one feature pipeline, a faithful cache.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn the_server_equals_the_offline_pipeline_with_fresh_static_features() {
+async fn the_server_equals_the_offline_dense_pipeline_with_fresh_static_features() {
     use maip::features::FeatureBuilder;
     use maip::model::Artifact;
     use rand::SeedableRng;
@@ -158,7 +158,7 @@ async fn the_server_equals_the_offline_pipeline_with_fresh_static_features() {
     let req = scene(t, Some(11));
     let served = running.engine.predict(req, None).await.unwrap();
 
-    let device = s.backend.device();
+    let device = s.backend.device().unwrap();
     let artifact = Artifact::load(&s.model, &device).unwrap();
     let scenario = maip::scenario::Scenario::load(&s.maps[0]).unwrap();
     let (_, _, layout) = maip::map::load(&scenario, artifact.meta.model.resolution_m).unwrap();
@@ -171,12 +171,20 @@ async fn the_server_equals_the_offline_pipeline_with_fresh_static_features() {
         artifact
             .sampler()
             .sample(&st, fb.build(frames, &ids).unwrap(), 20, &mut rng, &device);
+    // The server computes CNN2's and CNN3's first convolutions sparsely on the host, the
+    // offline pipeline with burn's dense ones: equal up to float summation order.
+    assert_eq!(s.first_layer, maip::serve::FirstLayer::Sparse);
     for (b, v) in served.vehicles.iter().enumerate() {
         assert_eq!(v.vehicle_id, ids[b]);
         for (k, s) in v.samples.iter().enumerate() {
-            let speed: Vec<f64> = s.points.iter().map(|p| p.speed).collect();
-            let want: Vec<f64> = offline.speed(b, k).iter().map(|&x| x as f64).collect();
-            assert_eq!(speed, want, "vehicle {b} sample {k}");
+            let want = offline.speed(b, k);
+            for (p, &w) in s.points.iter().zip(want) {
+                assert!(
+                    (p.speed - w as f64).abs() < 1e-4,
+                    "vehicle {b} sample {k}: {} vs {w}",
+                    p.speed
+                );
+            }
         }
     }
     running.shutdown().await;
@@ -835,4 +843,44 @@ async fn sigterm_drains_in_flight_requests() {
         said("signal received") && said("shutting down") && said("drained"),
         "{logs}"
     );
+}
+
+/// The wgpu backend (on CI: Mesa's software Vulkan, WGSL shaders) answers a seeded scene as
+/// the CPU backend does, up to float rounding: the noise is drawn on the host from the
+/// request's seed, so only the arithmetic differs.
+#[cfg(feature = "wgpu")]
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn cpu_and_wgpu_backends_agree() {
+    let cpu = start(&settings()).await;
+    let mut s = settings();
+    s.backend = maip::serve::Backend::Wgpu;
+    let gpu = server::start(&s).await.unwrap();
+    // First use compiles every shader: slow on a software rasteriser.
+    assert!(gpu.engine.wait_ready(Duration::from_secs(300)).await);
+    let req = scene(busiest(), Some(5));
+    let a = cpu.engine.predict(req.clone(), None).await.unwrap();
+    let b = gpu.engine.predict(req, None).await.unwrap();
+    assert_eq!(gpu.engine.model_info().backend, "wgpu");
+    assert_eq!(a.vehicles.len(), b.vehicles.len());
+    let mut worst = [0f64; 3];
+    for (va, vb) in a.vehicles.iter().zip(&b.vehicles) {
+        assert_eq!(va.vehicle_id, vb.vehicle_id);
+        for (sa, sb) in va.samples.iter().zip(&vb.samples) {
+            for (pa, pb) in sa.points.iter().zip(&sb.points) {
+                worst[0] = worst[0].max((pa.speed - pb.speed).abs());
+                worst[1] = worst[1].max((pa.yaw - pb.yaw).abs());
+                worst[2] = worst[2].max((pa.x - pb.x).abs().max((pa.y - pb.y).abs()));
+            }
+        }
+    }
+    // speed m/s, yaw rad, position m
+    assert!(
+        worst[0] < 1e-3 && worst[1] < 1e-3 && worst[2] < 5e-3,
+        "largest differences: speed {:.2e}, yaw {:.2e}, position {:.2e}",
+        worst[0],
+        worst[1],
+        worst[2]
+    );
+    cpu.shutdown().await;
+    gpu.shutdown().await;
 }

@@ -1,10 +1,79 @@
-//! Client for the MAIP prediction service.
-//!
-//! The service and its protobuf API do not exist yet (they land with the service issue); this
-//! crate will hold the typed gRPC and HTTP/JSON clients and the `maip-load` harness. Until then
-//! it only names the service's default addresses, so that the workspace layout is in place.
+//! Client for the MAIP prediction service: typed gRPC ([`GrpcClient`]) and HTTP/JSON
+//! ([`HttpClient`]) clients over the service's own API types, [`Client`] for code that takes
+//! either, scenes drawn from recorded episodes ([`scenes`]), and the `maip-load` harness
+//! ([`load`]). Binaries: `maip-client` (predict, replay, health) and `maip-load`.
+
+pub mod error;
+pub mod grpc;
+pub mod http;
+pub mod load;
+pub mod replay;
+pub mod scenes;
+
+use std::time::Duration;
+
+pub use error::Error;
+pub use grpc::GrpcClient;
+pub use http::HttpClient;
+pub use maip::serve::api;
 
 /// Default address of the gRPC endpoint.
 pub const DEFAULT_GRPC_ADDR: &str = "127.0.0.1:50051";
 /// Default address of the HTTP/JSON endpoint.
 pub const DEFAULT_HTTP_ADDR: &str = "127.0.0.1:8080";
+
+/// Which port and protocol to call.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Target {
+    Grpc(String),
+    Http(String),
+}
+
+/// Either transport, behind one set of calls.
+#[derive(Debug, Clone)]
+pub enum Client {
+    Grpc(GrpcClient),
+    Http(HttpClient),
+}
+
+impl Client {
+    pub async fn connect(target: &Target) -> Result<Self, Error> {
+        Ok(match target {
+            Target::Grpc(a) => Self::Grpc(GrpcClient::connect(a).await?),
+            Target::Http(a) => Self::Http(HttpClient::new(a)?),
+        })
+    }
+
+    pub async fn predict(
+        &self,
+        req: &api::PredictRequest,
+        timeout: Option<Duration>,
+    ) -> Result<api::PredictResponse, Error> {
+        match self {
+            Self::Grpc(c) => c.predict(req, timeout).await,
+            Self::Http(c) => c.predict(req, timeout).await,
+        }
+    }
+
+    pub async fn list_maps(&self) -> Result<api::ListMapsResponse, Error> {
+        match self {
+            Self::Grpc(c) => c.list_maps().await,
+            Self::Http(c) => c.list_maps().await,
+        }
+    }
+
+    pub async fn model_info(&self) -> Result<api::ModelInfo, Error> {
+        match self {
+            Self::Grpc(c) => c.model_info().await,
+            Self::Http(c) => c.model_info().await,
+        }
+    }
+
+    /// Ready to predict: gRPC health SERVING, or HTTP `/v2/health/ready` 200.
+    pub async fn ready(&self) -> Result<bool, Error> {
+        match self {
+            Self::Grpc(c) => c.serving("").await,
+            Self::Http(c) => c.ready().await,
+        }
+    }
+}

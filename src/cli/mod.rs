@@ -2,6 +2,7 @@
 
 mod dataset;
 mod eval;
+mod health;
 mod net;
 mod render;
 mod serve;
@@ -40,6 +41,8 @@ enum Command {
     Eval(eval::Args),
     /// Run the prediction service: HTTP/JSON and gRPC over the shipped model and map.
     Serve(maip::serve::Settings),
+    /// Ask a running server whether it is ready (gRPC health); exit status 0 when SERVING.
+    Health(health::Args),
 }
 
 /// Options every SUMO-running command takes.
@@ -68,14 +71,16 @@ impl Cli {
     }
 }
 
-pub fn run(cli: Cli) -> anyhow::Result<()> {
+/// Runs the command; `false` when it ran but the answer is a failure (the exit status).
+pub fn run(cli: Cli) -> anyhow::Result<bool> {
     match cli.command {
-        Command::Simulate(a) => simulate::run(a),
-        Command::Dataset(c) => dataset::run(c),
-        Command::BuildNet(a) => net::run(a),
-        Command::Render(a) => render::run(a),
-        Command::Train(a) => train::run(a),
-        Command::Eval(a) => eval::run(a),
-        Command::Serve(s) => serve::run(s),
+        Command::Simulate(a) => simulate::run(a).map(|()| true),
+        Command::Dataset(c) => dataset::run(c).map(|()| true),
+        Command::BuildNet(a) => net::run(a).map(|()| true),
+        Command::Render(a) => render::run(a).map(|()| true),
+        Command::Train(a) => train::run(a).map(|()| true),
+        Command::Eval(a) => eval::run(a).map(|()| true),
+        Command::Serve(s) => serve::run(s).map(|()| true),
+        Command::Health(a) => health::run(a),
     }
 }

@@ -67,6 +67,12 @@ impl Batch {
 
     /// Moves the buffers into tensors on `device` (no copy on the CPU backends' side of
     /// `TensorData`).
+    /// X4 alone `[B, T, F]` (when X̂2 and X3 are consumed on the host).
+    pub fn into_x4_tensor(self, device: &Device) -> Tensor<3> {
+        let (b, t) = (self.len(), self.history);
+        Tensor::<3>::from_data(TensorData::new(self.x4, [b, t, STATE_FEATURES]), device)
+    }
+
     pub fn into_tensors(self, device: &Device) -> BatchTensors {
         let (b, t, n) = (self.len(), self.history, self.cells);
         let map = |v: Vec<f32>| Tensor::<4>::from_data(TensorData::new(v, [b, t, n, n]), device);

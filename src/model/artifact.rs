@@ -220,6 +220,7 @@ impl Artifact {
             normalizer: &self.meta.normalizer,
             scale: self.meta.target_scale,
             horizon: self.meta.model.horizon,
+            sparse: None,
         }
     }
 

@@ -14,6 +14,7 @@ pub mod config;
 pub mod loss;
 pub mod network;
 pub mod sample;
+pub mod sparse;
 pub mod trajectory;
 
 pub use artifact::{Artifact, ArtifactError, ArtifactMeta, MapInfo, TrainingSummary};

@@ -20,6 +20,10 @@ use burn::tensor::activation::relu;
 use burn::tensor::{Device, Tensor};
 
 use super::config::ModelConfig;
+use super::sparse::{SparseConv, SparseFirstLayers};
+
+/// Every convolution's stride; padding is kernel / 2.
+const STRIDE: usize = 2;
 
 /// A 3×3 convolution stack (stride 2, ReLU) followed by its fully connected layer:
 /// `g(W_i f_i(X_i) + b_i)`.
@@ -37,7 +41,7 @@ impl ConvBranch {
         for &out in &c.conv_channels {
             convs.push(
                 Conv2dConfig::new([channels, out], [k, k])
-                    .with_stride([2, 2])
+                    .with_stride([STRIDE, STRIDE])
                     .with_padding(PaddingConfig2d::Explicit(k / 2, k / 2, k / 2, k / 2))
                     .init(device),
             );
@@ -53,6 +57,22 @@ impl ConvBranch {
     /// `[N, C, H, W]` → `[N, branch_units]`.
     pub fn forward(&self, x: Tensor<4>) -> Tensor<2> {
         let x = self.convs.iter().fold(x, |x, conv| relu(conv.forward(x)));
+        let [n, c, h, w] = x.dims();
+        relu(self.fc.forward(x.reshape([n, c * h * w])))
+    }
+
+    /// The first convolution as a [`SparseConv`] (none without convolutions).
+    pub fn sparse_first(&self) -> Option<SparseConv> {
+        let conv = self.convs.first()?;
+        Some(SparseConv::new(conv, STRIDE, conv.kernel_size[0] / 2))
+    }
+
+    /// [`Self::forward`] after the first convolution and its ReLU: `[N, C1, H', W']` →
+    /// `[N, branch_units]`.
+    pub fn forward_after_first(&self, x: Tensor<4>) -> Tensor<2> {
+        let x = self.convs[1..]
+            .iter()
+            .fold(x, |x, conv| relu(conv.forward(x)));
         let [n, c, h, w] = x.dims();
         relu(self.fc.forward(x.reshape([n, c * h * w])))
     }
@@ -150,7 +170,7 @@ pub struct Maip {
 
 /// burn's CPU backends draw initial weights from one process-wide generator: seeding it and
 /// drawing from it must not interleave with another thread's.
-static SEEDED_INIT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+pub(crate) static SEEDED_INIT: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 impl ModelConfig {
     /// Builds the network with fresh weights drawn from `seed`: the same seed gives the same
@@ -224,6 +244,38 @@ impl Maip {
         let b = x2.dims()[0];
         let s1 = st.0.clone().expand([b as i64, -1]);
         s1 + self.cnn2.forward(x2) + self.cnn3.forward(x3)
+    }
+
+    /// The dynamic branches' first convolutions, for [`Self::map_features_sparse`].
+    pub fn sparse_first_layers(&self) -> Option<SparseFirstLayers> {
+        Some(SparseFirstLayers {
+            cnn2: self.cnn2.sparse_first()?,
+            cnn3: self.cnn3.sparse_first()?,
+        })
+    }
+
+    /// [`Self::map_features`] with CNN2's and CNN3's first convolutions computed on the host
+    /// from the rasters' non-zero cells: `x2`, `x3` `[B, T, N, N]` host arrays.
+    pub fn map_features_sparse(
+        &self,
+        st: &StaticFeatures,
+        first: &SparseFirstLayers,
+        x2: &[f32],
+        x3: &[f32],
+        [b, n]: [usize; 2],
+        device: &Device,
+    ) -> Tensor<2> {
+        let branch = |conv: &SparseConv, x: &[f32], cnn: &ConvBranch| {
+            let m = conv.out_size(n);
+            let y = conv.forward_relu(x, b, n);
+            let y = Tensor::<4>::from_data(
+                burn::tensor::TensorData::new(y, [b, conv.out_channels(), m, m]),
+                device,
+            );
+            cnn.forward_after_first(y)
+        };
+        let s1 = st.0.clone().expand([b as i64, -1]);
+        s1 + branch(&first.cnn2, x2, &self.cnn2) + branch(&first.cnn3, x3, &self.cnn3)
     }
 
     /// X_out = g(W5 (maps + FC4(h(X4))) + b5): `[B, fused_units]`.

@@ -5,6 +5,7 @@ use rand::{Rng, RngExt};
 use rand_distr::StandardNormal;
 
 use super::network::{Maip, StaticFeatures};
+use super::sparse::SparseFirstLayers;
 use super::trajectory::integrate;
 use crate::features::state::{SIGNAL_COLUMN, yaw_rate};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, decode};
@@ -88,6 +89,9 @@ pub struct Sampler<'a> {
     pub scale: TargetScale,
     /// T_p: frames to predict.
     pub horizon: usize,
+    /// CNN2's and CNN3's first convolutions on the host from the rasters' non-zero cells
+    /// (the service's CPU path); `None`: burn's dense convolutions.
+    pub sparse: Option<&'a SparseFirstLayers>,
 }
 
 /// Standard normal noise `[n, l]`, from `rng` (so a seed makes the sampling reproducible).
@@ -182,8 +186,23 @@ impl Sampler<'_> {
         } else {
             Vec::new()
         };
-        let inputs = batch.into_tensors(device);
-        let maps = self.model.map_features(st, inputs.x2, inputs.x3);
+        let (maps, x4) = match self.sparse {
+            Some(first) => {
+                let maps = self.model.map_features_sparse(
+                    st,
+                    first,
+                    &batch.x2,
+                    &batch.x3,
+                    [b, batch.cells],
+                    device,
+                );
+                (maps, batch.into_x4_tensor(device))
+            }
+            None => {
+                let inputs = batch.into_tensors(device);
+                (self.model.map_features(st, inputs.x2, inputs.x3), inputs.x4)
+            }
+        };
         // Samples actually computed: the deterministic variant's are all equal.
         let kc = if self.model.latent() == 0 { 1 } else { k };
         let latent = self.model.latent();
@@ -220,7 +239,7 @@ impl Sampler<'_> {
         if !recursive {
             // One pass gives all T_p frames, each decoded from the current state. X_out does
             // not depend on z: the encoder runs per vehicle, only the decoder per sample.
-            let x_out = repeat_rows(self.model.fuse(maps, inputs.x4), kc);
+            let x_out = repeat_rows(self.model.fuse(maps, x4), kc);
             let out = to_vec(self.model.decode(x_out, z()));
             let per = self.model.steps() * TARGET_CHANNELS;
             for step in 0..self.horizon {

@@ -22,7 +22,7 @@ pub struct PredictRequest {
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct Frame {
     /// Seconds, strictly increasing, about 0.2 s apart.
-    #[serde(default, deserialize_with = "double")]
+    #[serde(default, deserialize_with = "double", serialize_with = "double_out")]
     pub timestamp: f64,
     #[serde(default)]
     pub vehicles: Vec<Vehicle>,
@@ -39,27 +39,29 @@ pub struct Frame {
 pub struct Vehicle {
     #[serde(default)]
     pub id: String,
-    #[serde(default, deserialize_with = "double")]
+    #[serde(default, deserialize_with = "double", serialize_with = "double_out")]
     pub x: f64,
-    #[serde(default, deserialize_with = "double")]
+    #[serde(default, deserialize_with = "double", serialize_with = "double_out")]
     pub y: f64,
-    #[serde(default, deserialize_with = "double")]
+    #[serde(default, deserialize_with = "double", serialize_with = "double_out")]
     pub yaw: f64,
-    #[serde(default, deserialize_with = "double")]
+    #[serde(default, deserialize_with = "double", serialize_with = "double_out")]
     pub speed: f64,
-    #[serde(default, deserialize_with = "double")]
+    #[serde(default, deserialize_with = "double", serialize_with = "double_out")]
     pub acceleration: f64,
     /// Footprint, m; default 5.0 × 1.8.
     #[serde(
         default,
         skip_serializing_if = "Option::is_none",
-        deserialize_with = "optional_double"
+        deserialize_with = "optional_double",
+        serialize_with = "optional_double_out"
     )]
     pub length: Option<f64>,
     #[serde(
         default,
         skip_serializing_if = "Option::is_none",
-        deserialize_with = "optional_double"
+        deserialize_with = "optional_double",
+        serialize_with = "optional_double_out"
     )]
     pub width: Option<f64>,
 }
@@ -69,9 +71,9 @@ pub struct Vehicle {
 pub struct Pedestrian {
     #[serde(default)]
     pub id: String,
-    #[serde(default, deserialize_with = "double")]
+    #[serde(default, deserialize_with = "double", serialize_with = "double_out")]
     pub x: f64,
-    #[serde(default, deserialize_with = "double")]
+    #[serde(default, deserialize_with = "double", serialize_with = "double_out")]
     pub y: f64,
 }
 
@@ -235,6 +237,27 @@ fn double<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     }
 }
 
+/// A double as proto3 JSON writes it: a number, or "NaN", "Infinity", "-Infinity" (JSON has
+/// no number for them; serde_json would write `null`).
+fn double_out<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
+    if v.is_finite() {
+        s.serialize_f64(*v)
+    } else if v.is_nan() {
+        s.serialize_str("NaN")
+    } else if *v > 0.0 {
+        s.serialize_str("Infinity")
+    } else {
+        s.serialize_str("-Infinity")
+    }
+}
+
+fn optional_double_out<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
+    match v {
+        Some(v) => double_out(v, s),
+        None => s.serialize_none(),
+    }
+}
+
 fn optional_double<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
     #[derive(Deserialize)]
     struct Wrap(#[serde(deserialize_with = "double")] f64);
@@ -309,5 +332,37 @@ impl From<&crate::scene::Frame> for Frame {
                 })
                 .collect(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What a client writes the server reads back, non-finite numbers included (as the
+    /// proto3 JSON strings), so that the server can refuse them by field name.
+    #[test]
+    fn non_finite_doubles_round_trip_as_proto3_json_strings() {
+        let v = Vehicle {
+            id: "a".into(),
+            x: f64::NAN,
+            y: f64::INFINITY,
+            yaw: f64::NEG_INFINITY,
+            speed: 1.5,
+            length: Some(f64::NAN),
+            ..Vehicle::default()
+        };
+        let text = serde_json::to_string(&v).unwrap();
+        assert!(
+            text.contains(r#""x":"NaN""#)
+                && text.contains(r#""y":"Infinity""#)
+                && text.contains(r#""yaw":"-Infinity""#)
+                && text.contains(r#""speed":1.5"#)
+                && !text.contains("width"),
+            "{text}"
+        );
+        let back: Vehicle = serde_json::from_str(&text).unwrap();
+        assert!(back.x.is_nan() && back.length.unwrap().is_nan());
+        assert_eq!((back.y, back.yaw), (f64::INFINITY, f64::NEG_INFINITY));
     }
 }

@@ -105,6 +105,7 @@ impl Engine {
             let ready = ready.clone();
             move || {
                 ready.send_replace(true);
+                metrics::gauge!("maip_ready").set(1.0);
             }
         };
         let (queue, _worker) = worker::spawn(
@@ -160,6 +161,7 @@ impl Engine {
     /// Readiness goes false: load balancers stop sending; admitted requests still finish.
     pub fn begin_shutdown(&self) {
         self.inner.ready.send_replace(false);
+        metrics::gauge!("maip_ready").set(0.0);
     }
 
     /// Waits until the engine is ready, at most `timeout`.

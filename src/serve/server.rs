@@ -28,6 +28,8 @@ pub enum StartError {
         addr: SocketAddr,
         source: std::io::Error,
     },
+    #[error("the backend: {0}")]
+    Backend(#[from] super::settings::BackendError),
     #[error("starting the model worker: {0}")]
     Worker(std::io::Error),
 }
@@ -48,7 +50,7 @@ pub struct Running {
 pub async fn start(settings: &Settings) -> Result<Running, StartError> {
     settings.check().map_err(StartError::Settings)?;
     let _ = super::telemetry::prometheus();
-    let device = settings.backend.device();
+    let device = settings.backend.device()?;
     let artifact =
         Artifact::load(&settings.model, &device).map_err(|source| StartError::Model {
             path: settings.model.display().to_string(),

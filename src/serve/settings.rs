@@ -17,6 +17,27 @@ pub enum Backend {
     Cpu,
     /// burn's flex CPU backend.
     Flex,
+    /// burn-wgpu (WGSL shaders) on the best adapter wgpu finds: a GPU, or a software Vulkan
+    /// such as Mesa's lavapipe. Needs a build with `--features wgpu`.
+    Wgpu,
+}
+
+/// How the dynamic branches' first convolutions are computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FirstLayer {
+    /// From the rasters' non-zero cells, on the host (the rasters are ~99 % zeros).
+    Sparse,
+    /// burn's dense convolution, on the backend's device.
+    Dense,
+}
+
+/// Why a backend's device could not be had.
+#[derive(Debug, thiserror::Error)]
+pub enum BackendError {
+    #[error("this build has no wgpu backend: build with `cargo build --release --features wgpu`")]
+    NotBuilt,
+    #[error("no wgpu adapter: {0}")]
+    Wgpu(String),
 }
 
 impl Backend {
@@ -24,14 +45,23 @@ impl Backend {
         match self {
             Self::Cpu => "cpu",
             Self::Flex => "flex",
+            Self::Wgpu => "wgpu",
         }
     }
 
+    /// The backend's device. wgpu is initialised here, so that a machine without an adapter
+    /// fails at start-up with wgpu's reason rather than at the first request.
     #[allow(deprecated)] // burn 0.22 deprecates NdArray in favour of flex; we serve and measure both
-    pub fn device(self) -> Device {
+    pub fn device(self) -> Result<Device, BackendError> {
         match self {
-            Self::Cpu => Device::ndarray(),
-            Self::Flex => Device::flex(),
+            Self::Cpu => Ok(Device::ndarray()),
+            Self::Flex => Ok(Device::flex()),
+            #[cfg(feature = "wgpu")]
+            Self::Wgpu => Device::wgpu_options()
+                .init()
+                .map_err(|e| BackendError::Wgpu(e.to_string())),
+            #[cfg(not(feature = "wgpu"))]
+            Self::Wgpu => Err(BackendError::NotBuilt),
         }
     }
 }
@@ -66,6 +96,10 @@ pub struct Settings {
     /// How long the worker waits for more requests to batch, ms (0: only what is queued).
     #[arg(long, env = "MAIP_MAX_QUEUE_DELAY_MS", default_value_t = 0)]
     pub max_queue_delay_ms: u64,
+    /// How CNN2's and CNN3's first convolutions run: from the rasters' non-zero cells on the
+    /// host (sparse), or burn's dense convolution on the backend (dense).
+    #[arg(long, env = "MAIP_FIRST_LAYER", value_enum, default_value_t = FirstLayer::Sparse)]
+    pub first_layer: FirstLayer,
     /// Requests admitted at once; more are refused with 429 / RESOURCE_EXHAUSTED.
     #[arg(long, env = "MAIP_MAX_CONCURRENT_REQUESTS", default_value_t = 64)]
     pub max_concurrent_requests: usize,
@@ -150,6 +184,7 @@ impl Settings {
             batch: BatchConfig {
                 max_batch_vehicles: self.max_batch_vehicles,
                 max_queue_delay: Duration::from_millis(self.max_queue_delay_ms),
+                sparse_first_layer: self.first_layer == FirstLayer::Sparse,
             },
             backend: self.backend.name().to_owned(),
         }

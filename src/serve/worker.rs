@@ -17,7 +17,8 @@ use tokio::sync::oneshot;
 use super::error::ServeError;
 use super::maps::{MapEntry, MapRegistry};
 use crate::features::{Batch, FeatureBuilder};
-use crate::model::sample::{FromRng, Noise};
+use crate::model::sample::{FromRng, Noise, Sampler};
+use crate::model::sparse::SparseFirstLayers;
 use crate::model::{Artifact, Prediction, StaticFeatures};
 
 /// One request's vehicles, ready for the network.
@@ -49,6 +50,26 @@ pub struct BatchConfig {
     pub max_batch_vehicles: usize,
     /// How long to wait for more work once a job is in hand (0: take only what is queued).
     pub max_queue_delay: Duration,
+    /// CNN2's and CNN3's first convolutions from the rasters' non-zero cells on the host
+    /// (else burn's dense convolutions on the device).
+    pub sparse_first_layer: bool,
+}
+
+/// The one seam where the network runs: the artifact on its device, and how the dynamic
+/// branches' first convolutions are computed.
+struct Forward {
+    artifact: Artifact,
+    device: Device,
+    sparse: Option<SparseFirstLayers>,
+}
+
+impl Forward {
+    fn sampler(&self) -> Sampler<'_> {
+        Sampler {
+            sparse: self.sparse.as_ref(),
+            ..self.artifact.sampler()
+        }
+    }
 }
 
 /// Each map's static branch (CNN1 → FC1), computed once per map.
@@ -105,20 +126,23 @@ pub fn spawn(
                     .insert(m.id.clone(), static_features(&artifact, m, &device));
                 tracing::info!(map = %m.id, "static features cached");
             }
+            let sparse = config
+                .sparse_first_layer
+                .then(|| artifact.model.sparse_first_layers())
+                .flatten();
+            let net = Forward {
+                artifact,
+                device,
+                sparse,
+            };
             on_ready();
-            run(&artifact, &device, &mut cache, &rx, config);
+            run(&net, &mut cache, &rx, config);
             tracing::info!("model worker stopped");
         })?;
     Ok((tx, handle))
 }
 
-fn run(
-    artifact: &Artifact,
-    device: &Device,
-    cache: &mut StaticCache,
-    rx: &Receiver<Job>,
-    c: BatchConfig,
-) {
+fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfig) {
     let mut held: Option<Job> = None;
     loop {
         let first = match held.take() {
@@ -147,7 +171,7 @@ fn run(
             vehicles += j.batch.len();
             jobs.push(j);
         }
-        serve(artifact, device, cache, jobs);
+        serve(net, cache, jobs);
     }
 }
 
@@ -168,7 +192,7 @@ impl Noise for PerJob<'_> {
     }
 }
 
-fn serve(artifact: &Artifact, device: &Device, cache: &mut StaticCache, jobs: Vec<Job>) {
+fn serve(net: &Forward, cache: &mut StaticCache, jobs: Vec<Job>) {
     let now = Instant::now();
     let mut live = Vec::with_capacity(jobs.len());
     for j in jobs {
@@ -193,11 +217,11 @@ fn serve(artifact: &Artifact, device: &Device, cache: &mut StaticCache, jobs: Ve
         }
     }
     for group in groups {
-        run_group(artifact, device, cache, group);
+        run_group(net, cache, group);
     }
 }
 
-fn run_group(artifact: &Artifact, device: &Device, cache: &mut StaticCache, mut group: Vec<Job>) {
+fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
     let started = Instant::now();
     let (map, k) = (group[0].map.clone(), group[0].samples);
     let sizes: Vec<usize> = group.iter().map(|j| j.batch.len()).collect();
@@ -207,7 +231,7 @@ fn run_group(artifact: &Artifact, device: &Device, cache: &mut StaticCache, mut 
         batch.extend(std::mem::take(&mut j.batch));
     }
     let result = {
-        let st = cache.get(artifact, &map, device).clone();
+        let st = cache.get(&net.artifact, &map, &net.device).clone();
         let mut noise = PerJob {
             parts: group
                 .iter_mut()
@@ -217,9 +241,8 @@ fn run_group(artifact: &Artifact, device: &Device, cache: &mut StaticCache, mut 
         };
         // A panic inside the network must not take the worker (and every later request) down.
         std::panic::catch_unwind(AssertUnwindSafe(|| {
-            artifact
-                .sampler()
-                .sample_with(&st, batch, k, &mut noise, device)
+            net.sampler()
+                .sample_with(&st, batch, k, &mut noise, &net.device)
         }))
     };
     let inference = started.elapsed();

@@ -279,3 +279,32 @@ pub fn response_from_pb(r: pb::PredictResponse) -> api::PredictResponse {
         },
     }
 }
+
+pub fn model_info_from_pb(m: pb::GetModelInfoResponse) -> api::ModelInfo {
+    api::ModelInfo {
+        name: m.name,
+        version: m.version,
+        history_frames: m.history_frames,
+        horizon_frames: m.horizon_frames,
+        dt: m.dt,
+        maps: m.maps,
+        default_samples: m.default_samples,
+        max_samples: m.max_samples,
+        backend: m.backend,
+    }
+}
+
+pub fn maps_from_pb(m: pb::ListMapsResponse) -> api::ListMapsResponse {
+    api::ListMapsResponse {
+        maps: m
+            .maps
+            .into_iter()
+            .map(|m| api::MapInfo {
+                id: m.id,
+                resolution_m: m.resolution_m,
+                cells: m.cells,
+                signal_groups: m.signal_groups,
+            })
+            .collect(),
+    }
+}

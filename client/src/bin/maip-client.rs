@@ -1,0 +1,263 @@
+//! `maip-client`: call a MAIP server from the command line.
+//!
+//!     maip-client predict --scene docs/examples/scene.json            # gRPC, JSON out
+//!     maip-client --http 127.0.0.1:8080 predict --scene s.json --format table
+//!     maip-client replay --episode data/default/test/seed-9001 --from 300 --frames 50 --out out/replay
+//!     maip-client health                                             # exit 0 when ready
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+use anyhow::Context;
+use clap::{Parser, Subcommand, ValueEnum};
+use maip_client::{Client, GrpcClient, Target, api, replay, scenes};
+
+#[derive(Debug, Parser)]
+#[command(
+    version,
+    about = "Call a MAIP prediction server (gRPC by default, or HTTP/JSON)"
+)]
+struct Cli {
+    /// The server's gRPC port.
+    #[arg(long, env = "MAIP_CLIENT_GRPC", default_value = maip_client::DEFAULT_GRPC_ADDR, conflicts_with = "http")]
+    grpc: String,
+    /// Use the HTTP/JSON port at this address instead.
+    #[arg(long, env = "MAIP_CLIENT_HTTP")]
+    http: Option<String>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Clone, Copy, ValueEnum)]
+enum Format {
+    /// The response as the HTTP API's JSON.
+    Json,
+    /// One line per vehicle: the K samples' mean and spread at the last step.
+    Table,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Predicts one scene read from a JSON file (the HTTP API's request schema).
+    Predict {
+        #[arg(long)]
+        scene: PathBuf,
+        /// K, replacing the file's.
+        #[arg(long)]
+        samples: Option<u32>,
+        /// Seed, replacing the file's.
+        #[arg(long)]
+        seed: Option<u64>,
+        #[arg(long, value_enum, default_value_t = Format::Json)]
+        format: Format,
+        /// Deadline sent with the request, ms.
+        #[arg(long, default_value_t = 5000)]
+        timeout_ms: u64,
+    },
+    /// Streams a recorded episode through PredictStream (gRPC) and draws the predictions.
+    Replay {
+        /// Episode base path (`<base>.frames.ndjson.gz`, `<base>.meta.json`).
+        #[arg(long)]
+        episode: PathBuf,
+        /// The scenario directory of the episode's map, for drawing.
+        #[arg(long, default_value = "scenarios/intersection")]
+        scenario: PathBuf,
+        #[arg(long, default_value_t = 0)]
+        from: usize,
+        #[arg(long, default_value_t = 50)]
+        frames: usize,
+        /// Frames per second (5: real time; 0: as fast as the answers come).
+        #[arg(long, default_value_t = 5.0)]
+        rate_hz: f64,
+        #[arg(long, default_value_t = 20)]
+        samples: u32,
+        #[arg(long)]
+        seed: Option<u64>,
+        /// A picture every this many frames (0: none).
+        #[arg(long, default_value_t = 5)]
+        every: usize,
+        #[arg(long, default_value = "out/replay")]
+        out: PathBuf,
+    },
+    /// Exits 0 when the server is ready to predict, 1 when it is not or cannot be reached.
+    Health {
+        /// Keep asking for up to this long, s.
+        #[arg(long, default_value_t = 0.0)]
+        wait_s: f64,
+    },
+    /// The maps the server serves.
+    Maps,
+    /// The served model.
+    Model,
+}
+
+#[tokio::main]
+async fn main() -> ExitCode {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    match run(Cli::parse()).await {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
+    let target = match &cli.http {
+        Some(h) => Target::Http(h.clone()),
+        None => Target::Grpc(cli.grpc.clone()),
+    };
+    match cli.command {
+        Command::Predict {
+            scene,
+            samples,
+            seed,
+            format,
+            timeout_ms,
+        } => {
+            let mut req = scenes::from_json_file(&scene)?;
+            if let Some(k) = samples {
+                req.options.samples = k;
+            }
+            if seed.is_some() {
+                req.options.seed = seed;
+            }
+            let client = Client::connect(&target).await?;
+            let answer = client
+                .predict(&req, Some(Duration::from_millis(timeout_ms)))
+                .await?;
+            match format {
+                Format::Json => println!("{}", serde_json::to_string_pretty(&answer)?),
+                Format::Table => print!("{}", table(&answer)),
+            }
+        }
+        Command::Replay {
+            episode,
+            scenario,
+            from,
+            frames,
+            rate_hz,
+            samples,
+            seed,
+            every,
+            out,
+        } => {
+            let Target::Grpc(addr) = &target else {
+                anyhow::bail!("replay streams over gRPC: drop --http");
+            };
+            let client = GrpcClient::connect(addr).await?;
+            let ep = scenes::episode(&episode)?;
+            let map_id = ep.meta.scenario.clone();
+            let maps = client.list_maps().await?;
+            let map = maps
+                .maps
+                .iter()
+                .find(|m| m.id == map_id)
+                .with_context(|| format!("the server does not serve map {map_id:?}"))?;
+            let sc = maip::scenario::Scenario::load(&scenario)?;
+            let (_, _, layout) = maip::map::load(&sc, map.resolution_m)?;
+            let cfg = replay::ReplayConfig {
+                from,
+                frames,
+                rate_hz,
+                options: api::PredictOptions {
+                    samples,
+                    vehicle_ids: Vec::new(),
+                    seed,
+                },
+                every,
+                out,
+            };
+            let s = replay::replay(&client, &map_id, &layout, &ep, &cfg).await?;
+            let mut ms = s.server_ms.clone();
+            ms.sort_by(f64::total_cmp);
+            tracing::info!(
+                frames = s.frames,
+                vehicles = s.vehicles,
+                pictures = s.pictures.len(),
+                server_p50_ms = ms.get(ms.len() / 2).copied().unwrap_or(0.0),
+                out = %cfg.out.display(),
+                "replayed"
+            );
+            println!("{}", serde_json::to_string_pretty(&s)?);
+        }
+        Command::Health { wait_s } => {
+            let until = std::time::Instant::now() + Duration::from_secs_f64(wait_s.max(0.0));
+            loop {
+                let ready = match Client::connect(&target).await {
+                    Ok(c) => c.ready().await.unwrap_or(false),
+                    Err(_) => false,
+                };
+                if ready {
+                    println!("ready");
+                    return Ok(ExitCode::SUCCESS);
+                }
+                if std::time::Instant::now() >= until {
+                    println!("not ready");
+                    return Ok(ExitCode::FAILURE);
+                }
+                tokio::time::sleep(Duration::from_millis(200)).await;
+            }
+        }
+        Command::Maps => {
+            let m = Client::connect(&target).await?.list_maps().await?;
+            println!("{}", serde_json::to_string_pretty(&m)?);
+        }
+        Command::Model => {
+            let m = Client::connect(&target).await?.model_info().await?;
+            println!("{}", serde_json::to_string_pretty(&m)?);
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// One line per vehicle: at the last step, the samples' mean speed and yaw with their
+/// spread, and the mean end point.
+fn table(r: &api::PredictResponse) -> String {
+    let mut s = format!(
+        "{:<16} {:>4} {:>16} {:>16} {:>20}\n",
+        "vehicle", "hist", "speed m/s", "yaw deg", "end point x, y (m)"
+    );
+    for v in &r.vehicles {
+        let Some(last) = v.stats.last() else { continue };
+        let k = v.samples.len().max(1) as f64;
+        let end = |f: fn(&api::TrajectoryPoint) -> f64| {
+            v.samples
+                .iter()
+                .filter_map(|t| t.points.last())
+                .map(f)
+                .sum::<f64>()
+                / k
+        };
+        s.push_str(&format!(
+            "{:<16} {:>4} {:>8.2} ± {:<5.2} {:>8.1} ± {:<5.1} {:>9.1}, {:<9.1}\n",
+            v.vehicle_id,
+            v.history_frames,
+            last.speed_mean,
+            last.speed_std,
+            last.yaw_mean.to_degrees(),
+            last.yaw_std.to_degrees(),
+            end(|p| p.x),
+            end(|p| p.y),
+        ));
+    }
+    s.push_str(&format!(
+        "{} vehicles, t = +{:.1} s, server {:.1} ms (queue {:.1}, inference {:.1})\n",
+        r.vehicles.len(),
+        r.vehicles
+            .first()
+            .and_then(|v| v.stats.last())
+            .map_or(0.0, |s| s.t),
+        r.timings.total_ms,
+        r.timings.queue_ms,
+        r.timings.inference_ms
+    ));
+    s
+}

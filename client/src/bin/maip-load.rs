@@ -1,0 +1,178 @@
+//! `maip-load`: load-tests a MAIP server with scenes from recorded episodes.
+//!
+//!     # open loop, 20 scenes/s of ~6 vehicles over gRPC for 30 s
+//!     maip-load --transport grpc --rate 20 --duration-s 30 --episode data/default/test/seed-9001
+//!     # closed loop, 8 in flight, dense scenes, HTTP
+//!     maip-load --transport http --concurrency 8 --vehicles 29 --episode data/dense/seed-9101
+//!     # the highest rate with p99 ≤ 25 ms
+//!     maip-load --transport grpc --sweep-p99-ms 25 --episode data/default/test/seed-9001
+//!
+//! It targets only `--addr`, runs for `--duration-s` (at most an hour) and writes a Markdown
+//! and a JSON report with `--out`.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use anyhow::{Context, bail};
+use clap::Parser;
+use maip_client::load::{self, LoadConfig, Mode, Transport, Workload};
+use maip_client::{Client, Target, api, scenes};
+
+#[derive(Debug, Parser)]
+#[command(version, about = "Load-test a MAIP prediction server")]
+struct Args {
+    /// Server address, `host:port` (default: 127.0.0.1:50051 for gRPC, :8080 for HTTP).
+    #[arg(long)]
+    addr: Option<String>,
+    #[arg(long, value_enum, default_value_t = Transport::Grpc)]
+    transport: Transport,
+    /// Open loop: requests (or stream frames) per second.
+    #[arg(long, conflicts_with = "concurrency")]
+    rate: Option<f64>,
+    /// Closed loop: requests (or streams) in flight.
+    #[arg(long)]
+    concurrency: Option<usize>,
+    /// Measured seconds.
+    #[arg(long, default_value_t = 10.0)]
+    duration_s: f64,
+    /// Unmeasured seconds first.
+    #[arg(long, default_value_t = 2.0)]
+    warmup_s: f64,
+    /// Stop after this many measured requests.
+    #[arg(long)]
+    max_requests: Option<u64>,
+    /// Each request's deadline, ms.
+    #[arg(long, default_value_t = 2000)]
+    timeout_ms: u64,
+    /// Open loop: most requests in flight.
+    #[arg(long, default_value_t = 1024)]
+    max_in_flight: usize,
+    /// `grpc-stream` in open loop: how many streams share the rate (default: rate / 5, a
+    /// vehicle's 5 Hz each).
+    #[arg(long)]
+    streams: Option<usize>,
+    /// Recorded episodes to cut scenes from (base paths; repeat the flag).
+    #[arg(long = "episode", required = true)]
+    episodes: Vec<PathBuf>,
+    /// Vehicles per scene wanted (windows with about this many are used).
+    #[arg(long, default_value_t = 6)]
+    vehicles: usize,
+    /// K.
+    #[arg(long, default_value_t = 20)]
+    samples: u32,
+    /// Seed every request (reproducible sampling).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Instead of one run: the highest open-loop rate whose p99 is at most this, ms.
+    #[arg(long)]
+    sweep_p99_ms: Option<f64>,
+    #[arg(long, default_value_t = 10.0)]
+    sweep_start: f64,
+    #[arg(long, default_value_t = 5000.0)]
+    sweep_max: f64,
+    #[arg(long, default_value_t = 3)]
+    sweep_bisections: usize,
+    /// Writes <out>.md and <out>.json.
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+#[tokio::main]
+async fn main() -> anyhow::Result<()> {
+    tracing_subscriber::fmt()
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "info".into()),
+        )
+        .with_writer(std::io::stderr)
+        .init();
+    let a = Args::parse();
+    if !(a.duration_s > 0.0 && a.duration_s <= 3600.0) || !(0.0..=600.0).contains(&a.warmup_s) {
+        bail!("--duration-s must be in (0, 3600] and --warmup-s in [0, 600]");
+    }
+    let addr = a.addr.clone().unwrap_or_else(|| {
+        match a.transport {
+            Transport::Http => maip_client::DEFAULT_HTTP_ADDR,
+            _ => maip_client::DEFAULT_GRPC_ADDR,
+        }
+        .to_owned()
+    });
+    let target = match a.transport {
+        Transport::Http => Target::Http(addr.clone()),
+        _ => Target::Grpc(addr.clone()),
+    };
+    let info = Client::connect(&target)
+        .await?
+        .model_info()
+        .await
+        .with_context(|| format!("asking {addr} for its model"))?;
+    let options = api::PredictOptions {
+        samples: a.samples,
+        vehicle_ids: Vec::new(),
+        seed: a.seed,
+    };
+    let mut episodes = Vec::new();
+    for p in &a.episodes {
+        episodes.push((p.display().to_string(), scenes::episode(p)?));
+    }
+    let map_id = episodes[0].1.meta.scenario.clone();
+    let history = info.history_frames as usize;
+    let workload = Workload {
+        scenes: scenes::at_density(&episodes, &map_id, history, a.vehicles, &options)?,
+        episodes: episodes
+            .iter()
+            .map(|(_, e)| e.frames.iter().map(api::Frame::from).collect())
+            .collect(),
+        map_id,
+        options,
+    };
+    let rate_streams = |rate: f64| a.streams.unwrap_or(((rate / 5.0).ceil() as usize).max(1));
+    let mut cfg = LoadConfig {
+        addr,
+        transport: a.transport,
+        mode: Mode::Closed { concurrency: 1 },
+        duration: Duration::from_secs_f64(a.duration_s),
+        warmup: Duration::from_secs_f64(a.warmup_s),
+        max_requests: a.max_requests,
+        timeout: Duration::from_millis(a.timeout_ms),
+        max_in_flight: a.max_in_flight,
+        streams: 1,
+    };
+    let (markdown, json) = if let Some(bound) = a.sweep_p99_ms {
+        cfg.streams = rate_streams(a.sweep_start);
+        let r = load::sweep(
+            &cfg,
+            &workload,
+            bound,
+            a.sweep_start,
+            a.sweep_max,
+            a.sweep_bisections,
+        )
+        .await?;
+        (r.markdown(), serde_json::to_string_pretty(&r)?)
+    } else {
+        cfg.mode = match (a.rate, a.concurrency) {
+            (Some(rate), _) if rate > 0.0 && rate.is_finite() => {
+                cfg.streams = rate_streams(rate);
+                Mode::Open { rate }
+            }
+            (Some(_), _) => bail!("--rate must be a positive number"),
+            (None, Some(c)) if c > 0 => Mode::Closed { concurrency: c },
+            (None, Some(_)) => bail!("--concurrency must be positive"),
+            (None, None) => {
+                bail!("give --rate (open loop), --concurrency (closed loop) or --sweep-p99-ms")
+            }
+        };
+        let r = load::run(&cfg, &workload).await?;
+        (r.markdown(), serde_json::to_string_pretty(&r)?)
+    };
+    print!("{markdown}");
+    if let Some(out) = &a.out {
+        if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)?;
+        }
+        std::fs::write(out.with_extension("md"), &markdown)?;
+        std::fs::write(out.with_extension("json"), json + "\n")?;
+        tracing::info!(out = %out.display(), "wrote .md and .json");
+    }
+    Ok(())
+}

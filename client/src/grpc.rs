@@ -1,0 +1,175 @@
+//! The gRPC transport: `maip.v1.Predictor` through the stubs generated from the service's own
+//! proto, plus `grpc.health.v1`. Requests and answers are the API types (`maip::serve::api`),
+//! converted by the same functions the server uses.
+
+use std::time::Duration;
+
+use maip::serve::api;
+use maip::serve::grpc::convert;
+use maip::serve::proto as pb;
+use pb::predictor_client::PredictorClient;
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
+use tonic::transport::{Channel, Endpoint};
+use tonic_health::pb::health_check_response::ServingStatus;
+use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
+
+use crate::error::Error;
+
+/// A connection to one server's gRPC port. Cheap to clone: clones share the HTTP/2
+/// connection, and concurrent calls are multiplexed on it.
+#[derive(Debug, Clone)]
+pub struct GrpcClient {
+    channel: Channel,
+}
+
+impl GrpcClient {
+    /// Connects to `addr` (`host:port` or `http://host:port`).
+    pub async fn connect(addr: &str) -> Result<Self, Error> {
+        let uri = if addr.contains("://") {
+            addr.to_owned()
+        } else {
+            format!("http://{addr}")
+        };
+        let connect_err = |message: String| Error::Connect {
+            addr: addr.to_owned(),
+            message,
+        };
+        let channel = Endpoint::from_shared(uri)
+            .map_err(|e| connect_err(e.to_string()))?
+            .connect_timeout(Duration::from_secs(5))
+            .tcp_nodelay(true)
+            .connect()
+            .await
+            .map_err(|e| connect_err(source_chain(&e)))?;
+        Ok(Self { channel })
+    }
+
+    fn predictor(&self) -> PredictorClient<Channel> {
+        // No message-size cap on answers: K × T_p points for many vehicles can pass 4 MiB.
+        PredictorClient::new(self.channel.clone()).max_decoding_message_size(usize::MAX)
+    }
+
+    /// One scene; `timeout` travels as `grpc-timeout`, so the server drops the work too.
+    pub async fn predict(
+        &self,
+        req: &api::PredictRequest,
+        timeout: Option<Duration>,
+    ) -> Result<api::PredictResponse, Error> {
+        let mut r = tonic::Request::new(convert::request_to_pb(req));
+        if let Some(t) = timeout {
+            r.set_timeout(t);
+        }
+        let answer = self.predictor().predict(r).await?.into_inner();
+        Ok(convert::response_from_pb(answer))
+    }
+
+    pub async fn list_maps(&self) -> Result<api::ListMapsResponse, Error> {
+        let r = self
+            .predictor()
+            .list_maps(pb::ListMapsRequest {})
+            .await?
+            .into_inner();
+        Ok(convert::maps_from_pb(r))
+    }
+
+    pub async fn model_info(&self) -> Result<api::ModelInfo, Error> {
+        let r = self
+            .predictor()
+            .get_model_info(pb::GetModelInfoRequest {})
+            .await?
+            .into_inner();
+        Ok(convert::model_info_from_pb(r))
+    }
+
+    /// `grpc.health.v1.Health/Check` for `service` ("" is the whole server): true when
+    /// SERVING.
+    pub async fn serving(&self, service: &str) -> Result<bool, Error> {
+        let r = HealthClient::new(self.channel.clone())
+            .check(HealthCheckRequest {
+                service: service.to_owned(),
+            })
+            .await?
+            .into_inner();
+        Ok(r.status() == ServingStatus::Serving)
+    }
+
+    /// Opens a `PredictStream`: frames go in through the sender, one prediction per frame
+    /// comes out of the receiver, in order. The map and options travel with the first frame.
+    pub async fn open_stream(
+        &self,
+        map_id: &str,
+        options: &api::PredictOptions,
+    ) -> Result<(FrameSender, PredictionReceiver), Error> {
+        let (tx, rx) = mpsc::channel(16);
+        let answers = self
+            .predictor()
+            .predict_stream(ReceiverStream::new(rx))
+            .await?
+            .into_inner();
+        Ok((
+            FrameSender {
+                tx,
+                first: Some((map_id.to_owned(), convert::options_to_pb(options))),
+            },
+            PredictionReceiver { answers },
+        ))
+    }
+}
+
+/// The sending half of a `PredictStream`.
+#[derive(Debug)]
+pub struct FrameSender {
+    tx: mpsc::Sender<pb::PredictStreamRequest>,
+    first: Option<(String, pb::PredictOptions)>,
+}
+
+impl FrameSender {
+    pub async fn send(&mut self, frame: &api::Frame) -> Result<(), Error> {
+        let (map_id, options) = match self.first.take() {
+            Some((m, o)) => (m, Some(o)),
+            None => (String::new(), None),
+        };
+        self.tx
+            .send(pb::PredictStreamRequest {
+                map_id,
+                frame: Some(convert::frame_to_pb(frame)),
+                options,
+            })
+            .await
+            .map_err(|_| Error::Transport("the stream was closed".into()))
+    }
+}
+
+/// The receiving half of a `PredictStream`.
+#[derive(Debug)]
+pub struct PredictionReceiver {
+    answers: tonic::Streaming<pb::PredictStreamResponse>,
+}
+
+impl PredictionReceiver {
+    /// The next answer: the frame's index in the stream and its prediction; `None` when the
+    /// server has closed the stream.
+    pub async fn next(&mut self) -> Option<Result<(u64, api::PredictResponse), Error>> {
+        match self.answers.message().await {
+            Ok(Some(m)) => Some(Ok((
+                m.frame_index,
+                convert::response_from_pb(m.prediction.unwrap_or_default()),
+            ))),
+            Ok(None) => None,
+            Err(s) => Some(Err(s.into())),
+        }
+    }
+}
+
+/// An error with its causes, `: `-joined (tonic's transport errors say little at the top).
+fn source_chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut cur = e.source();
+    while let Some(c) = cur {
+        s.push_str(": ");
+        s.push_str(&c.to_string());
+        cur = c.source();
+    }
+    s
+}

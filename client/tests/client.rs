@@ -1,0 +1,368 @@
+//! The client, its CLI and the load harness against real servers (the shipped model and map,
+//! ephemeral ports), over both transports, with scenes from a SUMO episode recorded here.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::sync::OnceLock;
+use std::time::Duration;
+
+use maip::scene::Episode;
+use maip::serve::{Settings, server};
+use maip_client::load::{self, LoadConfig, Mode, Transport, Workload};
+use maip_client::{Client, GrpcClient, HttpClient, Target, api, replay, scenes};
+use tonic::Code;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// 40 recorded seconds of the shipped scenario, written where the CLI can read it too.
+fn recorded() -> &'static (tempfile::TempDir, PathBuf, Episode) {
+    static EP: OnceLock<(tempfile::TempDir, PathBuf, Episode)> = OnceLock::new();
+    EP.get_or_init(|| {
+        let sumo = maip::sim::Sumo::locate(None).unwrap_or_else(|e| panic!("{e}"));
+        let scenario = maip::scenario::Scenario::load(&root().join("scenarios/intersection"))
+            .expect("the shipped scenario loads");
+        let settings = maip::sim::RecordSettings {
+            seed: 9001,
+            duration_s: 40.0,
+            scale: 1.0,
+        };
+        let ep = maip::sim::record(&sumo, &scenario, &settings).unwrap();
+        let dir = tempfile::tempdir().unwrap();
+        let base = dir.path().join("seed-9001");
+        maip::dataset::format::write_episode(&base, &ep).unwrap();
+        (dir, base, ep)
+    })
+}
+
+fn episode() -> &'static Episode {
+    &recorded().2
+}
+
+async fn start() -> server::Running {
+    let mut s = Settings::defaults();
+    s.host = "127.0.0.1".parse().unwrap();
+    s.http_port = 0;
+    s.grpc_port = 0;
+    s.model = root().join("models/maip");
+    s.maps = vec![root().join("scenarios/intersection")];
+    let running = server::start(&s).await.unwrap();
+    assert!(running.engine.wait_ready(Duration::from_secs(60)).await);
+    running
+}
+
+fn options(seed: Option<u64>) -> api::PredictOptions {
+    api::PredictOptions {
+        samples: 20,
+        vehicle_ids: Vec::new(),
+        seed,
+    }
+}
+
+/// A scene of T_h frames with some vehicles in its last frame.
+fn scene(seed: Option<u64>) -> api::PredictRequest {
+    let t = scenes::windows_at_density(episode(), 10, 6, 2)[0];
+    scenes::request(episode(), "intersection", 10, t, &options(seed))
+}
+
+async fn clients(r: &server::Running) -> (GrpcClient, HttpClient) {
+    (
+        GrpcClient::connect(&r.grpc_addr.to_string()).await.unwrap(),
+        HttpClient::new(&r.http_addr.to_string()).unwrap(),
+    )
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn both_transports_give_the_same_answers() {
+    let running = start().await;
+    let (g, h) = clients(&running).await;
+    let req = scene(Some(7));
+    let mut a = g.predict(&req, Some(Duration::from_secs(5))).await.unwrap();
+    let mut b = h.predict(&req, Some(Duration::from_secs(5))).await.unwrap();
+    assert!(!a.vehicles.is_empty());
+    assert_eq!(a.vehicles[0].samples.len(), 20);
+    assert!(a.timings.total_ms > 0.0);
+    a.timings = api::Timings::default();
+    b.timings = api::Timings::default();
+    assert_eq!(a, b);
+    assert_eq!(g.model_info().await.unwrap(), h.model_info().await.unwrap());
+    let maps = g.list_maps().await.unwrap();
+    assert_eq!(maps, h.list_maps().await.unwrap());
+    assert_eq!(maps.maps[0].id, "intersection");
+    assert!(g.serving("").await.unwrap());
+    assert!(h.ready().await.unwrap() && h.live().await.unwrap());
+    running.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn errors_keep_the_servers_status_and_message() {
+    let running = start().await;
+    let (g, h) = clients(&running).await;
+    let mut unknown = scene(None);
+    unknown.map_id = "atlantis".into();
+    let mut nan = scene(None);
+    nan.frames[9].vehicles[0].speed = f64::NAN;
+    let mut too_many = scene(None);
+    too_many.options.samples = 100_000;
+    let cases = [
+        (unknown, Code::NotFound, 404, "atlantis"),
+        (
+            nan,
+            Code::InvalidArgument,
+            422,
+            "frames[9].vehicles[0].speed",
+        ),
+        (too_many, Code::InvalidArgument, 422, "samples"),
+    ];
+    for (req, code, status, needle) in cases {
+        for (transport, e) in [
+            ("grpc", g.predict(&req, None).await.unwrap_err()),
+            ("http", h.predict(&req, None).await.unwrap_err()),
+        ] {
+            let maip_client::Error::Status {
+                code: got,
+                http_status,
+                message,
+            } = &e
+            else {
+                panic!("{transport}: {e:?}");
+            };
+            assert_eq!(*got, code, "{transport}: {message}");
+            assert!(message.contains(needle), "{transport}: {message}");
+            if transport == "http" {
+                assert_eq!(*http_status, Some(status));
+            }
+        }
+    }
+    // Nobody listening: a connection error, not a status.
+    let closed = {
+        let l = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+        l.local_addr().unwrap()
+    };
+    assert!(matches!(
+        GrpcClient::connect(&closed.to_string()).await,
+        Err(maip_client::Error::Connect { .. })
+    ));
+    let e = HttpClient::new(&closed.to_string())
+        .unwrap()
+        .predict(&scene(None), None)
+        .await
+        .unwrap_err();
+    assert!(matches!(e, maip_client::Error::Connect { .. }), "{e:?}");
+    running.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_stream_answers_every_frame_in_order() {
+    let running = start().await;
+    let (g, _) = clients(&running).await;
+    let (mut tx, mut rx) = g
+        .open_stream("intersection", &options(Some(1)))
+        .await
+        .unwrap();
+    for (i, f) in episode().frames[100..115].iter().enumerate() {
+        tx.send(&api::Frame::from(f)).await.unwrap();
+        let (index, p) = rx.next().await.unwrap().unwrap();
+        assert_eq!(index, i as u64);
+        assert_eq!(p.vehicles.len(), f.vehicles.len());
+    }
+    running.shutdown().await;
+}
+
+fn workload() -> Workload {
+    let eps = vec![("recorded".to_owned(), episode().clone())];
+    let o = options(None);
+    Workload {
+        scenes: scenes::at_density(&eps, "intersection", 10, 6, &o).unwrap(),
+        episodes: vec![episode().frames.iter().map(api::Frame::from).collect()],
+        map_id: "intersection".into(),
+        options: o,
+    }
+}
+
+fn config(addr: String, transport: Transport, mode: Mode) -> LoadConfig {
+    LoadConfig {
+        addr,
+        transport,
+        mode,
+        duration: Duration::from_secs(2),
+        warmup: Duration::from_millis(300),
+        max_requests: None,
+        timeout: Duration::from_secs(2),
+        max_in_flight: 64,
+        streams: 2,
+    }
+}
+
+/// At a rate the 2-core machine sustains, every transport and mode answers everything, and
+/// the percentiles are ordered and plausible.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_harness_measures_a_real_server_without_errors_at_a_low_rate() {
+    let running = start().await;
+    let w = workload();
+    let (grpc, http) = (running.grpc_addr.to_string(), running.http_addr.to_string());
+    let runs = [
+        config(grpc.clone(), Transport::Grpc, Mode::Open { rate: 10.0 }),
+        config(http.clone(), Transport::Http, Mode::Open { rate: 10.0 }),
+        config(
+            grpc.clone(),
+            Transport::GrpcStream,
+            Mode::Open { rate: 10.0 },
+        ),
+        config(http, Transport::Http, Mode::Closed { concurrency: 2 }),
+        config(grpc, Transport::GrpcStream, Mode::Closed { concurrency: 2 }),
+    ];
+    for cfg in runs {
+        let r = load::run(&cfg, &w).await.unwrap();
+        let what = format!("{} {}", cfg.transport.name(), r.load());
+        assert_eq!(r.error_count(), 0, "{what}: {:?}", r.error_messages);
+        let l = r.latency_ms;
+        assert!(r.ok >= 5, "{what}: {} answers", r.ok);
+        assert!(
+            0.0 < l.p50 && l.p50 <= l.p90 && l.p90 <= l.p99 && l.p99 <= l.p999 && l.p999 <= l.max,
+            "{what}: {l:?}"
+        );
+        // The client waits at least as long as the server works.
+        assert!(
+            r.server_ms.p50 > 0.0 && r.server_ms.p50 <= l.p50 + 0.5,
+            "{what}"
+        );
+        assert!(r.vehicles_per_s > 0.0);
+        if let Mode::Open { rate } = cfg.mode {
+            // Offered 10/s for 2 s: about 20 measured answers.
+            assert!((14..=24).contains(&r.ok), "{what}: {} answers", r.ok);
+            assert!(
+                r.throughput_rps > 0.6 * rate,
+                "{what}: {}",
+                r.throughput_rps
+            );
+        }
+        assert!(r.markdown().contains("| p50 ms |"));
+    }
+    running.shutdown().await;
+}
+
+/// `max_requests` bounds a run, and an unreachable server is an error, not a hang.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn runs_are_bounded() {
+    let running = start().await;
+    let mut cfg = config(
+        running.grpc_addr.to_string(),
+        Transport::Grpc,
+        Mode::Closed { concurrency: 2 },
+    );
+    cfg.duration = Duration::from_secs(30);
+    cfg.max_requests = Some(12);
+    let started = std::time::Instant::now();
+    let r = load::run(&cfg, &workload()).await.unwrap();
+    assert!(r.ok + r.error_count() <= 12 && r.ok >= 10, "{}", r.ok);
+    assert!(started.elapsed() < Duration::from_secs(20));
+    running.shutdown().await;
+    cfg.max_requests = None;
+    assert!(load::run(&cfg, &workload()).await.is_err());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn replay_streams_an_episode_and_draws_the_predictions() {
+    let running = start().await;
+    let (g, _) = clients(&running).await;
+    let sc = maip::scenario::Scenario::load(&root().join("scenarios/intersection")).unwrap();
+    let (_, _, layout) = maip::map::load(&sc, 1.0).unwrap();
+    let out = tempfile::tempdir().unwrap();
+    let cfg = replay::ReplayConfig {
+        from: 100,
+        frames: 10,
+        rate_hz: 0.0,
+        options: options(Some(3)),
+        every: 5,
+        out: out.path().to_owned(),
+    };
+    let s = replay::replay(&g, "intersection", &layout, episode(), &cfg)
+        .await
+        .unwrap();
+    assert_eq!(s.frames, 10);
+    assert_eq!(s.pictures.len(), 2);
+    for p in &s.pictures {
+        assert!(
+            std::fs::metadata(p).unwrap().len() > 10_000,
+            "{}",
+            p.display()
+        );
+    }
+    running.shutdown().await;
+}
+
+/// The binaries as a user runs them: `maip-client predict/health/model` and `maip-load` with
+/// its reports.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_command_lines_work() {
+    let running = start().await;
+    let grpc = running.grpc_addr.to_string();
+    let http = running.http_addr.to_string();
+    let client = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_maip-client"))
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stdout).into_owned(),
+        )
+    };
+    let example = root().join("docs/examples/scene.json");
+    let example = example.to_str().unwrap();
+    let (code, out) = tokio::task::block_in_place(|| {
+        client(&[
+            "--grpc", &grpc, "predict", "--scene", example, "--format", "table",
+        ])
+    });
+    assert_eq!(code, Some(0), "{out}");
+    assert!(out.contains("7 vehicles"), "{out}");
+    let (code, out) =
+        tokio::task::block_in_place(|| client(&["--http", &http, "predict", "--scene", example]));
+    assert_eq!(code, Some(0));
+    let r: api::PredictResponse = serde_json::from_str(&out).unwrap();
+    assert_eq!(r.vehicles.len(), 7);
+    assert_eq!(r.vehicles[0].samples.len(), 3);
+    for t in [["--grpc", grpc.as_str()], ["--http", http.as_str()]] {
+        let (code, out) = tokio::task::block_in_place(|| client(&[t[0], t[1], "health"]));
+        assert_eq!((code, out.trim()), (Some(0), "ready"));
+    }
+    let (code, out) = tokio::task::block_in_place(|| client(&["--grpc", &grpc, "model"]));
+    assert_eq!(code, Some(0));
+    assert!(out.contains("\"historyFrames\": 10"), "{out}");
+
+    let reports = tempfile::tempdir().unwrap();
+    let base = reports.path().join("run");
+    let episode = recorded().1.to_str().unwrap().to_owned();
+    let o = tokio::task::block_in_place(|| {
+        Command::new(env!("CARGO_BIN_EXE_maip-load"))
+            .args(["--addr", &http, "--transport", "http", "--rate", "8"])
+            .args([
+                "--duration-s",
+                "2",
+                "--warmup-s",
+                "0.5",
+                "--episode",
+                &episode,
+            ])
+            .args(["--out", base.to_str().unwrap()])
+            .output()
+            .unwrap()
+    });
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let md = std::fs::read_to_string(base.with_extension("md")).unwrap();
+    assert!(md.contains("| http | open loop, 8 /s |"), "{md}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(base.with_extension("json")).unwrap())
+            .unwrap();
+    assert_eq!(json["errors"], serde_json::json!({}));
+    assert!(json["latency_ms"]["p99"].as_f64().unwrap() > 0.0);
+    running.shutdown().await;
+
+    // Nothing listens now: health says so with its exit code.
+    let (code, out) = tokio::task::block_in_place(|| client(&["--grpc", &grpc, "health"]));
+    assert_eq!((code, out.trim()), (Some(1), "not ready"));
+    let _ = Client::connect(&Target::Http(http)).await;
+}

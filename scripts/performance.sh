@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# Measures docs/performance.md: release servers on this machine (the shipped model and map,
+# the CPU backend) driven by maip-load with scenes cut from recorded test episodes — ~6
+# vehicles (data/default/test/seed-9001) and ~29 (a dense episode, recorded here first if
+# missing) — over gRPC, gRPC streams and HTTP, batching on and off, K = 20. ~6 minutes.
+# Every row's command is written beside it.
+#
+#     scripts/performance.sh
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+SUMO_HOME="$(scripts/install-sumo.sh)"
+export SUMO_HOME
+cargo build --release --locked -p maip -p maip-client --bins
+bin=target/release
+out=out/performance
+mkdir -p "$out"
+default=data/default/test/seed-9001
+dense=data/dense/seed-9102
+[[ -f "$default.meta.json" ]] || { echo "missing $default: run maip dataset build (README)" >&2; exit 1; }
+[[ -f "$dense.meta.json" ]] ||
+    "$bin/maip" simulate --preset dense --seed 9102 --duration 600 --out "$dense"
+
+pids=()
+trap 'kill "${pids[@]}" 2>/dev/null || true' EXIT
+serve() { # <http port> <grpc port> [serve flags…]
+    "$bin/maip" serve --host 127.0.0.1 --http-port "$1" --grpc-port "$2" "${@:3}" \
+        >"$out/serve-$1.log" 2>&1 &
+    pids+=($!)
+    "$bin/maip" health --addr "127.0.0.1:$2" --timeout-s 1 >/dev/null 2>&1 ||
+        for _ in $(seq 100); do
+            sleep 0.3
+            "$bin/maip" health --addr "127.0.0.1:$2" --timeout-s 1 >/dev/null 2>&1 && break
+        done
+}
+serve 18080 15051                        # batching on (the default)
+serve 18081 15052 --max-batch-vehicles 1 # batching off: one request per forward pass
+
+doc=docs/performance.md
+n=0
+rows=""
+commands=""
+run() { # <title of the section, or -> <maip-load args…>
+    n=$((n + 1))
+    local cmd=(maip-load "$@" --out "$out/run-$n")
+    "$bin/maip-load" "$@" --out "$out/run-$n" >/dev/null
+    local row
+    row="$(grep -E '^\| (grpc|http|grpc-stream) \|' "$out/run-$n.md")"
+    rows+="| $n ${row}"$'\n'
+    commands+="$n. \`${cmd[*]}\`"$'\n'
+}
+section() { # <title> <text>
+    if [[ -n "$rows" ]]; then
+        body+="| # | transport | load | vehicles/scene | ok | errors | req/s | vehicles/s | p50 ms | p90 ms | p99 ms | p99.9 ms | max ms | server p50 / p99 ms |"$'\n'
+        body+="|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"$'\n'
+        body+="$rows"$'\n'"$commands"$'\n'
+        rows="" commands=""
+    fi
+    [[ $# -gt 0 ]] && body+="## $1"$'\n\n'"$2"$'\n\n'
+    return 0
+}
+on=(--addr 127.0.0.1:15051)
+on_http=(--addr 127.0.0.1:18080)
+off=(--addr 127.0.0.1:15052)
+common=(--duration-s 10 --warmup-s 2)
+body=""
+
+section "One request at a time" "Closed loop with one request in flight: the latency of a lone client. Server: batching on (default)."
+run "${on[@]}" --transport grpc --concurrency 1 --vehicles 6 --episode "$default" "${common[@]}"
+run "${on_http[@]}" --transport http --concurrency 1 --vehicles 6 --episode "$default" "${common[@]}"
+run "${on[@]}" --transport grpc-stream --concurrency 1 --episode "$default" "${common[@]}"
+run "${on[@]}" --transport grpc --concurrency 1 --vehicles 29 --episode "$dense" "${common[@]}"
+run "${on_http[@]}" --transport http --concurrency 1 --vehicles 29 --episode "$dense" "${common[@]}"
+
+section "Open loop: a steady arrival rate" "Constant arrival rate; latency from each request's intended send time (no coordinated omission). 8 streams at 5 Hz are 8 vehicles' worth of a car's perception."
+run "${on[@]}" --transport grpc --rate 40 --vehicles 6 --episode "$default" "${common[@]}"
+run "${on_http[@]}" --transport http --rate 40 --vehicles 6 --episode "$default" "${common[@]}"
+run "${on[@]}" --transport grpc-stream --rate 40 --streams 8 --episode "$default" "${common[@]}"
+run "${on[@]}" --transport grpc --rate 10 --vehicles 29 --episode "$dense" "${common[@]}"
+
+section "Batching on and off" "Closed loop, 8 requests in flight, 6 vehicles: the same load against a server with batching on (the default: up to 128 vehicles per forward pass) and one with \`--max-batch-vehicles 1\` (every request its own pass)."
+run "${on[@]}" --transport grpc --concurrency 8 --vehicles 6 --episode "$default" "${common[@]}"
+run "${off[@]}" --transport grpc --concurrency 8 --vehicles 6 --episode "$default" "${common[@]}"
+run "${on[@]}" --transport grpc --concurrency 8 --vehicles 29 --episode "$dense" "${common[@]}"
+run "${off[@]}" --transport grpc --concurrency 8 --vehicles 29 --episode "$dense" "${common[@]}"
+section
+
+"$bin/maip-load" "${on[@]}" --transport grpc --vehicles 6 --episode "$default" \
+    --sweep-p99-ms 25 --sweep-start 20 --duration-s 6 --warmup-s 1 --out "$out/sweep" >/dev/null
+sweep="$(sed '1,2d' "$out/sweep.md")"
+
+{
+    echo "# Performance"
+    echo
+    echo "Measured by \`scripts/performance.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores"
+    echo "($(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)), release build, the shipped"
+    echo "model (\`models/maip\`) on the CPU backend (NdArray) with the sparse first layer, K = 20,"
+    echo "server and load generator on the same machine (they share its cores). Scenes: windows"
+    echo "of T_h = 10 frames from \`$default\` (about 6 vehicles) and \`$dense\` (29, the dense"
+    echo "preset). Client latency percentiles come from an HDR histogram; *server* is the"
+    echo "server's own \`totalMs\` (validation to answer, without the transport)."
+    echo
+    echo "$body"
+    echo "## The highest rate with p99 ≤ 25 ms (6 vehicles, gRPC)"
+    echo
+    echo "\`maip-load ${on[*]} --transport grpc --vehicles 6 --episode $default --sweep-p99-ms 25 --sweep-start 20 --duration-s 6 --warmup-s 1\`"
+    echo
+    echo "$sweep"
+} >"$doc"
+echo "wrote $doc" >&2

@@ -1,0 +1,385 @@
+//! deploy/ checked as far as a machine without Docker or Kubernetes can: the image's exact
+//! entrypoint, environment and health check run as a plain process against the repository's
+//! model and map, and the Compose and Kubernetes files are parsed and their ports, probes and
+//! timings checked against the server's real ones.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Duration;
+
+use serde_json::Value;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// What the tests read from the Dockerfile's runtime stage.
+#[derive(Debug, Default)]
+struct Image {
+    env: BTreeMap<String, String>,
+    expose: Vec<u16>,
+    entrypoint: Vec<String>,
+    healthcheck: Vec<String>,
+    workdir: String,
+    user: String,
+    /// `COPY <src> <dst>` from the build context (not `--from`).
+    copies: Vec<(String, String)>,
+}
+
+/// The Dockerfile's logical lines (continuations joined), comments dropped.
+fn instructions(text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    for line in text.lines() {
+        let t = line.trim();
+        if t.starts_with('#') || (t.is_empty() && cur.is_empty()) {
+            continue;
+        }
+        match t.strip_suffix('\\') {
+            Some(head) => {
+                cur.push_str(head);
+                cur.push(' ');
+            }
+            None => {
+                cur.push_str(t);
+                out.push(std::mem::take(&mut cur));
+            }
+        }
+    }
+    out
+}
+
+fn image() -> Image {
+    let text = std::fs::read_to_string(root().join("deploy/Dockerfile")).unwrap();
+    let lines = instructions(&text);
+    // The last stage is the runtime image.
+    let last = lines.iter().rposition(|l| l.starts_with("FROM ")).unwrap();
+    let mut img = Image::default();
+    let json = |s: &str| -> Vec<String> { serde_json::from_str(s.trim()).unwrap() };
+    for l in &lines[last..] {
+        let (op, rest) = l.split_once(' ').unwrap_or((l, ""));
+        match op {
+            "ENV" => {
+                for kv in rest.split_whitespace() {
+                    let (k, v) = kv.split_once('=').expect("ENV key=value");
+                    img.env.insert(k.into(), v.into());
+                }
+            }
+            "EXPOSE" => {
+                img.expose = rest
+                    .split_whitespace()
+                    .map(|p| p.parse().unwrap())
+                    .collect()
+            }
+            "ENTRYPOINT" => img.entrypoint = json(rest),
+            "HEALTHCHECK" => img.healthcheck = json(rest.split_once("CMD").unwrap().1),
+            "WORKDIR" => img.workdir = rest.trim().into(),
+            "USER" => img.user = rest.trim().into(),
+            "COPY" if !rest.starts_with("--from") => {
+                let parts: Vec<&str> = rest.split_whitespace().collect();
+                img.copies.push((parts[0].into(), parts[1].into()));
+            }
+            _ => {}
+        }
+    }
+    img
+}
+
+/// A path inside the image, as the repository holds it (through the image's COPY lines).
+fn in_repo(img: &Image, path: &str) -> PathBuf {
+    let rel = path
+        .strip_prefix(&format!("{}/", img.workdir))
+        .unwrap_or(path);
+    let (src, _) = img
+        .copies
+        .iter()
+        .find(|(_, dst)| rel.starts_with(dst.as_str()))
+        .unwrap_or_else(|| panic!("{path} is not copied into the image"));
+    root().join(src).join(
+        rel.strip_prefix(src.as_str())
+            .unwrap()
+            .trim_start_matches('/'),
+    )
+}
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port()
+}
+
+fn yaml_docs(path: &str) -> Vec<Value> {
+    let text = std::fs::read_to_string(root().join(path)).unwrap();
+    text.split("\n---")
+        .map(|d| serde_yaml_ng::from_str::<Value>(d).unwrap_or_else(|e| panic!("{path}: {e}")))
+        .collect()
+}
+
+#[test]
+fn the_image_is_non_root_and_serves_the_shipped_defaults() {
+    let img = image();
+    assert_eq!(img.entrypoint, ["maip", "serve"]);
+    assert!(!img.user.is_empty() && img.user != "0" && img.user != "root");
+    let defaults = maip::serve::Settings::defaults();
+    let port = |k: &str| img.env[k].parse::<u16>().unwrap();
+    assert_eq!(port("MAIP_HTTP_PORT"), defaults.http_port);
+    assert_eq!(port("MAIP_GRPC_PORT"), defaults.grpc_port);
+    let mut exposed = img.expose.clone();
+    exposed.sort();
+    assert_eq!(exposed, [defaults.http_port, defaults.grpc_port]);
+    assert_eq!(img.healthcheck[..2], ["maip", "health"]);
+    let addr = &img.healthcheck[img.healthcheck.iter().position(|a| a == "--addr").unwrap() + 1];
+    assert!(
+        addr.ends_with(&format!(":{}", defaults.grpc_port)),
+        "{addr}"
+    );
+    // Every setting the image sets is one `maip serve` knows.
+    let help = Command::new(env!("CARGO_BIN_EXE_maip"))
+        .args(["serve", "--help"])
+        .output()
+        .unwrap();
+    let help = String::from_utf8(help.stdout).unwrap();
+    for k in img.env.keys() {
+        assert!(
+            help.contains(&format!("{k}=")),
+            "{k} is not a maip serve setting"
+        );
+    }
+    for (src, _) in &img.copies {
+        assert!(root().join(src).exists(), "COPY {src}");
+    }
+}
+
+/// The container's process exactly, but on free ports: its entrypoint with its environment
+/// (paths mapped from the image to the repository), then its HEALTHCHECK command until it
+/// passes, the Kubernetes probes' paths, the metrics Prometheus scrapes, and SIGTERM.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_containers_entrypoint_runs_and_its_checks_pass() {
+    let img = image();
+    let (http_port, grpc_port) = (free_port(), free_port());
+    let mut env = img.env.clone();
+    for k in ["MAIP_MODEL", "MAIP_MAPS"] {
+        let mapped = in_repo(&img, &env[k]);
+        assert!(mapped.exists(), "{k}: {}", mapped.display());
+        env.insert(k.into(), mapped.display().to_string());
+    }
+    env.insert("MAIP_HTTP_PORT".into(), http_port.to_string());
+    env.insert("MAIP_GRPC_PORT".into(), grpc_port.to_string());
+    env.insert("MAIP_HOST".into(), "127.0.0.1".into());
+    let child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+        .args(&img.entrypoint[1..])
+        .env_clear()
+        .envs(&env)
+        .current_dir(std::env::temp_dir())
+        .stderr(std::process::Stdio::piped())
+        .kill_on_drop(true)
+        .spawn()
+        .unwrap();
+
+    let health = |img: &Image| {
+        let mut args = img.healthcheck[1..].to_vec();
+        let i = args.iter().position(|a| a == "--addr").unwrap() + 1;
+        args[i] = format!("127.0.0.1:{grpc_port}");
+        Command::new(env!("CARGO_BIN_EXE_maip"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let mut passed = false;
+    for _ in 0..120 {
+        let out = tokio::task::block_in_place(|| health(&img));
+        if out.status.success() {
+            assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "SERVING");
+            passed = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(250)).await;
+    }
+    assert!(passed, "the HEALTHCHECK passed within 30 s");
+
+    let deployment = &yaml_docs("deploy/k8s/deployment.yaml")[0];
+    let container = &deployment["spec"]["template"]["spec"]["containers"][0];
+    let http = reqwest::Client::new();
+    for probe in ["startupProbe", "readinessProbe", "livenessProbe"] {
+        let path = container[probe]["httpGet"]["path"].as_str().unwrap();
+        assert_eq!(container[probe]["httpGet"]["port"], "http", "{probe}");
+        let r = http
+            .get(format!("http://127.0.0.1:{http_port}{path}"))
+            .send()
+            .await
+            .unwrap();
+        assert_eq!(r.status(), 200, "{probe} {path}");
+    }
+    // One prediction, so that the request series exist too.
+    let scene = std::fs::read_to_string(root().join("docs/examples/scene.json")).unwrap();
+    let r = http
+        .post(format!("http://127.0.0.1:{http_port}/v1/predict"))
+        .header("content-type", "application/json")
+        .body(scene)
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    let prometheus = yaml_docs("deploy/prometheus.yml");
+    let path = prometheus[0]["scrape_configs"][0]["metrics_path"]
+        .as_str()
+        .unwrap();
+    let metrics = http
+        .get(format!("http://127.0.0.1:{http_port}{path}"))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    for series in ["maip_ready 1", "maip_requests_total{"] {
+        assert!(metrics.contains(series), "{series} in {metrics}");
+    }
+
+    let pid = child.id().unwrap().to_string();
+    assert!(
+        Command::new("kill")
+            .args(["-TERM", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let grace: f64 = img.env["MAIP_GRACE_PERIOD_S"].parse().unwrap();
+    let out = tokio::time::timeout(
+        Duration::from_secs_f64(grace + 5.0),
+        child.wait_with_output(),
+    )
+    .await
+    .expect("exits within the grace period")
+    .unwrap();
+    assert!(out.status.success(), "{:?}", out.status);
+    // MAIP_LOG_JSON: every log line is JSON.
+    let logs = String::from_utf8(out.stderr).unwrap();
+    assert!(logs.lines().count() > 2);
+    for l in logs.lines() {
+        serde_json::from_str::<Value>(l).unwrap_or_else(|e| panic!("{e}: {l}"));
+    }
+    // And once it is gone, the health check fails.
+    assert!(
+        !tokio::task::block_in_place(|| health(&img))
+            .status
+            .success()
+    );
+}
+
+#[test]
+fn the_kubernetes_manifests_match_the_server() {
+    let img = image();
+    let d = &yaml_docs("deploy/k8s/deployment.yaml")[0];
+    assert_eq!(d["kind"], "Deployment");
+    let labels = &d["spec"]["template"]["metadata"]["labels"];
+    assert_eq!(&d["spec"]["selector"]["matchLabels"], labels);
+    let pod = &d["spec"]["template"]["spec"];
+    let c = &pod["containers"][0];
+    let ports: BTreeMap<String, u64> = c["ports"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            (
+                p["name"].as_str().unwrap().to_owned(),
+                p["containerPort"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        ports["http"],
+        img.env["MAIP_HTTP_PORT"].parse::<u64>().unwrap()
+    );
+    assert_eq!(
+        ports["grpc"],
+        img.env["MAIP_GRPC_PORT"].parse::<u64>().unwrap()
+    );
+    for k in ["requests", "limits"] {
+        for r in ["cpu", "memory"] {
+            assert!(c["resources"][k][r].is_string(), "resources.{k}.{r}");
+        }
+    }
+    // The drain (the pod's MAIP_GRACE_PERIOD_S, else the image's) plus preStop fits in the
+    // termination grace period.
+    let env_value = |name: &str| {
+        c["env"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|e| e["name"] == name)
+            .map(|e| e["value"].as_str().unwrap().to_owned())
+    };
+    let drain: f64 = env_value("MAIP_GRACE_PERIOD_S")
+        .unwrap_or_else(|| img.env["MAIP_GRACE_PERIOD_S"].clone())
+        .parse()
+        .unwrap();
+    let pre_stop: f64 = c["lifecycle"]["preStop"]["exec"]["command"][1]
+        .as_str()
+        .unwrap()
+        .parse()
+        .unwrap();
+    let grace = pod["terminationGracePeriodSeconds"].as_f64().unwrap();
+    assert!(drain + pre_stop < grace, "{drain} + {pre_stop} < {grace}");
+    assert_eq!(pod["securityContext"]["runAsUser"].to_string(), img.user);
+
+    for s in yaml_docs("deploy/k8s/service.yaml") {
+        assert_eq!(s["kind"], "Service");
+        assert_eq!(&s["spec"]["selector"], labels);
+        for p in s["spec"]["ports"].as_array().unwrap() {
+            let target = p["targetPort"].as_str().unwrap();
+            assert!(ports.contains_key(target), "{target}");
+            assert_eq!(p["port"].as_u64().unwrap(), ports[target]);
+        }
+    }
+    let hpa = &yaml_docs("deploy/k8s/hpa.yaml")[0];
+    assert_eq!(hpa["spec"]["scaleTargetRef"]["kind"], "Deployment");
+    assert_eq!(hpa["spec"]["scaleTargetRef"]["name"], d["metadata"]["name"]);
+    assert!(hpa["spec"]["minReplicas"].as_u64().unwrap() >= 2);
+    let pdb = &yaml_docs("deploy/k8s/pdb.yaml")[0];
+    assert_eq!(&pdb["spec"]["selector"]["matchLabels"], labels);
+    assert!(
+        pdb["spec"]["minAvailable"].as_u64().unwrap()
+            < hpa["spec"]["minReplicas"].as_u64().unwrap(),
+        "a drain can always proceed"
+    );
+}
+
+#[test]
+fn compose_publishes_the_servers_ports_and_prometheus_scrapes_it() {
+    let img = image();
+    let compose = &yaml_docs("deploy/docker-compose.yml")[0];
+    let maip = &compose["services"]["maip"];
+    assert_eq!(maip["build"]["dockerfile"], "deploy/Dockerfile");
+    let published: Vec<&str> = maip["ports"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p.as_str().unwrap())
+        .collect();
+    for k in ["MAIP_HTTP_PORT", "MAIP_GRPC_PORT"] {
+        let p = &img.env[k];
+        assert!(published.contains(&format!("{p}:{p}").as_str()), "{k}");
+    }
+    let stop: f64 = maip["stop_grace_period"]
+        .as_str()
+        .unwrap()
+        .trim_end_matches('s')
+        .parse()
+        .unwrap();
+    assert!(stop > img.env["MAIP_GRACE_PERIOD_S"].parse::<f64>().unwrap());
+    let prom = &yaml_docs("deploy/prometheus.yml")[0];
+    let target = prom["scrape_configs"][0]["static_configs"][0]["targets"][0]
+        .as_str()
+        .unwrap();
+    assert_eq!(target, format!("maip:{}", img.env["MAIP_HTTP_PORT"]));
+    assert!(
+        compose["services"]["prometheus"]["volumes"][0]
+            .as_str()
+            .unwrap()
+            .starts_with("./prometheus.yml:")
+    );
+}
