@@ -162,10 +162,16 @@ async fn a_stream_answers_every_frame_in_order() {
         .await
         .unwrap();
     for (i, f) in episode().frames[100..115].iter().enumerate() {
-        tx.send(&api::Frame::from(f)).await.unwrap();
+        let mut frame = api::Frame::from(f);
+        // A moment with nobody on the road: an empty answer, and the stream goes on.
+        if i == 7 {
+            frame.vehicles.clear();
+        }
+        tx.send(&frame).await.unwrap();
         let (index, p) = rx.next().await.unwrap().unwrap();
         assert_eq!(index, i as u64);
-        assert_eq!(p.vehicles.len(), f.vehicles.len());
+        assert_eq!(p.vehicles.len(), frame.vehicles.len());
+        assert_eq!(p.timestamp, frame.timestamp);
     }
     running.shutdown().await;
 }

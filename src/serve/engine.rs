@@ -59,6 +59,41 @@ fn mix(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// Rasterises the vehicles of one request on up to all cores, in chunks of at least
+/// [`MIN_CHUNK`] vehicles (each chunk draws the frames' shared X2 once more), then joins the
+/// chunks in order: a lone dense request's features take a fraction of the time.
+fn build_in_parallel(
+    fb: &FeatureBuilder<'_>,
+    frames: &[crate::scene::Frame],
+    ids: &[&str],
+) -> Result<crate::features::Batch, FeatureError> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let chunks = cores.min(ids.len() / MIN_CHUNK).max(1);
+    if chunks == 1 {
+        return fb.build(frames, ids);
+    }
+    let per = ids.len().div_ceil(chunks);
+    let parts: Vec<_> = std::thread::scope(|s| {
+        let handles: Vec<_> = ids
+            .chunks(per)
+            .map(|c| s.spawn(move || fb.build(frames, c)))
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("rasterising does not panic"))
+            .collect()
+    });
+    let mut parts = parts.into_iter();
+    let mut batch = parts.next().expect("at least one chunk")?;
+    for p in parts {
+        batch.extend(p?);
+    }
+    Ok(batch)
+}
+
+/// The fewest vehicles worth a thread of their own.
+const MIN_CHUNK: usize = 6;
+
 fn feature_error(e: FeatureError) -> ServeError {
     match e {
         FeatureError::UnknownVehicle(id) => ServeError::invalid(
@@ -208,7 +243,7 @@ impl Engine {
         let (batch, frames) = tokio::task::spawn_blocking(move || {
             let fb = FeatureBuilder::new(&map2.layout, history, norm)?;
             let ids: Vec<&str> = targets.iter().map(String::as_str).collect();
-            fb.build(&frames, &ids).map(|b| (b, frames))
+            build_in_parallel(&fb, &frames, &ids).map(|b| (b, frames))
         })
         .await
         .map_err(|e| ServeError::Internal(format!("rasterising failed: {e}")))?

@@ -5,6 +5,7 @@
 use std::future::Future;
 use std::net::SocketAddr;
 
+use axum::serve::ListenerExt;
 use tokio::net::TcpListener;
 use tokio::sync::watch;
 use tokio::task::JoinHandle;
@@ -92,9 +93,16 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
     let until = |mut rx: watch::Receiver<bool>| async move {
         let _ = rx.wait_for(|s| *s).await;
     };
+    // No Nagle: an answer goes out in several writes (HTTP/2: headers, data, trailers), and
+    // holding the last one back until the client's delayed ACK costs ~40 ms per call.
+    let nodelay = |s: &mut tokio::net::TcpStream| {
+        if let Err(e) = s.set_nodelay(true) {
+            tracing::warn!(error = %e, "TCP_NODELAY not set");
+        }
+    };
     let router = super::http::router(engine.clone(), settings.max_body_bytes);
     let http = tokio::spawn(
-        axum::serve(http_listener, router)
+        axum::serve(http_listener.tap_io(nodelay), router)
             .with_graceful_shutdown(until(stopped.clone()))
             .into_future(),
     );
@@ -104,9 +112,12 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
     // defines.
     let routes = super::grpc::routes(engine.clone(), settings.max_body_bytes).await;
     let grpc = tokio::spawn(
-        axum::serve(grpc_listener, routes.prepare().into_axum_router())
-            .with_graceful_shutdown(until(stopped))
-            .into_future(),
+        axum::serve(
+            grpc_listener.tap_io(nodelay),
+            routes.prepare().into_axum_router(),
+        )
+        .with_graceful_shutdown(until(stopped))
+        .into_future(),
     );
     tracing::info!(http = %http_addr, grpc = %grpc_addr, "listening");
     Ok(Running {

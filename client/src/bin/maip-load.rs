@@ -86,7 +86,8 @@ async fn main() -> anyhow::Result<()> {
         .with_writer(std::io::stderr)
         .init();
     let a = Args::parse();
-    if !(a.duration_s > 0.0 && a.duration_s <= 3600.0) || !(0.0..=600.0).contains(&a.warmup_s) {
+    let duration_ok = a.duration_s > 0.0 && a.duration_s <= 3600.0;
+    if !duration_ok || !(0.0..=600.0).contains(&a.warmup_s) {
         bail!("--duration-s must be in (0, 3600] and --warmup-s in [0, 600]");
     }
     let addr = a.addr.clone().unwrap_or_else(|| {

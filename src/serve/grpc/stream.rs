@@ -3,7 +3,7 @@
 //! The rule for gaps: a frame about DT after the previous one extends the history; a frame
 //! later than that (frames were lost) starts the history afresh from itself, so no vehicle is
 //! given a made-up past; a frame not after the previous one ends the stream with
-//! INVALID_ARGUMENT.
+//! INVALID_ARGUMENT. A frame without vehicles gets an answer without predictions.
 
 use std::collections::VecDeque;
 use std::time::Instant;
@@ -95,6 +95,11 @@ impl StreamHistory {
     }
 }
 
+/// The current frame has no vehicle and none was asked for by id.
+fn nobody(req: &api::PredictRequest) -> bool {
+    req.options.vehicle_ids.is_empty() && req.frames.last().is_some_and(|f| f.vehicles.is_empty())
+}
+
 /// Answers every frame of `inbound` in order until it ends, fails, or the client goes.
 pub fn run(
     engine: Engine,
@@ -116,6 +121,15 @@ pub fn run(
             };
             let received = Instant::now();
             let result = match state.push(msg, history) {
+                // Nobody to predict in this frame (the road is empty for a moment): an empty
+                // answer, and the stream goes on; a unary request without vehicles is refused.
+                Ok(req) if nobody(&req) => Ok(api::PredictResponse {
+                    map_id: req.map_id,
+                    model_version: engine.model_info().version,
+                    timestamp: req.frames.last().map_or(0.0, |f| f.timestamp),
+                    vehicles: Vec::new(),
+                    timings: api::Timings::default(),
+                }),
                 Ok(req) => engine.predict(req, None).await,
                 Err(e) => Err(e),
             };
