@@ -4,7 +4,7 @@
 //! and 29 vehicles; then 8 concurrent 6-vehicle requests with batching on (they share forward
 //! passes) and off (`max_batch_vehicles` 1: one request per pass), for the throughput ratio.
 //! `MAIP_BENCH_BACKEND=flex` (or `wgpu`, in a build with that feature) runs the network on
-//! another backend than NdArray; `MAIP_BENCH_FIRST_LAYER=dense` runs CNN2's and CNN3's first
+//! another backend than NdArray; `MAIP_BENCH_CONVOLUTIONS=dense` runs CNN2's and CNN3's
 //! convolutions densely in burn instead of sparsely on the host.
 
 mod common;
@@ -23,10 +23,10 @@ fn backend() -> Backend {
 }
 
 fn dense() -> bool {
-    std::env::var("MAIP_BENCH_FIRST_LAYER").as_deref() == Ok("dense")
+    std::env::var("MAIP_BENCH_CONVOLUTIONS").as_deref() == Ok("dense")
 }
 
-/// Backend and first-layer mode, for the benchmark names.
+/// Backend and convolution mode, for the benchmark names.
 fn label() -> String {
     let first = if dense() { "dense" } else { "sparse" };
     format!("{}/{first}", backend().name())
@@ -38,7 +38,7 @@ fn engine(rt: &tokio::runtime::Runtime, max_batch_vehicles: usize) -> Engine {
     s.backend = backend();
     s.max_batch_vehicles = max_batch_vehicles;
     if dense() {
-        s.first_layer = maip::serve::FirstLayer::Dense;
+        s.convolutions = maip::serve::Convolutions::Dense;
     }
     let device = s.backend.device().unwrap();
     let artifact = maip::model::Artifact::load(&root.join("models/maip"), &device).unwrap();

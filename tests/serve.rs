@@ -171,9 +171,9 @@ async fn the_server_equals_the_offline_dense_pipeline_with_fresh_static_features
         artifact
             .sampler()
             .sample(&st, fb.build(frames, &ids).unwrap(), 20, &mut rng, &device);
-    // The server computes CNN2's and CNN3's first convolutions sparsely on the host, the
-    // offline pipeline with burn's dense ones: equal up to float summation order.
-    assert_eq!(s.first_layer, maip::serve::FirstLayer::Sparse);
+    // The server computes CNN2's and CNN3's convolutions sparsely on the host, the offline
+    // pipeline with burn's dense ones: equal up to float summation order.
+    assert_eq!(s.convolutions, maip::serve::Convolutions::Sparse);
     for (b, v) in served.vehicles.iter().enumerate() {
         assert_eq!(v.vehicle_id, ids[b]);
         for (k, s) in v.samples.iter().enumerate() {

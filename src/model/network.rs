@@ -20,7 +20,7 @@ use burn::tensor::activation::relu;
 use burn::tensor::{Device, Tensor};
 
 use super::config::ModelConfig;
-use super::sparse::{SparseConv, SparseFirstLayers};
+use super::sparse::{SparseBranches, SparseStack};
 
 /// Every convolution's stride; padding is kernel / 2.
 const STRIDE: usize = 2;
@@ -61,18 +61,15 @@ impl ConvBranch {
         relu(self.fc.forward(x.reshape([n, c * h * w])))
     }
 
-    /// The first convolution as a [`SparseConv`] (none without convolutions).
-    pub fn sparse_first(&self) -> Option<SparseConv> {
-        let conv = self.convs.first()?;
-        Some(SparseConv::new(conv, STRIDE, conv.kernel_size[0] / 2))
+    /// The convolutions as a [`SparseStack`] over `cells × cells` inputs (none without
+    /// convolutions).
+    pub fn sparse_stack(&self, cells: usize) -> Option<SparseStack> {
+        SparseStack::new(&self.convs, STRIDE, cells)
     }
 
-    /// [`Self::forward`] after the first convolution and its ReLU: `[N, C1, H', W']` →
+    /// [`Self::forward`] after the convolutions and their ReLUs: `[N, C, H', W']` →
     /// `[N, branch_units]`.
-    pub fn forward_after_first(&self, x: Tensor<4>) -> Tensor<2> {
-        let x = self.convs[1..]
-            .iter()
-            .fold(x, |x, conv| relu(conv.forward(x)));
+    pub fn forward_after_convs(&self, x: Tensor<4>) -> Tensor<2> {
         let [n, c, h, w] = x.dims();
         relu(self.fc.forward(x.reshape([n, c * h * w])))
     }
@@ -246,36 +243,34 @@ impl Maip {
         s1 + self.cnn2.forward(x2) + self.cnn3.forward(x3)
     }
 
-    /// The dynamic branches' first convolutions, for [`Self::map_features_sparse`].
-    pub fn sparse_first_layers(&self) -> Option<SparseFirstLayers> {
-        Some(SparseFirstLayers {
-            cnn2: self.cnn2.sparse_first()?,
-            cnn3: self.cnn3.sparse_first()?,
+    /// The dynamic branches' convolutions over `cells × cells` rasters, for
+    /// [`Self::map_features_sparse`].
+    pub fn sparse_branches(&self, cells: usize) -> Option<SparseBranches> {
+        Some(SparseBranches {
+            cnn2: self.cnn2.sparse_stack(cells)?,
+            cnn3: self.cnn3.sparse_stack(cells)?,
         })
     }
 
-    /// [`Self::map_features`] with CNN2's and CNN3's first convolutions computed on the host
-    /// from the rasters' non-zero cells: `x2`, `x3` `[B, T, N, N]` host arrays.
+    /// [`Self::map_features`] with CNN2's and CNN3's convolutions computed on the host from
+    /// the rasters' non-zero cells: `x2`, `x3` `[B, T, N, N]` host arrays.
     pub fn map_features_sparse(
         &self,
         st: &StaticFeatures,
-        first: &SparseFirstLayers,
+        sparse: &SparseBranches,
         x2: &[f32],
         x3: &[f32],
-        [b, n]: [usize; 2],
+        b: usize,
         device: &Device,
     ) -> Tensor<2> {
-        let branch = |conv: &SparseConv, x: &[f32], cnn: &ConvBranch| {
-            let m = conv.out_size(n);
-            let y = conv.forward_relu(x, b, n);
-            let y = Tensor::<4>::from_data(
-                burn::tensor::TensorData::new(y, [b, conv.out_channels(), m, m]),
-                device,
-            );
-            cnn.forward_after_first(y)
+        let branch = |stack: &SparseStack, x: &[f32], cnn: &ConvBranch| {
+            let [c, m, _] = stack.out_shape();
+            let y = stack.forward(x, b);
+            let y = Tensor::<4>::from_data(burn::tensor::TensorData::new(y, [b, c, m, m]), device);
+            cnn.forward_after_convs(y)
         };
         let s1 = st.0.clone().expand([b as i64, -1]);
-        s1 + branch(&first.cnn2, x2, &self.cnn2) + branch(&first.cnn3, x3, &self.cnn3)
+        s1 + branch(&sparse.cnn2, x2, &self.cnn2) + branch(&sparse.cnn3, x3, &self.cnn3)
     }
 
     /// X_out = g(W5 (maps + FC4(h(X4))) + b5): `[B, fused_units]`.

@@ -5,7 +5,7 @@ use rand::{Rng, RngExt};
 use rand_distr::StandardNormal;
 
 use super::network::{Maip, StaticFeatures};
-use super::sparse::SparseFirstLayers;
+use super::sparse::SparseBranches;
 use super::trajectory::integrate;
 use crate::features::state::{SIGNAL_COLUMN, yaw_rate};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, decode};
@@ -89,9 +89,9 @@ pub struct Sampler<'a> {
     pub scale: TargetScale,
     /// T_p: frames to predict.
     pub horizon: usize,
-    /// CNN2's and CNN3's first convolutions on the host from the rasters' non-zero cells
-    /// (the service's CPU path); `None`: burn's dense convolutions.
-    pub sparse: Option<&'a SparseFirstLayers>,
+    /// CNN2's and CNN3's convolutions on the host from the rasters' non-zero cells (the
+    /// service's default); `None`: burn's dense convolutions on the device.
+    pub sparse: Option<&'a SparseBranches>,
 }
 
 /// Standard normal noise `[n, l]`, from `rng` (so a seed makes the sampling reproducible).
@@ -188,14 +188,9 @@ impl Sampler<'_> {
         };
         let (maps, x4) = match self.sparse {
             Some(first) => {
-                let maps = self.model.map_features_sparse(
-                    st,
-                    first,
-                    &batch.x2,
-                    &batch.x3,
-                    [b, batch.cells],
-                    device,
-                );
+                let maps = self
+                    .model
+                    .map_features_sparse(st, first, &batch.x2, &batch.x3, b, device);
                 (maps, batch.into_x4_tensor(device))
             }
             None => {

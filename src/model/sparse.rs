@@ -1,10 +1,12 @@
-//! The first convolution of CNN2 and CNN3 computed from the rasters' non-zero cells.
+//! CNN2's and CNN3's convolutions computed from the rasters' non-zero cells.
 //!
 //! X̂2 and X3 are almost all zeros: a few entity footprints and light cells in each of T_h
-//! frames of 100 × 100 cells. The dense 3×3 stride-2 convolution spends T_h · 9 multiply-adds
-//! per output cell and channel (60 % of the branch's work with channels 8-16-16-16); here each
-//! non-zero input cell adds its kernel taps to the at most 2 × 2 output cells it reaches. The
-//! result equals the dense convolution up to float summation order (tested).
+//! frames of 100 × 100 cells. The dense 3×3 stride-2 first convolution spends T_h · 9
+//! multiply-adds per output cell and channel (60 % of the branch's work with channels
+//! 8-16-16-16); here each non-zero input cell adds its kernel taps to the at most 2 × 2 output
+//! cells it reaches ([`SparseConv`]), and deeper layers work on the cells that differ from
+//! what an empty raster gives ([`SparseStack`]). Equal to the dense convolutions up to float
+//! summation order (tested).
 
 use burn::nn::conv::Conv2d;
 
@@ -75,13 +77,6 @@ impl SparseConv {
             .flatten()
             .copied()
             .collect();
-        // Output index o reaches input o·stride − pad + t for taps t in 0..k: for input i,
-        // the (o, t) pairs with t = i + pad − o·stride in 0..k.
-        let reach = |i: usize| {
-            let first = (i + self.pad + 1).saturating_sub(k).div_ceil(self.stride);
-            let last = ((i + self.pad) / self.stride).min(m - 1);
-            (first..=last).map(move |o| (o, i + self.pad - o * self.stride))
-        };
         for bi in 0..b {
             for c in 0..self.cin {
                 let plane = &x[(bi * self.cin + c) * n * n..][..n * n];
@@ -90,8 +85,8 @@ impl SparseConv {
                         continue;
                     }
                     let (i, j) = (cell / n, cell % n);
-                    for (oi, ti) in reach(i) {
-                        for (oj, tj) in reach(j) {
+                    for (oi, ti) in self.reach(i, m) {
+                        for (oj, tj) in self.reach(j, m) {
                             let taps = &self.taps[((c * k + ti) * k + tj) * out..][..out];
                             let a = &mut acc[((bi * m + oi) * m + oj) * out..][..out];
                             for (a, &w) in a.iter_mut().zip(taps) {
@@ -115,11 +110,207 @@ impl SparseConv {
     }
 }
 
-/// The sparse first layers of the two dynamic branches, taken from a model once.
+impl SparseConv {
+    /// The (output index, tap) pairs through which input index `i` reaches the output, on an
+    /// axis of `m` outputs: output o reads inputs o·stride − pad + t for taps t in 0..k.
+    fn reach(&self, i: usize, m: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
+        let first = (i + self.pad + 1)
+            .saturating_sub(self.k)
+            .div_ceil(self.stride);
+        let last = ((i + self.pad) / self.stride).min(m - 1);
+        (first..=last).map(move |o| (o, i + self.pad - o * self.stride))
+    }
+
+    /// Dense convolution without ReLU of a channels-last map `[n, n, cin]` →
+    /// `[m, m, out]`, bias included: the background the sparse stack deviates from.
+    fn dense_channels_last(&self, x: &[f32], n: usize) -> Vec<f32> {
+        let (m, out, k, cin) = (self.out_size(n), self.out, self.k, self.cin);
+        let mut y: Vec<f32> = std::iter::repeat_n(&self.bias, m * m)
+            .flatten()
+            .copied()
+            .collect();
+        for i in 0..n {
+            for j in 0..n {
+                let v = &x[(i * n + j) * cin..][..cin];
+                for (oi, ti) in self.reach(i, m) {
+                    for (oj, tj) in self.reach(j, m) {
+                        let acc = &mut y[(oi * m + oj) * out..][..out];
+                        for (c, &vc) in v.iter().enumerate() {
+                            let taps = &self.taps[((c * k + ti) * k + tj) * out..][..out];
+                            for (a, &w) in acc.iter_mut().zip(taps) {
+                                *a += vc * w;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        y
+    }
+}
+
+/// One layer of a [`SparseStack`]: its convolution, its grid sizes and the background its
+/// pre-activation takes where no input deviates (`[m, m, out]`, channels last).
 #[derive(Debug, Clone)]
-pub struct SparseFirstLayers {
-    pub cnn2: SparseConv,
-    pub cnn3: SparseConv,
+struct StackLayer {
+    conv: SparseConv,
+    n: usize,
+    m: usize,
+    background_pre: Vec<f32>,
+    background: Vec<f32>,
+}
+
+/// A whole stride-2 convolution stack (each layer with its ReLU) computed as "background +
+/// sparse deviation". With an all-zero input every layer's output is a fixed map (the biases
+/// propagated, zero padding shaping the borders), computed once; a raster's non-zero cells
+/// change only the outputs they reach, layer by layer, so each layer works on the cells
+/// whose inputs deviate from the background instead of the whole grid. Exact up to float
+/// summation order.
+#[derive(Debug, Clone)]
+pub struct SparseStack {
+    layers: Vec<StackLayer>,
+}
+
+impl SparseStack {
+    /// From the convolutions of a branch (stride and padding as the branch built them) over
+    /// `n × n` inputs. `None` without convolutions.
+    pub fn new(convs: &[Conv2d], stride: usize, n: usize) -> Option<Self> {
+        let mut layers: Vec<StackLayer> = Vec::with_capacity(convs.len());
+        let mut size = n;
+        for conv in convs {
+            let c = SparseConv::new(conv, stride, conv.kernel_size[0] / 2);
+            let m = c.out_size(size);
+            let input = match layers.last() {
+                Some(prev) => prev.background.clone(),
+                None => vec![0.0; size * size * c.cin],
+            };
+            let background_pre = c.dense_channels_last(&input, size);
+            let background = background_pre.iter().map(|v| v.max(0.0)).collect();
+            layers.push(StackLayer {
+                conv: c,
+                n: size,
+                m,
+                background_pre,
+                background,
+            });
+            size = m;
+        }
+        (!layers.is_empty()).then_some(Self { layers })
+    }
+
+    /// The last layer's output: `[channels, cells, cells]`.
+    pub fn out_shape(&self) -> [usize; 3] {
+        let l = self.layers.last().expect("at least one layer");
+        [l.conv.out, l.m, l.m]
+    }
+
+    /// The stack with its ReLUs over `x` `[b, cin, n, n]` → `[b, channels, cells, cells]`.
+    pub fn forward(&self, x: &[f32], b: usize) -> Vec<f32> {
+        let first = &self.layers[0];
+        let plane = first.n * first.n;
+        assert_eq!(x.len(), b * first.conv.cin * plane, "input [b, cin, n, n]");
+        let [co, cm, _] = self.out_shape();
+        let mut out = Vec::with_capacity(b * co * cm * cm);
+        for bi in 0..b {
+            out.extend(
+                self.forward_one(&x[bi * first.conv.cin * plane..][..first.conv.cin * plane]),
+            );
+        }
+        out
+    }
+
+    fn forward_one(&self, x: &[f32]) -> Vec<f32> {
+        // Layer 1: the deviation is the raster itself (its background is zero).
+        let l0 = &self.layers[0];
+        let (n, m, k, out) = (l0.n, l0.m, l0.conv.k, l0.conv.out);
+        let mut acc = vec![0.0f32; m * m * out];
+        let mut touched = vec![false; m * m];
+        let mut active: Vec<usize> = Vec::new();
+        for c in 0..l0.conv.cin {
+            for (cell, &v) in x[c * n * n..][..n * n].iter().enumerate() {
+                if v == 0.0 {
+                    continue;
+                }
+                let (i, j) = (cell / n, cell % n);
+                for (oi, ti) in l0.conv.reach(i, m) {
+                    for (oj, tj) in l0.conv.reach(j, m) {
+                        let o = oi * m + oj;
+                        if !touched[o] {
+                            touched[o] = true;
+                            active.push(o);
+                        }
+                        let taps = &l0.conv.taps[((c * k + ti) * k + tj) * out..][..out];
+                        for (a, &w) in acc[o * out..][..out].iter_mut().zip(taps) {
+                            *a += v * w;
+                        }
+                    }
+                }
+            }
+        }
+        deviate(l0, &mut acc, &active);
+        // Deeper layers: scatter each active input cell's deviation vector.
+        for l in &self.layers[1..] {
+            let (n, m, k, out, cin) = (l.n, l.m, l.conv.k, l.conv.out, l.conv.cin);
+            let mut next = vec![0.0f32; m * m * out];
+            let mut touched = vec![false; m * m];
+            let mut next_active = Vec::new();
+            for &cell in &active {
+                let d = &acc[cell * cin..][..cin];
+                let (i, j) = (cell / n, cell % n);
+                for (oi, ti) in l.conv.reach(i, m) {
+                    for (oj, tj) in l.conv.reach(j, m) {
+                        let o = oi * m + oj;
+                        if !touched[o] {
+                            touched[o] = true;
+                            next_active.push(o);
+                        }
+                        let a = &mut next[o * out..][..out];
+                        for (c, &v) in d.iter().enumerate() {
+                            if v == 0.0 {
+                                continue;
+                            }
+                            let taps = &l.conv.taps[((c * k + ti) * k + tj) * out..][..out];
+                            for (a, &w) in a.iter_mut().zip(taps) {
+                                *a += v * w;
+                            }
+                        }
+                    }
+                }
+            }
+            deviate(l, &mut next, &next_active);
+            acc = next;
+            active = next_active;
+        }
+        // The last layer's output: background plus deviations, channels first.
+        let l = self.layers.last().expect("at least one layer");
+        let (m, out) = (l.m, l.conv.out);
+        let mut y = vec![0.0f32; out * m * m];
+        for cell in 0..m * m {
+            for o in 0..out {
+                y[o * m * m + cell] = l.background[cell * out + o] + acc[cell * out + o];
+            }
+        }
+        y
+    }
+}
+
+/// Turns a layer's accumulated input deviations at the active cells into its output's
+/// deviation from the background: ReLU(background_pre + acc) − ReLU(background_pre).
+fn deviate(l: &StackLayer, acc: &mut [f32], active: &[usize]) {
+    let out = l.conv.out;
+    for &o in active {
+        let at = o * out;
+        for c in at..at + out {
+            acc[c] = (l.background_pre[c] + acc[c]).max(0.0) - l.background[c];
+        }
+    }
+}
+
+/// The convolution stacks of the two dynamic branches, taken from a model once.
+#[derive(Debug, Clone)]
+pub struct SparseBranches {
+    pub cnn2: SparseStack,
+    pub cnn3: SparseStack,
 }
 
 #[cfg(test)]
@@ -133,6 +324,49 @@ mod tests {
     #[allow(deprecated)] // the service's CPU backend
     fn device() -> Device {
         Device::ndarray()
+    }
+
+    /// The whole stack against burn's convolutions + ReLUs, at the model's sizes.
+    #[test]
+    fn the_stack_equals_the_dense_convolutions() {
+        let d = device();
+        let mut rng = rand::rngs::StdRng::seed_from_u64(4);
+        let (cin, n, b) = (10, 100, 2);
+        let convs: Vec<_> = {
+            let _guard = crate::model::network::SEEDED_INIT
+                .lock()
+                .unwrap_or_else(|e| e.into_inner());
+            [(cin, 8), (8, 16), (16, 16), (16, 16)]
+                .into_iter()
+                .map(|(i, o)| {
+                    Conv2dConfig::new([i, o], [3, 3])
+                        .with_stride([2, 2])
+                        .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
+                        .init(&d)
+                })
+                .collect()
+        };
+        let x: Vec<f32> = (0..b * cin * n * n)
+            .map(|_| {
+                if rng.random::<f32>() < 0.01 {
+                    rng.random::<f32>()
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let mut t = Tensor::<4>::from_data(TensorData::new(x.clone(), [b, cin, n, n]), &d);
+        for c in &convs {
+            t = burn::tensor::activation::relu(c.forward(t));
+        }
+        let dense = t.into_data().try_to_vec::<f32>().unwrap();
+        let stack = SparseStack::new(&convs, 2, n).unwrap();
+        assert_eq!(stack.out_shape(), [16, 7, 7]);
+        let got = stack.forward(&x, b);
+        assert_eq!(got.len(), dense.len());
+        for (i, (a, e)) in got.iter().zip(&dense).enumerate() {
+            assert!((a - e).abs() < 1e-4, "cell {i}: {a} vs {e}");
+        }
     }
 
     /// Against burn's dense convolution + ReLU on a sparse random input, odd and even sizes.

@@ -24,4 +24,4 @@ pub mod server;
 pub mod settings;
 pub mod telemetry;
 
-pub use settings::{Backend, FirstLayer, Settings};
+pub use settings::{Backend, Convolutions, Settings};

@@ -22,9 +22,9 @@ pub enum Backend {
     Wgpu,
 }
 
-/// How the dynamic branches' first convolutions are computed.
+/// How the dynamic branches' (CNN2, CNN3) convolutions are computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum FirstLayer {
+pub enum Convolutions {
     /// From the rasters' non-zero cells, on the host (the rasters are ~99 % zeros).
     Sparse,
     /// burn's dense convolution, on the backend's device.
@@ -96,10 +96,10 @@ pub struct Settings {
     /// How long the worker waits for more requests to batch, ms (0: only what is queued).
     #[arg(long, env = "MAIP_MAX_QUEUE_DELAY_MS", default_value_t = 0)]
     pub max_queue_delay_ms: u64,
-    /// How CNN2's and CNN3's first convolutions run: from the rasters' non-zero cells on the
-    /// host (sparse), or burn's dense convolution on the backend (dense).
-    #[arg(long, env = "MAIP_FIRST_LAYER", value_enum, default_value_t = FirstLayer::Sparse)]
-    pub first_layer: FirstLayer,
+    /// How CNN2's and CNN3's convolutions run: from the rasters' non-zero cells on the host
+    /// (sparse), or burn's dense convolutions on the backend (dense).
+    #[arg(long, env = "MAIP_CONVOLUTIONS", value_enum, default_value_t = Convolutions::Sparse)]
+    pub convolutions: Convolutions,
     /// Requests admitted at once; more are refused with 429 / RESOURCE_EXHAUSTED.
     #[arg(long, env = "MAIP_MAX_CONCURRENT_REQUESTS", default_value_t = 64)]
     pub max_concurrent_requests: usize,
@@ -184,7 +184,7 @@ impl Settings {
             batch: BatchConfig {
                 max_batch_vehicles: self.max_batch_vehicles,
                 max_queue_delay: Duration::from_millis(self.max_queue_delay_ms),
-                sparse_first_layer: self.first_layer == FirstLayer::Sparse,
+                sparse_convolutions: self.convolutions == Convolutions::Sparse,
             },
             backend: self.backend.name().to_owned(),
         }

@@ -18,7 +18,7 @@ use super::error::ServeError;
 use super::maps::{MapEntry, MapRegistry};
 use crate::features::{Batch, FeatureBuilder};
 use crate::model::sample::{FromRng, Noise, Sampler};
-use crate::model::sparse::SparseFirstLayers;
+use crate::model::sparse::SparseBranches;
 use crate::model::{Artifact, Prediction, StaticFeatures};
 
 /// One request's vehicles, ready for the network.
@@ -50,17 +50,17 @@ pub struct BatchConfig {
     pub max_batch_vehicles: usize,
     /// How long to wait for more work once a job is in hand (0: take only what is queued).
     pub max_queue_delay: Duration,
-    /// CNN2's and CNN3's first convolutions from the rasters' non-zero cells on the host
-    /// (else burn's dense convolutions on the device).
-    pub sparse_first_layer: bool,
+    /// CNN2's and CNN3's convolutions from the rasters' non-zero cells on the host (else
+    /// burn's dense convolutions on the device).
+    pub sparse_convolutions: bool,
 }
 
 /// The one seam where the network runs: the artifact on its device, and how the dynamic
-/// branches' first convolutions are computed.
+/// branches' convolutions are computed.
 struct Forward {
     artifact: Artifact,
     device: Device,
-    sparse: Option<SparseFirstLayers>,
+    sparse: Option<SparseBranches>,
 }
 
 impl Forward {
@@ -127,8 +127,12 @@ pub fn spawn(
                 tracing::info!(map = %m.id, "static features cached");
             }
             let sparse = config
-                .sparse_first_layer
-                .then(|| artifact.model.sparse_first_layers())
+                .sparse_convolutions
+                .then(|| {
+                    artifact
+                        .model
+                        .sparse_branches(artifact.meta.model.grid_cells)
+                })
                 .flatten();
             let net = Forward {
                 artifact,
