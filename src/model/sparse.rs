@@ -299,9 +299,10 @@ impl SparseStack {
 fn deviate(l: &StackLayer, acc: &mut [f32], active: &[usize]) {
     let out = l.conv.out;
     for &o in active {
-        let at = o * out;
-        for c in at..at + out {
-            acc[c] = (l.background_pre[c] + acc[c]).max(0.0) - l.background[c];
+        let at = o * out..(o + 1) * out;
+        let (pre, bg) = (&l.background_pre[at.clone()], &l.background[at.clone()]);
+        for ((a, &p), &b) in acc[at].iter_mut().zip(pre).zip(bg) {
+            *a = (p + *a).max(0.0) - b;
         }
     }
 }
