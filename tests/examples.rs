@@ -26,12 +26,7 @@ fn python() -> PathBuf {
 }
 
 async fn start() -> server::Running {
-    let mut s = Settings::defaults();
-    s.host = "127.0.0.1".parse().unwrap();
-    s.http_port = 0;
-    s.grpc_port = 0;
-    s.model = root().join("models/maip");
-    s.maps = vec![root().join("scenarios/intersection")];
+    let s = Settings::local(root());
     let running = server::start(&s).await.unwrap();
     assert!(running.engine.wait_ready(Duration::from_secs(60)).await);
     running

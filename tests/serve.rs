@@ -34,14 +34,7 @@ fn busiest() -> usize {
 }
 
 fn settings() -> Settings {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut s = Settings::defaults();
-    s.host = "127.0.0.1".parse().unwrap();
-    s.http_port = 0;
-    s.grpc_port = 0;
-    s.model = root.join("models/maip");
-    s.maps = vec![root.join("scenarios/intersection")];
-    s
+    Settings::local(Path::new(env!("CARGO_MANIFEST_DIR")))
 }
 
 async fn start(s: &Settings) -> server::Running {

@@ -136,6 +136,18 @@ impl Settings {
         <P as clap::Parser>::parse_from(["serve"]).s
     }
 
+    /// The defaults on 127.0.0.1 with ports the OS picks, serving the model and map shipped
+    /// under `root` (a checkout): what tests and embedders start.
+    pub fn local(root: &std::path::Path) -> Self {
+        let mut s = Self::defaults();
+        s.host = IpAddr::from([127, 0, 0, 1]);
+        s.http_port = 0;
+        s.grpc_port = 0;
+        s.model = root.join("models/maip");
+        s.maps = vec![root.join("scenarios/intersection")];
+        s
+    }
+
     pub fn check(&self) -> Result<(), String> {
         let positive = [
             ("max-batch-vehicles", self.max_batch_vehicles),
