@@ -166,8 +166,23 @@ pub struct Maip {
 }
 
 /// burn's CPU backends draw initial weights from one process-wide generator: seeding it and
-/// drawing from it must not interleave with another thread's.
+/// drawing from it must not interleave with another thread's. Hold it while building a module
+/// and [`materialise`] the module before letting go.
 pub(crate) static SEEDED_INIT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+/// Draws a module's initial weights now. burn initialises parameters lazily, on their first
+/// use: a model built under [`SEEDED_INIT`] would otherwise draw during its first forward
+/// pass, interleaved with whatever other threads draw then (a seeded training run was not
+/// reproducible beside concurrent tests).
+pub(crate) fn materialise<M: Module>(module: &M) {
+    struct Touch;
+    impl burn::module::ModuleVisitor for Touch {
+        fn visit_float<const D: usize>(&mut self, param: &burn::module::Param<Tensor<D>>) {
+            let _ = param.val();
+        }
+    }
+    module.visit(&mut Touch);
+}
 
 impl ModelConfig {
     /// Builds the network with fresh weights drawn from `seed`: the same seed gives the same
@@ -175,14 +190,18 @@ impl ModelConfig {
     pub fn init_seeded(&self, device: &Device, seed: u64) -> Maip {
         let _guard = SEEDED_INIT.lock().unwrap_or_else(|e| e.into_inner());
         device.seed(seed);
-        self.build(device)
+        let m = self.build(device);
+        materialise(&m);
+        m
     }
 
     /// Builds the network with fresh weights from the device's generator as it stands (under
     /// the same lock, so that it cannot draw between another thread's seeding and drawing).
     pub fn init(&self, device: &Device) -> Maip {
         let _guard = SEEDED_INIT.lock().unwrap_or_else(|e| e.into_inner());
-        self.build(device)
+        let m = self.build(device);
+        materialise(&m);
+        m
     }
 
     fn build(&self, device: &Device) -> Maip {

@@ -340,10 +340,12 @@ mod tests {
             [(cin, 8), (8, 16), (16, 16), (16, 16)]
                 .into_iter()
                 .map(|(i, o)| {
-                    Conv2dConfig::new([i, o], [3, 3])
+                    let conv = Conv2dConfig::new([i, o], [3, 3])
                         .with_stride([2, 2])
                         .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
-                        .init(&d)
+                        .init(&d);
+                    crate::model::network::materialise(&conv);
+                    conv
                 })
                 .collect()
         };
@@ -382,10 +384,12 @@ mod tests {
                 let _guard = crate::model::network::SEEDED_INIT
                     .lock()
                     .unwrap_or_else(|e| e.into_inner());
-                Conv2dConfig::new([cin, out], [3, 3])
+                let conv = Conv2dConfig::new([cin, out], [3, 3])
                     .with_stride([2, 2])
                     .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
-                    .init(&d)
+                    .init(&d);
+                crate::model::network::materialise(&conv);
+                conv
             };
             let b = 3;
             let x: Vec<f32> = (0..b * cin * n * n)

@@ -1,6 +1,6 @@
 //! `maip::dataset::build` on a small copy of the scenario: splits, manifest, windows, stats.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeSet;
 

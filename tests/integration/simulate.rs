@@ -1,7 +1,7 @@
 //! End to end: the real SUMO on the shipped scenario, through `maip::sim::record` and the
 //! on-disk format.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeSet;
 

@@ -1,7 +1,7 @@
 //! `maip::train` end to end on a small SUMO data set: the smoke preset trains, saves and
 //! reloads; training is deterministic for a seed; a resumed run equals an uninterrupted one.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;

@@ -1,6 +1,6 @@
 //! `maip render` on a recorded episode writes the five pictures.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 

@@ -1,7 +1,7 @@
 //! The prediction service end to end: real servers on ephemeral ports, the shipped model and
 //! map, scenes from a SUMO episode recorded for these tests, the same cases over HTTP and gRPC.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::sync::OnceLock;

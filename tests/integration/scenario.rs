@@ -1,7 +1,7 @@
 //! The intersection scenario as built: the committed net is what netconvert makes of the plain
 //! XML sources, and its lanes and signal program are the paper's scene.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeSet;
 

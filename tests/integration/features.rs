@@ -2,7 +2,7 @@
 //! written by hand as a client would send it (no SUMO lane ids, no true movements, vehicles in
 //! another order) give identical tensors.
 
-mod common;
+use crate::common;
 
 use maip::dataset::{WindowSpec, windows};
 use maip::features::{FeatureBuilder, Normalizer};
