@@ -63,8 +63,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     // Exactly what the model is fed: the batch builder's X̂2 and X3 of the current slot.
     let builder = FeatureBuilder::new(&layout, a.history, Normalizer::identity())?;
     let batch = builder.build(&episode.frames[..=a.frame], &[vehicle.id.as_str()])?;
-    let plane = layout.grid.len();
-    let current = (a.history - 1) * plane..a.history * plane;
+    let current = a.history - 1;
     let x2 = maip::features::dynamic::draw_x2(&layout, frame);
     let m = attended(&layout, vehicle, &frame.signals);
 
@@ -75,9 +74,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         ("x2.png", grid::dynamic_map(g, &x2)?),
         (
             "x2_masked.png",
-            grid::masked_map(g, &layout.x1, &batch.x2[current.clone()], &m)?,
+            grid::masked_map(g, &layout.x1, &batch.x2.dense_plane(current), &m)?,
         ),
-        ("x3.png", grid::dynamic_map(g, &batch.x3[current])?),
+        (
+            "x3.png",
+            grid::dynamic_map(g, &batch.x3.dense_plane(current))?,
+        ),
         (
             "scene.png",
             scene::scene_view(&layout, frame, Some(&vehicle.id))?,

@@ -3,8 +3,9 @@
 use burn::tensor::{Device, Tensor, TensorData};
 
 use super::FeatureError;
-use super::dynamic::{draw_vehicle, draw_x2};
-use super::mask::mask;
+use super::dynamic::{VEHICLE, vehicle_cells, x2_cells};
+use super::mask::{MaskBuffer, mask_into};
+use super::raster::SparseRasters;
 use super::state::{Normalizer, STATE_FEATURES, state_row};
 use crate::map::Layout;
 use crate::scene::Frame;
@@ -17,17 +18,18 @@ pub struct FeatureBuilder<'a> {
     norm: Normalizer,
 }
 
-/// A batch's inputs as flat row-major buffers (B vehicles, T = T_h frames, H = W grid cells).
+/// A batch's inputs (B vehicles, T = T_h frames, H = W grid cells): the rasters as their
+/// non-zero cells, X4 as a flat row-major buffer.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Batch {
     pub ids: Vec<String>,
     pub history: usize,
     /// Cells per grid side (H = W).
     pub cells: usize,
-    /// X̂2 = M ⊙ X2: `[B, T, H, W]`.
-    pub x2: Vec<f32>,
+    /// X̂2 = M ⊙ X2: `[B, T, H, W]`, plane b·T + t.
+    pub x2: SparseRasters,
     /// X3: `[B, T, H, W]`.
-    pub x3: Vec<f32>,
+    pub x3: SparseRasters,
     /// X4, normalised: `[B, T, F]`.
     pub x4: Vec<f32>,
 }
@@ -60,25 +62,26 @@ impl Batch {
             "batches of one builder"
         );
         self.ids.extend(other.ids);
-        self.x2.extend(other.x2);
-        self.x3.extend(other.x3);
+        self.x2.extend(&other.x2);
+        self.x3.extend(&other.x3);
         self.x4.extend(other.x4);
     }
 
-    /// Moves the buffers into tensors on `device` (no copy on the CPU backends' side of
-    /// `TensorData`).
     /// X4 alone `[B, T, F]` (when X̂2 and X3 are consumed on the host).
     pub fn into_x4_tensor(self, device: &Device) -> Tensor<3> {
         let (b, t) = (self.len(), self.history);
         Tensor::<3>::from_data(TensorData::new(self.x4, [b, t, STATE_FEATURES]), device)
     }
 
+    /// The batch on `device`, X̂2 and X3 densified.
     pub fn into_tensors(self, device: &Device) -> BatchTensors {
         let (b, t, n) = (self.len(), self.history, self.cells);
-        let map = |v: Vec<f32>| Tensor::<4>::from_data(TensorData::new(v, [b, t, n, n]), device);
+        let map = |r: &SparseRasters| {
+            Tensor::<4>::from_data(TensorData::new(r.densify(), [b, t, n, n]), device)
+        };
         BatchTensors {
-            x2: map(self.x2),
-            x3: map(self.x3),
+            x2: map(&self.x2),
+            x3: map(&self.x3),
             x4: Tensor::<3>::from_data(TensorData::new(self.x4, [b, t, STATE_FEATURES]), device),
         }
     }
@@ -200,30 +203,34 @@ impl<'a> FeatureBuilder<'a> {
             .iter()
             .map(|id| self.sources(window, id))
             .collect::<Result<Vec<_>, _>>()?;
-        // X2 of each frame is shared by every vehicle: draw each needed frame once.
-        let mut x2_frames: Vec<Option<Vec<f32>>> = vec![None; window.len()];
+        // X2 of each frame is shared by every vehicle: draw each needed frame once and keep its
+        // non-zero cells (ascending).
+        let mut x2_frames: Vec<Option<Vec<(usize, f32)>>> = vec![None; window.len()];
         for s in sources.iter().flatten() {
             if x2_frames[*s].is_none() {
-                x2_frames[*s] = Some(draw_x2(self.layout, &window[*s]));
+                x2_frames[*s] = Some(x2_cells(self.layout, &window[*s]));
             }
         }
         let b = targets.len();
-        let mut x2 = vec![0.0f32; b * t * plane];
-        let mut x3 = vec![0.0f32; b * t * plane];
+        let mut x2 = SparseRasters::new(plane);
+        let mut x3 = SparseRasters::new(plane);
         let mut x4 = vec![0.0f32; b * t * STATE_FEATURES];
+        let mut m = MaskBuffer::new(plane);
         for (bi, (id, src)) in targets.iter().zip(&sources).enumerate() {
             for (k, &s) in src.iter().enumerate() {
                 let f = &window[s];
                 let v = f.vehicle(id).expect("sources point at frames with it");
-                let at = (bi * t + k) * plane;
                 // Map matching once per vehicle and frame: the mask and X4 both need it.
                 let pos = self.layout.locate(v.x, v.y, v.yaw);
-                let m = mask(self.layout, v, pos, &f.signals);
+                mask_into(self.layout, v, pos, &f.signals, &mut m);
+                // X̂2 = M ⊙ X2 (eq. 6) on X2's non-zero cells.
                 let dynamic = x2_frames[s].as_ref().expect("drawn above");
-                for ((o, d), m) in x2[at..at + plane].iter_mut().zip(dynamic).zip(&m) {
-                    *o = d * m;
-                }
-                draw_vehicle(self.layout, v, &mut x3[at..at + plane]);
+                x2.push_plane(dynamic.iter().filter(|&&(c, _)| m.attended(c)).copied());
+                x3.push_plane(
+                    vehicle_cells(self.layout, v)
+                        .into_iter()
+                        .map(|c| (c, VEHICLE)),
+                );
                 let mut row = self.state(window, s, v, pos);
                 self.norm.apply(&mut row);
                 let at = (bi * t + k) * STATE_FEATURES;
@@ -288,9 +295,10 @@ mod tests {
         let b = fb.build(&frames(12), &["a", "b"]).unwrap();
         let plane = 100 * 100;
         assert_eq!(
-            (b.x2.len(), b.x3.len(), b.x4.len()),
-            (2 * 10 * plane, 2 * 10 * plane, 2 * 10 * STATE_FEATURES)
+            (b.x2.planes(), b.x3.planes(), b.x4.len()),
+            (2 * 10, 2 * 10, 2 * 10 * STATE_FEATURES)
         );
+        assert_eq!((b.x2.plane_len(), b.x3.plane_len()), (plane, plane));
         let t = b.clone().into_tensors(&crate::features::tests::cpu());
         assert_eq!(t.x2.dims(), [2, 10, 100, 100]);
         assert_eq!(t.x3.dims(), [2, 10, 100, 100]);
@@ -300,13 +308,77 @@ mod tests {
             [1, 1, 100, 100]
         );
         // X3 holds the vehicle (1.0) and nothing else.
-        let x3_a: f32 = b.x3[9 * plane..10 * plane].iter().sum();
+        let x3_a: f32 = b.x3.dense_plane(9).iter().sum();
         assert!(
             (6.0..=12.0).contains(&x3_a),
             "a 4.5 × 1.8 m car covers ~8 cells: {x3_a}"
         );
         // The masked dynamic map keeps the vehicle itself (its lane is attended).
-        assert!(b.x2[9 * plane..10 * plane].contains(&1.0));
+        assert!(b.x2.dense_plane(9).contains(&1.0));
+    }
+
+    /// The rasters as their non-zero cells hold exactly the dense construction of eq. 6:
+    /// X2 painted class over class, X̂2 = M ⊙ X2 cell by cell, X3 the vehicle drawn on an
+    /// empty map.
+    #[test]
+    fn sparse_rasters_equal_the_dense_construction() {
+        use crate::features::dynamic::{PEDESTRIAN, PEDESTRIAN_SIZE, draw_vehicle, light_code};
+        use crate::features::mask::mask;
+        // X2 painted cell by cell, class over class, as Fig. 3 describes it.
+        let paint_x2 = |l: &Layout, f: &Frame| {
+            let mut out = vec![0.0; l.grid.len()];
+            for h in &l.heads {
+                let code = f.signals.get(&h.group).copied().map_or(0.0, light_code);
+                for &c in &h.cells {
+                    out[c] = code;
+                }
+            }
+            for p in &f.pedestrians {
+                for c in l
+                    .grid
+                    .oriented_box_cells(p.x, p.y, 0.0, PEDESTRIAN_SIZE, PEDESTRIAN_SIZE)
+                {
+                    out[c] = PEDESTRIAN;
+                }
+            }
+            for v in &f.vehicles {
+                draw_vehicle(l, v, &mut out);
+            }
+            out
+        };
+        let l = shipped(1.0);
+        let fb = FeatureBuilder::new(&l, 10, Normalizer::identity()).unwrap();
+        let mut fs = frames(12);
+        for f in &mut fs {
+            // One on a crosswalk, one under car "a"'s path (the car covers it as it passes).
+            for (id, x, y) in [("p", -4.0, 12.0), ("q", -4.8, 40.0)] {
+                f.pedestrians.push(crate::scene::Pedestrian {
+                    id: id.into(),
+                    x,
+                    y,
+                    edge: String::new(),
+                });
+            }
+        }
+        let b = fb.build(&fs, &["a", "b"]).unwrap();
+        let window = &fs[2..];
+        for (bi, id) in ["a", "b"].into_iter().enumerate() {
+            let src = fb.sources(window, id).unwrap();
+            for (k, &s) in src.iter().enumerate() {
+                let f = &window[s];
+                let v = f.vehicle(id).unwrap();
+                let m = mask(&l, v, l.locate(v.x, v.y, v.yaw), &f.signals);
+                let x2: Vec<f32> = paint_x2(&l, f).iter().zip(&m).map(|(d, m)| d * m).collect();
+                let mut x3 = vec![0.0; l.grid.len()];
+                draw_vehicle(&l, v, &mut x3);
+                assert_eq!(b.x2.dense_plane(bi * 10 + k), x2, "X̂2 of {id} at slot {k}");
+                assert_eq!(b.x3.dense_plane(bi * 10 + k), x3, "X3 of {id} at slot {k}");
+            }
+        }
+        assert!(
+            b.x2.nonzeros() > b.x3.nonzeros(),
+            "X̂2 holds more than the vehicle"
+        );
     }
 
     #[test]

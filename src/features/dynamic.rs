@@ -43,12 +43,30 @@ pub fn draw_x2(layout: &Layout, frame: &Frame) -> Vec<f32> {
     out
 }
 
-/// Adds a vehicle's footprint to a map (X3 is an empty map with the target drawn on it).
+/// X2 of one frame as its non-zero cells, ascending. (Painting the dense map and scanning it
+/// measured no slower than sorting the classes' writes, and it is [`draw_x2`] itself.)
+pub fn x2_cells(layout: &Layout, frame: &Frame) -> Vec<(usize, f32)> {
+    draw_x2(layout, frame)
+        .into_iter()
+        .enumerate()
+        .filter(|&(_, v)| v != 0.0)
+        .collect()
+}
+
+/// Adds a vehicle's footprint to a map.
 pub fn draw_vehicle(layout: &Layout, v: &Vehicle, out: &mut [f32]) {
-    for c in layout
-        .grid
-        .oriented_box_cells(v.x, v.y, v.yaw, v.length, v.width)
-    {
+    for c in vehicle_cells(layout, v) {
         out[c] = VEHICLE;
     }
+}
+
+/// The cells of a vehicle's footprint, ascending and each once: X3 is an empty map with these
+/// cells set to [`VEHICLE`].
+pub fn vehicle_cells(layout: &Layout, v: &Vehicle) -> Vec<usize> {
+    let mut cells = layout
+        .grid
+        .oriented_box_cells(v.x, v.y, v.yaw, v.length, v.width);
+    cells.sort_unstable();
+    cells.dedup();
+    cells
 }

@@ -37,10 +37,68 @@ pub fn mask(
     pos: Option<Position<'_>>,
     signals: &BTreeMap<String, SignalColour>,
 ) -> Vec<f32> {
-    let mut m = vec![0.0f32; layout.grid.len()];
+    let mut m = MaskBuffer::new(layout.grid.len());
+    mask_into(layout, v, pos, signals, &mut m);
+    (0..layout.grid.len())
+        .map(|c| if m.attended(c) { 1.0 } else { 0.0 })
+        .collect()
+}
+
+/// M as a set of cells that one buffer holds for vehicle after vehicle without being cleared:
+/// a cell is attended when its stamp is the current one, and each new mask takes a new stamp.
+/// (The batch builder makes one mask per vehicle and frame; clearing a 10 000-cell map each
+/// time cost more than setting the attended cells.)
+#[derive(Debug, Clone)]
+pub struct MaskBuffer {
+    stamps: Vec<u32>,
+    stamp: u32,
+}
+
+impl MaskBuffer {
+    pub fn new(cells: usize) -> Self {
+        Self {
+            stamps: vec![0; cells],
+            stamp: 0,
+        }
+    }
+
+    /// Empties the mask.
+    fn clear(&mut self) {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            // After 2³² masks the stamps wrap: start afresh.
+            self.stamps.fill(0);
+            self.stamp = 1;
+        }
+    }
+
+    fn set(&mut self, cell: usize) {
+        self.stamps[cell] = self.stamp;
+    }
+
+    /// Whether `cell` is attended (M = 1).
+    pub fn attended(&self, cell: usize) -> bool {
+        self.stamps[cell] == self.stamp
+    }
+}
+
+/// [`mask`] into `m`, replacing what it held.
+pub fn mask_into(
+    layout: &Layout,
+    v: &Vehicle,
+    pos: Option<Position<'_>>,
+    signals: &BTreeMap<String, SignalColour>,
+    m: &mut MaskBuffer,
+) {
+    assert_eq!(
+        m.stamps.len(),
+        layout.grid.len(),
+        "a buffer of the grid's size"
+    );
+    m.clear();
     let mut set = |cells: &mut dyn Iterator<Item = usize>| {
         for c in cells {
-            m[c] = 1.0;
+            m.set(c);
         }
     };
     let rear = |s: f64| (s - 0.5 * v.length) as f32;
@@ -91,7 +149,6 @@ pub fn mask(
                 .into_iter());
         }
     }
-    m
 }
 
 #[cfg(test)]

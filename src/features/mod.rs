@@ -19,10 +19,12 @@
 mod batch;
 pub mod dynamic;
 pub mod mask;
+pub mod raster;
 pub mod state;
 pub mod target;
 
 pub use batch::{Batch, BatchTensors, FeatureBuilder};
+pub use raster::SparseRasters;
 pub use state::{Normalizer, STATE_FEATURES};
 pub use target::{TARGET_CHANNELS, TargetScale};
 

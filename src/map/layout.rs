@@ -118,6 +118,9 @@ pub struct Layout {
     pub junction_shape: Vec<[f64; 2]>,
     /// X1: `[H, W]`, `code / MAX_CODE`.
     pub x1: Vec<f32>,
+    /// Per lane of `lanes` (in its order), the box within which map matching can match it:
+    /// its centre line's bounds grown by the matching distance (half its width + 0.5 m).
+    lane_boxes: Vec<([f64; 2], [f64; 2])>,
 }
 
 /// Paths shorter than this are still searched for exits; an exit lane is attended this far.
@@ -375,8 +378,25 @@ impl Layout {
             walking_areas,
             junction_shape: j.shape.clone(),
             x1: Vec::new(),
+            lane_boxes: Vec::new(),
         };
         layout.x1 = layout.draw_x1();
+        layout.lane_boxes = layout
+            .lanes
+            .values()
+            .map(|s| {
+                let r = match_distance(s);
+                s.line.iter().fold(
+                    ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+                    |(lo, hi), p| {
+                        (
+                            [lo[0].min(p[0] - r), lo[1].min(p[1] - r)],
+                            [hi[0].max(p[0] + r), hi[1].max(p[1] + r)],
+                        )
+                    },
+                )
+            })
+            .collect();
         Ok(layout)
     }
 
@@ -430,11 +450,15 @@ impl Layout {
     /// heading error). Uses only what a sensor sees — position and heading.
     pub fn locate(&self, x: f64, y: f64, yaw: f64) -> Option<Position<'_>> {
         let mut best: Option<(f64, Position<'_>)> = None;
-        for (id, s) in &self.lanes {
+        for ((id, s), (lo, hi)) in self.lanes.iter().zip(&self.lane_boxes) {
+            // A point outside the box is farther than the matching distance from the line.
+            if x < lo[0] || x > hi[0] || y < lo[1] || y > hi[1] {
+                continue;
+            }
             let Some((arc, d)) = project(&s.line, [x, y]) else {
                 continue;
             };
-            if d > 0.5 * s.width + 0.5 {
+            if d > match_distance(s) {
                 continue;
             }
             let dh = wrap_angle(heading_at(&s.line, arc) - yaw).abs();
@@ -478,6 +502,11 @@ impl Layout {
             Some(g) => signals.get(g).copied().unwrap_or(SignalColour::Off),
         }
     }
+}
+
+/// How far from a lane's centre line a vehicle may be to be matched to it, m.
+fn match_distance(s: &Strip) -> f64 {
+    0.5 * s.width + 0.5
 }
 
 fn lane_class(movements: &BTreeSet<Movement>) -> StaticClass {

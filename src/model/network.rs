@@ -21,6 +21,7 @@ use burn::tensor::{Device, Tensor};
 
 use super::config::ModelConfig;
 use super::sparse::{SparseBranches, SparseStack};
+use crate::features::SparseRasters;
 
 /// Every convolution's stride; padding is kernel / 2.
 const STRIDE: usize = 2;
@@ -272,17 +273,17 @@ impl Maip {
     }
 
     /// [`Self::map_features`] with CNN2's and CNN3's convolutions computed on the host from
-    /// the rasters' non-zero cells: `x2`, `x3` `[B, T, N, N]` host arrays.
+    /// the rasters' non-zero cells: `x2`, `x3` `[B, T, N, N]` as the batch builder made them.
     pub fn map_features_sparse(
         &self,
         st: &StaticFeatures,
         sparse: &SparseBranches,
-        x2: &[f32],
-        x3: &[f32],
+        x2: &SparseRasters,
+        x3: &SparseRasters,
         b: usize,
         device: &Device,
     ) -> Tensor<2> {
-        let branch = |stack: &SparseStack, x: &[f32], cnn: &ConvBranch| {
+        let branch = |stack: &SparseStack, x: &SparseRasters, cnn: &ConvBranch| {
             let [c, m, _] = stack.out_shape();
             let y = stack.forward(x, b);
             let y = Tensor::<4>::from_data(burn::tensor::TensorData::new(y, [b, c, m, m]), device);

@@ -5,10 +5,13 @@
 //! multiply-adds per output cell and channel (60 % of the branch's work with channels
 //! 8-16-16-16); here each non-zero input cell adds its kernel taps to the at most 2 × 2 output
 //! cells it reaches ([`SparseConv`]), and deeper layers work on the cells that differ from
-//! what an empty raster gives ([`SparseStack`]). Equal to the dense convolutions up to float
-//! summation order (tested).
+//! what an empty raster gives ([`SparseStack`]): their input patches gathered into the rows
+//! of one small matrix product (ndarray's, over matrixmultiply's sgemm). Equal to the dense
+//! convolutions up to float summation order (tested).
 
 use burn::nn::conv::Conv2d;
+
+use crate::features::SparseRasters;
 
 /// One convolution (groups 1, dilation 1, square kernel, symmetric padding) with its ReLU, as
 /// host arrays.
@@ -21,6 +24,8 @@ pub struct SparseConv {
     pad: usize,
     /// `[cin, k, k, out]`: the output channels innermost, as the scatter walks them.
     taps: Vec<f32>,
+    /// `[k, k, cin, out]`: the right-hand matrix `[k·k·cin, out]` of the gathered product.
+    patch_taps: Vec<f32>,
     bias: Vec<f32>,
 }
 
@@ -44,6 +49,15 @@ impl SparseConv {
                 }
             }
         }
+        // [out, cin, k, k] → [k, k, cin, out]
+        let mut patch_taps = vec![0.0; w.len()];
+        for o in 0..out {
+            for c in 0..cin {
+                for t in 0..k * k {
+                    patch_taps[(t * cin + c) * out + o] = w[(o * cin + c) * k * k + t];
+                }
+            }
+        }
         let bias = match &conv.bias {
             Some(b) => b.val().into_data().try_to_vec::<f32>().expect("f32 bias"),
             None => vec![0.0; out],
@@ -55,6 +69,7 @@ impl SparseConv {
             stride,
             pad,
             taps,
+            patch_taps,
             bias,
         }
     }
@@ -66,47 +81,6 @@ impl SparseConv {
     /// Output cells per side for `n` input cells.
     pub fn out_size(&self, n: usize) -> usize {
         (n + 2 * self.pad - self.k) / self.stride + 1
-    }
-
-    /// ReLU(conv(x)) for `x` `[b, cin, n, n]` → `[b, out, m, m]`, m = [`Self::out_size`].
-    pub fn forward_relu(&self, x: &[f32], b: usize, n: usize) -> Vec<f32> {
-        assert_eq!(x.len(), b * self.cin * n * n, "input [b, cin, n, n]");
-        let (m, out, k) = (self.out_size(n), self.out, self.k);
-        // Accumulate channels-last `[b, m, m, out]` (the inner loop contiguous), from the bias.
-        let mut acc: Vec<f32> = std::iter::repeat_n(&self.bias, b * m * m)
-            .flatten()
-            .copied()
-            .collect();
-        for bi in 0..b {
-            for c in 0..self.cin {
-                let plane = &x[(bi * self.cin + c) * n * n..][..n * n];
-                for (cell, &v) in plane.iter().enumerate() {
-                    if v == 0.0 {
-                        continue;
-                    }
-                    let (i, j) = (cell / n, cell % n);
-                    for (oi, ti) in self.reach(i, m) {
-                        for (oj, tj) in self.reach(j, m) {
-                            let taps = &self.taps[((c * k + ti) * k + tj) * out..][..out];
-                            let a = &mut acc[((bi * m + oi) * m + oj) * out..][..out];
-                            for (a, &w) in a.iter_mut().zip(taps) {
-                                *a += v * w;
-                            }
-                        }
-                    }
-                }
-            }
-        }
-        // ReLU, and back to channels-first `[b, out, m, m]`.
-        let mut y = vec![0.0; b * out * m * m];
-        for bi in 0..b {
-            for cell in 0..m * m {
-                for o in 0..out {
-                    y[(bi * out + o) * m * m + cell] = acc[(bi * m * m + cell) * out + o].max(0.0);
-                }
-            }
-        }
-        y
     }
 }
 
@@ -204,94 +178,181 @@ impl SparseStack {
         [l.conv.out, l.m, l.m]
     }
 
-    /// The stack with its ReLUs over `x` `[b, cin, n, n]` → `[b, channels, cells, cells]`.
-    pub fn forward(&self, x: &[f32], b: usize) -> Vec<f32> {
+    /// The stack with its ReLUs over `x`, `b` vehicles of `cin` planes of `n × n` cells each
+    /// (`[b, cin, n, n]` as non-zero cells) → `[b, channels, cells, cells]` dense.
+    pub fn forward(&self, x: &SparseRasters, b: usize) -> Vec<f32> {
         let first = &self.layers[0];
-        let plane = first.n * first.n;
-        assert_eq!(x.len(), b * first.conv.cin * plane, "input [b, cin, n, n]");
+        assert_eq!(
+            (x.planes(), x.plane_len()),
+            (b * first.conv.cin, first.n * first.n),
+            "input [b, cin, n, n]"
+        );
         let [co, cm, _] = self.out_shape();
-        let mut out = Vec::with_capacity(b * co * cm * cm);
-        for bi in 0..b {
-            out.extend(
-                self.forward_one(&x[bi * first.conv.cin * plane..][..first.conv.cin * plane]),
-            );
+        let per = co * cm * cm;
+        let mut out = vec![0.0; b * per];
+        let mut scratch = Scratch::new(&self.layers);
+        for (bi, y) in out.chunks_exact_mut(per).enumerate() {
+            self.forward_one(x, bi * first.conv.cin, &mut scratch, y);
+            scratch.reset();
         }
         out
     }
 
-    fn forward_one(&self, x: &[f32]) -> Vec<f32> {
+    /// One vehicle, its input planes `first_plane..first_plane + cin` of `x`, into `y`
+    /// `[channels, cells, cells]`. Leaves its deviations in `s` (see [`Scratch::reset`]).
+    fn forward_one(&self, x: &SparseRasters, first_plane: usize, s: &mut Scratch, y: &mut [f32]) {
         // Layer 1: the deviation is the raster itself (its background is zero).
         let l0 = &self.layers[0];
         let (n, m, k, out) = (l0.n, l0.m, l0.conv.k, l0.conv.out);
-        let mut acc = vec![0.0f32; m * m * out];
-        let mut touched = vec![false; m * m];
-        let mut active: Vec<usize> = Vec::new();
+        let d0 = &mut s.layers[0];
         for c in 0..l0.conv.cin {
-            for (cell, &v) in x[c * n * n..][..n * n].iter().enumerate() {
-                if v == 0.0 {
-                    continue;
-                }
-                let (i, j) = (cell / n, cell % n);
+            let (cells, values) = x.plane(first_plane + c);
+            for (&cell, &v) in cells.iter().zip(values) {
+                let (i, j) = (cell as usize / n, cell as usize % n);
                 for (oi, ti) in l0.conv.reach(i, m) {
                     for (oj, tj) in l0.conv.reach(j, m) {
                         let o = oi * m + oj;
-                        if !touched[o] {
-                            touched[o] = true;
-                            active.push(o);
-                        }
+                        d0.touch(o);
                         let taps = &l0.conv.taps[((c * k + ti) * k + tj) * out..][..out];
-                        for (a, &w) in acc[o * out..][..out].iter_mut().zip(taps) {
+                        for (a, &w) in d0.dev[o * out..][..out].iter_mut().zip(taps) {
                             *a += v * w;
                         }
                     }
                 }
             }
         }
-        deviate(l0, &mut acc, &active);
-        // Deeper layers: scatter each active input cell's deviation vector.
-        for l in &self.layers[1..] {
+        deviate(l0, &mut d0.dev, &d0.active);
+        // Deeper layers: the output cells an active input reaches are the active outputs; each
+        // one's deviation is its k × k × cin input patch (zeros where the input does not
+        // deviate) times the taps, so gather the patches into rows and multiply once:
+        // [active, k·k·cin] × [k·k·cin, out].
+        for (li, l) in self.layers.iter().enumerate().skip(1) {
             let (n, m, k, out, cin) = (l.n, l.m, l.conv.k, l.conv.out, l.conv.cin);
-            let mut next = vec![0.0f32; m * m * out];
-            let mut touched = vec![false; m * m];
-            let mut next_active = Vec::new();
-            for &cell in &active {
-                let d = &acc[cell * cin..][..cin];
+            let (before, after) = s.layers.split_at_mut(li);
+            let (input, here) = (&before[li - 1], &mut after[0]);
+            for &cell in &input.active {
                 let (i, j) = (cell / n, cell % n);
-                for (oi, ti) in l.conv.reach(i, m) {
-                    for (oj, tj) in l.conv.reach(j, m) {
-                        let o = oi * m + oj;
-                        if !touched[o] {
-                            touched[o] = true;
-                            next_active.push(o);
-                        }
-                        let a = &mut next[o * out..][..out];
-                        for (c, &v) in d.iter().enumerate() {
-                            if v == 0.0 {
-                                continue;
-                            }
-                            let taps = &l.conv.taps[((c * k + ti) * k + tj) * out..][..out];
-                            for (a, &w) in a.iter_mut().zip(taps) {
-                                *a += v * w;
-                            }
-                        }
+                for (oi, _) in l.conv.reach(i, m) {
+                    for (oj, _) in l.conv.reach(j, m) {
+                        here.touch(oi * m + oj);
                     }
                 }
             }
-            deviate(l, &mut next, &next_active);
-            acc = next;
-            active = next_active;
+            let width = k * k * cin;
+            s.patches.clear();
+            s.patches.resize(here.active.len() * width, 0.0);
+            for (row, &o) in s.patches.chunks_exact_mut(width).zip(&here.active) {
+                let (oi, oj) = (o / m, o % m);
+                for ti in 0..k {
+                    let Some(i) = (oi * l.conv.stride + ti).checked_sub(l.conv.pad) else {
+                        continue;
+                    };
+                    if i >= n {
+                        continue;
+                    }
+                    for tj in 0..k {
+                        let Some(j) = (oj * l.conv.stride + tj).checked_sub(l.conv.pad) else {
+                            continue;
+                        };
+                        if j >= n {
+                            continue;
+                        }
+                        row[(ti * k + tj) * cin..][..cin]
+                            .copy_from_slice(&input.dev[(i * n + j) * cin..][..cin]);
+                    }
+                }
+            }
+            s.product.clear();
+            s.product.resize(here.active.len() * out, 0.0);
+            let rows = here.active.len();
+            matmul(
+                &s.patches,
+                &l.conv.patch_taps,
+                &mut s.product,
+                rows,
+                width,
+                out,
+            );
+            for (&o, row) in here.active.iter().zip(s.product.chunks_exact(out)) {
+                here.dev[o * out..][..out].copy_from_slice(row);
+            }
+            deviate(l, &mut here.dev, &here.active);
         }
         // The last layer's output: background plus deviations, channels first.
         let l = self.layers.last().expect("at least one layer");
+        let last = s.layers.last().expect("one scratch per layer");
         let (m, out) = (l.m, l.conv.out);
-        let mut y = vec![0.0f32; out * m * m];
         for cell in 0..m * m {
             for o in 0..out {
-                y[o * m * m + cell] = l.background[cell * out + o] + acc[cell * out + o];
+                y[o * m * m + cell] = l.background[cell * out + o] + last.dev[cell * out + o];
             }
         }
-        y
     }
+}
+
+/// Per-layer deviation maps, reused vehicle after vehicle: zero everywhere but at the active
+/// cells of the vehicle in hand, and zeroed there again afterwards ([`Scratch::reset`]) rather
+/// than allocated and cleared whole (a 50 × 50 × 8 first layer is 80 kB per vehicle).
+struct Scratch {
+    layers: Vec<LayerScratch>,
+    patches: Vec<f32>,
+    product: Vec<f32>,
+}
+
+struct LayerScratch {
+    /// `[m, m, out]` channels last.
+    dev: Vec<f32>,
+    touched: Vec<bool>,
+    active: Vec<usize>,
+    out: usize,
+}
+
+impl LayerScratch {
+    /// Marks output cell `o` active (once).
+    fn touch(&mut self, o: usize) {
+        if !self.touched[o] {
+            self.touched[o] = true;
+            self.active.push(o);
+        }
+    }
+}
+
+impl Scratch {
+    fn new(layers: &[StackLayer]) -> Self {
+        Self {
+            layers: layers
+                .iter()
+                .map(|l| LayerScratch {
+                    dev: vec![0.0; l.m * l.m * l.conv.out],
+                    touched: vec![false; l.m * l.m],
+                    active: Vec::new(),
+                    out: l.conv.out,
+                })
+                .collect(),
+            patches: Vec::new(),
+            product: Vec::new(),
+        }
+    }
+
+    /// Back to all zeros, touching only the cells the last vehicle made active.
+    fn reset(&mut self) {
+        for l in &mut self.layers {
+            for &o in &l.active {
+                l.dev[o * l.out..][..l.out].fill(0.0);
+                l.touched[o] = false;
+            }
+            l.active.clear();
+        }
+    }
+}
+
+/// `c [rows, out] = a [rows, width] × b [width, out]`, all row-major.
+fn matmul(a: &[f32], b: &[f32], c: &mut [f32], rows: usize, width: usize, out: usize) {
+    use ndarray::{ArrayView2, ArrayViewMut2};
+    let a = ArrayView2::from_shape((rows, width), a).expect("a is [rows, width]");
+    let b = ArrayView2::from_shape((width, out), b).expect("b is [width, out]");
+    let mut c = ArrayViewMut2::from_shape((rows, out), c).expect("c is [rows, out]");
+    ndarray::linalg::general_mat_mul(1.0, &a, &b, 0.0, &mut c);
 }
 
 /// Turns a layer's accumulated input deviations at the active cells into its output's
@@ -327,19 +388,27 @@ mod tests {
         Device::ndarray()
     }
 
-    /// The whole stack against burn's convolutions + ReLUs, at the model's sizes.
-    #[test]
-    fn the_stack_equals_the_dense_convolutions() {
+    /// `convs` (cin, out) channel pairs, 3×3, stride 2, padding 1, over `b` inputs of
+    /// `cin × n × n` with about `density` of their cells non-zero: the stack against burn's
+    /// convolutions + ReLUs.
+    fn check(
+        rng: &mut rand::rngs::StdRng,
+        cin: usize,
+        n: usize,
+        channels: &[(usize, usize)],
+        b: usize,
+        density: f32,
+    ) -> [usize; 3] {
         let d = device();
-        let mut rng = rand::rngs::StdRng::seed_from_u64(4);
-        let (cin, n, b) = (10, 100, 2);
+        // burn's initialiser draws from its global generator, which seeded tests seed under
+        // this lock: draw under it too, never between their seeding and drawing.
         let convs: Vec<_> = {
             let _guard = crate::model::network::SEEDED_INIT
                 .lock()
                 .unwrap_or_else(|e| e.into_inner());
-            [(cin, 8), (8, 16), (16, 16), (16, 16)]
-                .into_iter()
-                .map(|(i, o)| {
+            channels
+                .iter()
+                .map(|&(i, o)| {
                     let conv = Conv2dConfig::new([i, o], [3, 3])
                         .with_stride([2, 2])
                         .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
@@ -351,7 +420,7 @@ mod tests {
         };
         let x: Vec<f32> = (0..b * cin * n * n)
             .map(|_| {
-                if rng.random::<f32>() < 0.01 {
+                if rng.random::<f32>() < density {
                     rng.random::<f32>()
                 } else {
                     0.0
@@ -364,56 +433,28 @@ mod tests {
         }
         let dense = t.into_data().try_to_vec::<f32>().unwrap();
         let stack = SparseStack::new(&convs, 2, n).unwrap();
-        assert_eq!(stack.out_shape(), [16, 7, 7]);
-        let got = stack.forward(&x, b);
+        let got = stack.forward(&SparseRasters::from_dense(&x, n * n), b);
         assert_eq!(got.len(), dense.len());
         for (i, (a, e)) in got.iter().zip(&dense).enumerate() {
-            assert!((a - e).abs() < 1e-4, "cell {i}: {a} vs {e}");
+            assert!((a - e).abs() < 1e-4, "{cin}x{n}: cell {i}: {a} vs {e}");
         }
+        stack.out_shape()
     }
 
-    /// Against burn's dense convolution + ReLU on a sparse random input, odd and even sizes.
+    /// The whole stack at the model's sizes: 10 frames of 100 × 100, channels 8-16-16-16.
     #[test]
-    fn equals_the_dense_convolution() {
-        let d = device();
+    fn the_stack_equals_the_dense_convolutions() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(4);
+        let channels = [(10, 8), (8, 16), (16, 16), (16, 16)];
+        assert_eq!(check(&mut rng, 10, 100, &channels, 2, 0.01), [16, 7, 7]);
+    }
+
+    /// Against burn's convolutions + ReLUs at odd and even sizes, and with empty inputs.
+    #[test]
+    fn equals_the_dense_convolutions_at_other_sizes() {
         let mut rng = rand::rngs::StdRng::seed_from_u64(3);
-        for (cin, out, n) in [(10, 8, 100), (3, 5, 9), (2, 4, 8)] {
-            // burn's initialiser draws from its global generator, which seeded tests seed
-            // under this lock: draw under it too, never between their seeding and drawing.
-            let conv = {
-                let _guard = crate::model::network::SEEDED_INIT
-                    .lock()
-                    .unwrap_or_else(|e| e.into_inner());
-                let conv = Conv2dConfig::new([cin, out], [3, 3])
-                    .with_stride([2, 2])
-                    .with_padding(PaddingConfig2d::Explicit(1, 1, 1, 1))
-                    .init(&d);
-                crate::model::network::materialise(&conv);
-                conv
-            };
-            let b = 3;
-            let x: Vec<f32> = (0..b * cin * n * n)
-                .map(|_| {
-                    if rng.random::<f32>() < 0.02 {
-                        rng.random::<f32>() * 2.0 - 1.0
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-            let dense = burn::tensor::activation::relu(conv.forward(Tensor::<4>::from_data(
-                TensorData::new(x.clone(), [b, cin, n, n]),
-                &d,
-            )));
-            let [_, _, m, _] = dense.dims();
-            let dense = dense.into_data().try_to_vec::<f32>().unwrap();
-            let sparse = SparseConv::new(&conv, 2, 1);
-            assert_eq!(sparse.out_size(n), m);
-            let got = sparse.forward_relu(&x, b, n);
-            assert_eq!(got.len(), dense.len());
-            for (i, (a, e)) in got.iter().zip(&dense).enumerate() {
-                assert!((a - e).abs() < 1e-5, "{cin}x{n}: cell {i}: {a} vs {e}");
-            }
+        for (cin, n, density) in [(3, 9, 0.05), (2, 8, 0.1), (4, 17, 0.0)] {
+            check(&mut rng, cin, n, &[(cin, 5), (5, 4)], 3, density);
         }
     }
 }

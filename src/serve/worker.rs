@@ -139,8 +139,25 @@ pub fn spawn(
                 device,
                 sparse,
             };
+            // burn's CPU backends split even tiny ops over rayon's global pool, whose idle
+            // threads spin in sched_yield between them: on two cores they took the cycles the
+            // forward pass and the rasterising threads need (most of a 6-vehicle request's
+            // time in a profile). The network runs inside a pool of its own one thread instead,
+            // so those ops run inline, with nothing spinning.
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(1)
+                .thread_name(|_| "maip-model-ops".into())
+                .build()
+                .inspect_err(|e| {
+                    tracing::warn!(error = %e, "no pool of its own for the network; rayon's global one");
+                })
+                .ok();
             on_ready();
-            run(&net, &mut cache, &rx, config);
+            let mut work = move || run(&net, &mut cache, &rx, config);
+            match pool {
+                Some(pool) => pool.install(work),
+                None => work(),
+            }
             tracing::info!("model worker stopped");
         })?;
     Ok((tx, handle))

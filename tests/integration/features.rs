@@ -67,5 +67,5 @@ fn dataset_window_and_hand_written_scene_give_identical_tensors() {
     let from_client = builder.build(&by_hand, &targets).unwrap();
     assert_eq!(from_dataset, from_client);
     // And the tensors carry something: masked dynamic maps are not empty.
-    assert!(from_dataset.x2.iter().filter(|v| **v > 0.0).count() > 100);
+    assert!(from_dataset.x2.nonzeros() > 100);
 }
