@@ -139,19 +139,8 @@ pub fn spawn(
                 device,
                 sparse,
             };
-            // burn's CPU backends split even tiny ops over rayon's global pool, whose idle
-            // threads spin in sched_yield between them: on two cores they took the cycles the
-            // forward pass and the rasterising threads need (most of a 6-vehicle request's
-            // time in a profile). The network runs inside a pool of its own one thread instead,
-            // so those ops run inline, with nothing spinning.
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(1)
-                .thread_name(|_| "maip-model-ops".into())
-                .build()
-                .inspect_err(|e| {
-                    tracing::warn!(error = %e, "no pool of its own for the network; rayon's global one");
-                })
-                .ok();
+            // burn's dense convolutions are work worth both cores: they keep rayon's pool.
+            let pool = net.sparse.is_some().then(ops_pool).flatten();
             on_ready();
             let mut work = move || run(&net, &mut cache, &rx, config);
             match pool {
@@ -161,6 +150,20 @@ pub fn spawn(
             tracing::info!("model worker stopped");
         })?;
     Ok((tx, handle))
+}
+
+/// A pool of one thread for the network's ops. burn's CPU backends split even tiny ops over
+/// rayon's global pool, whose idle threads spin in sched_yield between them: on two cores
+/// they took the cycles the forward pass and the rasterising threads need (most of a
+/// 6-vehicle request's time in a profile). Inside this pool those ops run inline, with nothing
+/// spinning.
+fn ops_pool() -> Option<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .thread_name(|_| "maip-model-ops".into())
+        .build()
+        .inspect_err(|e| tracing::warn!(error = %e, "no pool of its own for the network"))
+        .ok()
 }
 
 fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfig) {
