@@ -22,10 +22,14 @@ for t in "$frame" $((frame + 5)) $((frame + 10)); do
 done
 # Only the pictures of predictions are part of the document.
 rm -f docs/img/fig6/{x1,x2,x2_masked,x3,scene}.png
+members=()
+for seed in 1 2 3 4 5; do
+    members+=(--ensemble-member "models/table/cnn-lstm-$seed")
+done
 "$bin" eval \
     --model models/table/maip \
     --model models/table/maip-recursive \
     --model models/table/cnn-cvae \
-    --ensemble-member models/table/cnn-lstm-{1,2,3,4,5} \
+    "${members[@]}" \
     --model models/maip \
     --k 20 --out docs/results.md --json docs/results.json "${figures[@]}"

@@ -211,7 +211,7 @@ fn predict(
             let fb = FeatureBuilder::new(layout, a.meta.model.history, a.meta.normalizer.clone())?;
             let batch = fb.build(&frames[..=t], &names)?;
             let st = a.model.static_features(fb.x1_tensor(device));
-            let p = a.sampler().sample(&st, batch, k, rng, device);
+            let p = a.sparse_sampler().sample(&st, batch, k, rng, device);
             Ok(ids
                 .iter()
                 .enumerate()

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 use super::config::ModelConfig;
 use super::network::Maip;
 use super::sample::Sampler;
+use super::sparse::SparseBranches;
 use crate::features::{Normalizer, TargetScale};
 use crate::map::Layout;
 
@@ -146,6 +147,9 @@ pub struct ArtifactMeta {
 pub struct Artifact {
     pub meta: ArtifactMeta,
     pub model: Maip,
+    /// CNN2's and CNN3's convolutions on the host, built on first use by
+    /// [`Artifact::sparse_sampler`].
+    sparse: std::sync::OnceLock<Option<SparseBranches>>,
 }
 
 impl Artifact {
@@ -211,7 +215,11 @@ impl Artifact {
                     path,
                     detail: e.to_string(),
                 })?;
-        Ok(Self { meta, model })
+        Ok(Self {
+            meta,
+            model,
+            sparse: std::sync::OnceLock::new(),
+        })
     }
 
     pub fn sampler(&self) -> Sampler<'_> {
@@ -221,6 +229,19 @@ impl Artifact {
             scale: self.meta.target_scale,
             horizon: self.meta.model.horizon,
             sparse: None,
+        }
+    }
+
+    /// [`Self::sampler`] with CNN2's and CNN3's convolutions computed on the host from the
+    /// rasters' non-zero cells, as the service runs them (equal to the dense pass within float
+    /// rounding, tested; many times faster on the CPU).
+    pub fn sparse_sampler(&self) -> Sampler<'_> {
+        let sparse = self
+            .sparse
+            .get_or_init(|| self.model.sparse_branches(self.meta.model.grid_cells));
+        Sampler {
+            sparse: sparse.as_ref(),
+            ..self.sampler()
         }
     }
 
