@@ -666,6 +666,8 @@ async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Status {
 async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
     let mut s = settings();
     s.max_concurrent_requests = 2;
+    // Requests of tens of ms (dense convolutions), so that 16 at once surely overlap.
+    s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
     let dense = scene(busiest(), None);
     let http = reqwest::Client::new();
@@ -709,7 +711,11 @@ async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_deadline_is_honoured() {
-    let running = start(&settings()).await;
+    // The dense convolutions make a request take long enough (tens of ms) that a deadline a
+    // quarter of its time cannot be met by luck; the sparse default answers in ~2 ms.
+    let mut s = settings();
+    s.convolutions = maip::serve::Convolutions::Dense;
+    let running = start(&s).await;
     let mut dense = scene(busiest(), None);
     dense.options.samples = 100;
     let res = reqwest::Client::new()
@@ -720,14 +726,18 @@ async fn a_deadline_is_honoured() {
         .await
         .unwrap();
     assert_eq!(res.status().as_u16(), 504);
-    // A generous deadline is met; a quarter of the time it took is the tight deadline below.
+    // A generous deadline is met; a quarter of the fastest of three (after a first, cold one)
+    // is the tight deadline below.
     let mut client = grpc(&running).await;
-    let mut req = tonic::Request::new(convert::request_to_pb(&dense));
-    req.set_timeout(Duration::from_secs(30));
-    let started = std::time::Instant::now();
-    let done = client.predict(req).await.unwrap().into_inner();
-    let full = started.elapsed();
-    assert!(done.timings.unwrap().total_ms > 1.0);
+    let mut full = Duration::MAX;
+    for _ in 0..4 {
+        let mut req = tonic::Request::new(convert::request_to_pb(&dense));
+        req.set_timeout(Duration::from_secs(30));
+        let started = std::time::Instant::now();
+        let done = client.predict(req).await.unwrap().into_inner();
+        full = full.min(started.elapsed());
+        assert!(done.timings.unwrap().total_ms > 1.0);
+    }
     let tight = (full / 4).max(Duration::from_millis(2));
     // The gRPC handler reads `grpc-timeout` and answers DEADLINE_EXCEEDED (called in-process:
     // over the wire tonic's client also runs its own timer and may report CANCELLED first).
@@ -775,7 +785,16 @@ async fn sigterm_drains_in_flight_requests() {
     let (http_port, grpc_port) = (free(), free());
     let child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
         .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["serve", "--host", "127.0.0.1", "--log-json"])
+        // Dense convolutions: the four requests below take long enough to be in flight when
+        // the signal comes 60 ms in.
+        .args([
+            "serve",
+            "--host",
+            "127.0.0.1",
+            "--log-json",
+            "--convolutions",
+            "dense",
+        ])
         .env("MAIP_HTTP_PORT", http_port.to_string())
         .env("MAIP_GRPC_PORT", grpc_port.to_string())
         .stderr(std::process::Stdio::piped())
