@@ -18,7 +18,6 @@ use super::error::ServeError;
 use super::maps::{MapEntry, MapRegistry};
 use crate::features::{Batch, FeatureBuilder};
 use crate::model::sample::{FromRng, Noise, Sampler};
-use crate::model::sparse::SparseBranches;
 use crate::model::{Artifact, Prediction, StaticFeatures};
 
 /// One request's vehicles, ready for the network.
@@ -60,14 +59,16 @@ pub struct BatchConfig {
 struct Forward {
     artifact: Artifact,
     device: Device,
-    sparse: Option<SparseBranches>,
+    /// CNN2's and CNN3's convolutions on the host from the rasters' non-zero cells.
+    sparse: bool,
 }
 
 impl Forward {
     fn sampler(&self) -> Sampler<'_> {
-        Sampler {
-            sparse: self.sparse.as_ref(),
-            ..self.artifact.sampler()
+        if self.sparse {
+            self.artifact.sparse_sampler()
+        } else {
+            self.artifact.sampler()
         }
     }
 }
@@ -126,21 +127,15 @@ pub fn spawn(
                     .insert(m.id.clone(), static_features(&artifact, m, &device));
                 tracing::info!(map = %m.id, "static features cached");
             }
-            let sparse = config
-                .sparse_convolutions
-                .then(|| {
-                    artifact
-                        .model
-                        .sparse_branches(artifact.meta.model.grid_cells)
-                })
-                .flatten();
             let net = Forward {
                 artifact,
                 device,
-                sparse,
+                sparse: config.sparse_convolutions,
             };
+            // Build the host convolutions now (once), so that readiness includes them.
+            let _ = net.sampler();
             // burn's dense convolutions are work worth both cores: they keep rayon's pool.
-            let pool = net.sparse.is_some().then(ops_pool).flatten();
+            let pool = net.sparse.then(ops_pool).flatten();
             on_ready();
             let mut work = move || run(&net, &mut cache, &rx, config);
             match pool {
