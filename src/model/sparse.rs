@@ -74,10 +74,6 @@ impl SparseConv {
         }
     }
 
-    pub fn out_channels(&self) -> usize {
-        self.out
-    }
-
     /// Output cells per side for `n` input cells.
     pub fn out_size(&self, n: usize) -> usize {
         (n + 2 * self.pad - self.k) / self.stride + 1
@@ -304,7 +300,6 @@ struct LayerScratch {
     dev: Vec<f32>,
     touched: Vec<bool>,
     active: Vec<usize>,
-    out: usize,
 }
 
 impl LayerScratch {
@@ -326,7 +321,6 @@ impl Scratch {
                     dev: vec![0.0; l.m * l.m * l.conv.out],
                     touched: vec![false; l.m * l.m],
                     active: Vec::new(),
-                    out: l.conv.out,
                 })
                 .collect(),
             patches: Vec::new(),
@@ -337,8 +331,9 @@ impl Scratch {
     /// Back to all zeros, touching only the cells the last vehicle made active.
     fn reset(&mut self) {
         for l in &mut self.layers {
+            let out = l.dev.len() / l.touched.len();
             for &o in &l.active {
-                l.dev[o * l.out..][..l.out].fill(0.0);
+                l.dev[o * out..][..out].fill(0.0);
                 l.touched[o] = false;
             }
             l.active.clear();
