@@ -1,8 +1,9 @@
 //! The engine's cost per request, everything but the transports: validation, rasterising
 //! (X2, X3, X4), the model worker's queue and forward pass (shipped MAIP, K = 20, static
 //! branch cached) and assembling the answer (integrated x/y, per-step statistics). Scenes of 6
-//! and 29 vehicles; then 8 concurrent 6-vehicle requests with batching on (they share forward
-//! passes) and off (`max_batch_vehicles` 1: one request per pass), for the throughput ratio.
+//! and 29 vehicles; then 8 clients sending 6-vehicle requests in a closed loop with batching on
+//! (their requests share forward passes) and off (`max_batch_vehicles` 1: one request per
+//! pass), for the throughput ratio.
 //! `MAIP_BENCH_BACKEND=flex` (or `wgpu`, in a build with that feature) runs the network on
 //! another backend than NdArray; `MAIP_BENCH_CONVOLUTIONS=dense` runs CNN2's and CNN3's
 //! convolutions densely in burn instead of sparsely on the host.
@@ -78,26 +79,37 @@ fn one_request(c: &mut Criterion) {
     group.finish();
 }
 
+/// Eight clients, each sending its next 6-vehicle request as soon as its last is answered
+/// (a closed loop, as `maip-load --concurrency 8` drives a server): the time per round of
+/// eight answers in steady state, with batching on (passes share whatever is queued) and off
+/// (one request per pass).
 fn concurrent(c: &mut Criterion) {
+    const CLIENTS: u64 = 8;
     let rt = tokio::runtime::Runtime::new().unwrap();
-    let mut group = c.benchmark_group(format!("engine/{}/8 concurrent × 6 vehicles", label()));
-    group.throughput(Throughput::Elements(48));
+    let mut group = c.benchmark_group(format!("engine/{}/8 clients × 6 vehicles", label()));
+    group.throughput(Throughput::Elements(CLIENTS * 6));
     group.sample_size(20);
     for (name, max_batch) in [("batching on", 128), ("batching off", 1)] {
         let e = engine(&rt, max_batch);
         let req = request(6);
         group.bench_function(name, |b| {
-            b.iter(|| {
+            b.iter_custom(|rounds| {
                 rt.block_on(async {
-                    let handles: Vec<_> = (0..8)
+                    let started = std::time::Instant::now();
+                    let clients: Vec<_> = (0..CLIENTS)
                         .map(|_| {
                             let (e, r) = (e.clone(), req.clone());
-                            tokio::spawn(async move { e.predict(r, None).await.unwrap() })
+                            tokio::spawn(async move {
+                                for _ in 0..rounds {
+                                    black_box(e.predict(r.clone(), None).await.unwrap());
+                                }
+                            })
                         })
                         .collect();
-                    for h in handles {
-                        black_box(h.await.unwrap());
+                    for c in clients {
+                        c.await.unwrap();
                     }
+                    started.elapsed()
                 })
             })
         });

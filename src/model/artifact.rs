@@ -3,6 +3,7 @@
 //! Loading it needs nothing from the training code.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use burn::module::Module;
 use burn::tensor::Device;
@@ -148,8 +149,8 @@ pub struct Artifact {
     pub meta: ArtifactMeta,
     pub model: Maip,
     /// CNN2's and CNN3's convolutions on the host, built on first use by
-    /// [`Artifact::sparse_sampler`].
-    sparse: std::sync::OnceLock<Option<SparseBranches>>,
+    /// [`Artifact::sparse_branches`]; shared with the threads that prepare batches.
+    sparse: std::sync::OnceLock<Option<Arc<SparseBranches>>>,
 }
 
 impl Artifact {
@@ -236,13 +237,24 @@ impl Artifact {
     /// rasters' non-zero cells, as the service runs them (equal to the dense pass within float
     /// rounding, tested; many times faster on the CPU).
     pub fn sparse_sampler(&self) -> Sampler<'_> {
-        let sparse = self
-            .sparse
-            .get_or_init(|| self.model.sparse_branches(self.meta.model.grid_cells));
         Sampler {
-            sparse: sparse.as_ref(),
+            sparse: self.sparse_cell().as_deref(),
             ..self.sampler()
         }
+    }
+
+    /// CNN2's and CNN3's convolutions on the host (built once), for preparing batches away
+    /// from the sampler ([`crate::model::Prepared`]). `None` for a model without them.
+    pub fn sparse_branches(&self) -> Option<Arc<SparseBranches>> {
+        self.sparse_cell().clone()
+    }
+
+    fn sparse_cell(&self) -> &Option<Arc<SparseBranches>> {
+        self.sparse.get_or_init(|| {
+            self.model
+                .sparse_branches(self.meta.model.grid_cells)
+                .map(Arc::new)
+        })
     }
 
     pub fn map(&self, id: &str) -> Option<&MapInfo> {

@@ -20,6 +20,6 @@ pub mod trajectory;
 pub use artifact::{Artifact, ArtifactError, ArtifactMeta, MapInfo, TrainingSummary};
 pub use config::{ModelConfig, ModelKind};
 pub use network::{Maip, Posterior, StaticFeatures};
-pub use sample::{Prediction, Sampler};
+pub use sample::{Prediction, Prepared, Sampler};
 #[cfg(test)]
 mod tests;

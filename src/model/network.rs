@@ -20,8 +20,7 @@ use burn::tensor::activation::relu;
 use burn::tensor::{Device, Tensor};
 
 use super::config::ModelConfig;
-use super::sparse::{SparseBranches, SparseStack};
-use crate::features::SparseRasters;
+use super::sparse::{Convolved, SparseBranches, SparseStack};
 
 /// Every convolution's stride; padding is kernel / 2.
 const STRIDE: usize = 2;
@@ -264,7 +263,7 @@ impl Maip {
     }
 
     /// The dynamic branches' convolutions over `cells × cells` rasters, for
-    /// [`Self::map_features_sparse`].
+    /// [`Self::map_features_convolved`].
     pub fn sparse_branches(&self, cells: usize) -> Option<SparseBranches> {
         Some(SparseBranches {
             cnn2: self.cnn2.sparse_stack(cells)?,
@@ -272,25 +271,22 @@ impl Maip {
         })
     }
 
-    /// [`Self::map_features`] with CNN2's and CNN3's convolutions computed on the host from
-    /// the rasters' non-zero cells: `x2`, `x3` `[B, T, N, N]` as the batch builder made them.
-    pub fn map_features_sparse(
+    /// [`Self::map_features`] with CNN2's and CNN3's convolutions already computed on the
+    /// host ([`SparseBranches::convolve`]): the branches' FC layers over their outputs.
+    pub fn map_features_convolved(
         &self,
         st: &StaticFeatures,
-        sparse: &SparseBranches,
-        x2: &SparseRasters,
-        x3: &SparseRasters,
-        b: usize,
+        conv: Convolved,
         device: &Device,
     ) -> Tensor<2> {
-        let branch = |stack: &SparseStack, x: &SparseRasters, cnn: &ConvBranch| {
-            let [c, m, _] = stack.out_shape();
-            let y = stack.forward(x, b);
-            let y = Tensor::<4>::from_data(burn::tensor::TensorData::new(y, [b, c, m, m]), device);
+        let b = conv.vehicles;
+        let branch = |y: Vec<f32>, [c, m, n]: [usize; 3], cnn: &ConvBranch| {
+            let y = Tensor::<4>::from_data(burn::tensor::TensorData::new(y, [b, c, m, n]), device);
             cnn.forward_after_convs(y)
         };
         let s1 = st.0.clone().expand([b as i64, -1]);
-        s1 + branch(&sparse.cnn2, x2, &self.cnn2) + branch(&sparse.cnn3, x3, &self.cnn3)
+        s1 + branch(conv.cnn2, conv.cnn2_shape, &self.cnn2)
+            + branch(conv.cnn3, conv.cnn3_shape, &self.cnn3)
     }
 
     /// X_out = g(W5 (maps + FC4(h(X4))) + b5): `[B, fused_units]`.

@@ -5,7 +5,7 @@ use rand::{Rng, RngExt};
 use rand_distr::StandardNormal;
 
 use super::network::{Maip, StaticFeatures};
-use super::sparse::SparseBranches;
+use super::sparse::{Convolved, SparseBranches};
 use super::trajectory::integrate;
 use crate::features::state::{SIGNAL_COLUMN, yaw_rate};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, decode};
@@ -78,6 +78,49 @@ impl Current {
                 self.row[SIGNAL_COLUMN],
             ],
         }
+    }
+}
+
+/// A batch ready for the forward pass. Given the host convolutions, [`Prepared::new`] runs
+/// CNN2 and CNN3 at once and drops the rasters: that per-vehicle work then happens where the
+/// batch is built (the service's rasterising threads, in parallel, ahead of its one model
+/// worker), and a forward pass over several requests' batches runs only the rest of the
+/// network. Without them the rasters go to the device's dense convolutions.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Prepared {
+    /// X4 always; X̂2 and X3 only while not convolved.
+    batch: Batch,
+    convolved: Option<Convolved>,
+}
+
+impl Prepared {
+    pub fn new(mut batch: Batch, sparse: Option<&SparseBranches>) -> Self {
+        let convolved = sparse.map(|s| {
+            let c = s.convolve(&batch.x2, &batch.x3, batch.len());
+            batch.x2 = Default::default();
+            batch.x3 = Default::default();
+            c
+        });
+        Self { batch, convolved }
+    }
+
+    /// Vehicles.
+    pub fn len(&self) -> usize {
+        self.batch.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.batch.is_empty()
+    }
+
+    /// Appends `other`'s vehicles after these (prepared the same way).
+    pub fn extend(&mut self, other: Prepared) {
+        match (&mut self.convolved, other.convolved) {
+            (Some(a), Some(b)) => a.extend(b),
+            (None, None) => {}
+            _ => panic!("batches prepared alike"),
+        }
+        self.batch.extend(other.batch);
     }
 }
 
@@ -157,6 +200,24 @@ impl Sampler<'_> {
         noise: &mut dyn Noise,
         device: &Device,
     ) -> Prediction {
+        self.sample_prepared(st, self.prepare(batch), k, noise, device)
+    }
+
+    /// `batch` prepared for this sampler's convolutions.
+    pub fn prepare(&self, batch: Batch) -> Prepared {
+        Prepared::new(batch, self.sparse)
+    }
+
+    /// [`Self::sample_with`] from a prepared batch (whichever way it was prepared).
+    pub fn sample_prepared(
+        &self,
+        st: &StaticFeatures,
+        prepared: Prepared,
+        k: usize,
+        noise: &mut dyn Noise,
+        device: &Device,
+    ) -> Prediction {
+        let Prepared { batch, convolved } = prepared;
         let (b, t) = (batch.len(), batch.history);
         let k = k.max(1);
         let mut pred = Prediction {
@@ -186,11 +247,9 @@ impl Sampler<'_> {
         } else {
             Vec::new()
         };
-        let (maps, x4) = match self.sparse {
-            Some(first) => {
-                let maps = self
-                    .model
-                    .map_features_sparse(st, first, &batch.x2, &batch.x3, b, device);
+        let (maps, x4) = match convolved {
+            Some(conv) => {
+                let maps = self.model.map_features_convolved(st, conv, device);
                 (maps, batch.into_x4_tensor(device))
             }
             None => {

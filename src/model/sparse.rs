@@ -370,6 +370,46 @@ pub struct SparseBranches {
     pub cnn3: SparseStack,
 }
 
+impl SparseBranches {
+    /// CNN2 over X̂2 and CNN3 over X3 for `b` vehicles (`[b, T, n, n]` as non-zero cells).
+    pub fn convolve(&self, x2: &SparseRasters, x3: &SparseRasters, b: usize) -> Convolved {
+        Convolved {
+            vehicles: b,
+            cnn2: self.cnn2.forward(x2, b),
+            cnn2_shape: self.cnn2.out_shape(),
+            cnn3: self.cnn3.forward(x3, b),
+            cnn3_shape: self.cnn3.out_shape(),
+        }
+    }
+}
+
+/// CNN2's and CNN3's outputs (after their ReLUs) for a batch's vehicles, computed on the host
+/// ahead of the forward pass: `[B, C, m, m]` each, channels first, as the branches' FC layers
+/// read them. Batches of one model concatenate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Convolved {
+    pub vehicles: usize,
+    pub cnn2: Vec<f32>,
+    /// `[C, m, m]` per vehicle.
+    pub cnn2_shape: [usize; 3],
+    pub cnn3: Vec<f32>,
+    pub cnn3_shape: [usize; 3],
+}
+
+impl Convolved {
+    /// Appends `other`'s vehicles after these.
+    pub fn extend(&mut self, other: Convolved) {
+        assert_eq!(
+            (self.cnn2_shape, self.cnn3_shape),
+            (other.cnn2_shape, other.cnn3_shape),
+            "outputs of one model's convolutions"
+        );
+        self.vehicles += other.vehicles;
+        self.cnn2.extend(other.cnn2);
+        self.cnn3.extend(other.cnn3);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

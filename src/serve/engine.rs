@@ -16,7 +16,8 @@ use super::maps::MapRegistry;
 use super::validate::{self, Limits};
 use super::worker::{self, BatchConfig, Job};
 use crate::features::{FeatureBuilder, FeatureError, Normalizer};
-use crate::model::Artifact;
+use crate::model::sparse::SparseBranches;
+use crate::model::{Artifact, Prepared};
 
 /// The engine's knobs (the server's settings pass them on).
 #[derive(Debug, Clone)]
@@ -37,6 +38,8 @@ struct Inner {
     info: api::ModelInfo,
     limits: Limits,
     normalizer: Normalizer,
+    /// CNN2's and CNN3's convolutions, run as each request is rasterised (host mode).
+    host_convolutions: Option<Arc<SparseBranches>>,
     permits: Arc<Semaphore>,
     max_concurrent: usize,
     queue: std::sync::mpsc::SyncSender<Job>,
@@ -59,36 +62,37 @@ fn mix(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// Rasterises the vehicles of one request on up to all cores, in chunks of at least
-/// [`MIN_CHUNK`] vehicles (each chunk draws the frames' shared X2 once more), then joins the
-/// chunks in order: a lone dense request's features take a fraction of the time.
+/// Rasterises the vehicles of one request and, with host convolutions, runs CNN2 and CNN3
+/// over them ([`Prepared`]), on up to all cores, in chunks of at least [`MIN_CHUNK`] vehicles
+/// (each chunk draws the frames' shared X2 once more), then joins the chunks in order: a lone
+/// dense request's features take a fraction of the time, and the model worker — one thread,
+/// shared by every request — is left only the part of the network that batching shares.
 fn build_in_parallel(
     fb: &FeatureBuilder<'_>,
+    host: Option<&SparseBranches>,
     frames: &[crate::scene::Frame],
     ids: &[&str],
-) -> Result<crate::features::Batch, FeatureError> {
+) -> Result<Prepared, FeatureError> {
+    let build = |ids: &[&str]| fb.build(frames, ids).map(|b| Prepared::new(b, host));
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let chunks = cores.min(ids.len() / MIN_CHUNK).max(1);
     if chunks == 1 {
-        return fb.build(frames, ids);
+        return build(ids);
     }
     let per = ids.len().div_ceil(chunks);
     let parts: Vec<_> = std::thread::scope(|s| {
-        let handles: Vec<_> = ids
-            .chunks(per)
-            .map(|c| s.spawn(move || fb.build(frames, c)))
-            .collect();
+        let handles: Vec<_> = ids.chunks(per).map(|c| s.spawn(move || build(c))).collect();
         handles
             .into_iter()
             .map(|h| h.join().expect("rasterising does not panic"))
             .collect()
     });
     let mut parts = parts.into_iter();
-    let mut batch = parts.next().expect("at least one chunk")?;
+    let mut inputs = parts.next().expect("at least one chunk")?;
     for p in parts {
-        batch.extend(p?);
+        inputs.extend(p?);
     }
-    Ok(batch)
+    Ok(inputs)
 }
 
 /// The fewest vehicles worth a thread of their own.
@@ -143,6 +147,12 @@ impl Engine {
                 metrics::gauge!("maip_ready").set(1.0);
             }
         };
+        // Built here, once, before the worker starts: readiness includes them.
+        let host_convolutions = config
+            .batch
+            .sparse_convolutions
+            .then(|| artifact.sparse_branches())
+            .flatten();
         let (queue, _worker) = worker::spawn(
             artifact,
             device,
@@ -160,6 +170,7 @@ impl Engine {
                 info,
                 limits,
                 normalizer,
+                host_convolutions,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
                 max_concurrent: config.max_concurrent_requests,
                 queue,
@@ -240,10 +251,11 @@ impl Engine {
         let features_started = Instant::now();
         let (history, norm) = (self.inner.limits.history, self.inner.normalizer.clone());
         let (map2, targets, frames) = (map.clone(), scene.targets.clone(), scene.frames);
-        let (batch, frames) = tokio::task::spawn_blocking(move || {
+        let host = self.inner.host_convolutions.clone();
+        let (inputs, frames) = tokio::task::spawn_blocking(move || {
             let fb = FeatureBuilder::new(&map2.layout, history, norm)?;
             let ids: Vec<&str> = targets.iter().map(String::as_str).collect();
-            build_in_parallel(&fb, &frames, &ids).map(|b| (b, frames))
+            build_in_parallel(&fb, host.as_deref(), &frames, &ids).map(|b| (b, frames))
         })
         .await
         .map_err(|e| ServeError::Internal(format!("rasterising failed: {e}")))?
@@ -253,7 +265,7 @@ impl Engine {
         let (tx, rx) = oneshot::channel();
         let job = Job {
             map,
-            batch,
+            inputs,
             samples: scene.samples,
             rng: StdRng::seed_from_u64(seed),
             deadline,

@@ -16,14 +16,15 @@ use tokio::sync::oneshot;
 
 use super::error::ServeError;
 use super::maps::{MapEntry, MapRegistry};
-use crate::features::{Batch, FeatureBuilder};
-use crate::model::sample::{FromRng, Noise, Sampler};
-use crate::model::{Artifact, Prediction, StaticFeatures};
+use crate::features::FeatureBuilder;
+use crate::model::sample::{FromRng, Noise};
+use crate::model::{Artifact, Prediction, Prepared, StaticFeatures};
 
 /// One request's vehicles, ready for the network.
 pub struct Job {
     pub map: Arc<MapEntry>,
-    pub batch: Batch,
+    /// With host convolutions CNN2 and CNN3 have already run (on the rasterising thread).
+    pub inputs: Prepared,
     /// K.
     pub samples: usize,
     /// This request's own noise, so a seeded request is reproducible however it is batched.
@@ -49,28 +50,18 @@ pub struct BatchConfig {
     pub max_batch_vehicles: usize,
     /// How long to wait for more work once a job is in hand (0: take only what is queued).
     pub max_queue_delay: Duration,
-    /// CNN2's and CNN3's convolutions from the rasters' non-zero cells on the host (else
-    /// burn's dense convolutions on the device).
+    /// CNN2's and CNN3's convolutions from the rasters' non-zero cells on the host, as the
+    /// engine prepares each request (else burn's dense convolutions on the device, in the
+    /// forward pass).
     pub sparse_convolutions: bool,
 }
 
-/// The one seam where the network runs: the artifact on its device, and how the dynamic
-/// branches' convolutions are computed.
+/// The one seam where the network runs: the artifact on its device. The dynamic branches'
+/// convolutions are part of the pass for jobs prepared with rasters, done already for jobs
+/// prepared on the host ([`Prepared`]).
 struct Forward {
     artifact: Artifact,
     device: Device,
-    /// CNN2's and CNN3's convolutions on the host from the rasters' non-zero cells.
-    sparse: bool,
-}
-
-impl Forward {
-    fn sampler(&self) -> Sampler<'_> {
-        if self.sparse {
-            self.artifact.sparse_sampler()
-        } else {
-            self.artifact.sampler()
-        }
-    }
 }
 
 /// Each map's static branch (CNN1 → FC1), computed once per map.
@@ -127,15 +118,9 @@ pub fn spawn(
                     .insert(m.id.clone(), static_features(&artifact, m, &device));
                 tracing::info!(map = %m.id, "static features cached");
             }
-            let net = Forward {
-                artifact,
-                device,
-                sparse: config.sparse_convolutions,
-            };
-            // Build the host convolutions now (once), so that readiness includes them.
-            let _ = net.sampler();
+            let net = Forward { artifact, device };
             // burn's dense convolutions are work worth both cores: they keep rayon's pool.
-            let pool = net.sparse.then(ops_pool).flatten();
+            let pool = config.sparse_convolutions.then(ops_pool).flatten();
             on_ready();
             let mut work = move || run(&net, &mut cache, &rx, config);
             match pool {
@@ -171,7 +156,7 @@ fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfi
                 Err(_) => return,
             },
         };
-        let mut vehicles = first.batch.len();
+        let mut vehicles = first.inputs.len();
         let mut jobs = vec![first];
         let until = Instant::now() + c.max_queue_delay;
         while vehicles < c.max_batch_vehicles {
@@ -182,12 +167,12 @@ fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfi
                     .ok()
             };
             let Some(j) = next else { break };
-            if vehicles + j.batch.len() > c.max_batch_vehicles {
+            if vehicles + j.inputs.len() > c.max_batch_vehicles {
                 // Full: it leads the next batch.
                 held = Some(j);
                 break;
             }
-            vehicles += j.batch.len();
+            vehicles += j.inputs.len();
             jobs.push(j);
         }
         serve(net, cache, jobs);
@@ -243,11 +228,11 @@ fn serve(net: &Forward, cache: &mut StaticCache, jobs: Vec<Job>) {
 fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
     let started = Instant::now();
     let (map, k) = (group[0].map.clone(), group[0].samples);
-    let sizes: Vec<usize> = group.iter().map(|j| j.batch.len()).collect();
+    let sizes: Vec<usize> = group.iter().map(|j| j.inputs.len()).collect();
     let total: usize = sizes.iter().sum();
-    let mut batch = std::mem::take(&mut group[0].batch);
+    let mut inputs = std::mem::take(&mut group[0].inputs);
     for j in &mut group[1..] {
-        batch.extend(std::mem::take(&mut j.batch));
+        inputs.extend(std::mem::take(&mut j.inputs));
     }
     let result = {
         let st = cache.get(&net.artifact, &map, &net.device).clone();
@@ -260,8 +245,9 @@ fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
         };
         // A panic inside the network must not take the worker (and every later request) down.
         std::panic::catch_unwind(AssertUnwindSafe(|| {
-            net.sampler()
-                .sample_with(&st, batch, k, &mut noise, &net.device)
+            net.artifact
+                .sampler()
+                .sample_prepared(&st, inputs, k, &mut noise, &net.device)
         }))
     };
     let inference = started.elapsed();
