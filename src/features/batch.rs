@@ -3,7 +3,7 @@
 use burn::tensor::{Device, Tensor, TensorData};
 
 use super::FeatureError;
-use super::dynamic::{VEHICLE, vehicle_cells, x2_cells};
+use super::dynamic::{FrameRaster, VEHICLE};
 use super::mask::{MaskBuffer, mask_into};
 use super::raster::SparseRasters;
 use super::state::{Normalizer, STATE_FEATURES, state_row};
@@ -204,11 +204,11 @@ impl<'a> FeatureBuilder<'a> {
             .map(|id| self.sources(window, id))
             .collect::<Result<Vec<_>, _>>()?;
         // X2 of each frame is shared by every vehicle: draw each needed frame once and keep its
-        // non-zero cells (ascending).
-        let mut x2_frames: Vec<Option<Vec<(usize, f32)>>> = vec![None; window.len()];
+        // non-zero cells (ascending) and its vehicles' footprints (X3).
+        let mut x2_frames: Vec<Option<FrameRaster>> = vec![None; window.len()];
         for s in sources.iter().flatten() {
             if x2_frames[*s].is_none() {
-                x2_frames[*s] = Some(x2_cells(self.layout, &window[*s]));
+                x2_frames[*s] = Some(FrameRaster::new(self.layout, &window[*s]));
             }
         }
         let b = targets.len();
@@ -219,18 +219,19 @@ impl<'a> FeatureBuilder<'a> {
         for (bi, (id, src)) in targets.iter().zip(&sources).enumerate() {
             for (k, &s) in src.iter().enumerate() {
                 let f = &window[s];
-                let v = f.vehicle(id).expect("sources point at frames with it");
+                let index = f
+                    .vehicles
+                    .iter()
+                    .position(|v| v.id == *id)
+                    .expect("sources point at frames with it");
+                let v = &f.vehicles[index];
                 // Map matching once per vehicle and frame: the mask and X4 both need it.
                 let pos = self.layout.locate(v.x, v.y, v.yaw);
                 mask_into(self.layout, v, pos, &f.signals, &mut m);
                 // X̂2 = M ⊙ X2 (eq. 6) on X2's non-zero cells.
-                let dynamic = x2_frames[s].as_ref().expect("drawn above");
-                x2.push_plane(dynamic.iter().filter(|&&(c, _)| m.attended(c)).copied());
-                x3.push_plane(
-                    vehicle_cells(self.layout, v)
-                        .into_iter()
-                        .map(|c| (c, VEHICLE)),
-                );
+                let drawn = x2_frames[s].as_ref().expect("drawn above");
+                x2.push_plane(drawn.x2.iter().filter(|&&(c, _)| m.attended(c)).copied());
+                x3.push_plane(drawn.footprint(index).iter().map(|&c| (c, VEHICLE)));
                 let mut row = self.state(window, s, v, pos);
                 self.norm.apply(&mut row);
                 let at = (bi * t + k) * STATE_FEATURES;

@@ -24,6 +24,16 @@ pub fn light_code(c: SignalColour) -> f32 {
 
 /// X2 of one frame, `[H, W]` row-major.
 pub fn draw_x2(layout: &Layout, frame: &Frame) -> Vec<f32> {
+    let footprints: Vec<Vec<usize>> = frame
+        .vehicles
+        .iter()
+        .map(|v| vehicle_cells(layout, v))
+        .collect();
+    paint_x2(layout, frame, &footprints)
+}
+
+/// X2 of `frame` with its vehicles' footprints given (in the frame's vehicle order).
+fn paint_x2(layout: &Layout, frame: &Frame, footprints: &[Vec<usize>]) -> Vec<f32> {
     let g = &layout.grid;
     let mut out = vec![0.0; g.len()];
     for h in &layout.heads {
@@ -37,20 +47,44 @@ pub fn draw_x2(layout: &Layout, frame: &Frame) -> Vec<f32> {
             out[c] = PEDESTRIAN;
         }
     }
-    for v in &frame.vehicles {
-        draw_vehicle(layout, v, &mut out);
+    for cells in footprints {
+        for &c in cells {
+            out[c] = VEHICLE;
+        }
     }
     out
 }
 
-/// X2 of one frame as its non-zero cells, ascending. (Painting the dense map and scanning it
-/// measured no slower than sorting the classes' writes, and it is [`draw_x2`] itself.)
-pub fn x2_cells(layout: &Layout, frame: &Frame) -> Vec<(usize, f32)> {
-    draw_x2(layout, frame)
-        .into_iter()
-        .enumerate()
-        .filter(|&(_, v)| v != 0.0)
-        .collect()
+/// One frame's rasters for the batch builder: X2 as its non-zero cells, ascending, and every
+/// vehicle's footprint (its X3 cells, ascending; in the frame's vehicle order) — each
+/// footprint drawn once for both X2 and the X3 of every vehicle predicted.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameRaster {
+    pub x2: Vec<(usize, f32)>,
+    footprints: Vec<Vec<usize>>,
+}
+
+impl FrameRaster {
+    /// (Painting the dense map and scanning it measured no slower than sorting the classes'
+    /// writes, and it is [`draw_x2`] itself.)
+    pub fn new(layout: &Layout, frame: &Frame) -> Self {
+        let footprints: Vec<Vec<usize>> = frame
+            .vehicles
+            .iter()
+            .map(|v| vehicle_cells(layout, v))
+            .collect();
+        let x2 = paint_x2(layout, frame, &footprints)
+            .into_iter()
+            .enumerate()
+            .filter(|&(_, v)| v != 0.0)
+            .collect();
+        Self { x2, footprints }
+    }
+
+    /// The footprint of the frame's `index`-th vehicle.
+    pub fn footprint(&self, index: usize) -> &[usize] {
+        &self.footprints[index]
+    }
 }
 
 /// Adds a vehicle's footprint to a map.

@@ -65,10 +65,10 @@ fn coordinate(field: impl FnOnce() -> String, v: f64) -> Result<f64, ServeError>
     Ok(v)
 }
 
-fn id(
+fn id<'a>(
     field: impl FnOnce() -> String,
-    id: &str,
-    seen: &mut HashSet<String>,
+    id: &'a str,
+    seen: &mut HashSet<&'a str>,
 ) -> Result<(), ServeError> {
     if id.is_empty() {
         return Err(ServeError::invalid(field(), "must not be empty"));
@@ -79,7 +79,7 @@ fn id(
             format!("longer than {MAX_ID_CHARS} characters"),
         ));
     }
-    if !seen.insert(id.to_owned()) {
+    if !seen.insert(id) {
         return Err(ServeError::invalid(field(), format!("duplicate id {id:?}")));
     }
     Ok(())
@@ -95,8 +95,9 @@ fn colour(c: api::SignalColour) -> Option<SignalColour> {
     }
 }
 
-fn vehicle(at: &str, v: &api::Vehicle) -> Result<scene::Vehicle, ServeError> {
-    let f = |name: &str| format!("{at}.{name}");
+/// `at()` names the vehicle in an error (built only then: most requests are valid).
+fn vehicle(at: impl Fn() -> String, v: &api::Vehicle) -> Result<scene::Vehicle, ServeError> {
+    let f = |name: &str| format!("{}.{name}", at());
     let speed = finite(|| f("speed"), v.speed)?;
     if speed < 0.0 {
         return Err(ServeError::invalid(
@@ -137,11 +138,12 @@ fn frame(
     groups: &[String],
     limits: &Limits,
 ) -> Result<scene::Frame, ServeError> {
-    let at = format!("frames[{i}]");
+    // Field paths are formatted only for an error: most requests are valid.
+    let at = || format!("frames[{i}]");
     let entities = f.vehicles.len() + f.pedestrians.len();
     if entities > limits.max_entities {
         return Err(ServeError::invalid(
-            format!("{at}.vehicles"),
+            format!("{}.vehicles", at()),
             format!(
                 "{entities} vehicles and pedestrians; at most {} per frame",
                 limits.max_entities
@@ -151,28 +153,28 @@ fn frame(
     let mut seen = HashSet::new();
     let mut vehicles = Vec::with_capacity(f.vehicles.len());
     for (j, v) in f.vehicles.iter().enumerate() {
-        let vat = format!("{at}.vehicles[{j}]");
-        id(|| format!("{vat}.id"), &v.id, &mut seen)?;
-        vehicles.push(vehicle(&vat, v)?);
+        let vat = || format!("{}.vehicles[{j}]", at());
+        id(|| format!("{}.id", vat()), &v.id, &mut seen)?;
+        vehicles.push(vehicle(vat, v)?);
     }
     let mut seen = HashSet::new();
     let mut pedestrians = Vec::with_capacity(f.pedestrians.len());
     for (j, p) in f.pedestrians.iter().enumerate() {
-        let pat = format!("{at}.pedestrians[{j}]");
-        id(|| format!("{pat}.id"), &p.id, &mut seen)?;
+        let pat = || format!("{}.pedestrians[{j}]", at());
+        id(|| format!("{}.id", pat()), &p.id, &mut seen)?;
         pedestrians.push(scene::Pedestrian {
             id: p.id.clone(),
-            x: coordinate(|| format!("{pat}.x"), p.x)?,
-            y: coordinate(|| format!("{pat}.y"), p.y)?,
+            x: coordinate(|| format!("{}.x", pat()), p.x)?,
+            y: coordinate(|| format!("{}.y", pat()), p.y)?,
             edge: String::new(),
         });
     }
     let mut signals = BTreeMap::new();
     for (j, s) in f.signals.iter().enumerate() {
-        let sat = format!("{at}.signals[{j}]");
+        let sat = || format!("{}.signals[{j}]", at());
         if !groups.contains(&s.id) {
             return Err(ServeError::invalid(
-                format!("{sat}.id"),
+                format!("{}.id", sat()),
                 format!(
                     "{:?} is not a signal group of this map; groups: {}",
                     s.id,
@@ -181,10 +183,10 @@ fn frame(
             ));
         }
         let c = colour(s.colour)
-            .ok_or_else(|| ServeError::invalid(format!("{sat}.colour"), "must be set"))?;
+            .ok_or_else(|| ServeError::invalid(format!("{}.colour", sat()), "must be set"))?;
         if signals.insert(s.id.clone(), c).is_some() {
             return Err(ServeError::invalid(
-                format!("{sat}.id"),
+                format!("{}.id", sat()),
                 format!("duplicate id {:?}", s.id),
             ));
         }
@@ -282,11 +284,11 @@ pub fn scene(
     } else {
         let mut seen = HashSet::new();
         for (j, t) in o.vehicle_ids.iter().enumerate() {
-            let field = format!("options.vehicleIds[{j}]");
-            id(|| field.clone(), t, &mut seen)?;
+            let field = || format!("options.vehicleIds[{j}]");
+            id(field, t, &mut seen)?;
             if current.vehicle(t).is_none() {
                 return Err(ServeError::invalid(
-                    field,
+                    field(),
                     format!("vehicle {t:?} is not in the current (last) frame"),
                 ));
             }
