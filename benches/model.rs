@@ -1,8 +1,10 @@
 //! The network's cost on the CPU: K = 20 sampled futures for every vehicle of a 6- and a
 //! 29-vehicle scene (decoder only, static branch cached, inputs already built), on NdArray (the
-//! service's CPU backend) and flex; and one Adam step on a batch of 64 (training samples/s =
-//! 64 / time). Sizes are the paper's at the default 1 m grid (100 × 100 cells); the weights
-//! are fresh (the cost does not depend on their values).
+//! service's CPU backend) and flex; one Adam step on a batch of 64 (training samples/s =
+//! 64 / time); and the service's model-worker pass after the host convolutions by batch size,
+//! which is what batching several requests into one pass can amortise. Sizes are the paper's
+//! at the default 1 m grid (100 × 100 cells); the weights are fresh (the cost does not depend
+//! on their values).
 
 mod common;
 
@@ -97,5 +99,59 @@ fn training(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, inference, training);
+/// What the service's model worker runs per forward pass: CNN2's and CNN3's convolutions
+/// already done on the host (as the rasterising threads do them), the rest of the network for
+/// 6, 12, 24 and 48 vehicles in one pass, in a one-thread pool as the worker runs it. The
+/// per-vehicle time against the batch size is what batching can amortise.
+fn worker_pass(c: &mut Criterion) {
+    let layout = layout();
+    let norm = Normalizer::identity();
+    let builder = FeatureBuilder::new(&layout, 10, norm.clone()).unwrap();
+    let config = ModelConfig::of(ModelKind::Maip);
+    #[allow(deprecated)]
+    let device = Device::ndarray();
+    let model = config.init(&device);
+    let branches = model.sparse_branches(config.grid_cells).unwrap();
+    let sampler = Sampler {
+        model: &model,
+        normalizer: &norm,
+        scale: TargetScale::IDENTITY,
+        horizon: config.horizon,
+        sparse: Some(&branches),
+    };
+    let st = model.static_features(builder.x1_tensor(&device));
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let frames = scene(&layout, 6);
+    let ids: Vec<String> = frames[9].vehicles.iter().map(|v| v.id.clone()).collect();
+    let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
+    let one = sampler.prepare(builder.build(&frames, &ids).unwrap());
+    let mut group = c.benchmark_group("worker pass after host convolutions");
+    for requests in [1, 2, 4, 8] {
+        let mut prepared = one.clone();
+        for _ in 1..requests {
+            prepared.extend(one.clone());
+        }
+        let n = prepared.len();
+        group.throughput(criterion::Throughput::Elements(n as u64));
+        let mut rng = StdRng::seed_from_u64(1);
+        group.bench_function(format!("{n} vehicles, K=20"), |b| {
+            b.iter_batched(
+                || prepared.clone(),
+                |p| {
+                    let mut noise = maip::model::sample::FromRng(&mut rng);
+                    pool.install(|| {
+                        black_box(sampler.sample_prepared(&st, p, 20, &mut noise, &device))
+                    })
+                },
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, inference, training, worker_pass);
 criterion_main!(benches);
