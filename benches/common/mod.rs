@@ -5,6 +5,10 @@
 //! with pedestrians on the crosswalks and the north–south group green.
 #![allow(dead_code)]
 
+/// The allocator `maip` itself runs with (`src/main.rs`), so the benchmarks measure the same.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 use std::collections::BTreeMap;
 use std::path::Path;
 
