@@ -34,25 +34,38 @@ pub fn draw_x2(layout: &Layout, frame: &Frame) -> Vec<f32> {
 
 /// X2 of `frame` with its vehicles' footprints given (in the frame's vehicle order).
 fn paint_x2(layout: &Layout, frame: &Frame, footprints: &[Vec<usize>]) -> Vec<f32> {
-    let g = &layout.grid;
-    let mut out = vec![0.0; g.len()];
+    let mut out = vec![0.0; layout.grid.len()];
+    paint(layout, frame, footprints, |c, v| out[c] = v);
+    out
+}
+
+/// Every cell write of X2, class after class (lights, pedestrians, vehicles): a later write
+/// to a cell covers an earlier one.
+fn paint(
+    layout: &Layout,
+    frame: &Frame,
+    footprints: &[Vec<usize>],
+    mut set: impl FnMut(usize, f32),
+) {
     for h in &layout.heads {
         let code = frame.signals.get(&h.group).copied().map_or(0.0, light_code);
         for &c in &h.cells {
-            out[c] = code;
+            set(c, code);
         }
     }
     for p in &frame.pedestrians {
-        for c in g.oriented_box_cells(p.x, p.y, 0.0, PEDESTRIAN_SIZE, PEDESTRIAN_SIZE) {
-            out[c] = PEDESTRIAN;
+        let cells = layout
+            .grid
+            .oriented_box_cells(p.x, p.y, 0.0, PEDESTRIAN_SIZE, PEDESTRIAN_SIZE);
+        for c in cells {
+            set(c, PEDESTRIAN);
         }
     }
     for cells in footprints {
         for &c in cells {
-            out[c] = VEHICLE;
+            set(c, VEHICLE);
         }
     }
-    out
 }
 
 /// One frame's rasters for the batch builder: X2 as its non-zero cells, ascending, and every
@@ -65,19 +78,27 @@ pub struct FrameRaster {
 }
 
 impl FrameRaster {
-    /// (Painting the dense map and scanning it measured no slower than sorting the classes'
-    /// writes, and it is [`draw_x2`] itself.)
+    /// X2 from its writes alone, sorted by cell (stably, so the last write to a cell wins as
+    /// in [`draw_x2`]): a few hundred writes, where painting the dense map and scanning its
+    /// 10 000 cells for the non-zero ones took ~6 % of a busy server's CPU.
     pub fn new(layout: &Layout, frame: &Frame) -> Self {
         let footprints: Vec<Vec<usize>> = frame
             .vehicles
             .iter()
             .map(|v| vehicle_cells(layout, v))
             .collect();
-        let x2 = paint_x2(layout, frame, &footprints)
-            .into_iter()
-            .enumerate()
-            .filter(|&(_, v)| v != 0.0)
-            .collect();
+        let mut x2: Vec<(usize, f32)> = Vec::new();
+        paint(layout, frame, &footprints, |c, v| x2.push((c, v)));
+        x2.sort_by_key(|&(c, _)| c);
+        // `dedup_by` keeps the first of a run: carry each later write's value into it.
+        x2.dedup_by(|later, kept| {
+            let same = later.0 == kept.0;
+            if same {
+                kept.1 = later.1;
+            }
+            same
+        });
+        x2.retain(|&(_, v)| v != 0.0);
         Self { x2, footprints }
     }
 
@@ -103,4 +124,57 @@ pub fn vehicle_cells(layout: &Layout, v: &Vehicle) -> Vec<usize> {
     cells.sort_unstable();
     cells.dedup();
     cells
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dataset::windows::tests::vehicle;
+    use crate::map::layout::tests::shipped;
+    use crate::scene::Pedestrian;
+
+    /// The writes-only X2 is the dense map's non-zero cells where classes overlap (a car on a
+    /// signal head and on a pedestrian) and where a group is off (its heads write 0).
+    #[test]
+    fn frame_raster_x2_is_the_dense_maps_nonzero_cells() {
+        let l = shipped(1.0);
+        let n = (l.grid.len() as f64).sqrt() as usize;
+        let head = &l.heads[0];
+        let [x, y] = l.grid.centre(head.cells[0] / n, head.cells[0] % n);
+        let frame = Frame {
+            step: 0,
+            time: 0.0,
+            vehicles: vec![Vehicle {
+                x,
+                y,
+                yaw: 0.3,
+                ..vehicle("on the head")
+            }],
+            // One under the car, one beside it.
+            pedestrians: [("under", x + 1.0, y), ("beside", x, y + 3.0)]
+                .map(|(id, x, y)| Pedestrian {
+                    id: id.into(),
+                    x,
+                    y,
+                    edge: String::new(),
+                })
+                .into(),
+            // The first head's group green, the other group's off.
+            signals: [(head.group.clone(), SignalColour::Green)].into(),
+        };
+        let dense = draw_x2(&l, &frame);
+        let expected: Vec<(usize, f32)> = dense
+            .iter()
+            .copied()
+            .enumerate()
+            .filter(|&(_, v)| v != 0.0)
+            .collect();
+        assert_eq!(dense[head.cells[0]], VEHICLE, "the car covers the head");
+        assert!(expected.iter().any(|&(_, v)| v == PEDESTRIAN));
+        assert!(
+            l.heads.iter().any(|h| h.group != head.group),
+            "a second group, off here"
+        );
+        assert_eq!(FrameRaster::new(&l, &frame).x2, expected);
+    }
 }
