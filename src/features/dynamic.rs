@@ -29,18 +29,13 @@ pub fn draw_x2(layout: &Layout, frame: &Frame) -> Vec<f32> {
         .iter()
         .map(|v| vehicle_cells(layout, v))
         .collect();
-    paint_x2(layout, frame, &footprints)
-}
-
-/// X2 of `frame` with its vehicles' footprints given (in the frame's vehicle order).
-fn paint_x2(layout: &Layout, frame: &Frame, footprints: &[Vec<usize>]) -> Vec<f32> {
     let mut out = vec![0.0; layout.grid.len()];
-    paint(layout, frame, footprints, |c, v| out[c] = v);
+    paint(layout, frame, &footprints, |c, v| out[c] = v);
     out
 }
 
-/// Every cell write of X2, class after class (lights, pedestrians, vehicles): a later write
-/// to a cell covers an earlier one.
+/// Every cell write of X2, class after class (lights, pedestrians, vehicles), the vehicles'
+/// footprints given in the frame's vehicle order: a later write to a cell covers an earlier one.
 fn paint(
     layout: &Layout,
     frame: &Frame,
