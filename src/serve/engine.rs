@@ -38,6 +38,9 @@ struct Inner {
     info: api::ModelInfo,
     limits: Limits,
     normalizer: Normalizer,
+    /// Where requests are rasterised: one thread per core, so requests beyond that wait their
+    /// turn instead of time-slicing with each other and with the model worker.
+    rasterisers: rayon::ThreadPool,
     /// CNN2's and CNN3's convolutions, run as each request is rasterised (host mode).
     host_convolutions: Option<Arc<SparseBranches>>,
     permits: Arc<Semaphore>,
@@ -63,30 +66,26 @@ fn mix(mut z: u64) -> u64 {
 }
 
 /// Rasterises the vehicles of one request and, with host convolutions, runs CNN2 and CNN3
-/// over them ([`Prepared`]), on up to all cores, in chunks of at least [`MIN_CHUNK`] vehicles
-/// (each chunk draws the frames' shared X2 once more), then joins the chunks in order: a lone
-/// dense request's features take a fraction of the time, and the model worker — one thread,
-/// shared by every request — is left only the part of the network that batching shares.
+/// over them ([`Prepared`]). Called on the rasterising pool: a request of at least two
+/// [`MIN_CHUNK`]s is split over its threads (each chunk draws the frames' shared X2 once more)
+/// and joined in order, so a lone dense request's features take a fraction of the time, and
+/// the model worker — one thread, shared by every request — is left only the part of the
+/// network that batching shares.
 fn build_in_parallel(
     fb: &FeatureBuilder<'_>,
     host: Option<&SparseBranches>,
     frames: &[crate::scene::Frame],
     ids: &[&str],
+    threads: usize,
 ) -> Result<Prepared, FeatureError> {
+    use rayon::prelude::*;
     let build = |ids: &[&str]| fb.build(frames, ids).map(|b| Prepared::new(b, host));
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let chunks = cores.min(ids.len() / MIN_CHUNK).max(1);
+    let chunks = threads.min(ids.len() / MIN_CHUNK).max(1);
     if chunks == 1 {
         return build(ids);
     }
     let per = ids.len().div_ceil(chunks);
-    let parts: Vec<_> = std::thread::scope(|s| {
-        let handles: Vec<_> = ids.chunks(per).map(|c| s.spawn(move || build(c))).collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().expect("rasterising does not panic"))
-            .collect()
-    });
+    let parts: Vec<_> = ids.par_chunks(per).map(build).collect();
     let mut parts = parts.into_iter();
     let mut inputs = parts.next().expect("at least one chunk")?;
     for p in parts {
@@ -153,6 +152,14 @@ impl Engine {
             .sparse_convolutions
             .then(|| artifact.sparse_branches())
             .flatten();
+        let rasterisers = rayon::ThreadPoolBuilder::new()
+            .num_threads(std::thread::available_parallelism().map_or(1, |n| n.get()))
+            .thread_name(|i| format!("maip-features-{i}"))
+            // A panic answers its request with an error (its reply is dropped) and leaves
+            // the pool running.
+            .panic_handler(|_| tracing::error!("rasterising panicked"))
+            .build()
+            .map_err(std::io::Error::other)?;
         let (queue, _worker) = worker::spawn(
             artifact,
             device,
@@ -170,6 +177,7 @@ impl Engine {
                 info,
                 limits,
                 normalizer,
+                rasterisers,
                 host_convolutions,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
                 max_concurrent: config.max_concurrent_requests,
@@ -252,14 +260,22 @@ impl Engine {
         let (history, norm) = (self.inner.limits.history, self.inner.normalizer.clone());
         let (map2, targets, frames) = (map.clone(), scene.targets.clone(), scene.frames);
         let host = self.inner.host_convolutions.clone();
-        let (inputs, frames) = tokio::task::spawn_blocking(move || {
-            let fb = FeatureBuilder::new(&map2.layout, history, norm)?;
-            let ids: Vec<&str> = targets.iter().map(String::as_str).collect();
-            build_in_parallel(&fb, host.as_deref(), &frames, &ids).map(|b| (b, frames))
-        })
-        .await
-        .map_err(|e| ServeError::Internal(format!("rasterising failed: {e}")))?
-        .map_err(feature_error)?;
+        let threads = self.inner.rasterisers.current_num_threads();
+        let (done, features) = oneshot::channel();
+        self.inner.rasterisers.spawn(move || {
+            if done.is_closed() {
+                return; // the caller has gone
+            }
+            let built = FeatureBuilder::new(&map2.layout, history, norm).and_then(|fb| {
+                let ids: Vec<&str> = targets.iter().map(String::as_str).collect();
+                build_in_parallel(&fb, host.as_deref(), &frames, &ids, threads)
+            });
+            let _ = done.send(built.map(|b| (b, frames)));
+        });
+        let (inputs, frames) = features
+            .await
+            .map_err(|_| ServeError::Internal("rasterising failed".into()))?
+            .map_err(feature_error)?;
         let features = features_started.elapsed();
         metrics::histogram!("maip_features_duration_seconds").record(features.as_secs_f64());
         let (tx, rx) = oneshot::channel();
