@@ -1,12 +1,13 @@
 //! All model inputs (X̂2, X3, X4 for every vehicle, T_h = 10) of a 6- and a 29-vehicle scene,
-//! on the shipped map at the default 1 m grid; and the same batch moved into burn tensors.
+//! on the shipped map at the default 1 m grid; the same batch moved into burn tensors; and the
+//! shipped model's CNN2 and CNN3 over it on the host, as the service runs them.
 
 mod common;
 
 use std::hint::black_box;
 
 use common::{layout, scene};
-use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group};
 use maip::features::{FeatureBuilder, Normalizer};
 
 fn inputs(c: &mut Criterion) {
@@ -14,6 +15,11 @@ fn inputs(c: &mut Criterion) {
     let builder = FeatureBuilder::new(&layout, 10, Normalizer::identity()).unwrap();
     #[allow(deprecated)] // NdArray is the design's serving backend; burn 0.22 deprecates it
     let device = burn::tensor::Device::ndarray();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let artifact = maip::model::Artifact::load(&root.join("models/maip"), &device).unwrap();
+    let branches = artifact
+        .sparse_branches()
+        .expect("the shipped model has convolutions");
     for n in [6, 29] {
         let frames = scene(&layout, n);
         let ids: Vec<String> = frames[9].vehicles.iter().map(|v| v.id.clone()).collect();
@@ -22,6 +28,9 @@ fn inputs(c: &mut Criterion) {
             b.iter(|| black_box(builder.build(black_box(&frames), &ids).unwrap()))
         });
         let batch = builder.build(&frames, &ids).unwrap();
+        c.bench_function(&format!("features/{n} vehicles, host convolutions"), |b| {
+            b.iter(|| black_box(branches.convolve(&batch.x2, &batch.x3, batch.len())))
+        });
         c.bench_function(&format!("features/{n} vehicles into tensors"), |b| {
             b.iter_batched(
                 || batch.clone(),
@@ -33,4 +42,4 @@ fn inputs(c: &mut Criterion) {
 }
 
 criterion_group!(benches, inputs);
-criterion_main!(benches);
+bench_main!(benches);

@@ -13,7 +13,7 @@ use std::hint::black_box;
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::Device;
 use common::{layout, scene};
-use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group};
 use maip::features::{FeatureBuilder, Normalizer, TargetScale};
 use maip::model::loss::loss;
 use maip::model::sample::normal;
@@ -154,4 +154,4 @@ fn worker_pass(c: &mut Criterion) {
 }
 
 criterion_group!(benches, inference, training, worker_pass);
-criterion_main!(benches);
+bench_main!(benches);

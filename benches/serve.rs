@@ -11,59 +11,9 @@
 mod common;
 
 use std::hint::black_box;
-use std::path::Path;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use maip::serve::{Backend, Engine, Settings, api, maps::MapRegistry};
-
-fn backend() -> Backend {
-    use clap::ValueEnum;
-    std::env::var("MAIP_BENCH_BACKEND").map_or(Backend::Cpu, |b| {
-        Backend::from_str(&b, true).expect("MAIP_BENCH_BACKEND: cpu, flex or wgpu")
-    })
-}
-
-fn dense() -> bool {
-    std::env::var("MAIP_BENCH_CONVOLUTIONS").as_deref() == Ok("dense")
-}
-
-/// Backend and convolution mode, for the benchmark names.
-fn label() -> String {
-    let first = if dense() { "dense" } else { "sparse" };
-    format!("{}/{first}", backend().name())
-}
-
-fn engine(rt: &tokio::runtime::Runtime, max_batch_vehicles: usize) -> Engine {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut s = Settings::defaults();
-    s.backend = backend();
-    s.max_batch_vehicles = max_batch_vehicles;
-    if dense() {
-        s.convolutions = maip::serve::Convolutions::Dense;
-    }
-    let device = s.backend.device().unwrap();
-    let artifact = maip::model::Artifact::load(&root.join("models/maip"), &device).unwrap();
-    let maps = MapRegistry::load(&[root.join("scenarios/intersection")], &artifact.meta).unwrap();
-    let e = Engine::start(artifact, device, maps, s.engine()).unwrap();
-    assert!(rt.block_on(e.wait_ready(std::time::Duration::from_secs(60))));
-    e
-}
-
-fn request(n: usize) -> api::PredictRequest {
-    let layout = common::layout();
-    api::PredictRequest {
-        map_id: "intersection".into(),
-        frames: common::scene(&layout, n)
-            .iter()
-            .map(api::Frame::from)
-            .collect(),
-        options: api::PredictOptions {
-            samples: 20,
-            vehicle_ids: Vec::new(),
-            seed: Some(1),
-        },
-    }
-}
+use common::engine::{engine, label, request};
+use criterion::{Criterion, Throughput, criterion_group};
 
 fn one_request(c: &mut Criterion) {
     let rt = tokio::runtime::Runtime::new().unwrap();
@@ -84,10 +34,11 @@ fn one_request(c: &mut Criterion) {
 /// eight answers in steady state, with batching on (passes share whatever is queued) and off
 /// (one request per pass).
 fn concurrent(c: &mut Criterion) {
-    const CLIENTS: u64 = 8;
+    let clients: u64 = std::env::var("MAIP_BENCH_CLIENTS")
+        .map_or(8, |c| c.parse().expect("MAIP_BENCH_CLIENTS: a count"));
     let rt = tokio::runtime::Runtime::new().unwrap();
-    let mut group = c.benchmark_group(format!("engine/{}/8 clients × 6 vehicles", label()));
-    group.throughput(Throughput::Elements(CLIENTS * 6));
+    let mut group = c.benchmark_group(format!("engine/{}/{clients} clients × 6 vehicles", label()));
+    group.throughput(Throughput::Elements(clients * 6));
     group.sample_size(20);
     for (name, max_batch) in [("batching on", 128), ("batching off", 1)] {
         let e = engine(&rt, max_batch);
@@ -96,7 +47,7 @@ fn concurrent(c: &mut Criterion) {
             b.iter_custom(|rounds| {
                 rt.block_on(async {
                     let started = std::time::Instant::now();
-                    let clients: Vec<_> = (0..CLIENTS)
+                    let clients: Vec<_> = (0..clients)
                         .map(|_| {
                             let (e, r) = (e.clone(), req.clone());
                             tokio::spawn(async move {
@@ -118,4 +69,4 @@ fn concurrent(c: &mut Criterion) {
 }
 
 criterion_group!(benches, one_request, concurrent);
-criterion_main!(benches);
+bench_main!(benches);

@@ -1,5 +1,5 @@
 //! The `maip` command line.
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)]
 
 mod cli;
 
@@ -12,7 +12,25 @@ use clap::Parser;
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
+/// matrixmultiply (NdArray's sgemm) splits a product over a thread of its own once
+/// m·k + k·n ≥ 2¹⁵ — FC2 over 36 or more vehicles, a sparse layer with many active cells —
+/// and that thread spins while it waits. In the service every core is already busy
+/// (rasterisers, the model worker), so the split cost a 36-vehicle pass 1.8 ms against 1.1 ms
+/// without it. The crate reads this variable once, on its first product; a value the user
+/// sets is kept.
+fn one_thread_per_matmul() {
+    if std::env::var_os("MATMUL_NUM_THREADS").is_none() {
+        // SAFETY: the first statement of `main`: no other thread exists yet to read the
+        // environment concurrently.
+        #[allow(unsafe_code)]
+        unsafe {
+            std::env::set_var("MATMUL_NUM_THREADS", "1")
+        };
+    }
+}
+
 fn main() -> anyhow::Result<ExitCode> {
+    one_thread_per_matmul();
     let args = cli::Cli::parse();
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));

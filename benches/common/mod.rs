@@ -5,9 +5,32 @@
 //! with pedestrians on the crosswalks and the north–south group green.
 #![allow(dead_code)]
 
+pub mod engine;
+
 /// The allocator `maip` itself runs with (`src/main.rs`), so the benchmarks measure the same.
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+/// One thread per sgemm, as `maip` itself runs (`src/main.rs` says why). Call first in
+/// `main`, before any thread starts.
+pub fn one_thread_per_matmul() {
+    if std::env::var_os("MATMUL_NUM_THREADS").is_none() {
+        // SAFETY: called before any other thread exists.
+        unsafe { std::env::set_var("MATMUL_NUM_THREADS", "1") };
+    }
+}
+
+/// `criterion_main!` with [`one_thread_per_matmul`] first.
+#[macro_export]
+macro_rules! bench_main {
+    ($($group:path),+ $(,)?) => {
+        fn main() {
+            common::one_thread_per_matmul();
+            $($group();)+
+            criterion::Criterion::default().configure_from_args().final_summary();
+        }
+    };
+}
 
 use std::collections::BTreeMap;
 use std::path::Path;

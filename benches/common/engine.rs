@@ -1,0 +1,57 @@
+//! An engine on the shipped model and map, as `maip serve` builds it, and a request for it.
+//! `MAIP_BENCH_BACKEND=flex` (or `wgpu`, in a build with that feature) runs the network on
+//! another backend than NdArray; `MAIP_BENCH_CONVOLUTIONS=dense` runs CNN2's and CNN3's
+//! convolutions densely in burn instead of sparsely on the host.
+
+use std::path::Path;
+
+use maip::serve::{Backend, Engine, Settings, api, maps::MapRegistry};
+
+pub fn backend() -> Backend {
+    use clap::ValueEnum;
+    std::env::var("MAIP_BENCH_BACKEND").map_or(Backend::Cpu, |b| {
+        Backend::from_str(&b, true).expect("MAIP_BENCH_BACKEND: cpu, flex or wgpu")
+    })
+}
+
+pub fn dense() -> bool {
+    std::env::var("MAIP_BENCH_CONVOLUTIONS").as_deref() == Ok("dense")
+}
+
+/// Backend and convolution mode, for the benchmark names.
+pub fn label() -> String {
+    let first = if dense() { "dense" } else { "sparse" };
+    format!("{}/{first}", backend().name())
+}
+
+pub fn engine(rt: &tokio::runtime::Runtime, max_batch_vehicles: usize) -> Engine {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut s = Settings::defaults();
+    s.backend = backend();
+    s.max_batch_vehicles = max_batch_vehicles;
+    if dense() {
+        s.convolutions = maip::serve::Convolutions::Dense;
+    }
+    let device = s.backend.device().unwrap();
+    let artifact = maip::model::Artifact::load(&root.join("models/maip"), &device).unwrap();
+    let maps = MapRegistry::load(&[root.join("scenarios/intersection")], &artifact.meta).unwrap();
+    let e = Engine::start(artifact, device, maps, s.engine()).unwrap();
+    assert!(rt.block_on(e.wait_ready(std::time::Duration::from_secs(60))));
+    e
+}
+
+pub fn request(n: usize) -> api::PredictRequest {
+    let layout = super::layout();
+    api::PredictRequest {
+        map_id: "intersection".into(),
+        frames: super::scene(&layout, n)
+            .iter()
+            .map(api::Frame::from)
+            .collect(),
+        options: api::PredictOptions {
+            samples: 20,
+            vehicle_ids: Vec::new(),
+            seed: Some(1),
+        },
+    }
+}
