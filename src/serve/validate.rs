@@ -54,11 +54,12 @@ fn finite(field: impl FnOnce() -> String, v: f64) -> Result<f64, ServeError> {
 }
 
 fn coordinate(field: impl FnOnce() -> String, v: f64) -> Result<f64, ServeError> {
-    let f = field();
-    let v = finite(|| f.clone(), v)?;
+    if !v.is_finite() {
+        return finite(field, v);
+    }
     if v.abs() > MAX_COORDINATE_M {
         return Err(ServeError::invalid(
-            f,
+            field(),
             format!("{v} m is further than {MAX_COORDINATE_M} m from the map's origin"),
         ));
     }
