@@ -4,9 +4,8 @@
 //! frames of 100 × 100 cells. The dense 3×3 stride-2 first convolution spends T_h · 9
 //! multiply-adds per output cell and channel (60 % of the branch's work with channels
 //! 8-16-16-16); here each non-zero input cell adds its kernel taps to the at most 2 × 2 output
-//! cells it reaches ([`SparseConv`]), and deeper layers work on the cells that differ from
-//! what an empty raster gives ([`SparseStack`]): their input patches gathered into the rows
-//! of one small matrix product (ndarray's, over matrixmultiply's sgemm). Equal to the dense
+//! cells it reaches ([`SparseConv`]), and deeper layers do the same from the cells whose
+//! values differ from what an empty raster gives ([`SparseStack`]). Equal to the dense
 //! convolutions up to float summation order (tested).
 
 use burn::nn::conv::Conv2d;
@@ -24,8 +23,6 @@ pub struct SparseConv {
     pad: usize,
     /// `[cin, k, k, out]`: the output channels innermost, as the scatter walks them.
     taps: Vec<f32>,
-    /// `[k, k, cin, out]`: the right-hand matrix `[k·k·cin, out]` of the gathered product.
-    patch_taps: Vec<f32>,
     bias: Vec<f32>,
 }
 
@@ -49,15 +46,6 @@ impl SparseConv {
                 }
             }
         }
-        // [out, cin, k, k] → [k, k, cin, out]
-        let mut patch_taps = vec![0.0; w.len()];
-        for o in 0..out {
-            for c in 0..cin {
-                for t in 0..k * k {
-                    patch_taps[(t * cin + c) * out + o] = w[(o * cin + c) * k * k + t];
-                }
-            }
-        }
         let bias = match &conv.bias {
             Some(b) => b.val().into_data().try_to_vec::<f32>().expect("f32 bias"),
             None => vec![0.0; out],
@@ -69,7 +57,6 @@ impl SparseConv {
             stride,
             pad,
             taps,
-            patch_taps,
             bias,
         }
     }
@@ -81,14 +68,21 @@ impl SparseConv {
 }
 
 impl SparseConv {
-    /// The (output index, tap) pairs through which input index `i` reaches the output, on an
-    /// axis of `m` outputs: output o reads inputs o·stride − pad + t for taps t in 0..k.
-    fn reach(&self, i: usize, m: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
+    /// The first and last output index that input index `i` reaches, on an axis of `m`
+    /// outputs: output o reads inputs o·stride − pad + t for taps t in 0..k.
+    fn span(&self, i: usize, m: usize) -> [u32; 2] {
         let first = (i + self.pad + 1)
             .saturating_sub(self.k)
             .div_ceil(self.stride);
         let last = ((i + self.pad) / self.stride).min(m - 1);
-        (first..=last).map(move |o| (o, i + self.pad - o * self.stride))
+        [first as u32, last as u32]
+    }
+
+    /// The (output index, tap) pairs through which input index `i` reaches the output, given
+    /// its [`span`](Self::span).
+    fn reach(&self, i: usize, [first, last]: [u32; 2]) -> impl Iterator<Item = (usize, usize)> {
+        let (pad, stride) = (self.pad, self.stride);
+        (first as usize..=last as usize).map(move |o| (o, i + pad - o * stride))
     }
 
     /// Dense convolution without ReLU of a channels-last map `[n, n, cin]` →
@@ -102,8 +96,8 @@ impl SparseConv {
         for i in 0..n {
             for j in 0..n {
                 let v = &x[(i * n + j) * cin..][..cin];
-                for (oi, ti) in self.reach(i, m) {
-                    for (oj, tj) in self.reach(j, m) {
+                for (oi, ti) in self.reach(i, self.span(i, m)) {
+                    for (oj, tj) in self.reach(j, self.span(j, m)) {
                         let acc = &mut y[(oi * m + oj) * out..][..out];
                         for (c, &vc) in v.iter().enumerate() {
                             let taps = &self.taps[((c * k + ti) * k + tj) * out..][..out];
@@ -126,6 +120,9 @@ struct StackLayer {
     conv: SparseConv,
     n: usize,
     m: usize,
+    /// `[first, last]` output index reached by each input index (see [`SparseConv::reach`]),
+    /// looked up rather than recomputed: its divisions were a fifth of the stack's own time.
+    spans: Vec<[u32; 2]>,
     background_pre: Vec<f32>,
     background: Vec<f32>,
 }
@@ -156,10 +153,12 @@ impl SparseStack {
             };
             let background_pre = c.dense_channels_last(&input, size);
             let background = background_pre.iter().map(|v| v.max(0.0)).collect();
+            let spans = (0..size).map(|i| c.span(i, m)).collect();
             layers.push(StackLayer {
                 conv: c,
                 n: size,
                 m,
+                spans,
                 background_pre,
                 background,
             });
@@ -203,10 +202,17 @@ impl SparseStack {
         let d0 = &mut s.layers[0];
         for c in 0..l0.conv.cin {
             let (cells, values) = x.plane(first_plane + c);
+            // The cells ascend: follow their row instead of dividing for it.
+            let (mut i, mut row_start) = (0, 0);
             for (&cell, &v) in cells.iter().zip(values) {
-                let (i, j) = (cell as usize / n, cell as usize % n);
-                for (oi, ti) in l0.conv.reach(i, m) {
-                    for (oj, tj) in l0.conv.reach(j, m) {
+                let cell = cell as usize;
+                while cell >= row_start + n {
+                    i += 1;
+                    row_start += n;
+                }
+                let j = cell - row_start;
+                for (oi, ti) in l0.conv.reach(i, l0.spans[i]) {
+                    for (oj, tj) in l0.conv.reach(j, l0.spans[j]) {
                         let o = oi * m + oj;
                         d0.touch(o);
                         let taps = &l0.conv.taps[((c * k + ti) * k + tj) * out..][..out];
@@ -218,59 +224,35 @@ impl SparseStack {
             }
         }
         deviate(l0, &mut d0.dev, &d0.active);
-        // Deeper layers: the output cells an active input reaches are the active outputs; each
-        // one's deviation is its k × k × cin input patch (zeros where the input does not
-        // deviate) times the taps, so gather the patches into rows and multiply once:
-        // [active, k·k·cin] × [k·k·cin, out].
+        // Deeper layers: the same scatter, from the input cells that deviate from the
+        // background (the active cells of the layer before) and their channels that do: an
+        // output cell's deviation is the sum over the inputs it reads of their deviations
+        // times the taps, and inputs that do not deviate add nothing. (Gathering each active
+        // output's whole 3 × 3 × cin patch into one matrix product instead multiplied those
+        // zeros too, and packing the small matrices cost as much as the product.)
         for (li, l) in self.layers.iter().enumerate().skip(1) {
             let (n, m, k, out, cin) = (l.n, l.m, l.conv.k, l.conv.out, l.conv.cin);
             let (before, after) = s.layers.split_at_mut(li);
             let (input, here) = (&before[li - 1], &mut after[0]);
             for &cell in &input.active {
                 let (i, j) = (cell / n, cell % n);
-                for (oi, _) in l.conv.reach(i, m) {
-                    for (oj, _) in l.conv.reach(j, m) {
-                        here.touch(oi * m + oj);
-                    }
-                }
-            }
-            let width = k * k * cin;
-            s.patches.clear();
-            s.patches.resize(here.active.len() * width, 0.0);
-            for (row, &o) in s.patches.chunks_exact_mut(width).zip(&here.active) {
-                let (oi, oj) = (o / m, o % m);
-                for ti in 0..k {
-                    let Some(i) = (oi * l.conv.stride + ti).checked_sub(l.conv.pad) else {
-                        continue;
-                    };
-                    if i >= n {
-                        continue;
-                    }
-                    for tj in 0..k {
-                        let Some(j) = (oj * l.conv.stride + tj).checked_sub(l.conv.pad) else {
-                            continue;
-                        };
-                        if j >= n {
-                            continue;
+                let v = &input.dev[cell * cin..][..cin];
+                for (oi, ti) in l.conv.reach(i, l.spans[i]) {
+                    for (oj, tj) in l.conv.reach(j, l.spans[j]) {
+                        let o = oi * m + oj;
+                        here.touch(o);
+                        let acc = &mut here.dev[o * out..][..out];
+                        for (c, &vc) in v.iter().enumerate() {
+                            if vc == 0.0 {
+                                continue;
+                            }
+                            let taps = &l.conv.taps[((c * k + ti) * k + tj) * out..][..out];
+                            for (a, &w) in acc.iter_mut().zip(taps) {
+                                *a += vc * w;
+                            }
                         }
-                        row[(ti * k + tj) * cin..][..cin]
-                            .copy_from_slice(&input.dev[(i * n + j) * cin..][..cin]);
                     }
                 }
-            }
-            s.product.clear();
-            s.product.resize(here.active.len() * out, 0.0);
-            let rows = here.active.len();
-            matmul(
-                &s.patches,
-                &l.conv.patch_taps,
-                &mut s.product,
-                rows,
-                width,
-                out,
-            );
-            for (&o, row) in here.active.iter().zip(s.product.chunks_exact(out)) {
-                here.dev[o * out..][..out].copy_from_slice(row);
             }
             deviate(l, &mut here.dev, &here.active);
         }
@@ -291,8 +273,6 @@ impl SparseStack {
 /// than allocated and cleared whole (a 50 × 50 × 8 first layer is 80 kB per vehicle).
 struct Scratch {
     layers: Vec<LayerScratch>,
-    patches: Vec<f32>,
-    product: Vec<f32>,
 }
 
 struct LayerScratch {
@@ -323,8 +303,6 @@ impl Scratch {
                     active: Vec::new(),
                 })
                 .collect(),
-            patches: Vec::new(),
-            product: Vec::new(),
         }
     }
 
@@ -339,15 +317,6 @@ impl Scratch {
             l.active.clear();
         }
     }
-}
-
-/// `c [rows, out] = a [rows, width] × b [width, out]`, all row-major.
-fn matmul(a: &[f32], b: &[f32], c: &mut [f32], rows: usize, width: usize, out: usize) {
-    use ndarray::{ArrayView2, ArrayViewMut2};
-    let a = ArrayView2::from_shape((rows, width), a).expect("a is [rows, width]");
-    let b = ArrayView2::from_shape((width, out), b).expect("b is [width, out]");
-    let mut c = ArrayViewMut2::from_shape((rows, out), c).expect("c is [rows, out]");
-    ndarray::linalg::general_mat_mul(1.0, &a, &b, 0.0, &mut c);
 }
 
 /// Turns a layer's accumulated input deviations at the active cells into its output's
