@@ -1,0 +1,115 @@
+//! What batching adds to throughput, measured so that the machine's drift cancels out.
+//!
+//! `serve`'s criterion group measures batching on for seconds, then off for seconds; on a
+//! shared machine whose speed wanders by tens of percent within a minute, the ratio of the two
+//! moves as much as the effect. Here two engines run side by side (the idle one's worker
+//! sleeps) and `clients` closed-loop clients (each sends its next 6-vehicle request, K = 20,
+//! when its last is answered) drive them in alternating short windows: on, off, off, on, …
+//! Each pair of adjacent windows gives one ratio; the report is the median throughput of each
+//! mode and the median and quartiles of the ratios.
+//!
+//! `MAIP_BENCH_CLIENTS` (8), `MAIP_BENCH_PAIRS` (40), `MAIP_BENCH_WINDOW_MS` (400); the engine
+//! settings are those of `maip serve` (batching on: `max_batch_vehicles` 128; off: 1).
+
+mod common;
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+use common::engine::{engine, label, request};
+use maip::serve::{Engine, api};
+
+fn setting(name: &str, default: u64) -> u64 {
+    std::env::var(name).map_or(default, |v| {
+        v.parse()
+            .unwrap_or_else(|_| panic!("{name}: a whole number"))
+    })
+}
+
+/// Vehicles predicted per second by `clients` closed-loop clients over one window.
+fn window(
+    rt: &tokio::runtime::Runtime,
+    e: &Engine,
+    req: &api::PredictRequest,
+    clients: u64,
+    length: Duration,
+) -> f64 {
+    let vehicles = Arc::new(AtomicU64::new(0));
+    rt.block_on(async {
+        let started = Instant::now();
+        let until = started + length;
+        let tasks: Vec<_> = (0..clients)
+            .map(|_| {
+                let (e, r, vehicles) = (e.clone(), req.clone(), vehicles.clone());
+                tokio::spawn(async move {
+                    while Instant::now() < until {
+                        let out = e.predict(r.clone(), None).await.expect("a valid request");
+                        vehicles.fetch_add(out.vehicles.len() as u64, Ordering::Relaxed);
+                    }
+                })
+            })
+            .collect();
+        for t in tasks {
+            t.await.expect("the client ran");
+        }
+        vehicles.load(Ordering::Relaxed) as f64 / started.elapsed().as_secs_f64()
+    })
+}
+
+fn quantile(sorted: &[f64], q: f64) -> f64 {
+    let at = q * (sorted.len() - 1) as f64;
+    let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
+    sorted[lo] + (sorted[hi] - sorted[lo]) * (at - lo as f64)
+}
+
+fn sorted(mut v: Vec<f64>) -> Vec<f64> {
+    v.sort_by(f64::total_cmp);
+    v
+}
+
+fn main() {
+    common::one_thread_per_matmul();
+    let clients = setting("MAIP_BENCH_CLIENTS", 8);
+    let pairs = setting("MAIP_BENCH_PAIRS", 40) as usize;
+    let length = Duration::from_millis(setting("MAIP_BENCH_WINDOW_MS", 400));
+    let rt = tokio::runtime::Runtime::new().expect("a runtime");
+    let (on, off) = (engine(&rt, 128), engine(&rt, 1));
+    let req = request(6);
+    // Warm-up: caches, the allocator's pages, the pools' threads.
+    window(&rt, &on, &req, clients, length);
+    window(&rt, &off, &req, clients, length);
+    let (mut ons, mut offs, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    for p in 0..pairs {
+        // Alternate which mode goes first, so neither always follows the other.
+        let (a, b) = if p % 2 == 0 { (&on, &off) } else { (&off, &on) };
+        let (ta, tb) = (
+            window(&rt, a, &req, clients, length),
+            window(&rt, b, &req, clients, length),
+        );
+        let (t_on, t_off) = if p % 2 == 0 { (ta, tb) } else { (tb, ta) };
+        ons.push(t_on);
+        offs.push(t_off);
+        ratios.push(t_on / t_off);
+    }
+    let (ons, offs, ratios) = (sorted(ons), sorted(offs), sorted(ratios));
+    println!(
+        "engine/{}/{clients} clients × 6 vehicles, {pairs} pairs of {} ms windows",
+        label(),
+        length.as_millis()
+    );
+    println!(
+        "  batching on:  {:>8.0} vehicles/s (median)",
+        quantile(&ons, 0.5)
+    );
+    println!(
+        "  batching off: {:>8.0} vehicles/s (median)",
+        quantile(&offs, 0.5)
+    );
+    println!(
+        "  on / off:     {:.3}× median, {:.3}–{:.3}× interquartile",
+        quantile(&ratios, 0.5),
+        quantile(&ratios, 0.25),
+        quantile(&ratios, 0.75)
+    );
+}
