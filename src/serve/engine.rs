@@ -272,8 +272,15 @@ impl Engine {
             });
             let _ = done.send(built.map(|b| (b, frames)));
         });
-        let (inputs, frames) = features
-            .await
+        // Requests beyond the pool's threads wait for one: the deadline holds there too (and
+        // a request given up on is skipped when its turn comes).
+        let built = match deadline {
+            Some(d) => tokio::time::timeout_at(d.into(), features)
+                .await
+                .map_err(|_| ServeError::DeadlineExceeded)?,
+            None => features.await,
+        };
+        let (inputs, frames) = built
             .map_err(|_| ServeError::Internal("rasterising failed".into()))?
             .map_err(feature_error)?;
         let features = features_started.elapsed();
