@@ -9,7 +9,8 @@
 //! mode and the median and quartiles of the ratios.
 //!
 //! `MAIP_BENCH_CLIENTS` (8), `MAIP_BENCH_PAIRS` (40), `MAIP_BENCH_WINDOW_MS` (400); the engine
-//! settings are those of `maip serve` (batching on: `max_batch_vehicles` 128; off: 1).
+//! settings are those of `maip serve` (batching on: `max_batch_vehicles` 128; off: 1). Not a
+//! criterion benchmark: it takes no filter, and `cargo bench` runs it whole (~40 s).
 
 mod common;
 
