@@ -2,7 +2,7 @@
 # Measures docs/performance.md: release servers on this machine (the shipped model and map,
 # the CPU backend) driven by maip-load with scenes cut from recorded test episodes — ~6
 # vehicles (data/default/test/seed-9001) and ~29 (a dense episode, recorded here first if
-# missing) — over gRPC, gRPC streams and HTTP, batching on and off, K = 20. ~6 minutes.
+# missing) — over gRPC, gRPC streams and HTTP, batching on and off, K = 20. ~7 minutes.
 # Every row's command is written beside it.
 #
 #     scripts/performance.sh
@@ -61,6 +61,7 @@ section() { # <title> <text>
 on=(--addr 127.0.0.1:15051)
 on_http=(--addr 127.0.0.1:18080)
 off=(--addr 127.0.0.1:15052)
+off_http=(--addr 127.0.0.1:18081)
 common=(--duration-s 10 --warmup-s 2)
 body=""
 
@@ -77,9 +78,13 @@ run "${on_http[@]}" --transport http --rate 40 --vehicles 6 --episode "$default"
 run "${on[@]}" --transport grpc-stream --rate 40 --streams 8 --episode "$default" "${common[@]}"
 run "${on[@]}" --transport grpc --rate 10 --vehicles 29 --episode "$dense" "${common[@]}"
 
-section "Batching on and off" "Closed loop, 8 requests in flight, 6 vehicles: the same load against a server with batching on (the default: up to 128 vehicles per forward pass) and one with \`--max-batch-vehicles 1\` (every request its own pass)."
+section "Batching on and off" "Closed loop, 8 and 32 requests in flight: the same load against a server with batching on (the default: up to 128 vehicles per forward pass) and one with \`--max-batch-vehicles 1\` (every request its own pass), one after the other."
 run "${on[@]}" --transport grpc --concurrency 8 --vehicles 6 --episode "$default" "${common[@]}"
 run "${off[@]}" --transport grpc --concurrency 8 --vehicles 6 --episode "$default" "${common[@]}"
+run "${on[@]}" --transport grpc --concurrency 32 --vehicles 6 --episode "$default" "${common[@]}"
+run "${off[@]}" --transport grpc --concurrency 32 --vehicles 6 --episode "$default" "${common[@]}"
+run "${on_http[@]}" --transport http --concurrency 32 --vehicles 6 --episode "$default" "${common[@]}"
+run "${off_http[@]}" --transport http --concurrency 32 --vehicles 6 --episode "$default" "${common[@]}"
 run "${on[@]}" --transport grpc --concurrency 8 --vehicles 29 --episode "$dense" "${common[@]}"
 run "${off[@]}" --transport grpc --concurrency 8 --vehicles 29 --episode "$dense" "${common[@]}"
 section
