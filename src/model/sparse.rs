@@ -202,15 +202,8 @@ impl SparseStack {
         let d0 = &mut s.layers[0];
         for c in 0..l0.conv.cin {
             let (cells, values) = x.plane(first_plane + c);
-            // The cells ascend: follow their row instead of dividing for it.
-            let (mut i, mut row_start) = (0, 0);
             for (&cell, &v) in cells.iter().zip(values) {
-                let cell = cell as usize;
-                while cell >= row_start + n {
-                    i += 1;
-                    row_start += n;
-                }
-                let j = cell - row_start;
+                let (i, j) = (cell as usize / n, cell as usize % n);
                 for (oi, ti) in l0.conv.reach(i, l0.spans[i]) {
                     for (oj, tj) in l0.conv.reach(j, l0.spans[j]) {
                         let o = oi * m + oj;
