@@ -1,9 +1,10 @@
 //! The engine's cost per request, everything but the transports: validation, rasterising
 //! (X2, X3, X4), the model worker's queue and forward pass (shipped MAIP, K = 20, static
 //! branch cached) and assembling the answer (integrated x/y, per-step statistics). Scenes of 6
-//! and 29 vehicles; then 8 clients sending 6-vehicle requests in a closed loop with batching on
-//! (their requests share forward passes) and off (`max_batch_vehicles` 1: one request per
-//! pass), for the throughput ratio.
+//! and 29 vehicles; then 8 clients (`MAIP_BENCH_CLIENTS`) sending 6-vehicle requests in a
+//! closed loop with batching on (their requests share forward passes) and off
+//! (`max_batch_vehicles` 1: one request per pass). Their ratio drifts with the machine between
+//! the two measurements; `benches/batching.rs` measures it in alternating windows.
 //! `MAIP_BENCH_BACKEND=flex` (or `wgpu`, in a build with that feature) runs the network on
 //! another backend than NdArray; `MAIP_BENCH_CONVOLUTIONS=dense` runs CNN2's and CNN3's
 //! convolutions densely in burn instead of sparsely on the host.
@@ -29,9 +30,9 @@ fn one_request(c: &mut Criterion) {
     group.finish();
 }
 
-/// Eight clients, each sending its next 6-vehicle request as soon as its last is answered
+/// `MAIP_BENCH_CLIENTS` (8) clients, each sending its next 6-vehicle request as soon as its last is answered
 /// (a closed loop, as `maip-load --concurrency 8` drives a server): the time per round of
-/// eight answers in steady state, with batching on (passes share whatever is queued) and off
+/// answers in steady state, with batching on (passes share whatever is queued) and off
 /// (one request per pass).
 fn concurrent(c: &mut Criterion) {
     let clients: u64 = std::env::var("MAIP_BENCH_CLIENTS")
