@@ -30,10 +30,10 @@ fn one_request(c: &mut Criterion) {
     group.finish();
 }
 
-/// `MAIP_BENCH_CLIENTS` (8) clients, each sending its next 6-vehicle request as soon as its last is answered
-/// (a closed loop, as `maip-load --concurrency 8` drives a server): the time per round of
-/// answers in steady state, with batching on (passes share whatever is queued) and off
-/// (one request per pass).
+/// `MAIP_BENCH_CLIENTS` (8) clients, each sending its next 6-vehicle request as soon as its
+/// last is answered (a closed loop, as `maip-load --concurrency 8` drives a server): the time
+/// per round of answers in steady state, with batching on (passes share whatever is queued)
+/// and off (one request per pass).
 fn concurrent(c: &mut Criterion) {
     let clients: u64 = std::env::var("MAIP_BENCH_CLIENTS")
         .map_or(8, |c| c.parse().expect("MAIP_BENCH_CLIENTS: a count"));
