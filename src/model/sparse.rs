@@ -8,6 +8,8 @@
 //! values differ from what an empty raster gives ([`SparseStack`]). Equal to the dense
 //! convolutions up to float summation order (tested).
 
+use std::cell::RefCell;
+
 use burn::nn::conv::Conv2d;
 
 use crate::features::SparseRasters;
@@ -80,36 +82,10 @@ impl SparseConv {
 
     /// The (output index, tap) pairs through which input index `i` reaches the output, given
     /// its [`span`](Self::span).
+    #[inline(always)]
     fn reach(&self, i: usize, [first, last]: [u32; 2]) -> impl Iterator<Item = (usize, usize)> {
         let (pad, stride) = (self.pad, self.stride);
         (first as usize..=last as usize).map(move |o| (o, i + pad - o * stride))
-    }
-
-    /// Dense convolution without ReLU of a channels-last map `[n, n, cin]` →
-    /// `[m, m, out]`, bias included: the background the sparse stack deviates from.
-    fn dense_channels_last(&self, x: &[f32], n: usize) -> Vec<f32> {
-        let (m, out, k, cin) = (self.out_size(n), self.out, self.k, self.cin);
-        let mut y: Vec<f32> = std::iter::repeat_n(&self.bias, m * m)
-            .flatten()
-            .copied()
-            .collect();
-        for i in 0..n {
-            for j in 0..n {
-                let v = &x[(i * n + j) * cin..][..cin];
-                for (oi, ti) in self.reach(i, self.span(i, m)) {
-                    for (oj, tj) in self.reach(j, self.span(j, m)) {
-                        let acc = &mut y[(oi * m + oj) * out..][..out];
-                        for (c, &vc) in v.iter().enumerate() {
-                            let taps = &self.taps[((c * k + ti) * k + tj) * out..][..out];
-                            for (a, &w) in acc.iter_mut().zip(taps) {
-                                *a += vc * w;
-                            }
-                        }
-                    }
-                }
-            }
-        }
-        y
     }
 }
 
@@ -147,21 +123,33 @@ impl SparseStack {
         for conv in convs {
             let c = SparseConv::new(conv, stride, conv.kernel_size[0] / 2);
             let m = c.out_size(size);
-            let input = match layers.last() {
-                Some(prev) => prev.background.clone(),
-                None => vec![0.0; size * size * c.cin],
-            };
-            let background_pre = c.dense_channels_last(&input, size);
-            let background = background_pre.iter().map(|v| v.max(0.0)).collect();
             let spans = (0..size).map(|i| c.span(i, m)).collect();
-            layers.push(StackLayer {
+            let mut layer = StackLayer {
                 conv: c,
                 n: size,
                 m,
                 spans,
-                background_pre,
-                background,
-            });
+                background_pre: Vec::new(),
+                background: Vec::new(),
+            };
+            // The background: this layer over the one before's (zeros for the first), every
+            // cell of it active, onto the bias.
+            let input = LayerScratch::dense(
+                match layers.last() {
+                    Some(prev) => prev.background.clone(),
+                    None => vec![0.0; size * size * layer.conv.cin],
+                },
+                size * size,
+            );
+            let mut pre = LayerScratch::new(m * m, layer.conv.out);
+            pre.dev = std::iter::repeat_n(&layer.conv.bias, m * m)
+                .flatten()
+                .copied()
+                .collect();
+            scatter(&layer, &input, &mut pre);
+            layer.background = pre.dev.iter().map(|v| v.max(0.0)).collect();
+            layer.background_pre = pre.dev;
+            layers.push(layer);
             size = m;
         }
         (!layers.is_empty()).then_some(Self { layers })
@@ -185,68 +173,39 @@ impl SparseStack {
         let [co, cm, _] = self.out_shape();
         let per = co * cm * cm;
         let mut out = vec![0.0; b * per];
-        let mut scratch = Scratch::new(&self.layers);
+        let mut scratch = Scratch::take(&self.layers);
         for (bi, y) in out.chunks_exact_mut(per).enumerate() {
             self.forward_one(x, bi * first.conv.cin, &mut scratch, y);
             scratch.reset();
         }
+        scratch.give_back();
         out
     }
 
     /// One vehicle, its input planes `first_plane..first_plane + cin` of `x`, into `y`
     /// `[channels, cells, cells]`. Leaves its deviations in `s` (see [`Scratch::reset`]).
     fn forward_one(&self, x: &SparseRasters, first_plane: usize, s: &mut Scratch, y: &mut [f32]) {
-        // Layer 1: the deviation is the raster itself (its background is zero).
-        let l0 = &self.layers[0];
-        let (n, m, k, out) = (l0.n, l0.m, l0.conv.k, l0.conv.out);
-        let d0 = &mut s.layers[0];
-        for c in 0..l0.conv.cin {
+        // Layer 1's deviation is the raster itself (its background is zero): its non-zero
+        // cells, each with its `cin` planes' values, channels last as the deeper layers'.
+        let cin = self.layers[0].conv.cin;
+        for c in 0..cin {
             let (cells, values) = x.plane(first_plane + c);
             for (&cell, &v) in cells.iter().zip(values) {
-                let (i, j) = (cell as usize / n, cell as usize % n);
-                for (oi, ti) in l0.conv.reach(i, l0.spans[i]) {
-                    for (oj, tj) in l0.conv.reach(j, l0.spans[j]) {
-                        let o = oi * m + oj;
-                        d0.touch(o);
-                        let taps = &l0.conv.taps[((c * k + ti) * k + tj) * out..][..out];
-                        for (a, &w) in d0.dev[o * out..][..out].iter_mut().zip(taps) {
-                            *a += v * w;
-                        }
-                    }
-                }
+                let cell = cell as usize;
+                s.input.touch(cell);
+                s.input.dev[cell * cin + c] = v;
             }
         }
-        deviate(l0, &mut d0.dev, &d0.active);
-        // Deeper layers: the same scatter, from the input cells that deviate from the
-        // background (the active cells of the layer before) and their channels that do: an
-        // output cell's deviation is the sum over the inputs it reads of their deviations
-        // times the taps, and inputs that do not deviate add nothing. (Gathering each active
-        // output's whole 3 × 3 × cin patch into one matrix product instead multiplied those
-        // zeros too, and packing the small matrices cost as much as the product.)
-        for (li, l) in self.layers.iter().enumerate().skip(1) {
-            let (n, m, k, out, cin) = (l.n, l.m, l.conv.k, l.conv.out, l.conv.cin);
+        // Each layer: every output cell's deviation is the sum over the inputs it reads of
+        // their deviations times the taps, and inputs that do not deviate add nothing, so the
+        // active inputs scatter into the outputs they reach. (Gathering each active output's
+        // whole 3 × 3 × cin patch into one matrix product instead multiplied those zeros
+        // too, and packing the small matrices cost as much as the product.)
+        for (li, l) in self.layers.iter().enumerate() {
             let (before, after) = s.layers.split_at_mut(li);
-            let (input, here) = (&before[li - 1], &mut after[0]);
-            for &cell in &input.active {
-                let (i, j) = (cell / n, cell % n);
-                let v = &input.dev[cell * cin..][..cin];
-                for (oi, ti) in l.conv.reach(i, l.spans[i]) {
-                    for (oj, tj) in l.conv.reach(j, l.spans[j]) {
-                        let o = oi * m + oj;
-                        here.touch(o);
-                        let acc = &mut here.dev[o * out..][..out];
-                        for (c, &vc) in v.iter().enumerate() {
-                            if vc == 0.0 {
-                                continue;
-                            }
-                            let taps = &l.conv.taps[((c * k + ti) * k + tj) * out..][..out];
-                            for (a, &w) in acc.iter_mut().zip(taps) {
-                                *a += vc * w;
-                            }
-                        }
-                    }
-                }
-            }
+            let input = before.last().unwrap_or(&s.input);
+            let here = &mut after[0];
+            scatter(l, input, here);
             deviate(l, &mut here.dev, &here.active);
         }
         // The last layer's output: background plus deviations, channels first.
@@ -261,22 +220,82 @@ impl SparseStack {
     }
 }
 
+/// Adds layer `l`'s pre-activation deviations from `input`'s active cells (`[n, n, cin]`
+/// channels last) into `here` (`[m, m, out]`), marking the output cells they reach active.
+fn scatter(l: &StackLayer, input: &LayerScratch, here: &mut LayerScratch) {
+    let (n, m, k, out, cin) = (l.n, l.m, l.conv.k, l.conv.out, l.conv.cin);
+    for &cell in &input.active {
+        let (i, j) = (cell / n, cell % n);
+        let v = &input.dev[cell * cin..][..cin];
+        for (oi, ti) in l.conv.reach(i, l.spans[i]) {
+            for (oj, tj) in l.conv.reach(j, l.spans[j]) {
+                let o = oi * m + oj;
+                here.touch(o);
+                let acc = &mut here.dev[o * out..][..out];
+                // Channel c's taps for (ti, tj) start at ((c·k + ti)·k + tj)·out.
+                let (base, step) = ((ti * k + tj) * out, k * k * out);
+                match out {
+                    8 => add_taps::<8>(acc, v, &l.conv.taps, base, step),
+                    16 => add_taps::<16>(acc, v, &l.conv.taps, base, step),
+                    _ => add_taps_any(acc, v, &l.conv.taps, base, step),
+                }
+            }
+        }
+    }
+}
+
+thread_local! {
+    /// Scratch maps kept between calls, all zeros: allocating them per call (a first layer's
+    /// 100 × 100 × 10 input is 400 kB) cost fresh pages, zeroed by the kernel, every request.
+    static SCRATCH: RefCell<Vec<Scratch>> = const { RefCell::new(Vec::new()) };
+}
+
 /// Per-layer deviation maps, reused vehicle after vehicle: zero everywhere but at the active
 /// cells of the vehicle in hand, and zeroed there again afterwards ([`Scratch::reset`]) rather
 /// than allocated and cleared whole (a 50 × 50 × 8 first layer is 80 kB per vehicle).
 struct Scratch {
+    /// Layer 1's input, `[n, n, cin]` channels last.
+    input: LayerScratch,
     layers: Vec<LayerScratch>,
 }
 
 struct LayerScratch {
-    /// `[m, m, out]` channels last.
+    /// `[cells, channels]` channels last.
     dev: Vec<f32>,
     touched: Vec<bool>,
     active: Vec<usize>,
 }
 
 impl LayerScratch {
+    fn new(cells: usize, channels: usize) -> Self {
+        Self {
+            dev: vec![0.0; cells * channels],
+            touched: vec![false; cells],
+            active: Vec::new(),
+        }
+    }
+
+    /// `dev` (`[cells, channels]`) with every cell active.
+    fn dense(dev: Vec<f32>, cells: usize) -> Self {
+        Self {
+            dev,
+            touched: vec![true; cells],
+            active: (0..cells).collect(),
+        }
+    }
+
+    /// Back to all zeros, touching only the active cells.
+    fn reset(&mut self) {
+        let channels = self.dev.len() / self.touched.len();
+        for &o in &self.active {
+            self.dev[o * channels..][..channels].fill(0.0);
+            self.touched[o] = false;
+        }
+        self.active.clear();
+    }
+
     /// Marks output cell `o` active (once).
+    #[inline(always)]
     fn touch(&mut self, o: usize) {
         if !self.touched[o] {
             self.touched[o] = true;
@@ -286,28 +305,79 @@ impl LayerScratch {
 }
 
 impl Scratch {
+    /// This thread's kept scratch for `layers`, or a new one.
+    fn take(layers: &[StackLayer]) -> Self {
+        SCRATCH
+            .with_borrow_mut(|kept| {
+                let at = kept.iter().position(|s| s.fits(layers))?;
+                Some(kept.swap_remove(at))
+            })
+            .unwrap_or_else(|| Self::new(layers))
+    }
+
+    /// Keeps this (reset) scratch for the thread's next call; a few shapes at most.
+    fn give_back(self) {
+        SCRATCH.with_borrow_mut(|kept| {
+            if kept.len() < 4 {
+                kept.push(self);
+            }
+        });
+    }
+
+    fn fits(&self, layers: &[StackLayer]) -> bool {
+        let first = &layers[0];
+        self.input.dev.len() == first.n * first.n * first.conv.cin
+            && self.layers.len() == layers.len()
+            && self
+                .layers
+                .iter()
+                .zip(layers)
+                .all(|(s, l)| s.dev.len() == l.m * l.m * l.conv.out && s.touched.len() == l.m * l.m)
+    }
+
     fn new(layers: &[StackLayer]) -> Self {
+        let first = &layers[0];
         Self {
+            input: LayerScratch::new(first.n * first.n, first.conv.cin),
             layers: layers
                 .iter()
-                .map(|l| LayerScratch {
-                    dev: vec![0.0; l.m * l.m * l.conv.out],
-                    touched: vec![false; l.m * l.m],
-                    active: Vec::new(),
-                })
+                .map(|l| LayerScratch::new(l.m * l.m, l.conv.out))
                 .collect(),
         }
     }
 
     /// Back to all zeros, touching only the cells the last vehicle made active.
     fn reset(&mut self) {
+        self.input.reset();
         for l in &mut self.layers {
-            let out = l.dev.len() / l.touched.len();
-            for &o in &l.active {
-                l.dev[o * out..][..out].fill(0.0);
-                l.touched[o] = false;
-            }
-            l.active.clear();
+            l.reset();
+        }
+    }
+}
+
+/// `acc[..OUT] += Σ_c v[c] · taps[base + c·step..][..OUT]`: one input cell's deviations
+/// through one tap position into one output cell. With the width known the accumulator stays
+/// in registers over the channels instead of being loaded and stored once per channel.
+#[inline(always)]
+fn add_taps<const OUT: usize>(acc: &mut [f32], v: &[f32], taps: &[f32], base: usize, step: usize) {
+    let acc: &mut [f32; OUT] = (&mut acc[..OUT]).try_into().expect("OUT channels");
+    let mut a = *acc;
+    for (c, &vc) in v.iter().enumerate() {
+        let t: &[f32; OUT] = taps[base + c * step..][..OUT].try_into().expect("OUT taps");
+        for (a, &w) in a.iter_mut().zip(t) {
+            *a += vc * w;
+        }
+    }
+    *acc = a;
+}
+
+/// [`add_taps`] for any width.
+#[inline(always)]
+fn add_taps_any(acc: &mut [f32], v: &[f32], taps: &[f32], base: usize, step: usize) {
+    let out = acc.len();
+    for (c, &vc) in v.iter().enumerate() {
+        for (a, &w) in acc.iter_mut().zip(&taps[base + c * step..][..out]) {
+            *a += vc * w;
         }
     }
 }
