@@ -3,10 +3,10 @@
 //! X̂2 and X3 are almost all zeros: a few entity footprints and light cells in each of T_h
 //! frames of 100 × 100 cells. The dense 3×3 stride-2 first convolution spends T_h · 9
 //! multiply-adds per output cell and channel (60 % of the branch's work with channels
-//! 8-16-16-16); here each non-zero input cell adds its kernel taps to the at most 2 × 2 output
-//! cells it reaches ([`SparseConv`]), and deeper layers do the same from the cells whose
-//! values differ from what an empty raster gives ([`SparseStack`]). Equal to the dense
-//! convolutions up to float summation order (tested).
+//! 8-16-16-16); here each raster cell with a non-zero frame adds its frames × kernel taps to
+//! the at most 2 × 2 output cells it reaches ([`SparseConv`]), and deeper layers do the same
+//! from the cells whose values differ from what an empty raster gives ([`SparseStack`]).
+//! Equal to the dense convolutions up to float summation order (tested).
 
 use std::cell::RefCell;
 
