@@ -485,21 +485,26 @@ mod tests {
                 })
                 .collect()
         };
-        let x: Vec<f32> = (0..b * cin * n * n)
-            .map(|_| {
-                if rng.random::<f32>() < density {
-                    rng.random::<f32>()
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let mut draw = || -> Vec<f32> {
+            (0..b * cin * n * n)
+                .map(|_| {
+                    if rng.random::<f32>() < density {
+                        rng.random::<f32>()
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        };
+        let (x, before) = (draw(), draw());
         let mut t = Tensor::<4>::from_data(TensorData::new(x.clone(), [b, cin, n, n]), &d);
         for c in &convs {
             t = burn::tensor::activation::relu(c.forward(t));
         }
         let dense = t.into_data().try_to_vec::<f32>().unwrap();
         let stack = SparseStack::new(&convs, 2, n).unwrap();
+        // A call before, on other input: the thread's kept scratch must come back all zeros.
+        stack.forward(&SparseRasters::from_dense(&before, n * n), b);
         let got = stack.forward(&SparseRasters::from_dense(&x, n * n), b);
         assert_eq!(got.len(), dense.len());
         for (i, (a, e)) in got.iter().zip(&dense).enumerate() {
