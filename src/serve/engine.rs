@@ -12,7 +12,7 @@ use tokio::sync::{Semaphore, oneshot, watch};
 
 use super::api;
 use super::error::ServeError;
-use super::maps::MapRegistry;
+use super::maps::{MapEntry, MapRegistry};
 use super::validate::{self, Limits};
 use super::worker::{self, BatchConfig, Job};
 use crate::features::{FeatureBuilder, FeatureError, Normalizer};
@@ -109,6 +109,76 @@ fn feature_error(e: FeatureError) -> ServeError {
         ),
         FeatureError::NoFrames => ServeError::invalid("frames", "a scene needs at least one frame"),
         other => ServeError::Internal(other.to_string()),
+    }
+}
+
+/// A validated request on its way to the model worker: rasterised on the pool, then queued.
+struct PendingJob {
+    map: Arc<MapEntry>,
+    frames: Arc<Vec<crate::scene::Frame>>,
+    targets: Vec<String>,
+    samples: usize,
+    seed: u64,
+    deadline: Option<Instant>,
+    reply: oneshot::Sender<Result<worker::Output, ServeError>>,
+}
+
+impl PendingJob {
+    /// Runs on the rasterising pool: builds the request's inputs and queues them for the
+    /// worker, or answers why not.
+    fn rasterise_and_queue(
+        self,
+        history: usize,
+        norm: Normalizer,
+        host: Option<&SparseBranches>,
+        threads: usize,
+        queue: &std::sync::mpsc::SyncSender<Job>,
+    ) {
+        if self.reply.is_closed() {
+            return; // the caller has gone
+        }
+        if self.deadline.is_some_and(|d| d <= Instant::now()) {
+            let _ = self.reply.send(Err(ServeError::DeadlineExceeded));
+            return;
+        }
+        let started = Instant::now();
+        let built = FeatureBuilder::new(&self.map.layout, history, norm).and_then(|fb| {
+            let ids: Vec<&str> = self.targets.iter().map(String::as_str).collect();
+            build_in_parallel(&fb, host, &self.frames, &ids, threads)
+        });
+        let inputs = match built {
+            Ok(inputs) => inputs,
+            Err(e) => {
+                let _ = self.reply.send(Err(feature_error(e)));
+                return;
+            }
+        };
+        let features = started.elapsed();
+        metrics::histogram!("maip_features_duration_seconds").record(features.as_secs_f64());
+        let job = Job {
+            map: self.map,
+            inputs,
+            samples: self.samples,
+            rng: StdRng::seed_from_u64(self.seed),
+            deadline: self.deadline,
+            features,
+            enqueued: Instant::now(),
+            reply: self.reply,
+        };
+        match queue.try_send(job) {
+            Ok(()) => {}
+            Err(std::sync::mpsc::TrySendError::Full(job)) => {
+                metrics::counter!("maip_rejected_total", "reason" => "queue").increment(1);
+                let _ = job.reply.send(Err(ServeError::Overloaded(
+                    "the model queue is full; retry later".into(),
+                )));
+            }
+            Err(std::sync::mpsc::TrySendError::Disconnected(job)) => {
+                let _ = job.reply.send(Err(ServeError::Unavailable(
+                    "the model worker has stopped".into(),
+                )));
+            }
+        }
     }
 }
 
@@ -256,63 +326,41 @@ impl Engine {
             .seed
             .unwrap_or_else(|| mix(self.inner.seeds.fetch_add(1, Ordering::Relaxed)));
         // Rasterising is CPU work: off the async threads, in parallel with the model worker.
-        let features_started = Instant::now();
+        // The rasterising thread hands the job to the worker itself, so a request reaches the
+        // queue without a trip back through the async threads (which, busy or parked, held a
+        // job ~0.4 ms on average in a `perf sched` trace of the batched closed loop). Every
+        // failure on the way comes back on the same reply channel.
+        let (tx, rx) = oneshot::channel();
+        let frames = Arc::new(scene.frames);
+        let job = PendingJob {
+            map,
+            frames: frames.clone(),
+            targets: scene.targets.clone(),
+            samples: scene.samples,
+            seed,
+            deadline,
+            reply: tx,
+        };
         let (history, norm) = (self.inner.limits.history, self.inner.normalizer.clone());
-        let (map2, targets, frames) = (map.clone(), scene.targets.clone(), scene.frames);
         let host = self.inner.host_convolutions.clone();
         let threads = self.inner.rasterisers.current_num_threads();
-        let (done, features) = oneshot::channel();
+        let queue = self.inner.queue.clone();
         self.inner.rasterisers.spawn(move || {
-            if done.is_closed() {
-                return; // the caller has gone
-            }
-            let built = FeatureBuilder::new(&map2.layout, history, norm).and_then(|fb| {
-                let ids: Vec<&str> = targets.iter().map(String::as_str).collect();
-                build_in_parallel(&fb, host.as_deref(), &frames, &ids, threads)
-            });
-            let _ = done.send(built.map(|b| (b, frames)));
+            job.rasterise_and_queue(history, norm, host.as_deref(), threads, &queue)
         });
         // Requests beyond the pool's threads wait for one: the deadline holds there too (and
         // a request given up on is skipped when its turn comes).
-        let built = match deadline {
-            Some(d) => tokio::time::timeout_at(d.into(), features)
-                .await
-                .map_err(|_| ServeError::DeadlineExceeded)?,
-            None => features.await,
-        };
-        let (inputs, frames) = built
-            .map_err(|_| ServeError::Internal("rasterising failed".into()))?
-            .map_err(feature_error)?;
-        let features = features_started.elapsed();
-        metrics::histogram!("maip_features_duration_seconds").record(features.as_secs_f64());
-        let (tx, rx) = oneshot::channel();
-        let job = Job {
-            map,
-            inputs,
-            samples: scene.samples,
-            rng: StdRng::seed_from_u64(seed),
-            deadline,
-            enqueued: Instant::now(),
-            reply: tx,
-        };
-        self.inner.queue.try_send(job).map_err(|e| match e {
-            std::sync::mpsc::TrySendError::Full(_) => {
-                metrics::counter!("maip_rejected_total", "reason" => "queue").increment(1);
-                ServeError::Overloaded("the model queue is full; retry later".into())
-            }
-            std::sync::mpsc::TrySendError::Disconnected(_) => {
-                ServeError::Unavailable("the model worker has stopped".into())
-            }
-        })?;
         let answer = match deadline {
             Some(d) => tokio::time::timeout_at(d.into(), rx)
                 .await
                 .map_err(|_| ServeError::DeadlineExceeded)?,
             None => rx.await,
         };
-        let out = answer
-            .map_err(|_| ServeError::Internal("the model worker dropped the request".into()))??;
+        let out = answer.map_err(|_| {
+            ServeError::Internal("the request was dropped while rasterising or in the model".into())
+        })??;
         metrics::histogram!("maip_queue_duration_seconds").record(out.queue.as_secs_f64());
+        let history = self.inner.limits.history;
         let vehicles = super::response::vehicles(&frames, &scene.targets, &out.prediction, history);
         drop(permit);
         Ok(api::PredictResponse {
@@ -323,7 +371,7 @@ impl Engine {
             timings: api::Timings {
                 queue_ms: ms(out.queue),
                 inference_ms: ms(out.inference),
-                features_ms: ms(features),
+                features_ms: ms(out.features),
                 total_ms: ms(started.elapsed()),
                 batch_vehicles: out.batch_vehicles as u32,
             },

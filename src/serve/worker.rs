@@ -30,6 +30,8 @@ pub struct Job {
     /// This request's own noise, so a seeded request is reproducible however it is batched.
     pub rng: StdRng,
     pub deadline: Option<Instant>,
+    /// How long rasterising (and the host convolutions) took, reported in the answer.
+    pub features: Duration,
     pub enqueued: Instant,
     pub reply: oneshot::Sender<Result<Output, ServeError>>,
 }
@@ -41,6 +43,8 @@ pub struct Output {
     pub prediction: Prediction,
     pub queue: Duration,
     pub inference: Duration,
+    /// The job's rasterising time, passed through.
+    pub features: Duration,
     /// Vehicles in the forward pass this job shared.
     pub batch_vehicles: usize,
 }
@@ -280,6 +284,7 @@ fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
             },
             queue: started.saturating_duration_since(j.enqueued),
             inference,
+            features: j.features,
             batch_vehicles: total,
         };
         let _ = j.reply.send(Ok(out));
