@@ -112,6 +112,9 @@ struct StackLayer {
 #[derive(Debug, Clone)]
 pub struct SparseStack {
     layers: Vec<StackLayer>,
+    /// The last layer's background channels first (`[out, m, m]`), as [`Self::forward`]
+    /// returns it: each vehicle's output starts as a copy and adds its few active cells.
+    output_background: Vec<f32>,
 }
 
 impl SparseStack {
@@ -152,7 +155,18 @@ impl SparseStack {
             layers.push(layer);
             size = m;
         }
-        (!layers.is_empty()).then_some(Self { layers })
+        let last = layers.last()?;
+        let (m, out) = (last.m, last.conv.out);
+        let mut output_background = vec![0.0; out * m * m];
+        for cell in 0..m * m {
+            for o in 0..out {
+                output_background[o * m * m + cell] = last.background[cell * out + o];
+            }
+        }
+        Some(Self {
+            layers,
+            output_background,
+        })
     }
 
     /// The last layer's output: `[channels, cells, cells]`.
@@ -170,9 +184,9 @@ impl SparseStack {
             (b * first.conv.cin, first.n * first.n),
             "input [b, cin, n, n]"
         );
-        let [co, cm, _] = self.out_shape();
-        let per = co * cm * cm;
-        let mut out = vec![0.0; b * per];
+        let per = self.output_background.len();
+        // Every vehicle's output starts as the background; `forward_one` adds its deviations.
+        let mut out = self.output_background.repeat(b);
         let mut scratch = Scratch::take(&self.layers);
         for (bi, y) in out.chunks_exact_mut(per).enumerate() {
             self.forward_one(x, bi * first.conv.cin, &mut scratch, y);
@@ -183,7 +197,8 @@ impl SparseStack {
     }
 
     /// One vehicle, its input planes `first_plane..first_plane + cin` of `x`, into `y`
-    /// `[channels, cells, cells]`. Leaves its deviations in `s` (see [`Scratch::reset`]).
+    /// `[channels, cells, cells]`, which holds the background. Leaves its deviations in `s`
+    /// (see [`Scratch::reset`]).
     fn forward_one(&self, x: &SparseRasters, first_plane: usize, s: &mut Scratch, y: &mut [f32]) {
         // Layer 1's deviation is the raster itself (its background is zero): its non-zero
         // cells, each with its `cin` planes' values, channels last as the deeper layers'.
@@ -208,13 +223,15 @@ impl SparseStack {
             scatter(l, input, here);
             deviate(l, &mut here.dev, &here.active);
         }
-        // The last layer's output: background plus deviations, channels first.
+        // The last layer's output, channels first: the background, plus the deviations of
+        // the few cells that have one (a strided pass over every cell was a tenth of the
+        // stack's time).
         let l = self.layers.last().expect("at least one layer");
         let last = s.layers.last().expect("one scratch per layer");
-        let (m, out) = (l.m, l.conv.out);
-        for cell in 0..m * m {
-            for o in 0..out {
-                y[o * m * m + cell] = l.background[cell * out + o] + last.dev[cell * out + o];
+        let (mm, out) = (l.m * l.m, l.conv.out);
+        for &cell in &last.active {
+            for (o, &d) in last.dev[cell * out..][..out].iter().enumerate() {
+                y[o * mm + cell] += d;
             }
         }
     }
