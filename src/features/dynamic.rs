@@ -73,33 +73,79 @@ pub struct FrameRaster {
 }
 
 impl FrameRaster {
-    /// X2 from its writes alone, sorted by cell (stably, so the last write to a cell wins as
-    /// in [`draw_x2`]): a few hundred writes, where painting the dense map and scanning its
-    /// 10 000 cells for the non-zero ones took ~6 % of a busy server's CPU.
+    /// X2 from its writes alone: a few hundred, where painting the dense map and scanning its
+    /// 10 000 cells for the non-zero ones took ~6 % of a busy server's CPU. Each write lands in
+    /// a kept dense map (so the last write to a cell wins, as in [`draw_x2`]) and marks its
+    /// cell in a bitmap; the bitmap's set bits, read word by word, give the written cells in
+    /// ascending order. (Sorting the writes instead, stably by cell, was ~5 % of the
+    /// rasterising threads' time in the batched server.)
     pub fn new(layout: &Layout, frame: &Frame) -> Self {
         let footprints: Vec<Vec<usize>> = frame
             .vehicles
             .iter()
             .map(|v| vehicle_cells(layout, v))
             .collect();
-        let mut x2: Vec<(usize, f32)> = Vec::new();
-        paint(layout, frame, &footprints, |c, v| x2.push((c, v)));
-        x2.sort_by_key(|&(c, _)| c);
-        // `dedup_by` keeps the first of a run: carry each later write's value into it.
-        x2.dedup_by(|later, kept| {
-            let same = later.0 == kept.0;
-            if same {
-                kept.1 = later.1;
-            }
-            same
+        let x2 = WRITES.with_borrow_mut(|w| {
+            w.fit(layout.grid.len());
+            paint(layout, frame, &footprints, |c, v| w.set(c, v));
+            w.drain_nonzero()
         });
-        x2.retain(|&(_, v)| v != 0.0);
         Self { x2, footprints }
     }
 
     /// The footprint of the frame's `index`-th vehicle.
     pub fn footprint(&self, index: usize) -> &[usize] {
         &self.footprints[index]
+    }
+}
+
+thread_local! {
+    /// Kept between frames (the dense map is 40 kB on the shipped grid).
+    static WRITES: std::cell::RefCell<Writes> = const {
+        std::cell::RefCell::new(Writes { values: Vec::new(), written: Vec::new() })
+    };
+}
+
+/// A dense map of the last value written per cell and a bitmap of the cells written.
+struct Writes {
+    /// Read only where `written` has the cell's bit.
+    values: Vec<f32>,
+    written: Vec<u64>,
+}
+
+impl Writes {
+    /// Sized for `cells`, nothing written. Clearing the bitmap is 157 words on the shipped
+    /// grid; doing it here rather than trusting the last call keeps a panic in between
+    /// harmless.
+    fn fit(&mut self, cells: usize) {
+        if self.values.len() != cells {
+            self.values = vec![0.0; cells];
+            self.written = vec![0; cells.div_ceil(64)];
+        }
+        self.written.fill(0);
+    }
+
+    #[inline]
+    fn set(&mut self, cell: usize, v: f32) {
+        self.values[cell] = v;
+        self.written[cell / 64] |= 1 << (cell % 64);
+    }
+
+    /// The written cells with a non-zero last value, ascending.
+    fn drain_nonzero(&self) -> Vec<(usize, f32)> {
+        let mut out = Vec::new();
+        for (w, &word) in self.written.iter().enumerate() {
+            let mut bits = word;
+            while bits != 0 {
+                let c = w * 64 + bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                let v = self.values[c];
+                if v != 0.0 {
+                    out.push((c, v));
+                }
+            }
+        }
+        out
     }
 }
 
