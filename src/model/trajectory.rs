@@ -6,16 +6,25 @@ use crate::scene::DT;
 /// vehicle (its default Euler update: the new speed over the step, along the new heading):
 /// `p_k = p_{k−1} + v_k · Δt · (cos θ_k, sin θ_k)`. Returns one `(x, y)` per frame.
 pub fn integrate(x: f64, y: f64, speed: &[f32], yaw: &[f32]) -> Vec<(f64, f64)> {
-    let (mut px, mut py) = (x, y);
+    let mut p = (x, y);
     speed
         .iter()
         .zip(yaw)
         .map(|(&v, &th)| {
-            px += v as f64 * DT * (th as f64).cos();
-            py += v as f64 * DT * (th as f64).sin();
-            (px, py)
+            p = step(p, v, heading(th));
+            p
         })
         .collect()
+}
+
+/// `(sin θ, cos θ)` of a predicted yaw, as [`integrate`] and the answer's statistics use it.
+pub fn heading(yaw: f32) -> (f64, f64) {
+    (yaw as f64).sin_cos()
+}
+
+/// One frame of [`integrate`]: from `p`, at `speed` for Δt along the heading `(sin, cos)`.
+pub fn step(p: (f64, f64), speed: f32, (sin, cos): (f64, f64)) -> (f64, f64) {
+    (p.0 + speed as f64 * DT * cos, p.1 + speed as f64 * DT * sin)
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use super::api;
 use crate::model::Prediction;
-use crate::model::trajectory::integrate;
+use crate::model::trajectory::{heading, step};
 use crate::scene::{DT, Frame, wrap_angle};
 
 /// Frames of `id`'s history in `frames` (the run of frames that reaches the last), at most
@@ -31,9 +31,16 @@ fn mean_std(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
 }
 
 /// Circular mean and standard deviation (√(−2 ln R)) of angles, rad.
+#[cfg(test)]
 fn circular(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
-    let n = v.clone().count().max(1) as f64;
+    let n = v.clone().count();
     let (s, c) = v.fold((0.0, 0.0), |(s, c), a| (s + a.sin(), c + a.cos()));
+    circular_from_sums(s, c, n)
+}
+
+/// [`circular`] from the sums of the `n` angles' sines and cosines.
+fn circular_from_sums(s: f64, c: f64, n: usize) -> (f64, f64) {
+    let n = n.max(1) as f64;
     let r = ((s / n).powi(2) + (c / n).powi(2)).sqrt().min(1.0);
     (
         wrap_angle(s.atan2(c)),
@@ -56,18 +63,27 @@ pub fn vehicles(
             let v = current
                 .vehicle(id)
                 .expect("targets are in the current frame");
+            // Each point's heading once, for its position (as `integrate` moves it) and for
+            // the step's circular statistics: Σ sin, Σ cos over the samples.
+            let mut sums = vec![(0.0, 0.0); p.steps];
             let samples: Vec<api::Trajectory> = (0..p.samples)
                 .map(|k| {
                     let (speed, yaw) = (p.speed(b, k), p.yaw(b, k));
-                    let xy = integrate(v.x, v.y, speed, yaw);
+                    let mut at = (v.x, v.y);
                     api::Trajectory {
                         points: (0..p.steps)
-                            .map(|s| api::TrajectoryPoint {
-                                t: offset(s),
-                                speed: speed[s] as f64,
-                                yaw: yaw[s] as f64,
-                                x: xy[s].0,
-                                y: xy[s].1,
+                            .map(|s| {
+                                let h = heading(yaw[s]);
+                                sums[s].0 += h.0;
+                                sums[s].1 += h.1;
+                                at = step(at, speed[s], h);
+                                api::TrajectoryPoint {
+                                    t: offset(s),
+                                    speed: speed[s] as f64,
+                                    yaw: yaw[s] as f64,
+                                    x: at.0,
+                                    y: at.1,
+                                }
                             })
                             .collect(),
                     }
@@ -76,9 +92,8 @@ pub fn vehicles(
             let stats = (0..p.steps)
                 .map(|s| {
                     let speeds = samples.iter().map(|t| t.points[s].speed);
-                    let yaws = samples.iter().map(|t| t.points[s].yaw);
                     let (speed_mean, speed_std) = mean_std(speeds);
-                    let (yaw_mean, yaw_std) = circular(yaws);
+                    let (yaw_mean, yaw_std) = circular_from_sums(sums[s].0, sums[s].1, p.samples);
                     api::StepStats {
                         t: offset(s),
                         speed_mean,
