@@ -151,14 +151,14 @@ fn frame(
             ),
         ));
     }
-    let mut seen = HashSet::new();
+    let mut seen = HashSet::with_capacity(f.vehicles.len());
     let mut vehicles = Vec::with_capacity(f.vehicles.len());
     for (j, v) in f.vehicles.iter().enumerate() {
         let vat = || format!("{}.vehicles[{j}]", at());
         id(|| format!("{}.id", vat()), &v.id, &mut seen)?;
         vehicles.push(vehicle(vat, v)?);
     }
-    let mut seen = HashSet::new();
+    let mut seen = HashSet::with_capacity(f.pedestrians.len());
     let mut pedestrians = Vec::with_capacity(f.pedestrians.len());
     for (j, p) in f.pedestrians.iter().enumerate() {
         let pat = || format!("{}.pedestrians[{j}]", at());
