@@ -6,7 +6,8 @@
 //! sleeps) and `clients` closed-loop clients (each sends its next 6-vehicle request, K = 20,
 //! when its last is answered) drive them in alternating short windows: on, off, off, on, …
 //! Each pair of adjacent windows gives one ratio; the report is the median throughput of each
-//! mode and the median and quartiles of the ratios.
+//! mode, the median and quartiles of the ratios, and from the answers' own timings the mean
+//! vehicles per pass and where a request's server time went.
 //!
 //! `MAIP_BENCH_CLIENTS` (8), `MAIP_BENCH_PAIRS` (40), `MAIP_BENCH_WINDOW_MS` (400); the engine
 //! settings are those of `maip serve` (batching on: `max_batch_vehicles` 128; off: 1). Not a
@@ -28,14 +29,64 @@ fn setting(name: &str, default: u64) -> u64 {
     })
 }
 
-/// Vehicles predicted per second by `clients` closed-loop clients over one window.
+/// What the answers of one window said about themselves, summed.
+#[derive(Default, Clone, Copy)]
+struct Timings {
+    requests: f64,
+    /// Vehicles in the pass each request shared.
+    batch_vehicles: f64,
+    features_ms: f64,
+    queue_ms: f64,
+    inference_ms: f64,
+    total_ms: f64,
+}
+
+impl Timings {
+    fn add(&mut self, t: &api::Timings) {
+        self.requests += 1.0;
+        self.batch_vehicles += t.batch_vehicles as f64;
+        self.features_ms += t.features_ms;
+        self.queue_ms += t.queue_ms;
+        self.inference_ms += t.inference_ms;
+        self.total_ms += t.total_ms;
+    }
+
+    fn merge(&mut self, o: Timings) {
+        self.requests += o.requests;
+        self.batch_vehicles += o.batch_vehicles;
+        self.features_ms += o.features_ms;
+        self.queue_ms += o.queue_ms;
+        self.inference_ms += o.inference_ms;
+        self.total_ms += o.total_ms;
+    }
+
+    /// Per-request means: what a request shared and where its server time went.
+    fn report(&self) -> String {
+        let n = self.requests.max(1.0);
+        let (f, q, i, t) = (
+            self.features_ms / n,
+            self.queue_ms / n,
+            self.inference_ms / n,
+            self.total_ms / n,
+        );
+        format!(
+            "{:.1} vehicles per pass; per request {t:.2} ms in the server: rasterising {f:.2}, \
+             queued {q:.2}, the pass {i:.2}, the rest (waiting to be rasterised, the answer) {:.2}",
+            self.batch_vehicles / n,
+            t - f - q - i
+        )
+    }
+}
+
+/// Vehicles predicted per second by `clients` closed-loop clients over one window, and the
+/// answers' timings.
 fn window(
     rt: &tokio::runtime::Runtime,
     e: &Engine,
     req: &api::PredictRequest,
     clients: u64,
     length: Duration,
-) -> f64 {
+) -> (f64, Timings) {
     let vehicles = Arc::new(AtomicU64::new(0));
     rt.block_on(async {
         let started = Instant::now();
@@ -44,17 +95,22 @@ fn window(
             .map(|_| {
                 let (e, r, vehicles) = (e.clone(), req.clone(), vehicles.clone());
                 tokio::spawn(async move {
+                    let mut timings = Timings::default();
                     while Instant::now() < until {
                         let out = e.predict(r.clone(), None).await.expect("a valid request");
                         vehicles.fetch_add(out.vehicles.len() as u64, Ordering::Relaxed);
+                        timings.add(&out.timings);
                     }
+                    timings
                 })
             })
             .collect();
+        let mut timings = Timings::default();
         for t in tasks {
-            t.await.expect("the client ran");
+            timings.merge(t.await.expect("the client ran"));
         }
-        vehicles.load(Ordering::Relaxed) as f64 / started.elapsed().as_secs_f64()
+        let rate = vehicles.load(Ordering::Relaxed) as f64 / started.elapsed().as_secs_f64();
+        (rate, timings)
     })
 }
 
@@ -81,6 +137,7 @@ fn main() {
     window(&rt, &on, &req, clients, length);
     window(&rt, &off, &req, clients, length);
     let (mut ons, mut offs, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut on_timings, mut off_timings) = (Timings::default(), Timings::default());
     for p in 0..pairs {
         // Alternate which mode goes first, so neither always follows the other.
         let (a, b) = if p % 2 == 0 { (&on, &off) } else { (&off, &on) };
@@ -88,10 +145,12 @@ fn main() {
             window(&rt, a, &req, clients, length),
             window(&rt, b, &req, clients, length),
         );
-        let (t_on, t_off) = if p % 2 == 0 { (ta, tb) } else { (tb, ta) };
+        let ((t_on, w_on), (t_off, w_off)) = if p % 2 == 0 { (ta, tb) } else { (tb, ta) };
         ons.push(t_on);
         offs.push(t_off);
         ratios.push(t_on / t_off);
+        on_timings.merge(w_on);
+        off_timings.merge(w_off);
     }
     let (ons, offs, ratios) = (sorted(ons), sorted(offs), sorted(ratios));
     println!(
@@ -107,6 +166,8 @@ fn main() {
         "  batching off: {:>8.0} vehicles/s (median)",
         quantile(&offs, 0.5)
     );
+    println!("  on:  {}", on_timings.report());
+    println!("  off: {}", off_timings.report());
     println!(
         "  on / off:     {:.3}× median, {:.3}–{:.3}× interquartile",
         quantile(&ratios, 0.5),
