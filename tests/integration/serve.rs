@@ -306,42 +306,37 @@ async fn health_and_readiness_through_start_and_shutdown() {
     assert_eq!(status("/v2/health/ready").await, 200);
     assert_eq!(status("/v2/health/live").await, 200);
     let mut health = HealthClient::new(channel(&running).await);
-    let check = |service: &str| HealthCheckRequest {
-        service: service.into(),
-    };
-    let serving = |s: i32| s == ServingStatus::Serving as i32;
-    assert!(serving(
-        health
-            .check(check("maip.v1.Predictor"))
-            .await
-            .unwrap()
-            .into_inner()
-            .status
-    ));
-    assert!(serving(
-        health.check(check("")).await.unwrap().into_inner().status
-    ));
+    // gRPC health follows readiness through a task of its own: poll (bounded) for the status.
+    async fn comes_to(
+        health: &mut HealthClient<tonic::transport::Channel>,
+        service: &str,
+        want: ServingStatus,
+    ) -> bool {
+        for _ in 0..50 {
+            let s = health
+                .check(HealthCheckRequest {
+                    service: service.into(),
+                })
+                .await
+                .unwrap()
+                .into_inner()
+                .status;
+            if s == want as i32 {
+                return true;
+            }
+            tokio::time::sleep(Duration::from_millis(20)).await;
+        }
+        false
+    }
+    assert!(comes_to(&mut health, "maip.v1.Predictor", ServingStatus::Serving).await);
+    assert!(comes_to(&mut health, "", ServingStatus::Serving).await);
 
     // Shutdown begins: not ready any more, still alive, still answering what comes.
     running.engine.begin_shutdown();
     assert_eq!(status("/health").await, 503);
     assert_eq!(status("/v2/health/ready").await, 503);
     assert_eq!(status("/v2/health/live").await, 200);
-    let mut not_serving = false;
-    for _ in 0..50 {
-        let s = health
-            .check(check("maip.v1.Predictor"))
-            .await
-            .unwrap()
-            .into_inner()
-            .status;
-        if s == ServingStatus::NotServing as i32 {
-            not_serving = true;
-            break;
-        }
-        tokio::time::sleep(Duration::from_millis(20)).await;
-    }
-    assert!(not_serving);
+    assert!(comes_to(&mut health, "maip.v1.Predictor", ServingStatus::NotServing).await);
     let addr = running.http_addr;
     running.shutdown().await;
     assert!(
