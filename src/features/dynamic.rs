@@ -88,7 +88,7 @@ impl FrameRaster {
         let x2 = WRITES.with_borrow_mut(|w| {
             w.fit(layout.grid.len());
             paint(layout, frame, &footprints, |c, v| w.set(c, v));
-            w.drain_nonzero()
+            w.nonzero()
         });
         Self { x2, footprints }
     }
@@ -132,7 +132,7 @@ impl Writes {
     }
 
     /// The written cells with a non-zero last value, ascending.
-    fn drain_nonzero(&self) -> Vec<(usize, f32)> {
+    fn nonzero(&self) -> Vec<(usize, f32)> {
         let mut out = Vec::new();
         for (w, &word) in self.written.iter().enumerate() {
             let mut bits = word;

@@ -657,6 +657,37 @@ async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Status {
         .unwrap_err()
 }
 
+/// A full model queue refuses at once too: the rasterising thread that finds it full answers
+/// 429 with why, and the requests that got in are answered.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_full_model_queue_is_refused_while_queued_requests_succeed() {
+    let mut s = settings();
+    s.queue_capacity = 1;
+    // Passes of tens of ms (dense convolutions), so that the queue surely fills behind one.
+    s.convolutions = maip::serve::Convolutions::Dense;
+    let running = start(&s).await;
+    let dense = scene(busiest(), None);
+    let http = reqwest::Client::new();
+    let url = http_url(&running, "/v1/predict");
+    let answers = futures_join((0..16).map(|_| {
+        let (http, url, body) = (http.clone(), url.clone(), dense.clone());
+        async move {
+            let r = http.post(url).json(&body).send().await.unwrap();
+            (r.status().as_u16(), r.text().await.unwrap())
+        }
+    }))
+    .await;
+    assert!(answers.iter().any(|(c, _)| *c == 200), "{answers:?}");
+    assert!(
+        answers
+            .iter()
+            .all(|(c, body)| *c == 200 || (*c == 429 && body.contains("model queue is full"))),
+        "{answers:?}"
+    );
+    assert!(answers.iter().any(|(c, _)| *c == 429), "{answers:?}");
+    running.shutdown().await;
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
     let mut s = settings();
