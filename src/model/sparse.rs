@@ -223,9 +223,9 @@ impl SparseStack {
             scatter(l, input, here);
             deviate(l, &mut here.dev, &here.active);
         }
-        // The last layer's output, channels first: the background, plus the deviations of
-        // the few cells that have one (a strided pass over every cell was a tenth of the
-        // stack's time).
+        // The last layer's output, channels first: the background (copied in by `forward`),
+        // plus the deviations of the few cells that have one. (A strided pass over every
+        // cell instead cost ~7 % of the stack's time.)
         let l = self.layers.last().expect("at least one layer");
         let last = s.layers.last().expect("one scratch per layer");
         let (mm, out) = (l.m * l.m, l.conv.out);
