@@ -43,12 +43,14 @@ struct Timings {
 
 impl Timings {
     fn add(&mut self, t: &api::Timings) {
-        self.requests += 1.0;
-        self.batch_vehicles += t.batch_vehicles as f64;
-        self.features_ms += t.features_ms;
-        self.queue_ms += t.queue_ms;
-        self.inference_ms += t.inference_ms;
-        self.total_ms += t.total_ms;
+        self.merge(Timings {
+            requests: 1.0,
+            batch_vehicles: t.batch_vehicles as f64,
+            features_ms: t.features_ms,
+            queue_ms: t.queue_ms,
+            inference_ms: t.inference_ms,
+            total_ms: t.total_ms,
+        });
     }
 
     fn merge(&mut self, o: Timings) {

@@ -657,6 +657,21 @@ async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Status {
         .unwrap_err()
 }
 
+/// `n` POSTs of the busiest recorded scene at once over HTTP: each answer's status and body.
+async fn dense_http_burst(running: &server::Running, n: usize) -> Vec<(u16, String)> {
+    let dense = scene(busiest(), None);
+    let http = reqwest::Client::new();
+    let url = http_url(running, "/v1/predict");
+    futures_join((0..n).map(|_| {
+        let (http, url, body) = (http.clone(), url.clone(), dense.clone());
+        async move {
+            let r = http.post(url).json(&body).send().await.unwrap();
+            (r.status().as_u16(), r.text().await.unwrap())
+        }
+    }))
+    .await
+}
+
 /// A full model queue refuses at once too: the rasterising thread that finds it full answers
 /// 429 with why, and the requests that got in are answered.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -666,17 +681,7 @@ async fn a_full_model_queue_is_refused_while_queued_requests_succeed() {
     // Passes of tens of ms (dense convolutions), so that the queue surely fills behind one.
     s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
-    let dense = scene(busiest(), None);
-    let http = reqwest::Client::new();
-    let url = http_url(&running, "/v1/predict");
-    let answers = futures_join((0..16).map(|_| {
-        let (http, url, body) = (http.clone(), url.clone(), dense.clone());
-        async move {
-            let r = http.post(url).json(&body).send().await.unwrap();
-            (r.status().as_u16(), r.text().await.unwrap())
-        }
-    }))
-    .await;
+    let answers = dense_http_burst(&running, 16).await;
     assert!(answers.iter().any(|(c, _)| *c == 200), "{answers:?}");
     assert!(
         answers
@@ -696,21 +701,11 @@ async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
     s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
     let dense = scene(busiest(), None);
-    let http = reqwest::Client::new();
-    let url = http_url(&running, "/v1/predict");
-    let codes = futures_join((0..16).map(|_| {
-        let (http, url, body) = (http.clone(), url.clone(), dense.clone());
-        async move {
-            http.post(url)
-                .json(&body)
-                .send()
-                .await
-                .unwrap()
-                .status()
-                .as_u16()
-        }
-    }))
-    .await;
+    let codes: Vec<u16> = dense_http_burst(&running, 16)
+        .await
+        .into_iter()
+        .map(|(c, _)| c)
+        .collect();
     assert!(codes.iter().all(|c| *c == 200 || *c == 429), "{codes:?}");
     assert!(codes.contains(&200) && codes.contains(&429), "{codes:?}");
     let addr = format!("http://{}", running.grpc_addr);
