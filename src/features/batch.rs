@@ -215,7 +215,7 @@ impl<'a> FeatureBuilder<'a> {
         let mut x2 = SparseRasters::new(plane);
         let mut x3 = SparseRasters::new(plane);
         let mut x4 = vec![0.0f32; b * t * STATE_FEATURES];
-        let mut m = MaskBuffer::new(plane);
+        let mut buffer = MaskBuffer::new(plane);
         for (bi, (id, src)) in targets.iter().zip(&sources).enumerate() {
             for (k, &s) in src.iter().enumerate() {
                 let f = &window[s];
@@ -227,7 +227,7 @@ impl<'a> FeatureBuilder<'a> {
                 let v = &f.vehicles[index];
                 // Map matching once per vehicle and frame: the mask and X4 both need it.
                 let pos = self.layout.locate(v.x, v.y, v.yaw);
-                mask_into(self.layout, v, pos, &f.signals, &mut m);
+                let m = mask_into(self.layout, v, pos, &f.signals, &mut buffer);
                 // X̂2 = M ⊙ X2 (eq. 6) on X2's non-zero cells.
                 let drawn = x2_frames[s].as_ref().expect("drawn above");
                 x2.push_plane(drawn.x2.iter().filter(|&&(c, _)| m.attended(c)).copied());

@@ -159,11 +159,10 @@ pub fn draw_vehicle(layout: &Layout, v: &Vehicle, out: &mut [f32]) {
 /// The cells of a vehicle's footprint, ascending and each once: X3 is an empty map with these
 /// cells set to [`VEHICLE`].
 pub fn vehicle_cells(layout: &Layout, v: &Vehicle) -> Vec<usize> {
-    let mut cells = layout
+    let cells = layout
         .grid
         .oriented_box_cells(v.x, v.y, v.yaw, v.length, v.width);
-    cells.sort_unstable();
-    cells.dedup();
+    debug_assert!(cells.is_sorted_by(|a, b| a < b), "row by row, each once");
     cells
 }
 

@@ -22,7 +22,8 @@
 
 use std::collections::BTreeMap;
 
-use crate::map::layout::{Layout, Position, Role};
+use crate::map::attention::{Beyond, CellSet, LaneAttention};
+use crate::map::layout::{Layout, Position};
 use crate::scene::{SignalColour, Vehicle};
 
 /// The corridor of rule 4, m.
@@ -37,117 +38,102 @@ pub fn mask(
     pos: Option<Position<'_>>,
     signals: &BTreeMap<String, SignalColour>,
 ) -> Vec<f32> {
-    let mut m = MaskBuffer::new(layout.grid.len());
-    mask_into(layout, v, pos, signals, &mut m);
+    let mut buffer = MaskBuffer::new(layout.grid.len());
+    let m = mask_into(layout, v, pos, signals, &mut buffer);
     (0..layout.grid.len())
         .map(|c| if m.attended(c) { 1.0 } else { 0.0 })
         .collect()
 }
 
-/// M as a set of cells that one buffer holds for vehicle after vehicle without being cleared:
-/// a cell is attended when its stamp is the current one, and each new mask takes a new stamp.
-/// (The batch builder makes one mask per vehicle and frame; clearing a 10 000-cell map each
-/// time cost more than setting the attended cells.)
+/// What a [`Mask`] may need beyond the map's own sets, kept from vehicle to vehicle: the
+/// corridor of rule 4, or a union of sets made at mask time.
 #[derive(Debug, Clone)]
 pub struct MaskBuffer {
-    stamps: Vec<u32>,
-    stamp: u32,
+    scratch: CellSet,
+    empty: CellSet,
 }
 
 impl MaskBuffer {
     pub fn new(cells: usize) -> Self {
         Self {
-            stamps: vec![0; cells],
-            stamp: 0,
+            scratch: CellSet::new(cells),
+            empty: CellSet::new(cells),
         }
-    }
-
-    /// Empties the mask.
-    fn clear(&mut self) {
-        self.stamp = self.stamp.wrapping_add(1);
-        if self.stamp == 0 {
-            // After 2³² masks the stamps wrap: start afresh.
-            self.stamps.fill(0);
-            self.stamp = 1;
-        }
-    }
-
-    fn set(&mut self, cell: usize) {
-        self.stamps[cell] = self.stamp;
-    }
-
-    /// Whether `cell` is attended (M = 1).
-    pub fn attended(&self, cell: usize) -> bool {
-        self.stamps[cell] == self.stamp
     }
 }
 
-/// [`mask`] into `m`, replacing what it held.
-pub fn mask_into(
-    layout: &Layout,
+/// M of one vehicle and frame as a test of each cell: on its lane ahead of its rear (one
+/// arc-length comparison), or in the union of the rest its rule attends to (one bit; the
+/// map's [`LaneAttention`] holds the unions).
+#[derive(Debug, Clone, Copy)]
+pub struct Mask<'m> {
+    /// The lane's `[H·W]` arc lengths and the vehicle's rear on it.
+    lane: Option<(&'m [f32], f32)>,
+    beyond: &'m CellSet,
+}
+
+impl Mask<'_> {
+    /// Whether `cell` is attended (M = 1).
+    pub fn attended(&self, cell: usize) -> bool {
+        self.lane.is_some_and(|(arc, from)| arc[cell] >= from) || self.beyond.contains(cell)
+    }
+}
+
+/// [`mask`] as a [`Mask`], using `m` where the map's sets do not suffice.
+pub fn mask_into<'m>(
+    layout: &'m Layout,
     v: &Vehicle,
     pos: Option<Position<'_>>,
     signals: &BTreeMap<String, SignalColour>,
-    m: &mut MaskBuffer,
-) {
-    assert_eq!(
-        m.stamps.len(),
-        layout.grid.len(),
+    m: &'m mut MaskBuffer,
+) -> Mask<'m> {
+    assert!(
+        m.scratch.holds(layout.grid.len()),
         "a buffer of the grid's size"
     );
-    m.clear();
-    let mut set = |cells: &mut dyn Iterator<Item = usize>| {
-        for c in cells {
-            m.set(c);
-        }
+    let Some(p) = pos else {
+        let centre = 0.5 * (CORRIDOR_AHEAD + 0.5 * v.length) - 0.5 * v.length;
+        let (x, y) = (v.x + centre * v.yaw.cos(), v.y + centre * v.yaw.sin());
+        let len = CORRIDOR_AHEAD + v.length;
+        m.scratch.clear();
+        m.scratch.extend(
+            layout
+                .grid
+                .oriented_box_cells(x, y, v.yaw, len, CORRIDOR_WIDTH),
+        );
+        return Mask {
+            lane: None,
+            beyond: &m.scratch,
+        };
     };
-    let rear = |s: f64| (s - 0.5 * v.length) as f32;
-    match pos {
-        Some(p) => {
-            let strip = &layout.lanes[p.lane];
-            let from = rear(p.s);
-            set(&mut strip
-                .cells
-                .iter()
-                .filter(|(_, s)| *s >= from)
-                .map(|(c, _)| *c));
-            match &layout.roles[p.lane] {
-                Role::Incoming { edge, .. } => {
-                    if let Some(cells) = layout.stop_lines.get(p.lane) {
-                        set(&mut cells.iter().copied());
-                    }
-                    if let Some(h) = layout.head_of(p.lane) {
-                        set(&mut h.cells.iter().copied());
-                    }
-                    for cw in layout.crosswalks_over(edge) {
-                        set(&mut cw.cells.iter().map(|(c, _)| *c));
-                    }
-                    for link in layout.links_from(p.lane) {
-                        if layout.link_colour(link, signals) == SignalColour::Green {
-                            set(&mut link.attend.iter().copied());
+    let a = layout.attention(&p);
+    let beyond = match &a.beyond {
+        Beyond::Incoming {
+            groups,
+            unions,
+            always,
+            links,
+        } => {
+            let green = LaneAttention::green_links(groups, signals);
+            match unions.get(green) {
+                Some(u) => u,
+                None => {
+                    m.scratch.clone_from(always);
+                    for (j, l) in links.iter().enumerate() {
+                        if green & (1 << j) != 0 {
+                            m.scratch.union_with(l);
                         }
                     }
+                    &m.scratch
                 }
-                Role::Internal { link } => {
-                    let link = &layout.links[link];
-                    let here = link.path.iter().position(|l| l == p.lane).unwrap_or(0);
-                    for l in &link.path[here + 1..] {
-                        set(&mut layout.lanes[l].cells.iter().map(|(c, _)| *c));
-                    }
-                    set(&mut link.attend.iter().copied());
-                }
-                Role::Outgoing => {}
             }
         }
-        None => {
-            let centre = 0.5 * (CORRIDOR_AHEAD + 0.5 * v.length) - 0.5 * v.length;
-            let (x, y) = (v.x + centre * v.yaw.cos(), v.y + centre * v.yaw.sin());
-            let len = CORRIDOR_AHEAD + v.length;
-            set(&mut layout
-                .grid
-                .oriented_box_cells(x, y, v.yaw, len, CORRIDOR_WIDTH)
-                .into_iter());
-        }
+        Beyond::Internal(u) => u,
+        Beyond::Outgoing => &m.empty,
+    };
+    Mask {
+        lane: Some((&a.arc, (p.s - 0.5 * v.length) as f32)),
+        beyond,
     }
 }
 
@@ -241,6 +227,131 @@ mod tests {
         // A right-turner from N2C lane 1 also sees the west crosswalk it will cross.
         let m = mask_of(&l, &at(-8.0, 25.0, SOUTH), &signals(SignalColour::Red));
         assert!(on(&l, &m, -11.6, -8.0));
+    }
+
+    /// The mask as the rules read, cell set after cell set, through the layout's own lookups
+    /// (how it was drawn before the map's precomputed sets).
+    fn drawn(
+        layout: &Layout,
+        v: &Vehicle,
+        pos: Option<Position<'_>>,
+        signals: &BTreeMap<String, SignalColour>,
+    ) -> Vec<bool> {
+        use crate::map::layout::Role;
+        let mut m = vec![false; layout.grid.len()];
+        let mut set = |cells: &mut dyn Iterator<Item = usize>| cells.for_each(|c| m[c] = true);
+        let Some(p) = pos else {
+            let centre = 0.5 * (CORRIDOR_AHEAD + 0.5 * v.length) - 0.5 * v.length;
+            let (x, y) = (v.x + centre * v.yaw.cos(), v.y + centre * v.yaw.sin());
+            let len = CORRIDOR_AHEAD + v.length;
+            let g = &layout.grid;
+            set(&mut g.polygon_cells(&box_corners(x, y, v.yaw, len)).into_iter());
+            return m;
+        };
+        let from = (p.s - 0.5 * v.length) as f32;
+        set(&mut layout.lanes[p.lane]
+            .cells
+            .iter()
+            .filter(|(_, s)| *s >= from)
+            .map(|(c, _)| *c));
+        match &layout.roles[p.lane] {
+            Role::Incoming { edge, .. } => {
+                if let Some(cells) = layout.stop_lines.get(p.lane) {
+                    set(&mut cells.iter().copied());
+                }
+                if let Some(h) = layout.head_of(p.lane) {
+                    set(&mut h.cells.iter().copied());
+                }
+                for cw in layout.crosswalks_over(edge) {
+                    set(&mut cw.cells.iter().map(|(c, _)| *c));
+                }
+                for link in layout.links_from(p.lane) {
+                    if layout.link_colour(link, signals) == SignalColour::Green {
+                        set(&mut link.attend.iter().copied());
+                    }
+                }
+            }
+            Role::Internal { link } => {
+                let link = &layout.links[link];
+                let here = link.path.iter().position(|l| l == p.lane).unwrap_or(0);
+                for l in &link.path[here + 1..] {
+                    set(&mut layout.lanes[l].cells.iter().map(|(c, _)| *c));
+                }
+                set(&mut link.attend.iter().copied());
+            }
+            Role::Outgoing => {}
+        }
+        m
+    }
+
+    /// The corridor's corners, as `Grid::oriented_box_cells` makes them.
+    fn box_corners(x: f64, y: f64, yaw: f64, len: f64) -> [[f64; 2]; 4] {
+        let (c, s) = (yaw.cos(), yaw.sin());
+        let (hl, hw) = (0.5 * len, 0.5 * CORRIDOR_WIDTH);
+        [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
+            .map(|(a, b)| [x + a * c - b * s, y + a * s + b * c])
+    }
+
+    #[test]
+    fn the_precomputed_sets_give_the_drawn_mask_everywhere() {
+        use crate::map::grid::heading_at;
+        let l = shipped(1.0);
+        let groups: Vec<String> = l.heads.iter().map(|h| h.group.clone()).collect();
+        let colours = [SignalColour::Green, SignalColour::Red, SignalColour::Yellow];
+        // Every combination of the groups' colours, and no signals at all.
+        let mut states: Vec<BTreeMap<String, SignalColour>> = vec![BTreeMap::new()];
+        for g in groups.iter().collect::<std::collections::BTreeSet<_>>() {
+            states = states
+                .iter()
+                .flat_map(|s| {
+                    colours.iter().map(move |&c| {
+                        let mut s = s.clone();
+                        s.insert(g.clone(), c);
+                        s
+                    })
+                })
+                .collect();
+        }
+        let mut buffer = MaskBuffer::new(l.grid.len());
+        let mut masks = 0;
+        for (id, strip) in &l.lanes {
+            let mut s = 0.0;
+            while s < strip.length {
+                let (x, y) = along(&strip.line, s);
+                let v = at(x, y, heading_at(&strip.line, s));
+                let pos = l.locate(v.x, v.y, v.yaw);
+                // Also off every lane: the corridor.
+                for (v, pos) in [(v.clone(), pos), (v, None)] {
+                    for signals in &states {
+                        let m = mask_into(&l, &v, pos, signals, &mut buffer);
+                        let want = drawn(&l, &v, pos, signals);
+                        for (c, &w) in want.iter().enumerate() {
+                            assert_eq!(m.attended(c), w, "lane {id} at {s} m, cell {c}");
+                        }
+                        masks += 1;
+                    }
+                }
+                s += 4.0;
+            }
+        }
+        assert!(masks > 1000, "{masks} masks");
+    }
+
+    /// The point at arc length `s` along a polyline.
+    fn along(line: &[[f64; 2]], mut s: f64) -> (f64, f64) {
+        for w in line.windows(2) {
+            let len = ((w[1][0] - w[0][0]).powi(2) + (w[1][1] - w[0][1]).powi(2)).sqrt();
+            if s <= len && len > 0.0 {
+                let t = s / len;
+                return (
+                    w[0][0] + t * (w[1][0] - w[0][0]),
+                    w[0][1] + t * (w[1][1] - w[0][1]),
+                );
+            }
+            s -= len;
+        }
+        let p = line[line.len() - 1];
+        (p[0], p[1])
     }
 
     #[test]

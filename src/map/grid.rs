@@ -97,6 +97,61 @@ impl Grid {
             .collect()
     }
 
+    /// [`polygon_cells`](Self::polygon_cells) for a convex polygon, by scanlines: a row's
+    /// centre line crosses the boundary twice, at `x1 ≤ x2`, and a cell is inside exactly
+    /// when `x1 ≤ x < x2` — the even-odd rule's verdict, from the same crossing test and the
+    /// same intersection arithmetic, so the cells are identical (tested). Each row costs its
+    /// edges once instead of every cell testing every edge: vehicle footprints, drawn for
+    /// every vehicle and frame, were ~11 % of a rasterising thread's time the other way.
+    /// Ascending (row by row), each cell once.
+    pub fn convex_polygon_cells(&self, poly: &[[f64; 2]]) -> Vec<usize> {
+        let Some((min, max)) = bounds(poly.iter().copied()) else {
+            return Vec::new();
+        };
+        let r = self.resolution;
+        let n = self.cells as isize;
+        let c0 = (((min[0] - self.x0) / r).floor() as isize).clamp(0, n) as usize;
+        let c1 = (((max[0] - self.x0) / r).ceil() as isize).clamp(0, n) as usize;
+        let top = self.y0 + n as f64 * r;
+        let r0 = (((top - max[1]) / r).floor() as isize).clamp(0, n) as usize;
+        let r1 = (((top - min[1]) / r).ceil() as isize).clamp(0, n) as usize;
+        let mut out = Vec::with_capacity((r1 - r0) * (c1 - c0));
+        for row in r0..r1 {
+            let py = self.centre(row, 0)[1];
+            let mut crossings = [0.0; 2];
+            let mut k = 0;
+            for i in 0..poly.len() {
+                let (a, b) = (poly[i], poly[(i + poly.len() - 1) % poly.len()]);
+                if (a[1] > py) != (b[1] > py) {
+                    if k == 2 {
+                        k = 3;
+                        break;
+                    }
+                    crossings[k] = (b[0] - a[0]) * (py - a[1]) / (b[1] - a[1]) + a[0];
+                    k += 1;
+                }
+            }
+            match k {
+                0 => {}
+                2 => {
+                    let (x1, x2) = (
+                        crossings[0].min(crossings[1]),
+                        crossings[0].max(crossings[1]),
+                    );
+                    out.extend((c0..c1).filter_map(|col| {
+                        let px = self.centre(row, col)[0];
+                        (x1 <= px && px < x2).then_some(row * self.cells + col)
+                    }));
+                }
+                // Not convex after all: the even-odd rule cell by cell.
+                _ => out.extend((c0..c1).filter_map(|col| {
+                    point_in_polygon(self.centre(row, col), poly).then_some(row * self.cells + col)
+                })),
+            }
+        }
+        out
+    }
+
     /// Cells whose centre lies within `half_width` of the polyline, each with its arc length
     /// along the line (m from the line's start). Cells beyond either end are not included.
     pub fn strip_cells(&self, line: &[[f64; 2]], half_width: f64) -> Vec<(usize, f32)> {
@@ -114,8 +169,8 @@ impl Grid {
     }
 
     /// Cells covered by a rectangle of `length` × `width` centred at `(x, y)` with heading
-    /// `yaw` (a vehicle's footprint). At least the centre's cell when it is on the grid, so a
-    /// small object never vanishes between cell centres.
+    /// `yaw` (a vehicle's footprint), ascending and each once. At least the centre's cell when
+    /// it is on the grid, so a small object never vanishes between cell centres.
     pub fn oriented_box_cells(
         &self,
         x: f64,
@@ -128,7 +183,7 @@ impl Grid {
         let (hl, hw) = (0.5 * length, 0.5 * width);
         let corners = [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
             .map(|(a, b)| [x + a * c - b * s, y + a * s + b * c]);
-        let mut out = self.polygon_cells(&corners);
+        let mut out = self.convex_polygon_cells(&corners);
         if out.is_empty()
             && let Some(i) = self.index_of(x, y)
         {
@@ -289,6 +344,31 @@ mod tests {
         }
         // A tiny object still marks its cell.
         assert_eq!(g.oriented_box_cells(0.1, 0.1, 0.0, 0.1, 0.1).len(), 1);
+    }
+
+    #[test]
+    fn convex_scanlines_give_the_even_odd_cells() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+        for res in [1.0, 0.5] {
+            let g = Grid::centred(0.0, 0.0, 100.0, res).unwrap();
+            for _ in 0..2000 {
+                let (x, y) = (rng.random_range(-55.0..55.0), rng.random_range(-55.0..55.0));
+                let yaw = rng.random_range(-4.0..4.0);
+                let (l, w) = (rng.random_range(0.1..35.0), rng.random_range(0.1..8.0));
+                let (c, s) = (f64::cos(yaw), f64::sin(yaw));
+                let corners = [(l, w), (-l, w), (-l, -w), (l, -w)]
+                    .map(|(a, b)| [x + 0.5 * (a * c - b * s), y + 0.5 * (a * s + b * c)]);
+                assert_eq!(
+                    g.convex_polygon_cells(&corners),
+                    g.polygon_cells(&corners),
+                    "box at ({x}, {y}), yaw {yaw}, {l} × {w}, resolution {res}"
+                );
+            }
+            // Axis-aligned edges through cell centres: the half-open rule decides alike.
+            let square = [[0.5, 0.5], [-0.5, 0.5], [-0.5, -0.5], [0.5, -0.5]];
+            assert_eq!(g.convex_polygon_cells(&square), g.polygon_cells(&square));
+        }
     }
 
     #[test]

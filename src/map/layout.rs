@@ -5,6 +5,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
+use super::attention::{LaneAttention, lane_attention};
 use super::grid::{Grid, heading_at, project};
 use super::net::{EdgeFunction, Net};
 use super::signals::SignalGroups;
@@ -94,6 +95,8 @@ pub enum LayoutError {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Position<'a> {
     pub lane: &'a str,
+    /// The lane's index in [`Layout::lanes`]' order.
+    pub index: usize,
     /// Arc length of its centre along the lane, m.
     pub s: f64,
 }
@@ -118,9 +121,14 @@ pub struct Layout {
     pub junction_shape: Vec<[f64; 2]>,
     /// X1: `[H, W]`, `code / MAX_CODE`.
     pub x1: Vec<f32>,
-    /// Per lane of `lanes` (in its order), the box within which map matching can match it:
-    /// its centre line's bounds grown by the matching distance (half its width + 0.5 m).
-    lane_boxes: Vec<([f64; 2], [f64; 2])>,
+    /// Map matching's view of `lanes`, in its order.
+    matching: Vec<MatchLane>,
+    /// Per grid cell, the lanes (indices into `matching`, ascending) whose box meets it: the
+    /// only lanes a point in the cell can match. `near_start[c]..near_start[c + 1]` of `near`.
+    near_start: Vec<u32>,
+    near: Vec<u16>,
+    /// Per lane of `lanes` (in its order), the cell sets its vehicles' masks are made of.
+    attention: Vec<LaneAttention>,
 }
 
 /// Paths shorter than this are still searched for exits; an exit lane is attended this far.
@@ -378,25 +386,19 @@ impl Layout {
             walking_areas,
             junction_shape: j.shape.clone(),
             x1: Vec::new(),
-            lane_boxes: Vec::new(),
+            matching: Vec::new(),
+            near_start: Vec::new(),
+            near: Vec::new(),
+            attention: Vec::new(),
         };
+        layout.attention = lane_attention(&layout);
         layout.x1 = layout.draw_x1();
-        layout.lane_boxes = layout
+        layout.matching = layout
             .lanes
-            .values()
-            .map(|s| {
-                let r = match_distance(s);
-                s.line.iter().fold(
-                    ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
-                    |(lo, hi), p| {
-                        (
-                            [lo[0].min(p[0] - r), lo[1].min(p[1] - r)],
-                            [hi[0].max(p[0] + r), hi[1].max(p[1] + r)],
-                        )
-                    },
-                )
-            })
+            .iter()
+            .map(|(id, s)| MatchLane::new(id, s))
             .collect();
+        (layout.near_start, layout.near) = near_lanes(&layout.grid, &layout.matching);
         Ok(layout)
     }
 
@@ -449,28 +451,60 @@ impl Layout {
     /// within 45° of `yaw`; the closest such lane (lateral offset plus 2 m per radian of
     /// heading error). Uses only what a sensor sees — position and heading.
     pub fn locate(&self, x: f64, y: f64, yaw: f64) -> Option<Position<'_>> {
+        // The lanes that can match a point in its cell: the same lanes, in the same order, as
+        // a scan of them all, less those that cannot match.
+        match self.grid.index_of(x, y) {
+            Some(c) => {
+                let (a, b) = (self.near_start[c] as usize, self.near_start[c + 1] as usize);
+                self.locate_among(x, y, yaw, self.near[a..b].iter().map(|&i| i as usize))
+            }
+            None => self.locate_among(x, y, yaw, 0..self.matching.len()),
+        }
+    }
+
+    /// [`locate`](Self::locate) among the lanes `candidates` (indices, ascending).
+    fn locate_among(
+        &self,
+        x: f64,
+        y: f64,
+        yaw: f64,
+        candidates: impl Iterator<Item = usize>,
+    ) -> Option<Position<'_>> {
         let mut best: Option<(f64, Position<'_>)> = None;
-        for ((id, s), (lo, hi)) in self.lanes.iter().zip(&self.lane_boxes) {
+        for index in candidates {
+            let m = &self.matching[index];
             // A point outside the box is farther than the matching distance from the line.
-            if x < lo[0] || x > hi[0] || y < lo[1] || y > hi[1] {
+            if x < m.lo[0] || x > m.hi[0] || y < m.lo[1] || y > m.hi[1] {
                 continue;
             }
-            let Some((arc, d)) = project(&s.line, [x, y]) else {
+            let Some((arc, d)) = project(&m.line, [x, y]) else {
                 continue;
             };
-            if d > match_distance(s) {
+            if d > m.reach {
                 continue;
             }
-            let dh = wrap_angle(heading_at(&s.line, arc) - yaw).abs();
+            let dh = wrap_angle(heading_at(&m.line, arc) - yaw).abs();
             if dh > std::f64::consts::FRAC_PI_4 {
                 continue;
             }
             let score = d + 2.0 * dh;
             if best.is_none_or(|(b, _)| score < b) {
-                best = Some((score, Position { lane: id, s: arc }));
+                best = Some((
+                    score,
+                    Position {
+                        lane: &m.id,
+                        index,
+                        s: arc,
+                    },
+                ));
             }
         }
         best.map(|(_, p)| p)
+    }
+
+    /// The cell sets of the masks of vehicles on the lane at `p`.
+    pub fn attention(&self, p: &Position<'_>) -> &LaneAttention {
+        &self.attention[p.index]
     }
 
     /// The signal head at the end of an incoming lane.
@@ -509,6 +543,70 @@ fn match_distance(s: &Strip) -> f64 {
     0.5 * s.width + 0.5
 }
 
+/// A lane as map matching reads it.
+#[derive(Debug, Clone)]
+struct MatchLane {
+    id: String,
+    line: Vec<[f64; 2]>,
+    /// [`match_distance`].
+    reach: f64,
+    /// The box within which it can match: its centre line's bounds grown by `reach`.
+    lo: [f64; 2],
+    hi: [f64; 2],
+}
+
+impl MatchLane {
+    fn new(id: &str, s: &Strip) -> Self {
+        let reach = match_distance(s);
+        let (lo, hi) = s.line.iter().fold(
+            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+            |(lo, hi), p| {
+                (
+                    [lo[0].min(p[0] - reach), lo[1].min(p[1] - reach)],
+                    [hi[0].max(p[0] + reach), hi[1].max(p[1] + reach)],
+                )
+            },
+        );
+        Self {
+            id: id.to_owned(),
+            line: s.line.clone(),
+            reach,
+            lo,
+            hi,
+        }
+    }
+}
+
+/// For each cell of `grid`, the lanes whose box meets the cell (grown by a millimetre, so a
+/// point on a cell's edge finds every lane it could match whichever cell it is filed under).
+fn near_lanes(grid: &Grid, lanes: &[MatchLane]) -> (Vec<u32>, Vec<u16>) {
+    const SLACK: f64 = 1e-3;
+    let mut start = Vec::with_capacity(grid.len() + 1);
+    let mut near = Vec::new();
+    let r = grid.resolution;
+    for row in 0..grid.cells {
+        for col in 0..grid.cells {
+            start.push(near.len() as u32);
+            let [cx, cy] = grid.centre(row, col);
+            let (lo, hi) = (
+                [cx - 0.5 * r - SLACK, cy - 0.5 * r - SLACK],
+                [cx + 0.5 * r + SLACK, cy + 0.5 * r + SLACK],
+            );
+            near.extend(
+                lanes
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, l)| {
+                        l.lo[0] <= hi[0] && l.hi[0] >= lo[0] && l.lo[1] <= hi[1] && l.hi[1] >= lo[1]
+                    })
+                    .map(|(i, _)| u16::try_from(i).expect("fewer than 65 536 lanes")),
+            );
+        }
+    }
+    start.push(near.len() as u32);
+    (start, near)
+}
+
 fn lane_class(movements: &BTreeSet<Movement>) -> StaticClass {
     use Movement::*;
     let v: Vec<Movement> = movements.iter().copied().collect();
@@ -539,6 +637,34 @@ pub(crate) mod tests {
             resolution,
         )
         .unwrap()
+    }
+
+    #[test]
+    fn locating_among_the_cells_lanes_is_locating_among_all() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+        for res in [1.0, 0.5] {
+            let l = shipped(res);
+            let mut matched = 0;
+            for i in 0..20_000 {
+                // On lanes' centre lines (points of them, nudged) and anywhere, grid edges included.
+                let (x, y) = if i % 2 == 0 {
+                    let s = l.lanes.values().nth(i / 2 % l.lanes.len()).unwrap();
+                    let p = s.line[rng.random_range(0..s.line.len())];
+                    (
+                        p[0] + rng.random_range(-2.0..2.0),
+                        p[1] + rng.random_range(-2.0..2.0),
+                    )
+                } else {
+                    (rng.random_range(-60.0..60.0), rng.random_range(-60.0..60.0))
+                };
+                let yaw = rng.random_range(-4.0..4.0);
+                let want = l.locate_among(x, y, yaw, 0..l.matching.len());
+                assert_eq!(l.locate(x, y, yaw), want, "({x}, {y}) at {yaw}");
+                matched += usize::from(want.is_some());
+            }
+            assert!(matched > 2_000, "{matched} matched");
+        }
     }
 
     fn code_at(l: &Layout, x: f64, y: f64) -> u8 {

@@ -1,6 +1,7 @@
 //! Map geometry from SUMO networks: the net as read, signal groups, the raster grid and the
 //! junction's layout on it (static map X1, movements, what each must attend to).
 
+pub mod attention;
 pub mod grid;
 pub mod layout;
 pub mod net;
