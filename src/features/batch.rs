@@ -113,16 +113,17 @@ impl<'a> FeatureBuilder<'a> {
     /// For slot k = 0..T_h (oldest first) of `id`, the index into `window` of the frame it is
     /// built from: the frame itself where the vehicle is seen, else its oldest observed frame of
     /// the run that reaches the last frame (the short-history rule).
-    fn sources(&self, window: &[Frame], id: &str) -> Result<Vec<usize>, FeatureError> {
-        let last = window.len() - 1;
-        if window[last].vehicle(id).is_none() {
+    /// `seen`: [`presence`] of `id` in `window`.
+    fn sources(&self, id: &str, seen: &[Option<usize>]) -> Result<Vec<usize>, FeatureError> {
+        let last = seen.len() - 1;
+        if seen[last].is_none() {
             return Err(FeatureError::UnknownVehicle(id.to_owned()));
         }
         let mut first = last;
-        while first > 0 && window[first - 1].vehicle(id).is_some() {
+        while first > 0 && seen[first - 1].is_some() {
             first -= 1;
         }
-        let missing = self.history - window.len();
+        let missing = self.history - seen.len();
         Ok((0..self.history)
             .map(|k| k.saturating_sub(missing).max(first))
             .collect())
@@ -135,30 +136,27 @@ impl<'a> FeatureBuilder<'a> {
         id: &str,
     ) -> Result<Vec<[f32; STATE_FEATURES]>, FeatureError> {
         let window = self.window(frames)?;
+        let seen = presence(window, id);
         Ok(self
-            .sources(window, id)?
+            .sources(id, &seen)?
             .into_iter()
             .map(|s| {
-                let v = window[s]
-                    .vehicle(id)
-                    .expect("sources point at frames with it");
-                self.state(window, s, v, self.layout.locate(v.x, v.y, v.yaw))
+                let v = &window[s].vehicles[seen[s].expect("sources point at frames with it")];
+                let previous = previous_yaw(window, &seen, s);
+                self.state(window, s, v, self.layout.locate(v.x, v.y, v.yaw), previous)
             })
             .collect())
     }
 
-    /// X4's row of `v` at `window[s]`, not normalised (its yaw rate from `window[s − 1]`).
+    /// X4's row of `v` at `window[s]`, not normalised; `previous` its yaw in `window[s − 1]`.
     fn state(
         &self,
         window: &[Frame],
         s: usize,
         v: &crate::scene::Vehicle,
         pos: Option<crate::map::layout::Position<'_>>,
+        previous: Option<f64>,
     ) -> [f32; STATE_FEATURES] {
-        let previous = s
-            .checked_sub(1)
-            .and_then(|p| window[p].vehicle(&v.id))
-            .map(|p| p.yaw);
         state_row(self.layout, v, pos, previous, &window[s].signals)
     }
 
@@ -199,9 +197,11 @@ impl<'a> FeatureBuilder<'a> {
                 return Err(FeatureError::DuplicateVehicle((*id).to_owned()));
             }
         }
+        let seen: Vec<Vec<Option<usize>>> = targets.iter().map(|id| presence(window, id)).collect();
         let sources = targets
             .iter()
-            .map(|id| self.sources(window, id))
+            .zip(&seen)
+            .map(|(id, seen)| self.sources(id, seen))
             .collect::<Result<Vec<_>, _>>()?;
         // X2 of each frame is shared by every vehicle: draw each needed frame once and keep its
         // non-zero cells (ascending) and its vehicles' footprints (X3).
@@ -216,14 +216,10 @@ impl<'a> FeatureBuilder<'a> {
         let mut x3 = SparseRasters::new(plane);
         let mut x4 = vec![0.0f32; b * t * STATE_FEATURES];
         let mut buffer = MaskBuffer::new(plane);
-        for (bi, (id, src)) in targets.iter().zip(&sources).enumerate() {
+        for (bi, (src, seen)) in sources.iter().zip(&seen).enumerate() {
             for (k, &s) in src.iter().enumerate() {
                 let f = &window[s];
-                let index = f
-                    .vehicles
-                    .iter()
-                    .position(|v| v.id == *id)
-                    .expect("sources point at frames with it");
+                let index = seen[s].expect("sources point at frames with it");
                 let v = &f.vehicles[index];
                 // Map matching once per vehicle and frame: the mask and X4 both need it.
                 let pos = self.layout.locate(v.x, v.y, v.yaw);
@@ -232,7 +228,7 @@ impl<'a> FeatureBuilder<'a> {
                 let drawn = x2_frames[s].as_ref().expect("drawn above");
                 x2.push_plane(drawn.x2.iter().filter(|&&(c, _)| m.attended(c)).copied());
                 x3.push_plane(drawn.footprint(index).iter().map(|&c| (c, VEHICLE)));
-                let mut row = self.state(window, s, v, pos);
+                let mut row = self.state(window, s, v, pos, previous_yaw(window, seen, s));
                 self.norm.apply(&mut row);
                 let at = (bi * t + k) * STATE_FEATURES;
                 x4[at..at + STATE_FEATURES].copy_from_slice(&row);
@@ -247,6 +243,30 @@ impl<'a> FeatureBuilder<'a> {
             x4,
         })
     }
+}
+
+/// The index of `id` among the vehicles of each frame of `window`, `None` where it is not
+/// seen. Each frame is asked first at the index the vehicle had in the frame after it (clients
+/// and recordings mostly keep their order), then searched; this runs once per vehicle, where
+/// three searches per vehicle and frame ran before. Ids are unique within a frame (the service
+/// validates it; recordings have them so), so the hint finds what a search would.
+fn presence(window: &[Frame], id: &str) -> Vec<Option<usize>> {
+    let mut seen = vec![None; window.len()];
+    let mut hint: Option<usize> = None;
+    for (s, f) in window.iter().enumerate().rev() {
+        let at = hint
+            .filter(|&i| f.vehicles.get(i).is_some_and(|v| v.id == id))
+            .or_else(|| f.vehicles.iter().position(|v| v.id == id));
+        seen[s] = at;
+        hint = at.or(hint);
+    }
+    seen
+}
+
+/// The yaw of the vehicle seen at `window[s]` (`seen`: its [`presence`]) one frame earlier.
+fn previous_yaw(window: &[Frame], seen: &[Option<usize>], s: usize) -> Option<f64> {
+    let p = s.checked_sub(1)?;
+    seen[p].map(|i| window[p].vehicles[i].yaw)
 }
 
 #[cfg(test)]
@@ -287,6 +307,26 @@ mod tests {
                 }
             })
             .collect()
+    }
+
+    #[test]
+    fn presence_finds_what_a_search_finds_whatever_the_order() {
+        let mut w = frames(12);
+        // Reorder and drop vehicles from frame to frame.
+        for (t, f) in w.iter_mut().enumerate() {
+            f.vehicles.extend(["c", "d", "e"].map(|id| vehicle(id)));
+            f.vehicles.rotate_left(t % 4);
+            if t % 3 == 0 {
+                f.vehicles.retain(|v| v.id != "d");
+            }
+        }
+        for id in ["a", "b", "c", "d", "e", "x"] {
+            let want: Vec<Option<usize>> = w
+                .iter()
+                .map(|f| f.vehicles.iter().position(|v| v.id == id))
+                .collect();
+            assert_eq!(presence(&w, id), want, "{id}");
+        }
     }
 
     #[test]
@@ -364,7 +404,7 @@ mod tests {
         let b = fb.build(&fs, &["a", "b"]).unwrap();
         let window = &fs[2..];
         for (bi, id) in ["a", "b"].into_iter().enumerate() {
-            let src = fb.sources(window, id).unwrap();
+            let src = fb.sources(id, &presence(window, id)).unwrap();
             for (k, &s) in src.iter().enumerate() {
                 let f = &window[s];
                 let v = f.vehicle(id).unwrap();
