@@ -314,7 +314,7 @@ mod tests {
         let mut w = frames(12);
         // Reorder and drop vehicles from frame to frame.
         for (t, f) in w.iter_mut().enumerate() {
-            f.vehicles.extend(["c", "d", "e"].map(|id| vehicle(id)));
+            f.vehicles.extend(["c", "d", "e"].map(vehicle));
             f.vehicles.rotate_left(t % 4);
             if t % 3 == 0 {
                 f.vehicles.retain(|v| v.id != "d");
