@@ -602,8 +602,25 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
     let (code, msg) = raw("{\"mapId\": \"intersection\", \"colour\": 1}".into()).await;
     assert_eq!(code, 400);
     assert!(msg.contains("unknown field"), "{msg}");
+    // Over the body limit: the server answers 413 from the Content-Length and closes the
+    // connection without reading the rest, so the client, still writing 5 MiB, may see the
+    // connection reset before it reads the answer (HTTP/1.1 without 100-continue). Such a
+    // try is sent again; every answer that does arrive must be the 413.
     let huge = format!("{{\"mapId\": \"{}\"}}", "x".repeat(5 << 20));
-    assert_eq!(raw(huge).await.0, 413);
+    let mut answered = None;
+    for _ in 0..10 {
+        let sent = http
+            .post(http_url(&running, "/v1/predict"))
+            .header("content-type", "application/json")
+            .body(huge.clone())
+            .send()
+            .await;
+        if let Ok(r) = sent {
+            answered = Some(r.status().as_u16());
+            break;
+        }
+    }
+    assert_eq!(answered, Some(413), "no answer in 10 tries, or not 413");
     // gRPC: a message over the limit (tonic's decoder says OUT_OF_RANGE).
     let mut huge = scene(busiest(), None);
     huge.map_id = "x".repeat(5 << 20);
