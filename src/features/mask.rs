@@ -294,8 +294,18 @@ mod tests {
 
     #[test]
     fn the_precomputed_sets_give_the_drawn_mask_everywhere() {
+        masks_equal_the_drawn_ones(&shipped(1.0));
+    }
+
+    #[test]
+    fn links_joined_at_mask_time_give_the_drawn_mask_too() {
+        masks_equal_the_drawn_ones(&shipped(1.0).joining_links_at_mask_time());
+    }
+
+    /// For points every 4 m along every lane, with its heading, on the lane and off it (the
+    /// corridor), under every combination of the groups' colours and none: every cell.
+    fn masks_equal_the_drawn_ones(l: &Layout) {
         use crate::map::grid::heading_at;
-        let l = shipped(1.0);
         let groups: Vec<String> = l.heads.iter().map(|h| h.group.clone()).collect();
         let colours = [SignalColour::Green, SignalColour::Red, SignalColour::Yellow];
         // Every combination of the groups' colours, and no signals at all.
@@ -323,8 +333,8 @@ mod tests {
                 // Also off every lane: the corridor.
                 for (v, pos) in [(v.clone(), pos), (v, None)] {
                     for signals in &states {
-                        let m = mask_into(&l, &v, pos, signals, &mut buffer);
-                        let want = drawn(&l, &v, pos, signals);
+                        let m = mask_into(l, &v, pos, signals, &mut buffer);
+                        let want = drawn(l, &v, pos, signals);
                         for (c, &w) in want.iter().enumerate() {
                             assert_eq!(m.attended(c), w, "lane {id} at {s} m, cell {c}");
                         }

@@ -12,7 +12,7 @@ use std::collections::BTreeMap;
 
 /// Links beyond this many from one lane take their union at mask time instead of one
 /// precomputed union per combination of their signals (2ⁿ sets).
-const MAX_PRECOMPUTED_LINKS: usize = 6;
+pub const MAX_PRECOMPUTED_LINKS: usize = 6;
 
 /// A set of grid cells as a bitmap.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -100,8 +100,9 @@ impl LaneAttention {
     }
 }
 
-/// Per lane of `layout.lanes`, in its order.
-pub fn lane_attention(layout: &Layout) -> Vec<LaneAttention> {
+/// Per lane of `layout.lanes`, in its order; unions precomputed for lanes with at most
+/// `max_precomputed_links` links (the map uses [`MAX_PRECOMPUTED_LINKS`]).
+pub fn lane_attention(layout: &Layout, max_precomputed_links: usize) -> Vec<LaneAttention> {
     let cells = layout.grid.len();
     let set_of = |it: &mut dyn Iterator<Item = usize>| {
         let mut s = CellSet::new(cells);
@@ -132,7 +133,7 @@ pub fn lane_attention(layout: &Layout) -> Vec<LaneAttention> {
                         .links_from(id)
                         .map(|l| (l.group.clone(), set_of(&mut l.attend.iter().copied())))
                         .unzip();
-                    let unions = if links.len() <= MAX_PRECOMPUTED_LINKS {
+                    let unions = if links.len() <= max_precomputed_links {
                         (0..1usize << links.len())
                             .map(|g| {
                                 let mut u = always.clone();

@@ -5,7 +5,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use super::attention::{LaneAttention, lane_attention};
+use super::attention::{LaneAttention, MAX_PRECOMPUTED_LINKS, lane_attention};
 use super::grid::{Grid, heading_at, project};
 use super::net::{EdgeFunction, Net};
 use super::signals::SignalGroups;
@@ -391,7 +391,7 @@ impl Layout {
             near: Vec::new(),
             attention: Vec::new(),
         };
-        layout.attention = lane_attention(&layout);
+        layout.attention = lane_attention(&layout, MAX_PRECOMPUTED_LINKS);
         layout.x1 = layout.draw_x1();
         layout.matching = layout
             .lanes
@@ -505,6 +505,14 @@ impl Layout {
     /// The cell sets of the masks of vehicles on the lane at `p`.
     pub fn attention(&self, p: &Position<'_>) -> &LaneAttention {
         &self.attention[p.index]
+    }
+
+    /// The same layout with every lane's links joined at mask time (for tests of that path,
+    /// which the shipped map's lanes, with few links, do not take).
+    #[cfg(test)]
+    pub(crate) fn joining_links_at_mask_time(mut self) -> Self {
+        self.attention = lane_attention(&self, 0);
+        self
     }
 
     /// The signal head at the end of an incoming lane.
