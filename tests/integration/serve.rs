@@ -573,16 +573,16 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
         );
     }
     // HTTP only: what is not JSON of the schema.
+    let post_raw = |body: String| {
+        http.post(http_url(&running, "/v1/predict"))
+            .header("content-type", "application/json")
+            .body(body)
+            .send()
+    };
     let raw = |body: String| {
-        let (http, url) = (http.clone(), http_url(&running, "/v1/predict"));
+        let sent = post_raw(body);
         async move {
-            let r = http
-                .post(url)
-                .header("content-type", "application/json")
-                .body(body)
-                .send()
-                .await
-                .unwrap();
+            let r = sent.await.unwrap();
             let code = r.status().as_u16();
             (
                 code,
@@ -609,13 +609,7 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
     let huge = format!("{{\"mapId\": \"{}\"}}", "x".repeat(5 << 20));
     let mut answered = None;
     for _ in 0..10 {
-        let sent = http
-            .post(http_url(&running, "/v1/predict"))
-            .header("content-type", "application/json")
-            .body(huge.clone())
-            .send()
-            .await;
-        if let Ok(r) = sent {
+        if let Ok(r) = post_raw(huge.clone()).await {
             answered = Some(r.status().as_u16());
             break;
         }
