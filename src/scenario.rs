@@ -87,6 +87,7 @@ struct File {
     junction: String,
     aoi_half_size_m: f64,
     warmup_s: f64,
+    #[serde(default)]
     signal_groups: BTreeMap<String, Vec<String>>,
     density: BTreeMap<String, f64>,
     splits: Splits,
@@ -103,6 +104,8 @@ pub struct Scenario {
     pub junction: String,
     pub aoi_half_size_m: f64,
     pub warmup_s: f64,
+    /// Names for signal groups derived from the program (`map::signals`): group id →
+    /// incoming edges or `edge:movement`. Groups not named here are named by their links.
     pub signal_groups: BTreeMap<String, Vec<String>>,
     pub density: BTreeMap<String, f64>,
     pub splits: Splits,

@@ -210,7 +210,7 @@ impl Classifier {
         };
         let signal = self
             .groups
-            .group_of_edge(approach)
+            .group_of(approach, v.movement)
             .and_then(|g| frame.signals.get(g))
             .copied()
             .unwrap_or(SignalColour::Off);

@@ -259,7 +259,7 @@ mod tests {
                 if let Some(cells) = layout.stop_lines.get(p.lane) {
                     set(&mut cells.iter().copied());
                 }
-                if let Some(h) = layout.head_of(p.lane) {
+                for h in layout.heads_of(p.lane) {
                     set(&mut h.cells.iter().copied());
                 }
                 for cw in layout.crosswalks_over(edge) {
@@ -279,7 +279,7 @@ mod tests {
                 }
                 set(&mut link.attend.iter().copied());
             }
-            Role::Outgoing => {}
+            Role::Outgoing | Role::Other { .. } => {}
         }
         m
     }

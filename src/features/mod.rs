@@ -18,6 +18,7 @@
 
 mod batch;
 pub mod dynamic;
+mod frame;
 pub mod mask;
 pub mod raster;
 pub mod state;

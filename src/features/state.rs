@@ -1,6 +1,7 @@
 //! X4: the predicted vehicle's state per frame, and its normalisation.
 //!
-//! Features, in order: x, y (m, map frame), cos yaw, sin yaw (yaw enters as a unit vector so the
+//! Features, in order: x, y (m, relative to the map's centre — its junction — so that a map
+//! and its scenes in another frame, a city's, give the same features), cos yaw, sin yaw (yaw enters as a unit vector so the
 //! LSTM never sees the ±π jump), speed (m/s), acceleration (m/s²), yaw rate (rad/s: the wrapped
 //! yaw change since the previous frame of the scene, 0 where the vehicle was not in it — an
 //! LSTM over unit vectors hardly sees a turn of 3° a frame, and without it the model learned no
@@ -41,16 +42,28 @@ pub fn controlling_signal(
 ) -> Option<SignalColour> {
     let p = pos?;
     match &layout.roles[p.lane] {
+        // With several heads (a shared lane whose movements have their own signals), the most
+        // permissive: the vehicle's movement is not known, and it may go if any shows green.
         Role::Incoming { .. } => layout
-            .head_of(p.lane)
-            .map(|h| signals.get(&h.group).copied().unwrap_or(SignalColour::Off)),
+            .heads_of(p.lane)
+            .map(|h| signals.get(&h.group).copied().unwrap_or(SignalColour::Off))
+            .max_by_key(|c| permissiveness(*c)),
         Role::Internal { link } => {
             let link = &layout.links[link];
             link.group
                 .as_ref()
                 .map(|_| layout.link_colour(link, signals))
         }
-        Role::Outgoing => None,
+        Role::Outgoing | Role::Other { .. } => None,
+    }
+}
+
+/// Red < yellow < green; a head switched off lets traffic go as a green one does.
+fn permissiveness(c: SignalColour) -> u8 {
+    match c {
+        SignalColour::Red => 0,
+        SignalColour::Yellow => 1,
+        SignalColour::Green | SignalColour::Off => 2,
     }
 }
 
@@ -69,9 +82,10 @@ pub fn state_row(
     signals: &BTreeMap<String, SignalColour>,
 ) -> [f32; STATE_FEATURES] {
     let signal = controlling_signal(layout, pos, signals).map_or(1.0, signal_value);
+    let [cx, cy] = layout.centre();
     [
-        v.x as f32,
-        v.y as f32,
+        (v.x - cx) as f32,
+        (v.y - cy) as f32,
         v.yaw.cos() as f32,
         v.yaw.sin() as f32,
         v.speed as f32,

@@ -73,7 +73,7 @@ pub enum Beyond {
     },
     /// Rule 2: the rest of the link's path and its attention set, whatever the light.
     Internal(CellSet),
-    /// Rule 3: nothing.
+    /// Rule 3 (and other lanes): nothing.
     Outgoing,
 }
 
@@ -123,7 +123,7 @@ pub fn lane_attention(layout: &Layout, max_precomputed_links: usize) -> Vec<Lane
                     if let Some(c) = layout.stop_lines.get(id) {
                         always.extend(c.iter().copied());
                     }
-                    if let Some(h) = layout.head_of(id) {
+                    for h in layout.heads_of(id) {
                         always.extend(h.cells.iter().copied());
                     }
                     for cw in layout.crosswalks_over(edge) {
@@ -164,7 +164,7 @@ pub fn lane_attention(layout: &Layout, max_precomputed_links: usize) -> Vec<Lane
                     }
                     Beyond::Internal(u)
                 }
-                Role::Outgoing => Beyond::Outgoing,
+                Role::Outgoing | Role::Other { .. } => Beyond::Outgoing,
             };
             LaneAttention { arc, beyond }
         })

@@ -12,7 +12,9 @@ use super::signals::SignalGroups;
 use crate::scene::{Movement, SignalColour, wrap_angle};
 
 /// Codes of the static map X1 (paper §III-C1: one channel, a distinct value per class). The
-/// raster holds `code / MAX_CODE`, so values lie in [0, 1].
+/// raster holds `code / MAX_CODE`. The dedicated turn lanes' codes (12, 13) came after the
+/// shipped single-map model, and lie above 1 so that the classes it was trained on keep their
+/// values (its maps rasterise as before).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 #[repr(u8)]
 pub enum StaticClass {
@@ -32,6 +34,10 @@ pub enum StaticClass {
     Outgoing = 9,
     StopLine = 10,
     SignalHead = 11,
+    /// Incoming lane allowing left turns only (a dedicated left lane).
+    LaneLeft = 12,
+    /// Right turns only.
+    LaneRight = 13,
 }
 
 pub const MAX_CODE: f32 = 11.0;
@@ -58,6 +64,10 @@ pub enum Role {
     Internal { link: usize },
     /// Leaves the junction.
     Outgoing,
+    /// Any other drivable lane in the area: a side road, a driveway, a neighbouring junction's
+    /// lanes (its approaches with the movements they allow there; its internal lanes with
+    /// none). Attended as an outgoing lane is: from the vehicle's rear on.
+    Other { movements: BTreeSet<Movement> },
 }
 
 /// A movement through the junction: one connection from an incoming lane to an outgoing lane.
@@ -69,7 +79,8 @@ pub struct Link {
     pub movement: Movement,
     /// Internal lanes of the path, in driving order.
     pub path: Vec<String>,
-    /// Its signal group; `None` when no phase holds it (the free right turns).
+    /// Its signal group; `None` when no phase holds it (free right turns, unsignalised
+    /// junctions).
     pub group: Option<String>,
     /// Cells to attend to when taking it: its path, the first 20 m of its exit lane, the last
     /// 40 m and the paths of every conflicting movement that can have green at the same time,
@@ -77,7 +88,8 @@ pub struct Link {
     pub attend: Vec<usize>,
 }
 
-/// A signal head at the end of a controlled incoming lane (SUMO stores no head positions).
+/// A signal head at the end of a controlled incoming lane, one per signal group of the lane's
+/// links, side by side across the lane (SUMO stores no head positions).
 #[derive(Debug, Clone)]
 pub struct SignalHead {
     pub lane: String,
@@ -119,6 +131,8 @@ pub struct Layout {
     pub sidewalks: Vec<Strip>,
     pub walking_areas: Vec<Vec<[f64; 2]>>,
     pub junction_shape: Vec<[f64; 2]>,
+    /// Outlines of the other junctions in the area (drawn as junction in X1).
+    pub other_junctions: Vec<Vec<[f64; 2]>>,
     /// X1: `[H, W]`, `code / MAX_CODE`.
     pub x1: Vec<f32>,
     /// Map matching's view of `lanes`, in its order.
@@ -171,36 +185,60 @@ impl Layout {
             .values()
             .filter(|e| e.function == EdgeFunction::Normal)
         {
-            let role = if e.to.as_deref() == Some(junction) {
-                Some(true)
-            } else if e.from.as_deref() == Some(junction) {
-                Some(false)
-            } else {
-                None
-            };
-            let Some(incoming) = role else { continue };
             for l in e
                 .lanes
                 .iter()
                 .filter_map(|l| net.lanes.get(l))
-                .filter(|l| !l.pedestrian_only)
+                .filter(|l| l.vehicle)
             {
-                let role = if incoming {
-                    let movements = net
-                        .connections
+                let movements = || {
+                    net.connections
                         .iter()
                         .filter(|c| c.from == e.id && c.from_lane == l.index)
                         .filter_map(|c| Movement::from_sumo_dir(&c.dir))
-                        .collect();
+                        .collect()
+                };
+                let role = if e.to.as_deref() == Some(junction) {
                     Role::Incoming {
                         edge: e.id.clone(),
-                        movements,
+                        movements: movements(),
                     }
-                } else {
+                } else if e.from.as_deref() == Some(junction) {
                     Role::Outgoing
+                } else {
+                    Role::Other {
+                        movements: movements(),
+                    }
                 };
+                let s = strip(l);
+                // Lanes wholly outside the area are not the map's (a city net has thousands).
+                if s.cells.is_empty() && !matches!(role, Role::Incoming { .. } | Role::Outgoing) {
+                    continue;
+                }
                 roles.insert(l.id.clone(), role);
-                lanes.insert(l.id.clone(), strip(l));
+                lanes.insert(l.id.clone(), s);
+            }
+        }
+        // The internal lanes of other junctions in the area (the junction's own come with its
+        // links below).
+        let own_internal = format!(":{junction}_");
+        for e in net
+            .edges
+            .values()
+            .filter(|e| e.function == EdgeFunction::Internal && !e.id.starts_with(&own_internal))
+        {
+            for l in e
+                .lanes
+                .iter()
+                .filter_map(|l| net.lanes.get(l))
+                .filter(|l| l.vehicle)
+            {
+                let s = strip(l);
+                if !s.cells.is_empty() {
+                    let movements = BTreeSet::new();
+                    roles.insert(l.id.clone(), Role::Other { movements });
+                    lanes.insert(l.id.clone(), s);
+                }
             }
         }
 
@@ -255,12 +293,7 @@ impl Layout {
                     roles.insert(p.clone(), Role::Internal { link: index });
                 }
             }
-            let greens = green_phases(index);
-            let group = if greens.iter().all(|g| *g) {
-                None
-            } else {
-                groups.group_of_edge(&c.from).map(str::to_owned)
-            };
+            let group = groups.group_of_link(index).map(str::to_owned);
             links.insert(
                 index,
                 Link {
@@ -296,16 +329,31 @@ impl Layout {
             let at = |back: f64| [end[0] - back * h.cos(), end[1] - back * h.sin()];
             let [x, y] = at(0.5);
             stop_lines.insert(id.clone(), grid.oriented_box_cells(x, y, h, 1.0, s.width));
-            let group = links
-                .values()
-                .filter(|l| &l.from_lane == id)
-                .find_map(|l| l.group.clone());
-            if let Some(group) = group {
+            // One head per group of the lane's links, leftmost movement on the left.
+            let mut lane_links: Vec<&Link> =
+                links.values().filter(|l| &l.from_lane == id).collect();
+            lane_links.sort_by_key(|l| match l.movement {
+                Movement::Left => 0,
+                Movement::Straight => 1,
+                Movement::Right => 2,
+            });
+            let mut lane_groups: Vec<String> = Vec::new();
+            for g in lane_links.iter().filter_map(|l| l.group.clone()) {
+                if !lane_groups.contains(&g) {
+                    lane_groups.push(g);
+                }
+            }
+            let n = lane_groups.len() as f64;
+            for (k, group) in lane_groups.into_iter().enumerate() {
                 let [x, y] = at(-1.5);
+                // Lateral offset to the left of the driving direction (k = 0 leftmost).
+                let off = s.width * ((n - 1.0) / 2.0 - k as f64) / n.max(1.0);
+                let (x, y) = (x - off * h.sin(), y + off * h.cos());
+                let width = if n > 1.0 { s.width / n } else { 2.0 };
                 heads.push(SignalHead {
                     lane: id.clone(),
                     group,
-                    cells: grid.oriented_box_cells(x, y, h, 2.0, 2.0),
+                    cells: grid.oriented_box_cells(x, y, h, 2.0, width),
                 });
             }
         }
@@ -373,6 +421,13 @@ impl Layout {
                 _ => {}
             }
         }
+        let other_junctions = net
+            .junctions
+            .values()
+            .filter(|o| o.id != junction && o.shape.len() >= 3)
+            .filter(|o| !grid.polygon_cells(&o.shape).is_empty())
+            .map(|o| o.shape.clone())
+            .collect();
         let mut layout = Self {
             id: id.to_owned(),
             grid,
@@ -385,6 +440,7 @@ impl Layout {
             sidewalks,
             walking_areas,
             junction_shape: j.shape.clone(),
+            other_junctions,
             x1: Vec::new(),
             matching: Vec::new(),
             near_start: Vec::new(),
@@ -420,10 +476,12 @@ impl Layout {
                 StaticClass::WalkingArea,
             );
         }
-        paint(
-            &mut g.polygon_cells(&self.junction_shape).into_iter(),
-            StaticClass::Junction,
-        );
+        for shape in std::iter::once(&self.junction_shape).chain(&self.other_junctions) {
+            paint(
+                &mut g.polygon_cells(shape).into_iter(),
+                StaticClass::Junction,
+            );
+        }
         for (_, cw) in self.crosswalks.values() {
             paint(
                 &mut cw.cells.iter().map(|(c, _)| *c),
@@ -434,7 +492,13 @@ impl Layout {
             let class = match role {
                 Role::Outgoing => StaticClass::Outgoing,
                 Role::Internal { .. } => continue,
-                Role::Incoming { movements, .. } => lane_class(movements),
+                // Another junction's internal lanes lie on its outline, drawn as junction.
+                Role::Other { .. } if id.starts_with(':') => continue,
+                // A lane that connects nowhere in the net leads out of it.
+                Role::Other { movements } if movements.is_empty() => StaticClass::Outgoing,
+                Role::Incoming { movements, .. } | Role::Other { movements } => {
+                    lane_class(movements)
+                }
             };
             paint(&mut self.lanes[id].cells.iter().map(|(c, _)| *c), class);
         }
@@ -515,9 +579,16 @@ impl Layout {
         self
     }
 
-    /// The signal head at the end of an incoming lane.
-    pub fn head_of(&self, lane: &str) -> Option<&SignalHead> {
-        self.heads.iter().find(|h| h.lane == lane)
+    /// The signal heads at the end of an incoming lane (one per group of its links).
+    pub fn heads_of<'a>(&'a self, lane: &'a str) -> impl Iterator<Item = &'a SignalHead> + 'a {
+        self.heads.iter().filter(move |h| h.lane == lane)
+    }
+
+    /// The centre of the grid (the junction's position), m: X4's positions are relative to
+    /// it, so a map and its scenes moved together give the same features.
+    pub fn centre(&self) -> [f64; 2] {
+        let half = 0.5 * self.grid.cells as f64 * self.grid.resolution;
+        [self.grid.x0 + half, self.grid.y0 + half]
     }
 
     /// Links starting from an incoming lane.
@@ -622,6 +693,8 @@ fn lane_class(movements: &BTreeSet<Movement>) -> StaticClass {
         [Straight] => StaticClass::LaneL1,
         [Straight, Left] => StaticClass::LaneL2,
         [Straight, Right] => StaticClass::LaneL3,
+        [Left] => StaticClass::LaneLeft,
+        [Right] => StaticClass::LaneRight,
         _ => StaticClass::LaneOther,
     }
 }
@@ -725,5 +798,134 @@ pub(crate) mod tests {
                 .lane,
             "C2N_2"
         );
+    }
+}
+
+/// Every scenario of the family (`scenarios/*`), as the map code reads it.
+#[cfg(test)]
+mod family {
+    use super::*;
+    use std::path::Path;
+
+    pub(crate) fn load(name: &str) -> (Net, SignalGroups, Layout) {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(name);
+        let s = crate::scenario::Scenario::load(&dir).unwrap();
+        crate::map::load(&s, 1.0).unwrap()
+    }
+
+    fn names() -> Vec<String> {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+        let mut v: Vec<String> = std::fs::read_dir(root)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.path().join("scenario.toml").exists())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+
+    #[test]
+    fn every_scenario_lays_out() {
+        let names = names();
+        assert!(names.len() >= 13, "{names:?}");
+        for name in &names {
+            let (net, groups, l) = load(name);
+            let incoming = l
+                .roles
+                .values()
+                .filter(|r| matches!(r, Role::Incoming { .. }))
+                .count();
+            assert!(incoming >= 3, "{name}: {incoming} incoming lanes");
+            for (id, role) in &l.roles {
+                assert!(net.lanes[id].vehicle, "{name}: {id} is no vehicle lane");
+                if let Role::Incoming { movements, .. } = role {
+                    assert!(!movements.is_empty(), "{name}: {id} allows nothing");
+                    // Every held link of the lane has a head showing its group.
+                    for link in l.links_from(id) {
+                        if let Some(g) = &link.group {
+                            assert!(
+                                l.heads_of(id).any(|h| &h.group == g),
+                                "{name}: {id} has no head for {g}"
+                            );
+                        }
+                    }
+                }
+            }
+            // The heads show exactly the map's groups.
+            let shown: BTreeSet<&str> = l.heads.iter().map(|h| h.group.as_str()).collect();
+            assert_eq!(shown, groups.ids().collect(), "{name}");
+            // The map is centred on its junction, whatever the net's frame.
+            let j = if name == "intersection" { "C" } else { "J" };
+            let j = &net.junctions[j];
+            let [cx, cy] = l.centre();
+            assert!((cx - j.x).abs() < 1e-9 && (cy - j.y).abs() < 1e-9, "{name}");
+        }
+    }
+
+    #[test]
+    fn signal_groups_follow_each_plan() {
+        // Unsignalised priority junctions have no groups and no heads.
+        for name in ["priority", "y-junction"] {
+            let (_, groups, l) = load(name);
+            assert!(groups.is_empty() && l.heads.is_empty(), "{name}");
+            assert!(l.links.values().all(|k| k.group.is_none()));
+        }
+        // A dedicated, protected left lane shows its own group beside the straight lane's.
+        let (_, groups, l) = load("skewed");
+        let g = |lane: &str| {
+            l.heads_of(lane)
+                .map(|h| h.group.clone())
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(g("E2J_2").len(), 1);
+        assert_ne!(g("E2J_2"), g("E2J_1"), "left lane and straight lane");
+        assert_eq!(
+            groups.ids().count(),
+            4,
+            "two left groups, two through groups"
+        );
+        // Approaches without a straight movement still have their colours.
+        let (_, groups, l) = load("five-arm");
+        assert_eq!(groups.ids().count(), 5, "split phasing: one group per arm");
+        for lane in ["A2J_1", "A2J_2"] {
+            assert_eq!(l.heads_of(lane).count(), 1, "{lane}");
+        }
+        // Bicycle lanes are no vehicle lanes, and their leading signal decides no group.
+        let (net, groups, l) = load("bike-lanes");
+        assert!(!net.lanes["E2J_1"].vehicle && !l.lanes.contains_key("E2J_1"));
+        assert_eq!(groups.ids().count(), 2);
+        // Dedicated turn lanes get their movements' classes.
+        let (_, _, l) = load("arterial");
+        let class = |lane: &str| match &l.roles[lane] {
+            Role::Incoming { movements, .. } => lane_class(movements),
+            _ => panic!("{lane}"),
+        };
+        assert_eq!(class("E2J_1"), StaticClass::LaneRight);
+        assert_eq!(class("E2J_4"), StaticClass::LaneLeft);
+        assert_eq!(class("E2J_2"), StaticClass::LaneL1);
+    }
+
+    #[test]
+    fn the_whole_area_is_on_the_map() {
+        // The side road and the second junction's lanes are matched and drawn.
+        let (_, _, l) = load("side-road");
+        assert!(l.roles.contains_key("D2K_1") && l.roles.contains_key("E2K_1"));
+        assert!(matches!(l.roles["D2K_1"], Role::Other { .. }));
+        assert!(
+            l.roles
+                .iter()
+                .any(|(id, r)| id.starts_with(":K_") && matches!(r, Role::Other { .. }))
+        );
+        assert!(!l.other_junctions.is_empty());
+        // 15 m before the side road's end, inside the area.
+        let s = &l.lanes["D2K_1"];
+        let h = heading_at(&s.line, s.length);
+        let end = s.line[s.line.len() - 1];
+        let (x, y) = (end[0] - 15.0 * h.cos(), end[1] - 15.0 * h.sin());
+        assert!(l.grid.index_of(x, y).is_some());
+        assert_eq!(l.locate(x, y, h).map(|p| p.lane), Some("D2K_1"));
     }
 }

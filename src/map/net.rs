@@ -65,6 +65,9 @@ pub struct Lane {
     pub shape: Vec<[f64; 2]>,
     /// Only pedestrians may use it (a sidewalk).
     pub pedestrian_only: bool,
+    /// Cars may use it (SUMO's `passenger` class is allowed): a road lane, not a sidewalk,
+    /// bicycle, bus, tram or rail lane.
+    pub vehicle: bool,
 }
 
 #[derive(Debug, Clone)]
@@ -155,6 +158,7 @@ impl Net {
                     shape: l.shape.clone(),
                 })?;
                 let pedestrian_only = l.allow.as_deref() == Some("pedestrian");
+                let vehicle = allows_cars(l.allow.as_deref(), l.disallow.as_deref());
                 lane_ids.push(l.id.clone());
                 lanes.insert(
                     l.id.clone(),
@@ -166,6 +170,7 @@ impl Net {
                         width: l.width.unwrap_or(3.2),
                         shape,
                         pedestrian_only,
+                        vehicle,
                     },
                 );
             }
@@ -242,6 +247,25 @@ impl Net {
     }
 
     /// The movement from one road edge into the next, from their connections' direction.
+    /// The same net moved by `(dx, dy)` m: a city's map frame puts the same junction
+    /// elsewhere (used to check that predictions do not depend on the frame).
+    pub fn translate(&mut self, dx: f64, dy: f64) {
+        let shift = |pts: &mut Vec<[f64; 2]>| {
+            for p in pts {
+                p[0] += dx;
+                p[1] += dy;
+            }
+        };
+        for l in self.lanes.values_mut() {
+            shift(&mut l.shape);
+        }
+        for j in self.junctions.values_mut() {
+            j.x += dx;
+            j.y += dy;
+            shift(&mut j.shape);
+        }
+    }
+
     pub fn movement(&self, from_edge: &str, to_edge: &str) -> Option<Movement> {
         self.connections
             .iter()
@@ -274,7 +298,7 @@ impl Net {
             .lanes
             .iter()
             .filter_map(|l| self.lanes.get(l))
-            .find(|l| !l.pedestrian_only)?;
+            .find(|l| l.vehicle)?;
         let n = lane.shape.len();
         let [x0, y0] = lane.shape[n - 2];
         let [x1, y1] = lane.shape[n - 1];
@@ -283,6 +307,17 @@ impl Net {
 }
 
 /// `"x1,y1 x2,y2 ..."` → points; at least two.
+/// Whether a lane with these `allow` / `disallow` lists (SUMO's vehicle classes, space
+/// separated; neither means every class) takes passenger cars.
+fn allows_cars(allow: Option<&str>, disallow: Option<&str>) -> bool {
+    const CAR: [&str; 3] = ["passenger", "all", "private"];
+    match (allow, disallow) {
+        (Some(a), _) => a.split_whitespace().any(|c| CAR.contains(&c)),
+        (None, Some(d)) => !d.split_whitespace().any(|c| CAR.contains(&c)),
+        (None, None) => true,
+    }
+}
+
 fn parse_shape(s: &str) -> Option<Vec<[f64; 2]>> {
     let pts = s
         .split_whitespace()
@@ -352,6 +387,8 @@ mod raw {
         pub shape: String,
         #[serde(rename = "@allow")]
         pub allow: Option<String>,
+        #[serde(rename = "@disallow")]
+        pub disallow: Option<String>,
     }
 
     #[derive(Deserialize)]
@@ -420,6 +457,17 @@ mod raw {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lanes_for_cars_by_their_classes() {
+        assert!(allows_cars(None, None));
+        assert!(allows_cars(None, Some("pedestrian bicycle")));
+        assert!(allows_cars(Some("passenger delivery"), None));
+        assert!(!allows_cars(Some("bicycle"), None));
+        assert!(!allows_cars(Some("pedestrian"), None));
+        assert!(!allows_cars(Some("bus tram"), None));
+        assert!(!allows_cars(None, Some("passenger private")));
+    }
 
     /// A cut-down net in netconvert's layout: one approach, one crossing, one signal.
     pub(crate) const TINY_NET: &str = r#"<?xml version="1.0" encoding="UTF-8"?>

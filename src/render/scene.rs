@@ -49,7 +49,7 @@ pub fn scene_view(
                 _ => Rgb(60, 120, 230),
             },
             Role::Internal { .. } => Rgb(110, 110, 110),
-            Role::Outgoing => Rgb(100, 100, 110),
+            Role::Outgoing | Role::Other { .. } => Rgb(100, 100, 110),
         };
         c.line(&strip.line, 0.25, colour, 200);
     }

@@ -54,7 +54,7 @@ impl MapRegistry {
                 source: e,
             };
             let scenario = Scenario::load(dir).map_err(|e| err(Box::new(e)))?;
-            let (_, _, layout) = crate::map::load(&scenario, meta.model.resolution_m)
+            let (_, groups, layout) = crate::map::load(&scenario, meta.model.resolution_m)
                 .map_err(|e| err(Box::new(e)))?;
             match meta.maps.iter().find(|m| m.id == scenario.id) {
                 Some(trained) => trained.check(&layout)?,
@@ -72,7 +72,7 @@ impl MapRegistry {
             }
             let entry = MapEntry {
                 id: scenario.id.clone(),
-                signal_groups: scenario.signal_groups.keys().cloned().collect(),
+                signal_groups: groups.ids().map(str::to_owned).collect(),
                 layout,
             };
             if maps.insert(scenario.id.clone(), Arc::new(entry)).is_some() {

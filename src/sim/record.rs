@@ -48,7 +48,7 @@ pub fn record(
         .tempdir()
         .map_err(SimError::io(Path::new("temporary directory")))?;
     let out = Outputs::new(work.path());
-    run_sumo(sumo, scenario, settings, &out)?;
+    run_sumo(sumo, scenario, settings, &out, !groups.is_empty())?;
 
     let vtypes = read_vtypes(scenario)?;
     let routes = routes::read_vehroutes("vehroute output", open(&out.routes)?)?;
@@ -58,7 +58,14 @@ pub fn record(
     incidents.read_collisions("collision output", open(&out.collisions)?, |id| {
         routes.contains_key(id)
     })?;
-    let tls = TlsStates::read("tls output", open(&out.tls)?, &scenario.junction)?;
+    let tls = match groups.is_empty() {
+        true => None,
+        false => Some(TlsStates::read(
+            "tls output",
+            open(&out.tls)?,
+            &scenario.junction,
+        )?),
+    };
 
     let flagged = incidents.flagged();
     let junction = net.junctions.get(&scenario.junction).ok_or_else(|| {
@@ -72,7 +79,7 @@ pub fn record(
         vtypes: &vtypes,
         routes: &routes,
         flagged: &flagged,
-        tls: &tls,
+        tls: tls.as_ref(),
         movements: BTreeMap::new(),
     };
     let first = step_of(scenario.warmup_s);
@@ -139,14 +146,19 @@ fn run_sumo(
     scenario: &Scenario,
     settings: &RecordSettings,
     out: &Outputs,
+    signalised: bool,
 ) -> Result<(), SimError> {
     // Per-step signal states come from an additional file; SUMO has no option for them.
     let dest = out.tls.display().to_string();
-    let additional = format!(
-        "<additional>\n    <timedEvent type=\"SaveTLSStates\" source=\"{}\" dest=\"{}\"/>\n</additional>\n",
-        quick_xml::escape::escape(scenario.junction.as_str()),
-        quick_xml::escape::escape(dest.as_str())
-    );
+    let event = match signalised {
+        true => format!(
+            "    <timedEvent type=\"SaveTLSStates\" source=\"{}\" dest=\"{}\"/>\n",
+            quick_xml::escape::escape(scenario.junction.as_str()),
+            quick_xml::escape::escape(dest.as_str())
+        ),
+        false => String::new(),
+    };
+    let additional = format!("<additional>\n{event}</additional>\n");
     std::fs::write(&out.additional, additional).map_err(SimError::io(&out.additional))?;
     let end = scenario.warmup_s + settings.duration_s + DT;
     let mut cmd = sumo.command("sumo");
@@ -192,7 +204,8 @@ struct FrameBuilder<'a> {
     vtypes: &'a BTreeMap<String, Option<Footprint>>,
     routes: &'a BTreeMap<String, Vec<String>>,
     flagged: &'a BTreeSet<String>,
-    tls: &'a TlsStates,
+    /// Per-step signal states; `None` for an unsignalised junction.
+    tls: Option<&'a TlsStates>,
     /// Movement per vehicle, computed once from its route.
     movements: BTreeMap<String, Movement>,
 }
@@ -220,6 +233,7 @@ impl FrameBuilder<'_> {
         let inside = |x: f64, y: f64| (x - cx).abs() <= half && (y - cy).abs() <= half;
 
         let mut vehicles = Vec::new();
+        let mut cyclists = Vec::new();
         for v in raw.vehicles {
             let fp = self
                 .vtypes
@@ -235,6 +249,16 @@ impl FrameBuilder<'_> {
             let yaw = yaw_from_sumo_angle(v.angle);
             let (x, y) = centre_from_front(v.x, v.y, yaw, fp.length);
             if !inside(x, y) {
+                continue;
+            }
+            if fp.bicycle {
+                let edge = v.lane.rsplit_once('_').map_or(v.lane.as_str(), |(e, _)| e);
+                cyclists.push(Pedestrian {
+                    edge: edge.to_owned(),
+                    id: v.id,
+                    x: round(x, 1e4),
+                    y: round(y, 1e4),
+                });
                 continue;
             }
             let movement = self.movement(&v.id)?;
@@ -264,17 +288,24 @@ impl FrameBuilder<'_> {
                 y: p.y,
                 edge: p.edge,
             })
+            .chain(cyclists)
             .collect();
         pedestrians.sort_by(|a, b| a.id.cmp(&b.id));
-        let state = self.tls.at(step).ok_or_else(|| {
-            SimError::Inconsistent(format!("no traffic-light state for step {step}"))
-        })?;
+        let signals = match self.tls {
+            None => BTreeMap::new(),
+            Some(tls) => {
+                let state = tls.at(step).ok_or_else(|| {
+                    SimError::Inconsistent(format!("no traffic-light state for step {step}"))
+                })?;
+                self.groups.colours(state)?
+            }
+        };
         Ok(Frame {
             step: step as u32,
             time: round(step as f64 * DT, 1e3),
             vehicles,
             pedestrians,
-            signals: self.groups.colours(state)?,
+            signals,
         })
     }
 

@@ -12,6 +12,9 @@ use super::xml::{Attrs, Node, walk};
 pub struct Footprint {
     pub length: f64,
     pub width: f64,
+    /// A cyclist (`vClass="bicycle"`): recorded among the pedestrians, as a road user that
+    /// vehicles yield to and that is never predicted.
+    pub bicycle: bool,
 }
 
 /// Every `<vType>` of a route file (also inside `<vTypeDistribution>`), by id. Types of vehicles
@@ -27,7 +30,11 @@ pub fn read_vtypes<R: BufRead>(
         {
             let a = Attrs::new(source, e)?;
             let footprint = match (a.opt_f64("length")?, a.opt_f64("width")?) {
-                (Some(length), Some(width)) => Some(Footprint { length, width }),
+                (Some(length), Some(width)) => Some(Footprint {
+                    length,
+                    width,
+                    bicycle: a.opt("vClass") == Some("bicycle"),
+                }),
                 _ => None,
             };
             out.insert(a.str("id")?.to_owned(), footprint);
@@ -92,16 +99,19 @@ mod tests {
                 <vType id="van" probability="0.7" length="6.5" width="2.1"/>
             </vTypeDistribution>
             <vType id="ped" vClass="pedestrian"/>
+            <vType id="bike" vClass="bicycle" length="1.7" width="0.65"/>
         </routes>"#;
         let t = read_vtypes("fixture", xml.as_bytes()).unwrap();
         assert_eq!(
             t["van"],
             Some(Footprint {
                 length: 6.5,
-                width: 2.1
+                width: 2.1,
+                bicycle: false,
             })
         );
         assert_eq!(t["ped"], None);
+        assert!(t["bike"].unwrap().bicycle);
     }
 
     #[test]
