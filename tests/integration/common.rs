@@ -14,6 +14,19 @@ pub fn scenario() -> Scenario {
     Scenario::load(&scenario_dir()).expect("the shipped scenario loads")
 }
 
+/// Every scenario under `scenarios/` (the shipped intersection and the generated family), by id.
+pub fn family() -> Vec<Scenario> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let mut v: Vec<Scenario> = std::fs::read_dir(root)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.path().join("scenario.toml").exists())
+        .map(|e| Scenario::load(&e.path()).expect("every scenario loads"))
+        .collect();
+    v.sort_by(|a, b| a.id.cmp(&b.id));
+    v
+}
+
 /// The SUMO the tests run. A missing SUMO fails the test: CI installs it with
 /// scripts/install-sumo.sh, and the README's test command sets SUMO_HOME.
 pub fn sumo() -> Sumo {

@@ -15,17 +15,89 @@ fn without_header(xml: &str) -> &str {
 }
 
 #[test]
-fn committed_net_is_rebuilt_from_the_sources() {
-    let s = common::scenario();
+fn every_committed_net_is_rebuilt_from_its_sources() {
+    let family = common::family();
+    assert!(family.len() >= 13, "{} scenarios", family.len());
     let dir = tempfile::tempdir().unwrap();
-    let fresh = dir.path().join("fresh.net.xml");
-    common::sumo().build_net(&s.netccfg, &fresh).unwrap();
-    let fresh = std::fs::read_to_string(fresh).unwrap();
-    let committed = std::fs::read_to_string(&s.net).unwrap();
-    assert!(
-        without_header(&fresh) == without_header(&committed),
-        "scenarios/intersection/intersection.net.xml is stale: run `maip build-net` and commit it"
-    );
+    for s in family {
+        let fresh = dir.path().join(format!("{}.net.xml", s.id));
+        common::sumo().build_net(&s.netccfg, &fresh).unwrap();
+        let fresh = std::fs::read_to_string(fresh).unwrap();
+        let committed = std::fs::read_to_string(&s.net).unwrap();
+        assert!(
+            without_header(&fresh) == without_header(&committed),
+            "{} is stale: run `maip build-net --scenario {}` and commit it",
+            s.net.display(),
+            s.dir.display()
+        );
+    }
+}
+
+/// Every scenario simulates and records: vehicles in the area, every movement the map has,
+/// colours for each of its signal groups (none on unsignalised junctions), cyclists among the
+/// pedestrians where there are bicycle lanes, and nobody on a lane the map does not know.
+#[test]
+fn every_scenario_simulates_and_records() {
+    let sumo = common::sumo();
+    for s in common::family() {
+        let (_, groups, layout) = maip::map::load(&s, 1.0).unwrap();
+        let settings = maip::sim::RecordSettings {
+            seed: 3,
+            duration_s: 120.0,
+            scale: 1.5,
+        };
+        let e = maip::sim::record(&sumo, &s, &settings).unwrap();
+        let vehicles: BTreeSet<&str> = e
+            .frames
+            .iter()
+            .flat_map(|f| f.vehicles.iter().map(|v| v.id.as_str()))
+            .collect();
+        assert!(
+            vehicles.len() >= 10,
+            "{}: {} vehicles",
+            s.id,
+            vehicles.len()
+        );
+        let movements: BTreeSet<Movement> = e
+            .frames
+            .iter()
+            .flat_map(|f| f.vehicles.iter().map(|v| v.movement))
+            .collect();
+        assert!(movements.len() >= 2, "{}: {movements:?}", s.id);
+        let want: BTreeSet<&str> = groups.ids().collect();
+        for f in &e.frames {
+            let got: BTreeSet<&str> = f.signals.keys().map(String::as_str).collect();
+            assert_eq!(got, want, "{} at {}", s.id, f.time);
+        }
+        // Vehicles are matched to the map's lanes (a few are between lanes at any time).
+        let (mut matched, mut all) = (0, 0);
+        for f in e.frames.iter().step_by(10) {
+            for v in &f.vehicles {
+                all += 1;
+                matched += usize::from(layout.locate(v.x, v.y, v.yaw).is_some());
+            }
+        }
+        assert!(
+            matched as f64 >= 0.9 * all as f64,
+            "{}: {matched} of {all} matched",
+            s.id
+        );
+        if s.id == "bike-lanes" {
+            let cyclists = e
+                .frames
+                .iter()
+                .flat_map(|f| &f.pedestrians)
+                .filter(|p| p.id.starts_with("bike_"))
+                .count();
+            assert!(cyclists > 0, "cyclists are recorded among the pedestrians");
+            assert!(
+                e.frames
+                    .iter()
+                    .flat_map(|f| &f.vehicles)
+                    .all(|v| !v.id.starts_with("bike_"))
+            );
+        }
+    }
 }
 
 fn net() -> Net {

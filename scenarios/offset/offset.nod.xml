@@ -1,0 +1,9 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Written by scripts/gen-scenarios.py; see scenario.toml. -->
+<nodes>
+    <node id="J" x="0.00" y="0.00" type="traffic_light" tl="J"/>
+    <node id="E" x="149.91" y="5.23" type="dead_end"/>
+    <node id="N" x="5.23" y="149.91" type="dead_end"/>
+    <node id="W" x="-149.79" y="7.85" type="dead_end"/>
+    <node id="S" x="-0.00" y="-150.00" type="dead_end"/>
+</nodes>

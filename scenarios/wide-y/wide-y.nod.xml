@@ -1,0 +1,8 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Written by scripts/gen-scenarios.py; see scenario.toml. -->
+<nodes>
+    <node id="J" x="0.00" y="0.00" type="traffic_light" tl="J"/>
+    <node id="E" x="150.00" y="0.00" type="dead_end"/>
+    <node id="NW" x="-51.30" y="140.95" type="dead_end"/>
+    <node id="SW" x="-86.04" y="-122.87" type="dead_end"/>
+</nodes>
