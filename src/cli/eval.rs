@@ -29,6 +29,9 @@ pub struct Args {
     /// K: samples per vehicle.
     #[arg(long, default_value_t = 20)]
     k: usize,
+    /// Frames scored ahead, T_p (5 Hz; at most the models' horizon and the data set's windows).
+    #[arg(long, default_value_t = maip::dataset::WindowSpec::DEFAULT.future)]
+    horizon: usize,
     /// Evaluate every n-th test frame.
     #[arg(long, default_value_t = 1)]
     frame_stride: usize,
@@ -66,8 +69,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         Artifact::load(p, &device()).with_context(|| format!("loading {}", p.display()))
     };
     // Each method with the artifact directories it came from.
-    let mut methods = vec![Method::ConstantVelocity, Method::Idm(idm)];
-    let mut sources: Vec<Vec<PathBuf>> = vec![Vec::new(), Vec::new()];
+    let mut methods = vec![Method::ConstantVelocity, Method::Ctra, Method::Idm(idm)];
+    let mut sources: Vec<Vec<PathBuf>> = vec![Vec::new(); methods.len()];
     for p in &a.models {
         methods.push(Method::Model(Box::new(load(p)?)));
         sources.push(vec![p.clone()]);
@@ -78,12 +81,28 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         ));
         sources.push(a.ensemble.clone());
     }
+    for m in &methods {
+        let short = match m {
+            Method::Model(art) => Some(art.as_ref()),
+            Method::Ensemble(v) => v.iter().find(|art| art.meta.model.horizon < a.horizon),
+            _ => None,
+        }
+        .filter(|art| art.meta.model.horizon < a.horizon);
+        if let Some(art) = short {
+            anyhow::bail!(
+                "{} predicts {} frames; --horizon {} asks for more",
+                m.name(),
+                art.meta.model.horizon,
+                a.horizon
+            );
+        }
+    }
     let mut layouts = std::collections::BTreeMap::new();
     let (net, groups, _) = maip::map::load(&scenario, maip::map::DEFAULT_RESOLUTION)?;
     let classifier = Classifier::new(&net, &scenario.junction, groups);
     let settings = EvalSettings {
         samples: a.k,
-        horizon: maip::dataset::WindowSpec::DEFAULT.future,
+        horizon: a.horizon,
         frame_stride: a.frame_stride,
         seed: a.seed,
     };
@@ -175,7 +194,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
 /// Relative cost of evaluating a method: network passes per frame.
 fn cost(m: &Method) -> usize {
     match m {
-        Method::ConstantVelocity | Method::Idm(_) => 0,
+        Method::ConstantVelocity | Method::Ctra | Method::Idm(_) => 0,
         Method::Model(_) => 1,
         Method::Ensemble(v) => v.len(),
     }

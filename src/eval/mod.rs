@@ -12,7 +12,7 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use serde::{Deserialize, Serialize};
 
-use crate::baselines::{Future, constant_velocity, idm};
+use crate::baselines::{Future, constant_velocity, ctra, idm};
 use crate::dataset::situations::{Classifier, Situation};
 use crate::features::{FeatureBuilder, FeatureError};
 use crate::map::Layout;
@@ -24,6 +24,8 @@ use metrics::{Accumulator, Sampled, Scores, Truth};
 /// A predictor under evaluation.
 pub enum Method {
     ConstantVelocity,
+    /// Constant turn rate and acceleration.
+    Ctra,
     Idm(idm::IdmParams),
     /// A trained model sampled K times per vehicle.
     Model(Box<Artifact>),
@@ -43,6 +45,7 @@ impl Method {
         }
         match self {
             Self::ConstantVelocity => "constant velocity".into(),
+            Self::Ctra => "CTRA".into(),
             Self::Idm(_) => "IDM".into(),
             Self::Model(a) => trained(a),
             Self::Ensemble(m) => format!(
@@ -56,7 +59,7 @@ impl Method {
     /// The network, for the learned methods.
     pub fn kind(&self) -> Option<ModelKind> {
         match self {
-            Self::ConstantVelocity | Self::Idm(_) => None,
+            Self::ConstantVelocity | Self::Ctra | Self::Idm(_) => None,
             Self::Model(a) => Some(a.meta.model.kind),
             Self::Ensemble(m) => m.first().map(|a| a.meta.model.kind),
         }
@@ -64,7 +67,7 @@ impl Method {
 
     fn samples(&self, k: usize) -> usize {
         match self {
-            Self::ConstantVelocity | Self::Idm(_) => 1,
+            Self::ConstantVelocity | Self::Ctra | Self::Idm(_) => 1,
             Self::Model(a) if a.model.latent() == 0 => 1,
             Self::Model(_) => k,
             Self::Ensemble(m) => m.len(),
@@ -226,6 +229,13 @@ fn predict(
         Method::ConstantVelocity => ids
             .iter()
             .map(|v| vec![from_future(v, &constant_velocity(v, s.horizon))])
+            .collect(),
+        Method::Ctra => ids
+            .iter()
+            .map(|v| {
+                let prev = t.checked_sub(1).and_then(|p| frames[p].vehicle(&v.id));
+                vec![from_future(v, &ctra(v, prev, s.horizon))]
+            })
             .collect(),
         Method::Idm(p) => ids
             .iter()
