@@ -2,9 +2,10 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use anyhow::Context;
+use maip::dataset::family::build_family;
 use maip::dataset::situations::Classifier;
 use maip::dataset::stats::{SplitStats, markdown, split_stats};
-use maip::dataset::{Manifest, WindowSpec, build};
+use maip::dataset::{FamilyManifest, FamilySpec, Manifest, WindowSpec, build};
 use maip::scenario::{Scenario, Split};
 
 use super::SumoArgs;
@@ -37,6 +38,10 @@ pub struct BuildArgs {
     /// Data set directory.
     #[arg(long, default_value = "data/default")]
     out: PathBuf,
+    /// Build a family of maps instead of one scenario: a `family.toml` (map ids by group, the
+    /// scenario directories beside it), each map into `<out>/<id>/`, with `family.json`.
+    #[arg(long, conflicts_with = "scenario")]
+    family: Option<PathBuf>,
     /// SUMO runs at a time.
     #[arg(long, default_value_t = std::thread::available_parallelism().map_or(1, |n| n.get()))]
     jobs: usize,
@@ -46,10 +51,11 @@ pub struct BuildArgs {
 
 #[derive(Debug, clap::Args)]
 pub struct StatsArgs {
-    /// Data set directory.
+    /// Data set directory (a single map's, or a family's: then every map's statistics).
     #[arg(long, default_value = "data/default")]
     data: PathBuf,
-    /// Scenario directory (for the map the situations are recognised on).
+    /// Scenario directory (for the map the situations are recognised on; a family's maps
+    /// name their own).
     #[arg(long, default_value = "scenarios/intersection")]
     scenario: PathBuf,
     #[command(flatten)]
@@ -58,6 +64,38 @@ pub struct StatsArgs {
 
 pub fn run(c: Command) -> anyhow::Result<()> {
     match c {
+        Command::Build(a) if a.family.is_some() => {
+            let spec =
+                WindowSpec::new(a.windows.history, a.windows.future).map_err(anyhow::Error::msg)?;
+            let path = a.family.as_deref().expect("matched");
+            let family = FamilySpec::load(path)?;
+            let sumo = maip::sim::Sumo::locate(a.sumo.sumo_home.as_deref())?;
+            let scenarios = path.parent().unwrap_or(std::path::Path::new("."));
+            let started = std::time::Instant::now();
+            build_family(
+                &sumo,
+                &family,
+                scenarios,
+                &a.preset,
+                &a.out,
+                a.jobs,
+                |map, split, seed, e| {
+                    tracing::info!(
+                        map,
+                        split = split.name(),
+                        seed,
+                        frames = e.frames.len(),
+                        "episode written"
+                    );
+                },
+            )?;
+            tracing::info!(
+                seconds = format!("{:.1}", started.elapsed().as_secs_f64()),
+                out = %a.out.display(),
+                "family data set built"
+            );
+            report_family(&a.out, spec)
+        }
         Command::Build(a) => {
             let spec =
                 WindowSpec::new(a.windows.history, a.windows.future).map_err(anyhow::Error::msg)?;
@@ -87,6 +125,11 @@ pub fn run(c: Command) -> anyhow::Result<()> {
             );
             report(&scenario, &a.out, spec)
         }
+        Command::Stats(a) if FamilyManifest::exists(&a.data) => {
+            let spec =
+                WindowSpec::new(a.windows.history, a.windows.future).map_err(anyhow::Error::msg)?;
+            report_family(&a.data, spec)
+        }
         Command::Stats(a) => {
             let spec =
                 WindowSpec::new(a.windows.history, a.windows.future).map_err(anyhow::Error::msg)?;
@@ -94,6 +137,17 @@ pub fn run(c: Command) -> anyhow::Result<()> {
             report(&scenario, &a.data, spec)
         }
     }
+}
+
+/// Every map's statistics (each written to its `stats.json`), with its group.
+fn report_family(root: &std::path::Path, spec: WindowSpec) -> anyhow::Result<()> {
+    let family = FamilyManifest::read(root)?;
+    for m in &family.maps {
+        println!("## {} ({} map)\n", m.id, m.group.name());
+        let scenario = Scenario::load(std::path::Path::new(&m.scenario))?;
+        report(&scenario, &root.join(&m.dir), spec)?;
+    }
+    Ok(())
 }
 
 /// Prints the statistics as Markdown and writes them to `<data>/stats.json`.
@@ -104,6 +158,9 @@ fn report(scenario: &Scenario, root: &std::path::Path, spec: WindowSpec) -> anyh
     let mut all: BTreeMap<String, SplitStats> = BTreeMap::new();
     for split in Split::ALL {
         let episodes = manifest.load_split(root, split)?;
+        if episodes.is_empty() {
+            continue;
+        }
         all.insert(
             split.name().to_owned(),
             split_stats(&episodes, spec, &classifier),

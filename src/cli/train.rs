@@ -15,10 +15,11 @@ pub struct Args {
     /// or `smoke` (minutes, for CI).
     #[arg(long, default_value = "full")]
     preset: String,
-    /// Data set directory (from `maip dataset build`).
+    /// Data set directory (from `maip dataset build`; a family's, from `--family`, trains one
+    /// model on all its training maps).
     #[arg(long, default_value = "data/default")]
     data: PathBuf,
-    /// Scenario directory (its map is rasterised for X1..X3).
+    /// Scenario directory of a single-map data set (its map is rasterised for X1..X3).
     #[arg(long, default_value = "scenarios/intersection")]
     scenario: PathBuf,
     /// Artifact directory; defaults to models/<model>.
@@ -44,10 +45,19 @@ pub struct Args {
     /// Override the preset's cap on training windows (spread over the split).
     #[arg(long)]
     train_limit: Option<usize>,
+    /// Override the preset's cap on validation windows.
+    #[arg(long)]
+    val_limit: Option<usize>,
+    /// Frames to predict, T_p (5 Hz; the data set's windows must reach that far).
+    #[arg(long)]
+    horizon: Option<usize>,
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
-    let scenario = Scenario::load(&a.scenario)?;
+    let scenario = match maip::dataset::FamilyManifest::exists(&a.data) {
+        true => None,
+        false => Some(Scenario::load(&a.scenario)?),
+    };
     let mut config = TrainConfig::preset(&a.preset, a.model)?.with_seed(a.seed);
     if let Some(e) = a.epochs {
         config.max_epochs = e;
@@ -61,6 +71,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if let Some(n) = a.train_limit {
         config.train_limit = Some(n);
     }
+    if let Some(n) = a.val_limit {
+        config.val_limit = Some(n);
+    }
+    if let Some(h) = a.horizon {
+        config.model.horizon = h;
+    }
     let out = a
         .out
         .unwrap_or_else(|| PathBuf::from("models").join(a.model.name()));
@@ -72,7 +88,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         config,
         preset: a.preset,
         dataset: &a.data,
-        scenario: &scenario,
+        scenario: scenario.as_ref(),
         out: &out,
         checkpoint: &checkpoint,
         resume: a.resume,

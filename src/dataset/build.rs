@@ -73,7 +73,31 @@ pub fn build(
     jobs: usize,
     on_done: impl Fn(Split, u64, &Episode) + Sync,
 ) -> Result<Manifest, BuildError> {
-    let work: Vec<(Split, u64)> = Split::ALL
+    build_splits(
+        sumo,
+        scenario,
+        preset,
+        scale,
+        root,
+        jobs,
+        &Split::ALL,
+        on_done,
+    )
+}
+
+/// [`build`] for the seeds of `splits` only (a map of a family is used for some of them).
+#[allow(clippy::too_many_arguments)]
+pub fn build_splits(
+    sumo: &Sumo,
+    scenario: &Scenario,
+    preset: &str,
+    scale: f64,
+    root: &Path,
+    jobs: usize,
+    splits: &[Split],
+    on_done: impl Fn(Split, u64, &Episode) + Sync,
+) -> Result<Manifest, BuildError> {
+    let work: Vec<(Split, u64)> = splits
         .iter()
         .flat_map(|&s| scenario.splits.seeds(s).iter().map(move |&seed| (s, seed)))
         .collect();
@@ -112,16 +136,24 @@ pub fn build(
         sumo_version: sumo.version().to_owned(),
         episodes,
     };
-    let path = root.join("manifest.json");
-    let text = serde_json::to_string_pretty(&manifest).map_err(|e| BuildError::Manifest {
-        path: path.display().to_string(),
-        detail: e.to_string(),
-    })?;
-    std::fs::write(&path, text + "\n").map_err(|e| BuildError::Manifest {
-        path: path.display().to_string(),
-        detail: e.to_string(),
-    })?;
+    write_json(&root.join("manifest.json"), &manifest)?;
     Ok(manifest)
+}
+
+/// Writes `value` as pretty JSON to `path` through a temporary file and a rename, so a reader
+/// never sees half a manifest.
+pub(crate) fn write_json(path: &Path, value: &impl Serialize) -> Result<(), BuildError> {
+    let err = |e: String| BuildError::Manifest {
+        path: path.display().to_string(),
+        detail: e,
+    };
+    let text = serde_json::to_string_pretty(value).map_err(|e| err(e.to_string()))?;
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| err(e.to_string()))?;
+    }
+    let tmp = path.with_extension("json.tmp");
+    std::fs::write(&tmp, text + "\n").map_err(|e| err(e.to_string()))?;
+    std::fs::rename(&tmp, path).map_err(|e| err(e.to_string()))
 }
 
 fn record_one(

@@ -1,5 +1,7 @@
 //! Training and validation samples: every `stride`-th window of a split, turned into batches
-//! by the same [`FeatureBuilder`] the server uses, with their labels.
+//! by the same [`FeatureBuilder`] the server uses, with their labels. A set can span several
+//! maps (a family data set): each episode belongs to one, and each sample is built with its
+//! map's builder.
 
 use crate::dataset::{WindowSpec, windows};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, encode, label_rows};
@@ -9,6 +11,8 @@ use crate::scene::Episode;
 /// One window: a vehicle of an episode at a current frame.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Sample {
+    /// Index of its map (into the builders a batch is made with).
+    pub map: usize,
     pub episode: usize,
     pub current: usize,
     pub vehicle: String,
@@ -27,6 +31,8 @@ pub struct WindowSet {
 pub struct LabelledBatch {
     pub inputs: Batch,
     pub labels: Vec<f32>,
+    /// Each vehicle's map (its X1, through the static branch).
+    pub maps: Vec<usize>,
 }
 
 impl WindowSet {
@@ -38,16 +44,41 @@ impl WindowSet {
         stride: usize,
         limit: Option<usize>,
     ) -> Self {
+        Self::of_maps(vec![(0, episodes)], spec, stride, limit)
+    }
+
+    /// [`Self::new`] over the episodes of several maps: `(map index, its episodes)`.
+    pub fn of_maps(
+        parts: Vec<(usize, Vec<Episode>)>,
+        spec: WindowSpec,
+        stride: usize,
+        limit: Option<usize>,
+    ) -> Self {
         let mut samples = Vec::new();
-        for (e, ep) in episodes.iter().enumerate() {
-            for w in windows(&ep.frames, spec).into_iter().step_by(stride.max(1)) {
-                samples.push(Sample {
-                    episode: e,
-                    current: w.current,
-                    vehicle: w.vehicle,
-                });
+        let mut episodes = Vec::new();
+        for (map, eps) in parts {
+            for ep in eps {
+                let e = episodes.len();
+                for w in windows(&ep.frames, spec).into_iter().step_by(stride.max(1)) {
+                    samples.push(Sample {
+                        map,
+                        episode: e,
+                        current: w.current,
+                        vehicle: w.vehicle,
+                    });
+                }
+                episodes.push(ep);
             }
         }
+        Self::limited(episodes, samples, spec, limit)
+    }
+
+    fn limited(
+        episodes: Vec<Episode>,
+        mut samples: Vec<Sample>,
+        spec: WindowSpec,
+        limit: Option<usize>,
+    ) -> Self {
         if let Some(n) = limit {
             // Spread a limited set over the whole split, not its first minutes.
             let step = samples.len().div_ceil(n.max(1)).max(1);
@@ -93,16 +124,16 @@ impl WindowSet {
         label_rows(now, &future)
     }
 
-    /// X4's normaliser fitted on every `every`-th sample.
+    /// X4's normaliser fitted on every `every`-th sample (`builders`: one per map).
     pub fn fit_normalizer(
         &self,
-        builder: &FeatureBuilder<'_>,
+        builders: &[FeatureBuilder<'_>],
         every: usize,
     ) -> Result<Normalizer, FeatureError> {
         let mut rows = Vec::new();
         for s in self.samples.iter().step_by(every.max(1)) {
             let frames = &self.episodes[s.episode].frames[..=s.current];
-            rows.extend(builder.raw_states(frames, &s.vehicle)?);
+            rows.extend(builders[s.map].raw_states(frames, &s.vehicle)?);
         }
         Ok(Normalizer::fit(rows.iter()))
     }
@@ -111,17 +142,19 @@ impl WindowSet {
     /// (T_p, or 1 for the recursive variant).
     pub fn batch(
         &self,
-        builder: &FeatureBuilder<'_>,
+        builders: &[FeatureBuilder<'_>],
         scale: TargetScale,
         steps: usize,
         indices: &[usize],
     ) -> Result<LabelledBatch, FeatureError> {
         let mut inputs: Option<Batch> = None;
         let mut labels = Vec::with_capacity(indices.len() * steps * TARGET_CHANNELS);
+        let mut maps = Vec::with_capacity(indices.len());
         for &i in indices {
             let s = &self.samples[i];
             let frames = &self.episodes[s.episode].frames[..=s.current];
-            let one = builder.build(frames, &[&s.vehicle])?;
+            let one = builders[s.map].build(frames, &[&s.vehicle])?;
+            maps.push(s.map);
             match &mut inputs {
                 Some(b) => b.extend(one),
                 None => inputs = Some(one),
@@ -131,6 +164,7 @@ impl WindowSet {
         Ok(LabelledBatch {
             inputs: inputs.ok_or(FeatureError::NoFrames)?,
             labels,
+            maps,
         })
     }
 }

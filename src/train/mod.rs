@@ -2,6 +2,12 @@
 //! with Adam, validates each epoch, keeps the best weights as a shipped
 //! [`Artifact`](crate::model::Artifact), stops early, and resumes from its checkpoint.
 //!
+//! The data set is one map's (its train and validation splits) or a family's
+//! ([`crate::dataset::family`]): then the training maps' train seeds train one model for all
+//! of them, each vehicle through its own map's X1 (the static branch runs over every map's X1
+//! once per batch, and each vehicle takes its map's row), and the validation maps' validation
+//! seeds pick the epoch. Held-out test maps are never read here.
+//!
 //! Runs on burn's flex CPU backend under autodiff (its convolution backward is ~3× NdArray's
 //! here). Deterministic for a seed: the weights' initialisation, the batch order and the
 //! reparameterisation noise all derive from it, per epoch, so a resumed run continues the
@@ -18,19 +24,19 @@ use burn::config::Config;
 use burn::module::Module;
 use burn::optim::grad_clipping::GradientClippingConfig;
 use burn::optim::{AdamConfig, GradientsParams};
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::{Device, Int, Tensor, TensorData};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 
-use crate::dataset::{Manifest, WindowSpec};
+use crate::dataset::{FamilyManifest, Manifest, MapGroup, WindowSpec};
 use crate::features::{FeatureBuilder, FeatureError, Normalizer, TARGET_CHANNELS, TargetScale};
 use crate::model::artifact::{ArtifactMeta, EpochSummary, FORMAT_VERSION};
 use crate::model::loss::loss;
 use crate::model::sample::normal;
 use crate::model::{
-    Artifact, ArtifactError, Maip, MapInfo, ModelConfig, ModelKind, TrainingSummary,
+    Artifact, ArtifactError, Maip, MapInfo, ModelConfig, ModelKind, StaticFeatures, TrainingSummary,
 };
 use crate::scenario::{Scenario, Split};
 use crate::scene::DT;
@@ -134,7 +140,8 @@ pub struct TrainJob<'a> {
     pub config: TrainConfig,
     pub preset: String,
     pub dataset: &'a Path,
-    pub scenario: &'a Scenario,
+    /// The map of a single-map data set; `None` for a family's, whose maps name their own.
+    pub scenario: Option<&'a Scenario>,
     /// The artifact directory (best weights so far, rewritten when validation improves).
     pub out: &'a Path,
     pub checkpoint: &'a Path,
@@ -179,22 +186,46 @@ struct Eval {
 
 struct Run<'a> {
     config: &'a TrainConfig,
-    builder: FeatureBuilder<'a>,
+    /// One per map, in the maps' order (the samples' `map` indices).
+    builders: Vec<FeatureBuilder<'a>>,
     scale: TargetScale,
     steps: usize,
 }
 
 impl Run<'_> {
+    /// Every map's X1: `[M, 1, H, W]`.
+    fn x1s(&self, device: &Device) -> Tensor<4> {
+        Tensor::cat(
+            self.builders.iter().map(|b| b.x1_tensor(device)).collect(),
+            0,
+        )
+    }
+
+    /// The static branch for a batch's vehicles `[B, units]`: CNN1 → FC1 over every map's X1
+    /// once (`[M, units]`), each vehicle taking its map's row.
+    fn static_features(
+        model: &Maip,
+        x1s: &Tensor<4>,
+        b: &LabelledBatch,
+        device: &Device,
+    ) -> StaticFeatures {
+        let all = model.static_features(x1s.clone()).0;
+        let idx: Vec<i64> = b.maps.iter().map(|&m| m as i64).collect();
+        let n = idx.len();
+        let idx = Tensor::<1, Int>::from_data(TensorData::new(idx, [n]), device);
+        StaticFeatures(all.select(0, idx))
+    }
+
     /// Validation loss, with fixed noise so epochs compare.
     fn evaluate(&self, model: &Maip, set: &WindowSet, device: &Device) -> Result<Eval, TrainError> {
-        let x1 = self.builder.x1_tensor(device);
-        let st = model.static_features(x1);
+        let x1s = self.x1s(device);
         let mut rng = epoch_rng(self.config.seed, 0, 2);
         let (mut sum, mut n) = (Eval::default(), 0usize);
         let idx: Vec<usize> = (0..set.len()).collect();
         for chunk in idx.chunks(256) {
-            let b = set.batch(&self.builder, self.scale, self.steps, chunk)?;
+            let b = set.batch(&self.builders, self.scale, self.steps, chunk)?;
             let y = labels_tensor(&b, self.steps, device);
+            let st = Self::static_features(model, &x1s, &b, device);
             let t = b.inputs.into_tensors(device);
             let x_out = model.encode(&st, t.x2, t.x3, t.x4);
             let eps = normal(&mut rng, chunk.len(), model.latent().max(1), device);
@@ -219,25 +250,22 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     let started = Instant::now();
     let mut config = job.config.clone();
     config.check()?;
-    let manifest = Manifest::read(job.dataset)?;
-    let (_net, _groups, layout) = crate::map::load(job.scenario, config.model.resolution_m)?;
-    config.model.grid_cells = layout.grid.cells;
+    let data = TrainingData::read(job, config.model.resolution_m)?;
+    let grid = data.layouts[0].grid.cells;
+    if let Some(l) = data.layouts.iter().find(|l| l.grid.cells != grid) {
+        return Err(TrainError::Settings(format!(
+            "map {} rasterises to {} cells a side, the first map to {grid}",
+            l.id, l.grid.cells
+        )));
+    }
+    config.model.grid_cells = grid;
     let spec = WindowSpec::new(config.model.history, config.model.horizon)
         .map_err(TrainError::Settings)?;
     let steps = config.model.net_steps();
 
-    let train_set = WindowSet::new(
-        manifest.load_split(job.dataset, Split::Train)?,
-        spec,
-        config.train_stride,
-        config.train_limit,
-    );
-    let val_set = WindowSet::new(
-        manifest.load_split(job.dataset, Split::Validation)?,
-        spec,
-        config.val_stride,
-        config.val_limit,
-    );
+    let train_set = WindowSet::of_maps(data.train, spec, config.train_stride, config.train_limit);
+    let val_set = WindowSet::of_maps(data.validation, spec, config.val_stride, config.val_limit);
+    let layouts = &data.layouts;
     if train_set.is_empty() {
         return Err(TrainError::Empty("training"));
     }
@@ -245,20 +273,26 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
         return Err(TrainError::Empty("validation"));
     }
     // Feature statistics come from the training split only.
-    let raw = FeatureBuilder::new(&layout, config.model.history, Normalizer::identity())?;
-    let normalizer = train_set.fit_normalizer(&raw, 10)?;
+    let builders = |norm: &Normalizer| {
+        layouts
+            .iter()
+            .map(|l| FeatureBuilder::new(l, config.model.history, norm.clone()))
+            .collect::<Result<Vec<_>, _>>()
+    };
+    let normalizer = train_set.fit_normalizer(&builders(&Normalizer::identity())?, 10)?;
     let scale = TargetScale::fit(train_set.label_rows(10, steps).iter());
     let run = Run {
         config: &config,
-        builder: FeatureBuilder::new(&layout, config.model.history, normalizer.clone())?,
+        builders: builders(&normalizer)?,
         scale,
         steps,
     };
     tracing::info!(
         model = %config.model.kind,
+        maps = layouts.len(),
         train_windows = train_set.len(),
         validation_windows = val_set.len(),
-        grid = layout.grid.cells,
+        grid,
         ?scale,
         "training"
     );
@@ -306,11 +340,15 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
         normalizer: normalizer.clone(),
         target_scale: scale,
         dt: DT,
-        maps: vec![MapInfo::of(&job.scenario.id, &layout)],
+        maps: data
+            .trained
+            .iter()
+            .map(|&m| MapInfo::of(&layouts[m].id, &layouts[m]))
+            .collect(),
         training: summary,
     };
     let n_batches = train_set.len().div_ceil(config.batch_size);
-    let x1 = run.builder.x1_tensor(&device);
+    let x1s = run.x1s(&device);
     let mut stopped = format!("max_epochs {} reached", config.max_epochs);
     while state.epoch < config.max_epochs {
         let epoch = state.epoch + 1;
@@ -340,7 +378,7 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
             let (run, order, train_set) = (&run, &order, &train_set);
             scope.spawn(move || {
                 for chunk in order.chunks(run.config.batch_size) {
-                    let b = train_set.batch(&run.builder, run.scale, run.steps, chunk);
+                    let b = train_set.batch(&run.builders, run.scale, run.steps, chunk);
                     if tx.send(b).is_err() {
                         return;
                     }
@@ -350,8 +388,8 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
                 let b = b?;
                 let n = b.inputs.len();
                 let y = labels_tensor(&b, steps, &device);
+                let st = Run::static_features(&model, &x1s, &b, &device);
                 let t = b.inputs.into_tensors(&device);
-                let st = model.static_features(x1.clone());
                 let x_out = model.encode(&st, t.x2, t.x3, t.x4);
                 let eps = normal(&mut noise, n, model.latent().max(1), &device);
                 let l = loss(&model, x_out, y, eps, config.model.beta);
@@ -425,13 +463,7 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
         command: job.command.clone(),
         preset: job.preset.clone(),
         seed: config.seed,
-        dataset: format!(
-            "{} (scenario {}, preset {}, SUMO {})",
-            job.dataset.display(),
-            manifest.scenario,
-            manifest.preset,
-            manifest.sumo_version
-        ),
+        dataset: format!("{} ({})", job.dataset.display(), data.describe),
         train_windows: train_set.len(),
         validation_windows: val_set.len(),
         batch_size: config.batch_size,
@@ -451,6 +483,88 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     let weights = Artifact::load(job.out, &Device::flex())?.model;
     Artifact::save(&best, weights, job.out)?;
     Ok(summary)
+}
+
+/// What a run trains and validates on: the maps' layouts and, per split, each map's episodes.
+struct TrainingData {
+    layouts: Vec<crate::map::Layout>,
+    train: Vec<(usize, Vec<crate::scene::Episode>)>,
+    validation: Vec<(usize, Vec<crate::scene::Episode>)>,
+    /// The maps trained on (indices into `layouts`), recorded in the artifact.
+    trained: Vec<usize>,
+    /// The data set in words, for the training summary.
+    describe: String,
+}
+
+impl TrainingData {
+    fn read(job: &TrainJob<'_>, resolution: f64) -> Result<Self, TrainError> {
+        let root = job.dataset;
+        if FamilyManifest::exists(root) {
+            // Train maps' train seeds; validation maps' validation seeds. Test maps: never.
+            let family = FamilyManifest::read(root)?;
+            let (mut layouts, mut train, mut validation, mut trained) =
+                (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+            let mut preset = String::new();
+            for (group, split) in [
+                (MapGroup::Train, Split::Train),
+                (MapGroup::Validation, Split::Validation),
+            ] {
+                for m in family.in_group(group) {
+                    let scenario = Scenario::load(Path::new(&m.scenario))
+                        .map_err(|e| TrainError::Settings(format!("map {}: {e}", m.id)))?;
+                    let (_, _, layout) = crate::map::load(&scenario, resolution)?;
+                    let i = layouts.len();
+                    layouts.push(layout);
+                    let episodes = family.load(root, m, split)?;
+                    preset = Manifest::read(&root.join(&m.dir))?.preset;
+                    match group {
+                        MapGroup::Train => {
+                            trained.push(i);
+                            train.push((i, episodes));
+                        }
+                        _ => validation.push((i, episodes)),
+                    }
+                }
+            }
+            let names = |g: MapGroup| {
+                family
+                    .in_group(g)
+                    .map(|m| m.id.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let describe = format!(
+                "family, preset {preset}: trained on {}; validated on {}",
+                names(MapGroup::Train),
+                names(MapGroup::Validation)
+            );
+            return Ok(Self {
+                layouts,
+                train,
+                validation,
+                trained,
+                describe,
+            });
+        }
+        let scenario = job.scenario.ok_or_else(|| {
+            TrainError::Settings(format!(
+                "{} is a single-map data set: name its scenario",
+                root.display()
+            ))
+        })?;
+        let manifest = Manifest::read(root)?;
+        let (_, _, layout) = crate::map::load(scenario, resolution)?;
+        Ok(Self {
+            layouts: vec![layout],
+            train: vec![(0, manifest.load_split(root, Split::Train)?)],
+            validation: vec![(0, manifest.load_split(root, Split::Validation)?)],
+            trained: vec![0],
+            describe: format!(
+                "scenario {}, preset {}, SUMO {}",
+                manifest.scenario, manifest.preset, manifest.sumo_version
+            ),
+        })
+    }
 }
 
 /// The plain device under an autodiff one (validation runs without the tape).

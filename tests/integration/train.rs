@@ -45,7 +45,7 @@ fn job<'a>(config: TrainConfig, out: &'a Path, checkpoint: &'a Path, resume: boo
         config,
         preset: "smoke".into(),
         dataset: root,
-        scenario,
+        scenario: Some(scenario),
         out,
         checkpoint,
         resume,

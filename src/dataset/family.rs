@@ -1,0 +1,248 @@
+//! A family of intersections for one model: which maps train it, which select it and which
+//! are held out to test it (`scenarios/family.toml`), and the data set built from them, one
+//! single-map data set per map under its id with `family.json` at the root.
+//!
+//! What each map's seeds are used for:
+//! - training maps: their **train** seeds train the model; their **test** seeds measure it on
+//!   the maps it was trained on (new traffic, known geometry);
+//! - validation maps: their **validation** seeds give the validation loss that picks the
+//!   epoch (model selection); they are never trained on;
+//! - test maps: their **test** seeds alone, the held-out geometries; never used to train, tune
+//!   or pick a model.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use super::build::{BuildError, Manifest, build_splits, write_json};
+use crate::scenario::{Scenario, Split};
+use crate::scene::Episode;
+use crate::sim::Sumo;
+
+#[derive(Debug, thiserror::Error)]
+pub enum FamilyError {
+    #[error("family file {path}: {detail}")]
+    Spec { path: String, detail: String },
+    #[error("map {map}: {source}")]
+    Scenario {
+        map: String,
+        source: crate::scenario::ScenarioError,
+    },
+    #[error(transparent)]
+    Build(#[from] BuildError),
+}
+
+/// What a map is for in a family.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MapGroup {
+    Train,
+    Validation,
+    Test,
+}
+
+impl MapGroup {
+    /// The splits of a map's seeds this group uses.
+    pub fn splits(self) -> &'static [Split] {
+        match self {
+            MapGroup::Train => &[Split::Train, Split::Test],
+            MapGroup::Validation => &[Split::Validation],
+            MapGroup::Test => &[Split::Test],
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            MapGroup::Train => "train",
+            MapGroup::Validation => "validation",
+            MapGroup::Test => "test",
+        }
+    }
+}
+
+/// `scenarios/family.toml`: map ids (scenario directories beside the file) per group.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FamilySpec {
+    pub train: Vec<String>,
+    pub validation: Vec<String>,
+    pub test: Vec<String>,
+}
+
+impl FamilySpec {
+    pub fn load(path: &Path) -> Result<Self, FamilyError> {
+        let err = |detail: String| FamilyError::Spec {
+            path: path.display().to_string(),
+            detail,
+        };
+        let text = std::fs::read_to_string(path).map_err(|e| err(e.to_string()))?;
+        let spec: Self = toml::from_str(&text).map_err(|e| err(e.to_string()))?;
+        spec.check().map_err(err)?;
+        Ok(spec)
+    }
+
+    fn check(&self) -> Result<(), String> {
+        let mut seen = std::collections::BTreeMap::new();
+        for (group, id) in self.maps() {
+            if let Some(other) = seen.insert(id, group) {
+                return Err(format!(
+                    "map {id:?} is in both the {} and the {} group",
+                    other.name(),
+                    group.name()
+                ));
+            }
+        }
+        if self.train.is_empty() || self.validation.is_empty() || self.test.is_empty() {
+            return Err("every group needs at least one map".into());
+        }
+        Ok(())
+    }
+
+    /// Every map with its group, train maps first.
+    pub fn maps(&self) -> impl Iterator<Item = (MapGroup, &str)> {
+        [
+            (MapGroup::Train, &self.train),
+            (MapGroup::Validation, &self.validation),
+            (MapGroup::Test, &self.test),
+        ]
+        .into_iter()
+        .flat_map(|(group, ids)| ids.iter().map(move |id| (group, id.as_str())))
+    }
+}
+
+/// `family.json` at a family data set's root.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FamilyManifest {
+    /// What the groups are for (the rule above, for whoever reads the file).
+    pub note: String,
+    pub maps: Vec<FamilyMap>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FamilyMap {
+    pub id: String,
+    pub group: MapGroup,
+    /// The scenario directory it was built from.
+    pub scenario: String,
+    /// Its single-map data set, relative to the root.
+    pub dir: String,
+    pub splits: Vec<Split>,
+}
+
+const NOTE: &str = "training maps: train seeds train the model, test seeds measure it on known \
+    geometry; validation maps: validation seeds pick the epoch; test maps: held out, test seeds \
+    only, never used to train, tune or pick a model";
+
+impl FamilyManifest {
+    pub const FILE: &str = "family.json";
+
+    pub fn read(root: &Path) -> Result<Self, BuildError> {
+        let path = root.join(Self::FILE);
+        let err = |detail: String| BuildError::Manifest {
+            path: path.display().to_string(),
+            detail,
+        };
+        let text = std::fs::read_to_string(&path).map_err(|e| err(e.to_string()))?;
+        serde_json::from_str(&text).map_err(|e| err(e.to_string()))
+    }
+
+    /// Whether `root` holds a family data set (else a single-map one).
+    pub fn exists(root: &Path) -> bool {
+        root.join(Self::FILE).exists()
+    }
+
+    pub fn in_group(&self, group: MapGroup) -> impl Iterator<Item = &FamilyMap> {
+        self.maps.iter().filter(move |m| m.group == group)
+    }
+
+    /// The episodes of `split` of one map.
+    pub fn load(
+        &self,
+        root: &Path,
+        map: &FamilyMap,
+        split: Split,
+    ) -> Result<Vec<Episode>, BuildError> {
+        let dir = root.join(&map.dir);
+        Manifest::read(&dir)?.load_split(&dir, split)
+    }
+}
+
+/// Builds every map of `spec` (scenario directories under `scenarios`) into `root/<id>/`, the
+/// seeds its group uses, then `family.json`.
+#[allow(clippy::too_many_arguments)]
+pub fn build_family(
+    sumo: &Sumo,
+    spec: &FamilySpec,
+    scenarios: &Path,
+    preset: &str,
+    root: &Path,
+    jobs: usize,
+    on_done: impl Fn(&str, Split, u64, &Episode) + Sync,
+) -> Result<FamilyManifest, FamilyError> {
+    let mut maps = Vec::new();
+    for (group, id) in spec.maps() {
+        let dir = scenarios.join(id);
+        let scenario = Scenario::load(&dir).map_err(|source| FamilyError::Scenario {
+            map: id.to_owned(),
+            source,
+        })?;
+        let scale = scenario
+            .preset_scale(preset)
+            .map_err(|source| FamilyError::Scenario {
+                map: id.to_owned(),
+                source,
+            })?;
+        build_splits(
+            sumo,
+            &scenario,
+            preset,
+            scale,
+            &root.join(id),
+            jobs,
+            group.splits(),
+            |split, seed, e| on_done(id, split, seed, e),
+        )?;
+        maps.push(FamilyMap {
+            id: id.to_owned(),
+            group,
+            scenario: dir.display().to_string(),
+            dir: id.to_owned(),
+            splits: group.splits().to_vec(),
+        });
+    }
+    let manifest = FamilyManifest {
+        note: NOTE.to_owned(),
+        maps,
+    };
+    write_json(&root.join(FamilyManifest::FILE), &manifest)?;
+    Ok(manifest)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_family_keeps_its_groups_apart() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/family.toml");
+        let spec = FamilySpec::load(&path).unwrap();
+        assert!(spec.train.len() >= 8, "{:?}", spec.train);
+        assert!(spec.validation.len() >= 2 && spec.test.len() >= 2);
+        for (_, id) in spec.maps() {
+            let dir = path.parent().unwrap().join(id);
+            Scenario::load(&dir).unwrap_or_else(|e| panic!("{id}: {e}"));
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let bad = dir.path().join("family.toml");
+        std::fs::write(
+            &bad,
+            "train = [\"a\", \"b\"]\nvalidation = [\"c\"]\ntest = [\"b\"]\n",
+        )
+        .unwrap();
+        let e = FamilySpec::load(&bad).unwrap_err().to_string();
+        assert!(
+            e.contains("\"b\" is in both the train and the test group"),
+            "{e}"
+        );
+    }
+}
