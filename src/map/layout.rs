@@ -256,7 +256,16 @@ impl Layout {
         let mut links = BTreeMap::new();
         let mut crossing_links = BTreeMap::new();
         for c in &net.connections {
-            let Some(index) = c.link_index.filter(|_| c.tl.as_deref() == Some(junction)) else {
+            // A signal's links carry their index; an unsignalised junction's do not, and their
+            // index (the junction's request order, which `foes` uses) is the number of the
+            // internal lane they run through (`:J_4_0` is link 4).
+            let index = match c.tl.as_deref() {
+                Some(tl) if tl == junction => c.link_index,
+                Some(_) => None,
+                None if tl.is_none() => internal_link_index(junction, c.via.as_deref()),
+                None => None,
+            };
+            let Some(index) = index else {
                 continue;
             };
             if net
@@ -360,9 +369,10 @@ impl Layout {
 
         // What each link attends to.
         let foes = &j.foes;
+        // Without a signal every conflicting movement can come at any time.
         let co_green = |a: usize, b: usize| {
             let (ga, gb) = (green_phases(a), green_phases(b));
-            ga.iter().zip(&gb).any(|(x, y)| *x && *y)
+            tl.is_none() || ga.iter().zip(&gb).any(|(x, y)| *x && *y)
         };
         let attend: BTreeMap<usize, Vec<usize>> = links
             .keys()
@@ -615,6 +625,16 @@ impl Layout {
             Some(g) => signals.get(g).copied().unwrap_or(SignalColour::Off),
         }
     }
+}
+
+/// The link index of a connection at an unsignalised `junction` from its first internal lane
+/// (`:J_4_0` → 4).
+fn internal_link_index(junction: &str, via: Option<&str>) -> Option<usize> {
+    let rest = via?
+        .strip_prefix(':')?
+        .strip_prefix(junction)?
+        .strip_prefix('_')?;
+    rest.split('_').next()?.parse().ok()
 }
 
 /// How far from a lane's centre line a vehicle may be to be matched to it, m.
@@ -906,6 +926,33 @@ mod family {
         assert_eq!(class("E2J_1"), StaticClass::LaneRight);
         assert_eq!(class("E2J_4"), StaticClass::LaneLeft);
         assert_eq!(class("E2J_2"), StaticClass::LaneL1);
+    }
+
+    #[test]
+    fn unsignalised_junctions_have_their_paths_and_conflicts() {
+        assert_eq!(internal_link_index("J", Some(":J_4_0")), Some(4));
+        assert_eq!(internal_link_index("J", Some(":K_4_0")), None);
+        assert_eq!(internal_link_index("J", None), None);
+        for name in ["priority", "y-junction"] {
+            let (_, _, l) = load(name);
+            assert!(l.links.len() >= 6, "{name}: {} links", l.links.len());
+            for link in l.links.values() {
+                assert!(!link.path.is_empty(), "{name}: link {}", link.index);
+                assert!(link.group.is_none());
+            }
+            // A left turn attends more than its own path and exit: the traffic it crosses.
+            let left = l
+                .links
+                .values()
+                .find(|k| k.movement == Movement::Left)
+                .unwrap();
+            let own: usize = left.path.iter().map(|p| l.lanes[p].cells.len()).sum();
+            assert!(
+                left.attend.len() > own + 20,
+                "{name}: {}",
+                left.attend.len()
+            );
+        }
     }
 
     #[test]

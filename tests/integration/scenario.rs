@@ -70,16 +70,19 @@ fn every_scenario_simulates_and_records() {
             assert_eq!(got, want, "{} at {}", s.id, f.time);
         }
         // Vehicles are matched to the map's lanes (a few are between lanes at any time).
-        let (mut matched, mut all) = (0, 0);
+        let (mut matched, mut all, mut missed) = (0, 0, BTreeSet::new());
         for f in e.frames.iter().step_by(10) {
             for v in &f.vehicles {
                 all += 1;
-                matched += usize::from(layout.locate(v.x, v.y, v.yaw).is_some());
+                match layout.locate(v.x, v.y, v.yaw) {
+                    Some(_) => matched += 1,
+                    None => _ = missed.insert(v.lane.as_str()),
+                }
             }
         }
         assert!(
             matched as f64 >= 0.9 * all as f64,
-            "{}: {matched} of {all} matched",
+            "{}: {matched} of {all} matched; missed on {missed:?}",
             s.id
         );
         if s.id == "bike-lanes" {
