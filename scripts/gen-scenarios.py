@@ -158,8 +158,8 @@ SPECS = {
     ),
     "protected-t": dict(
         doc="A T-junction with a dedicated, protected left-turn lane on the main road: the "
-        "west approach's lefts get their own phase, then the through phase, then the stem. "
-        "50 km/h, three phases, 90 s cycle.",
+        "west approach's lefts get their own stage, then the through stage, then the stem's "
+        "lefts and its rights: four stages, 90 s cycle, 50 km/h.",
         arms=[
             dict(name="E", angle=0, use=["r", "s"], out=1, kmh=50, crosswalk=True),
             dict(name="W", angle=180, use=["s", "l"], out=1, kmh=50, crosswalk=True),

@@ -35,6 +35,38 @@ pub enum MapLoadError {
     Artifact(#[from] crate::model::ArtifactError),
 }
 
+/// The scenario directories `dirs` name: each one itself when it holds a `scenario.toml`,
+/// else every subdirectory that does (`scenarios/`: every shipped map), in name order.
+fn scenario_dirs(dirs: &[impl AsRef<Path>]) -> Result<Vec<std::path::PathBuf>, MapLoadError> {
+    let mut out = Vec::new();
+    for dir in dirs {
+        let dir = dir.as_ref();
+        if dir.join("scenario.toml").exists() {
+            out.push(dir.to_owned());
+            continue;
+        }
+        let err = |e: std::io::Error| MapLoadError::Scenario {
+            dir: dir.display().to_string(),
+            source: Box::new(e),
+        };
+        let mut found: Vec<_> = std::fs::read_dir(dir)
+            .map_err(err)?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.join("scenario.toml").exists())
+            .collect();
+        if found.is_empty() {
+            return Err(MapLoadError::Scenario {
+                dir: dir.display().to_string(),
+                source: "neither a scenario directory (scenario.toml) nor a directory of them"
+                    .into(),
+            });
+        }
+        found.sort();
+        out.extend(found);
+    }
+    Ok(out)
+}
+
 /// The maps by id.
 #[derive(Debug, Clone, Default)]
 pub struct MapRegistry {
@@ -47,8 +79,8 @@ impl MapRegistry {
     /// served with a warning, since the network has not seen it.
     pub fn load(dirs: &[impl AsRef<Path>], meta: &ArtifactMeta) -> Result<Self, MapLoadError> {
         let mut maps = BTreeMap::new();
-        for dir in dirs {
-            let dir = dir.as_ref();
+        for dir in scenario_dirs(dirs)? {
+            let dir = dir.as_path();
             let err = |e: Box<dyn std::error::Error + Send + Sync>| MapLoadError::Scenario {
                 dir: dir.display().to_string(),
                 source: e,

@@ -80,12 +80,13 @@ pub struct Settings {
     /// Model artifact directory.
     #[arg(long, env = "MAIP_MODEL", default_value = "models/maip")]
     pub model: PathBuf,
-    /// Scenario directories whose maps are served (comma-separated in the variable).
+    /// Scenario directories whose maps are served, or directories of them (comma-separated in
+    /// the variable); by default every shipped map.
     #[arg(
         long = "map",
         env = "MAIP_MAPS",
         value_delimiter = ',',
-        default_value = "scenarios/intersection"
+        default_value = "scenarios"
     )]
     pub maps: Vec<PathBuf>,
     #[arg(long, env = "MAIP_BACKEND", value_enum, default_value_t = Backend::Cpu)]
