@@ -32,6 +32,10 @@ pub struct Args {
     /// Frames scored ahead, T_p (5 Hz; at most the models' horizon and the data set's windows).
     #[arg(long, default_value_t = maip::dataset::WindowSpec::DEFAULT.future)]
     horizon: usize,
+    /// Rotate the map and its scenes by this many degrees about the junction before scoring
+    /// (allocentric inputs are not rotation-invariant: this measures how much that costs).
+    #[arg(long, default_value_t = 0.0)]
+    rotate_deg: f64,
     /// Evaluate every n-th test frame.
     #[arg(long, default_value_t = 1)]
     frame_stride: usize,
@@ -57,7 +61,26 @@ fn device() -> burn::tensor::Device {
 pub fn run(a: Args) -> anyhow::Result<()> {
     let scenario = Scenario::load(&a.scenario)?;
     let manifest = Manifest::read(&a.data)?;
-    let test = manifest.load_split(&a.data, a.split)?;
+    let mut test = manifest.load_split(&a.data, a.split)?;
+    let motion = (a.rotate_deg != 0.0)
+        .then(|| -> anyhow::Result<maip::map::Motion> {
+            let net = maip::map::Net::from_file(&scenario.net)?;
+            let j = net
+                .junctions
+                .get(&scenario.junction)
+                .with_context(|| format!("the net has no junction {}", scenario.junction))?;
+            Ok(maip::map::Motion {
+                angle: a.rotate_deg.to_radians(),
+                centre: [j.x, j.y],
+                shift: [0.0, 0.0],
+            })
+        })
+        .transpose()?;
+    if let Some(m) = motion {
+        for e in &mut test {
+            m.frames(&mut e.frames);
+        }
+    }
     let train_frames: Vec<_> = manifest
         .load_split(&a.data, Split::Train)?
         .into_iter()
@@ -98,7 +121,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         }
     }
     let mut layouts = std::collections::BTreeMap::new();
-    let (net, groups, _) = maip::map::load(&scenario, maip::map::DEFAULT_RESOLUTION)?;
+    let (net, groups, _) = maip::map::load_moved(&scenario, maip::map::DEFAULT_RESOLUTION, motion)?;
     let classifier = Classifier::new(&net, &scenario.junction, groups);
     let settings = EvalSettings {
         samples: a.k,
@@ -110,7 +133,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         let res = resolution(m);
         let key = format!("{res}");
         if let std::collections::btree_map::Entry::Vacant(e) = layouts.entry(key) {
-            e.insert(maip::map::load(&scenario, res)?.2);
+            e.insert(maip::map::load_moved(&scenario, res, motion)?.2);
         }
     }
     // Methods are independent: `cores` workers take them in order, the costliest (the

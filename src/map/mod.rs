@@ -29,7 +29,57 @@ pub fn load(
     scenario: &crate::scenario::Scenario,
     resolution: f64,
 ) -> Result<(Net, SignalGroups, Layout), MapError> {
-    let net = Net::from_file(&scenario.net)?;
+    load_moved(scenario, resolution, None)
+}
+
+/// A rigid motion of the plane: rotate by `angle` rad about `centre`, then translate by
+/// `shift` (m). Moving a map and its scenes by one shows what the predictions owe to the frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Motion {
+    pub angle: f64,
+    pub centre: [f64; 2],
+    pub shift: [f64; 2],
+}
+
+impl Motion {
+    pub fn point(&self, x: f64, y: f64) -> (f64, f64) {
+        let (s, c) = self.angle.sin_cos();
+        let (dx, dy) = (x - self.centre[0], y - self.centre[1]);
+        (
+            self.centre[0] + c * dx - s * dy + self.shift[0],
+            self.centre[1] + s * dx + c * dy + self.shift[1],
+        )
+    }
+
+    /// A heading after the motion, in (−π, π].
+    pub fn heading(&self, yaw: f64) -> f64 {
+        crate::scene::wrap_angle(yaw + self.angle)
+    }
+
+    /// Every position and heading of `frames` moved.
+    pub fn frames(&self, frames: &mut [crate::scene::Frame]) {
+        for f in frames {
+            for v in &mut f.vehicles {
+                (v.x, v.y) = self.point(v.x, v.y);
+                v.yaw = self.heading(v.yaw);
+            }
+            for p in &mut f.pedestrians {
+                (p.x, p.y) = self.point(p.x, p.y);
+            }
+        }
+    }
+}
+
+/// [`load`] with the net moved by `motion` first.
+pub fn load_moved(
+    scenario: &crate::scenario::Scenario,
+    resolution: f64,
+    motion: Option<Motion>,
+) -> Result<(Net, SignalGroups, Layout), MapError> {
+    let mut net = Net::from_file(&scenario.net)?;
+    if let Some(m) = motion {
+        net.transform(|x, y| m.point(x, y));
+    }
     let groups = SignalGroups::new(&net, &scenario.junction, &scenario.signal_groups)?;
     let layout = Layout::new(
         &scenario.id,

@@ -250,18 +250,21 @@ impl Net {
     /// The same net moved by `(dx, dy)` m: a city's map frame puts the same junction
     /// elsewhere (used to check that predictions do not depend on the frame).
     pub fn translate(&mut self, dx: f64, dy: f64) {
+        self.transform(|x, y| (x + dx, y + dy));
+    }
+
+    /// Every point of the net through `f` (a rigid motion keeps lengths and widths valid).
+    pub fn transform(&mut self, f: impl Fn(f64, f64) -> (f64, f64)) {
         let shift = |pts: &mut Vec<[f64; 2]>| {
             for p in pts {
-                p[0] += dx;
-                p[1] += dy;
+                (p[0], p[1]) = f(p[0], p[1]);
             }
         };
         for l in self.lanes.values_mut() {
             shift(&mut l.shape);
         }
         for j in self.junctions.values_mut() {
-            j.x += dx;
-            j.y += dy;
+            (j.x, j.y) = f(j.x, j.y);
             shift(&mut j.shape);
         }
     }

@@ -338,6 +338,12 @@ fn eval_writes_the_results_document() {
     use serde_json::json;
     assert_eq!(
         kinds,
-        [json!(null), json!(null), json!("maip"), json!("cnn-lstm")]
+        [
+            json!(null),
+            json!(null),
+            json!(null),
+            json!("maip"),
+            json!("cnn-lstm")
+        ]
     );
 }
