@@ -56,7 +56,7 @@ pub fn scene(layout: &Layout, n: usize) -> Vec<Frame> {
         .filter_map(|(id, r)| match r {
             Role::Incoming { .. } => Some((id, false)),
             Role::Internal { .. } => Some((id, true)),
-            Role::Outgoing => None,
+            Role::Outgoing | Role::Other { .. } => None,
         })
         .collect();
     let signals: BTreeMap<String, SignalColour> = [

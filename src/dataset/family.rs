@@ -26,7 +26,7 @@ pub enum FamilyError {
     #[error("map {map}: {source}")]
     Scenario {
         map: String,
-        source: crate::scenario::ScenarioError,
+        source: Box<crate::scenario::ScenarioError>,
     },
     #[error(transparent)]
     Build(#[from] BuildError),
@@ -182,16 +182,12 @@ pub fn build_family(
     let mut maps = Vec::new();
     for (group, id) in spec.maps() {
         let dir = scenarios.join(id);
-        let scenario = Scenario::load(&dir).map_err(|source| FamilyError::Scenario {
+        let err = |source| FamilyError::Scenario {
             map: id.to_owned(),
-            source,
-        })?;
-        let scale = scenario
-            .preset_scale(preset)
-            .map_err(|source| FamilyError::Scenario {
-                map: id.to_owned(),
-                source,
-            })?;
+            source: Box::new(source),
+        };
+        let scenario = Scenario::load(&dir).map_err(err)?;
+        let scale = scenario.preset_scale(preset).map_err(err)?;
         build_splits(
             sumo,
             &scenario,
