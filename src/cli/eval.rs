@@ -178,10 +178,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         .first()
         .and_then(|r| r.groups.get(&Group::All))
         .map_or(0, |s| s.windows);
+    let h = a.horizon as f64 * maip::scene::DT;
     let tables = format!(
         "## Table I: RMSE on the {} split\n\n{}\n## Displacement on integrated x/y (K = {})\n\n{}\n\
-         ## What sampling adds (at 1.0 s)\n\n{}\n\
-         ## By situation (at 1.0 s)\n\n{}\n## Multimodality at straight-or-turn lanes\n\n{}\n\
+         ## What sampling adds (at {h:.1} s)\n\n{}\n\
+         ## By situation (at {h:.1} s)\n\n{}\n## Multimodality at straight-or-turn lanes\n\n{}\n\
          ## The bar (issue 5)\n\n{}",
         a.split.name(),
         report::table_one(&results, Group::All),
