@@ -393,6 +393,11 @@ def netccfg(name, d, with_tll):
     )
 
 
+def without_header(text):
+    """netconvert's output less its leading comment (a time stamp and the options)."""
+    return text[text.find("-->") + 3:]
+
+
 def netconvert(d, name):
     exe = Path(os.environ["SUMO_HOME"]) / "bin" / "netconvert"
     subprocess.run([str(exe), "-c", f"{name}.netccfg"], cwd=d, check=True,
@@ -675,6 +680,8 @@ def main():
     names = sys.argv[1:] or list(SPECS)
     for name in names:
         spec = SPECS[name]
+        net = ROOT / "scenarios" / name / f"{name}.net.xml"
+        before = net.read_text() if net.exists() else None
         d = sources(name, spec)
         tll = d / f"{name}.tll.xml"
         signal = spec["plan"]["kind"] != "priority"
@@ -686,6 +693,9 @@ def main():
             write(tll, program(name, spec, links(d, name, spec["arms"])))
             netccfg(name, d, with_tll=True)
             netconvert(d, name)
+        # A net whose body did not change keeps its file, header and all.
+        if before is not None and without_header(before) == without_header(net.read_text()):
+            net.write_text(before)
         demand(name, spec, d)
         scenario_toml(name, spec, d)
         print(f"{name}: {d.relative_to(ROOT)}")
