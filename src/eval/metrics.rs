@@ -8,6 +8,52 @@ use crate::scene::wrap_angle;
 /// Distance (m) beyond which a final displacement counts as a miss.
 pub const MISS_THRESHOLD_M: f64 = 2.0;
 
+/// The KDE log-density of a recorded position is clipped below at this (Trajectron++'s bound),
+/// so one far-off window cannot dominate the mean.
+pub const KDE_LOG_PDF_FLOOR: f64 = -20.0;
+/// Variance (m²) added to each axis of the KDE's kernel: K samples that coincide (a stopped
+/// vehicle) give a singular covariance, which Trajectron++ skips; here they give a 10 cm
+/// kernel.
+pub const KDE_MIN_VAR_M2: f64 = 0.01;
+
+/// Log-density at `at` of a Gaussian kernel density estimate over `points` with Scott's
+/// bandwidth and the points' full covariance (as scipy's `gaussian_kde`), floored at
+/// [`KDE_LOG_PDF_FLOOR`].
+pub fn kde_log_pdf(points: &[(f64, f64)], at: (f64, f64)) -> f64 {
+    let n = points.len() as f64;
+    let (mx, my) = points
+        .iter()
+        .fold((0.0, 0.0), |(x, y), p| (x + p.0 / n, y + p.1 / n));
+    let dof = (n - 1.0).max(1.0);
+    let (mut sxx, mut syy, mut sxy) = (0.0, 0.0, 0.0);
+    for p in points {
+        let (dx, dy) = (p.0 - mx, p.1 - my);
+        sxx += dx * dx / dof;
+        syy += dy * dy / dof;
+        sxy += dx * dy / dof;
+    }
+    // Scott's factor in two dimensions: n^(−1/(d+4)).
+    let f2 = n.powf(-1.0 / 3.0);
+    let (a, b, c) = (
+        sxx * f2 + KDE_MIN_VAR_M2,
+        syy * f2 + KDE_MIN_VAR_M2,
+        sxy * f2,
+    );
+    let det = a * b - c * c;
+    let (ia, ib, ic) = (b / det, a / det, -c / det);
+    let log_norm = -(2.0 * std::f64::consts::PI * det.sqrt()).ln() - n.ln();
+    let q: Vec<f64> = points
+        .iter()
+        .map(|p| {
+            let (dx, dy) = (at.0 - p.0, at.1 - p.1);
+            -0.5 * (ia * dx * dx + 2.0 * ic * dx * dy + ib * dy * dy)
+        })
+        .collect();
+    let top = q.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let sum: f64 = q.iter().map(|v| (v - top).exp()).sum();
+    (log_norm + top + sum.ln()).max(KDE_LOG_PDF_FLOOR)
+}
+
 /// One vehicle's true future: T_p frames of speed (m/s), yaw (rad) and position (m).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Truth {
@@ -73,6 +119,10 @@ pub struct Scores {
     pub spread_yaw_deg: Vec<f64>,
     #[serde(default)]
     pub spread_speed: Vec<f64>,
+    /// Trajectron++'s KDE negative log-likelihood of the recorded positions under the K
+    /// samples, averaged over the horizon's steps and the windows; `None` for one sample.
+    #[serde(default)]
+    pub kde_nll: Option<f64>,
 }
 
 /// Accumulates windows; every window must come with the same number of samples.
@@ -94,6 +144,8 @@ pub struct Accumulator {
     sq_mean_speed: Vec<f64>,
     var_yaw: Vec<f64>,
     var_speed: Vec<f64>,
+    /// Sum over windows of the mean over steps of −log p̂(truth).
+    kde_nll: f64,
 }
 
 fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
@@ -117,6 +169,7 @@ impl Accumulator {
             sq_mean_speed: vec![0.0; steps],
             var_yaw: vec![0.0; steps],
             var_speed: vec![0.0; steps],
+            kde_nll: 0.0,
         }
     }
 
@@ -162,6 +215,15 @@ impl Accumulator {
                 (x / n, y / n)
             })
             .collect();
+        if samples.len() > 1 {
+            let nll: f64 = (0..t)
+                .map(|i| {
+                    let pts: Vec<(f64, f64)> = samples.iter().map(|s| s.xy[i]).collect();
+                    -kde_log_pdf(&pts, truth.xy[i])
+                })
+                .sum();
+            self.kde_nll += nll / t as f64;
+        }
         self.mean_ade += (0..t).map(|i| dist(mean[i], truth.xy[i])).sum::<f64>() / t as f64;
         self.mean_fde += dist(mean[t - 1], truth.xy[t - 1]);
         self.min_ade += best_ade;
@@ -184,6 +246,7 @@ impl Accumulator {
         self.misses += o.misses;
         self.mean_ade += o.mean_ade;
         self.mean_fde += o.mean_fde;
+        self.kde_nll += o.kde_nll;
         for i in 0..self.steps {
             self.sq_mean_yaw[i] += o.sq_mean_yaw[i];
             self.sq_mean_speed[i] += o.sq_mean_speed[i];
@@ -217,6 +280,7 @@ impl Accumulator {
             mean_speed_rmse: root(&self.sq_mean_speed),
             spread_yaw_deg: root(&self.var_yaw),
             spread_speed: root(&self.var_speed),
+            kde_nll: (self.samples > 1).then(|| self.kde_nll / n),
         }
     }
 }
@@ -225,6 +289,32 @@ impl Accumulator {
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    #[test]
+    fn kde_log_density_is_a_density_and_is_floored() {
+        // Samples on a ring of radius 1: the density integrates to 1 over the plane (a 0.05 m
+        // grid over ±6 m) and is higher at the samples than far from them.
+        let pts: Vec<(f64, f64)> = (0..20)
+            .map(|k| {
+                let a = k as f64 * 0.314;
+                (a.cos(), a.sin())
+            })
+            .collect();
+        let h = 0.05;
+        let mut mass = 0.0;
+        for i in -120..=120 {
+            for j in -120..=120 {
+                mass += kde_log_pdf(&pts, (i as f64 * h, j as f64 * h)).exp() * h * h;
+            }
+        }
+        assert!((mass - 1.0).abs() < 1e-3, "{mass}");
+        assert!(kde_log_pdf(&pts, (1.0, 0.0)) > kde_log_pdf(&pts, (3.0, 0.0)));
+        assert_eq!(kde_log_pdf(&pts, (100.0, 0.0)), KDE_LOG_PDF_FLOOR);
+        // Coincident samples: a 10 cm kernel, not a singular one.
+        let same = vec![(2.0, 3.0); 5];
+        let at = kde_log_pdf(&same, (2.0, 3.0));
+        assert!((at + (2.0 * PI * KDE_MIN_VAR_M2).ln()).abs() < 1e-9, "{at}");
+    }
 
     /// Per-sample MSE = (error of the mean)² + spread², on a hand-computed case: truth 10 m/s,
     /// samples 9 and 13 → per-sample squared errors 1 and 9 (mean 5), mean 11 (error² 1),

@@ -42,16 +42,16 @@ pub fn displacement(results: &[MethodScores], group: Group) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "| method | samples | windows | minADE (m) | minFDE (m) | miss rate @2 m | ADE of mean (m) | FDE of mean (m) |"
+        "| method | samples | windows | minADE (m) | minFDE (m) | miss rate @2 m | ADE of mean (m) | FDE of mean (m) | KDE NLL |"
     );
-    let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for r in results {
         let Some(s) = r.groups.get(&group) else {
             continue;
         };
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |",
+            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} |",
             r.method,
             s.samples,
             s.windows,
@@ -59,7 +59,8 @@ pub fn displacement(results: &[MethodScores], group: Group) -> String {
             s.min_fde,
             s.miss_rate,
             s.mean_ade,
-            s.mean_fde
+            s.mean_fde,
+            s.kde_nll.map_or("–".into(), |v| format!("{v:.2}"))
         );
     }
     out
@@ -302,6 +303,7 @@ mod tests {
             mean_speed_rmse: speed.to_vec(),
             spread_yaw_deg: vec![0.0; 5],
             spread_speed: vec![0.0; 5],
+            kde_nll: None,
         };
         MethodScores {
             method: method.into(),
