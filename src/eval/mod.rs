@@ -85,16 +85,33 @@ pub enum Group {
     PedestrianYield,
     FollowingOrRed,
     FreeFlow,
+    /// Below 0.5 m/s now.
+    Stopped,
+    /// Below 2 m/s now and at least 2 m/s faster at the horizon.
+    Starting,
+    /// Turning more than 10° to the left over the horizon (recorded yaw), or to the right.
+    TurningLeft,
+    TurningRight,
+    /// Moving, and turning by at most 10° over the horizon.
+    Straight,
+    /// On a path through the junction now (map-matched).
+    InJunction,
 }
 
 impl Group {
-    pub const ALL: [Group; 6] = [
+    pub const ALL: [Group; 12] = [
         Group::All,
         Group::UnprotectedLeftTurn,
         Group::RightTurnMerge,
         Group::PedestrianYield,
         Group::FollowingOrRed,
         Group::FreeFlow,
+        Group::Stopped,
+        Group::Starting,
+        Group::TurningLeft,
+        Group::TurningRight,
+        Group::Straight,
+        Group::InJunction,
     ];
 
     pub fn label(self) -> &'static str {
@@ -105,7 +122,45 @@ impl Group {
             Group::PedestrianYield => "yielding to a pedestrian",
             Group::FollowingOrRed => "queued / stopped at red",
             Group::FreeFlow => "free flow (none of the above)",
+            Group::Stopped => "stopped",
+            Group::Starting => "starting",
+            Group::TurningLeft => "turning left",
+            Group::TurningRight => "turning right",
+            Group::Straight => "straight",
+            Group::InJunction => "in the junction",
         }
+    }
+
+    /// Motion groups of a window: from the vehicle now, its recorded future and where the map
+    /// puts it (not from the situation rules).
+    pub fn of_motion(layout: &Layout, now: &Vehicle, truth: &Truth) -> Vec<Group> {
+        let mut g = Vec::new();
+        let end_speed = truth.speed.last().copied().unwrap_or(now.speed);
+        let turn = crate::scene::wrap_angle(truth.yaw.last().copied().unwrap_or(now.yaw) - now.yaw)
+            .to_degrees();
+        if now.speed < 0.5 {
+            g.push(Group::Stopped);
+        }
+        if now.speed < 2.0 && end_speed >= now.speed + 2.0 {
+            g.push(Group::Starting);
+        }
+        if turn > multimodal::TURN_DEG {
+            g.push(Group::TurningLeft);
+        } else if turn < -multimodal::TURN_DEG {
+            g.push(Group::TurningRight);
+        } else if now.speed >= 0.5 {
+            g.push(Group::Straight);
+        }
+        let junction = layout.locate(now.x, now.y, now.yaw).is_some_and(|p| {
+            matches!(
+                layout.roles[p.lane],
+                crate::map::layout::Role::Internal { .. }
+            )
+        });
+        if junction {
+            g.push(Group::InJunction);
+        }
+        g
     }
 
     /// Groups of a window, from the data set's situation rules at its current frame.
@@ -290,7 +345,9 @@ pub fn evaluate(
             let preds = predict(method, &ctx, frames, t, &ids, &mut rng)?;
             for (v, samples) in ids.iter().zip(&preds) {
                 let tr = truth(frames, t, &v.id, s.horizon);
-                for g in Group::of(&classifier.classify(&frames[t], v)) {
+                let mut groups = Group::of(&classifier.classify(&frames[t], v));
+                groups.extend(Group::of_motion(layout, v, &tr));
+                for g in groups {
                     acc.get_mut(&g).expect("every group").add(&tr, samples);
                 }
                 let later = frames[t + s.horizon].vehicle(&v.id).expect("a target");

@@ -102,23 +102,26 @@ pub fn by_group(results: &[MethodScores]) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "| situation | method | windows | θ RMSE @last (°) | v RMSE @last (m/s) | minADE (m) | minFDE (m) | miss rate |"
+        "| situation | method | windows | θ RMSE @last (°) | v RMSE @last (m/s) | θ RMSE of the mean @last (°) | v RMSE of the mean @last (m/s) | minADE (m) | minFDE (m) | miss rate |"
     );
-    let _ = writeln!(out, "|---|---|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(out, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     for g in Group::ALL.into_iter().filter(|g| *g != Group::All) {
         for r in results {
             let Some(s) = r.groups.get(&g).filter(|s| s.windows > 0) else {
                 continue;
             };
             let last = |v: &Vec<MeanStd>| v.last().map_or("-".into(), |m| cell(m, 2));
+            let last_mean = |v: &Vec<f64>| v.last().map_or("-".into(), |m| format!("{m:.2}"));
             let _ = writeln!(
                 out,
-                "| {} | {} | {} | {} | {} | {:.3} | {:.3} | {:.3} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {:.3} | {:.3} | {:.3} |",
                 g.label(),
                 r.method,
                 s.windows,
                 last(&s.yaw_rmse_deg),
                 last(&s.speed_rmse),
+                last_mean(&s.mean_yaw_rmse_deg),
+                last_mean(&s.mean_speed_rmse),
                 s.min_ade,
                 s.min_fde,
                 s.miss_rate
