@@ -59,6 +59,9 @@ fn device() -> burn::tensor::Device {
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
+    if maip::dataset::FamilyManifest::exists(&a.data) {
+        return run_family(&a);
+    }
     let scenario = Scenario::load(&a.scenario)?;
     let manifest = Manifest::read(&a.data)?;
     let mut test = manifest.load_split(&a.data, a.split)?;
@@ -211,6 +214,125 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     }
     if let Some(p) = a.json {
         std::fs::write(&p, serde_json::to_string_pretty(&results)?)?;
+    }
+    Ok(())
+}
+
+/// A family data set: every map's test seeds, per map and per map group, and issue 18's bars.
+fn run_family(a: &Args) -> anyhow::Result<()> {
+    use maip::dataset::{FamilyManifest, MapGroup};
+    use maip::eval::family::{MOTION_GROUPS, bars, evaluate_family};
+    let family = FamilyManifest::read(&a.data)?;
+    // IDM's desired speed from every training map's training seeds.
+    let mut train_frames = Vec::new();
+    for m in family.in_group(MapGroup::Train) {
+        train_frames.extend(
+            family
+                .load(&a.data, m, Split::Train)?
+                .into_iter()
+                .flat_map(|e| e.frames),
+        );
+    }
+    let idm = IdmParams::default().fit_desired_speed(&train_frames);
+    drop(train_frames);
+    let mut methods = vec![Method::ConstantVelocity, Method::Ctra, Method::Idm(idm)];
+    for p in &a.models {
+        let art =
+            Artifact::load(p, &device()).with_context(|| format!("loading {}", p.display()))?;
+        anyhow::ensure!(
+            art.meta.model.horizon >= a.horizon,
+            "{} predicts {} frames; --horizon {} asks for more",
+            p.display(),
+            art.meta.model.horizon,
+            a.horizon
+        );
+        methods.push(Method::Model(Box::new(art)));
+    }
+    let settings = EvalSettings {
+        samples: a.k,
+        horizon: a.horizon,
+        frame_stride: a.frame_stride,
+        seed: a.seed,
+    };
+    let started = std::time::Instant::now();
+    let scores = evaluate_family(&methods, &a.data, &family, &settings, resolution, &device())?;
+    let mut doc = String::new();
+    use std::fmt::Write;
+    for (g, results) in &scores.groups {
+        let what = match g {
+            MapGroup::Train => "Training maps, their test seeds (new traffic, known geometry)",
+            _ => "Held-out test maps (geometry never trained on, tuned on or picked with)",
+        };
+        let maps: Vec<&str> = scores
+            .maps
+            .iter()
+            .filter(|m| m.group == *g)
+            .map(|m| m.map.as_str())
+            .collect();
+        let _ = writeln!(
+            doc,
+            "## {what}: {}\n\n### RMSE per horizon\n\n{}\n### Displacement at {:.1} s (K = {})\n\n{}\n\
+             ### What sampling adds (at {:.1} s)\n\n{}\n### By motion (at {:.1} s)\n\n{}",
+            maps.join(", "),
+            report::table_one(results, Group::All),
+            a.horizon as f64 * maip::scene::DT,
+            a.k,
+            report::displacement(results, Group::All),
+            a.horizon as f64 * maip::scene::DT,
+            report::decomposition(results),
+            a.horizon as f64 * maip::scene::DT,
+            report::by_groups(results, &MOTION_GROUPS),
+        );
+    }
+    let _ = writeln!(
+        doc,
+        "## Per map (at {:.1} s)\n\n| map | group | windows | method | minADE (m) | minFDE (m) | miss rate | FDE of the mean (m) |\n|---|---|---:|---|---:|---:|---:|---:|",
+        a.horizon as f64 * maip::scene::DT
+    );
+    for m in &scores.maps {
+        for r in &m.results {
+            if let Some(s) = r.groups.get(&Group::All) {
+                let _ = writeln!(
+                    doc,
+                    "| {} | {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} |",
+                    m.map,
+                    m.group.name(),
+                    s.windows,
+                    r.method,
+                    s.min_ade,
+                    s.min_fde,
+                    s.miss_rate,
+                    s.mean_fde
+                );
+            }
+        }
+    }
+    let _ = writeln!(
+        doc,
+        "\n## The bars (issue 18)\n\n{}",
+        report::bar_markdown(&bars(&scores))
+    );
+    tracing::info!(secs = started.elapsed().as_secs_f64(), "family evaluated");
+    match &a.out {
+        None => println!("{doc}"),
+        Some(path) => {
+            let head = format!(
+                "# Results across the family of intersections\n\nWritten by `{}` ({:.0} s on this \
+                 machine). Every {}-th test frame of each map, K = {}, seed {}. Models: {}.\n\n",
+                std::env::args().collect::<Vec<_>>().join(" "),
+                started.elapsed().as_secs_f64(),
+                a.frame_stride,
+                a.k,
+                a.seed,
+                a.models
+                    .iter()
+                    .map(|p| format!("`{}`", p.display()))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+            std::fs::write(path, head + &doc)
+                .with_context(|| format!("writing {}", path.display()))?;
+        }
     }
     Ok(())
 }

@@ -1,6 +1,7 @@
 //! `maip eval`: every method on the held-out test split, scored as in the paper's Table I and
 //! with the field's displacement metrics, overall and per situation.
 
+pub mod family;
 pub mod metrics;
 pub mod multimodal;
 pub mod report;
@@ -323,6 +324,48 @@ pub fn evaluate(
     s: &EvalSettings,
     device: &Device,
 ) -> Result<MethodScores, FeatureError> {
+    Ok(tally(method, layout, classifier, episodes, s, device)?.scores())
+}
+
+/// A method's accumulated errors, per group: tallies of several maps merge into the scores of
+/// all their windows together (a map group's).
+#[derive(Debug, Clone)]
+pub struct Tally {
+    pub method: String,
+    pub kind: Option<ModelKind>,
+    pub groups: BTreeMap<Group, Accumulator>,
+    pub coverage: multimodal::Coverage,
+}
+
+impl Tally {
+    pub fn merge(&mut self, o: &Tally) {
+        for (g, a) in &mut self.groups {
+            if let Some(b) = o.groups.get(g) {
+                a.merge(b);
+            }
+        }
+        self.coverage.merge(&o.coverage);
+    }
+
+    pub fn scores(&self) -> MethodScores {
+        MethodScores {
+            method: self.method.clone(),
+            kind: self.kind,
+            groups: self.groups.iter().map(|(g, a)| (*g, a.scores())).collect(),
+            multimodality: self.coverage,
+        }
+    }
+}
+
+/// [`evaluate`]'s tallies, before scoring.
+pub fn tally(
+    method: &Method,
+    layout: &Layout,
+    classifier: &Classifier,
+    episodes: &[Episode],
+    s: &EvalSettings,
+    device: &Device,
+) -> Result<Tally, FeatureError> {
     let k = method.samples(s.samples);
     let mut acc: BTreeMap<Group, Accumulator> = Group::ALL
         .iter()
@@ -357,10 +400,10 @@ pub fn evaluate(
             }
         }
     }
-    Ok(MethodScores {
+    Ok(Tally {
         method: method.name(),
         kind: method.kind(),
-        groups: acc.into_iter().map(|(g, a)| (g, a.scores())).collect(),
-        multimodality: coverage,
+        groups: acc,
+        coverage,
     })
 }

@@ -99,13 +99,22 @@ pub fn decomposition(results: &[MethodScores]) -> String {
 
 /// Per situation group: the last horizon's RMSEs and the displacement metrics.
 pub fn by_group(results: &[MethodScores]) -> String {
+    let groups: Vec<Group> = Group::ALL
+        .into_iter()
+        .filter(|g| *g != Group::All)
+        .collect();
+    by_groups(results, &groups)
+}
+
+/// [`by_group`] for the groups `groups`.
+pub fn by_groups(results: &[MethodScores], groups: &[Group]) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
         "| situation | method | windows | θ RMSE @last (°) | v RMSE @last (m/s) | θ RMSE of the mean @last (°) | v RMSE of the mean @last (m/s) | minADE (m) | minFDE (m) | miss rate |"
     );
     let _ = writeln!(out, "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|");
-    for g in Group::ALL.into_iter().filter(|g| *g != Group::All) {
+    for &g in groups {
         for r in results {
             let Some(s) = r.groups.get(&g).filter(|s| s.windows > 0) else {
                 continue;

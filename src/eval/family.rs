@@ -1,0 +1,215 @@
+//! Evaluation over a family of maps (`maip eval --data <family data set>`): every map's test
+//! seeds scored as one map's are, and the tallies merged per map group — the training maps
+//! (new traffic on geometry the model was trained on) and the held-out test maps (geometry it
+//! never saw) — with issue 18's bars checked on them.
+
+use std::path::Path;
+
+use burn::tensor::Device;
+
+use super::report::Check;
+use super::{EvalSettings, Group, Method, MethodScores, Tally, tally};
+use crate::dataset::situations::Classifier;
+use crate::dataset::{FamilyManifest, MapGroup};
+use crate::model::ModelKind;
+use crate::scenario::{Scenario, Split};
+use crate::scene::DT;
+
+#[derive(Debug, thiserror::Error)]
+pub enum FamilyEvalError {
+    #[error("map {map}: {detail}")]
+    Map { map: String, detail: String },
+}
+
+/// One map's scores, every method.
+#[derive(Debug, Clone)]
+pub struct MapScores {
+    pub map: String,
+    pub group: MapGroup,
+    pub results: Vec<MethodScores>,
+}
+
+/// Per map, and per map group (their windows together).
+#[derive(Debug, Clone)]
+pub struct FamilyScores {
+    pub maps: Vec<MapScores>,
+    pub groups: Vec<(MapGroup, Vec<MethodScores>)>,
+}
+
+/// Scores `methods` on the test seeds of every map of `family` that has them (training maps
+/// and test maps; validation maps have none). `resolution` gives each method's grid.
+pub fn evaluate_family(
+    methods: &[Method],
+    root: &Path,
+    family: &FamilyManifest,
+    s: &EvalSettings,
+    resolution: impl Fn(&Method) -> f64,
+    device: &Device,
+) -> Result<FamilyScores, FamilyEvalError> {
+    let mut maps = Vec::new();
+    let mut merged: Vec<(MapGroup, Vec<Tally>)> = Vec::new();
+    for m in family
+        .maps
+        .iter()
+        .filter(|m| m.splits.contains(&Split::Test))
+    {
+        let err = |detail: String| FamilyEvalError::Map {
+            map: m.id.clone(),
+            detail,
+        };
+        let scenario = Scenario::load(Path::new(&m.scenario)).map_err(|e| err(e.to_string()))?;
+        let episodes = family
+            .load(root, m, Split::Test)
+            .map_err(|e| err(e.to_string()))?;
+        let (net, groups, _) = crate::map::load(&scenario, crate::map::DEFAULT_RESOLUTION)
+            .map_err(|e| err(e.to_string()))?;
+        let classifier = Classifier::new(&net, &scenario.junction, groups);
+        let mut tallies = Vec::new();
+        for method in methods {
+            let (_, _, layout) =
+                crate::map::load(&scenario, resolution(method)).map_err(|e| err(e.to_string()))?;
+            let t = tally(method, &layout, &classifier, &episodes, s, device)
+                .map_err(|e| err(e.to_string()))?;
+            tracing::info!(map = %m.id, method = %t.method, "evaluated");
+            tallies.push(t);
+        }
+        maps.push(MapScores {
+            map: m.id.clone(),
+            group: m.group,
+            results: tallies.iter().map(Tally::scores).collect(),
+        });
+        match merged.iter_mut().find(|(g, _)| *g == m.group) {
+            Some((_, all)) => {
+                for (a, b) in all.iter_mut().zip(&tallies) {
+                    a.merge(b);
+                }
+            }
+            None => merged.push((m.group, tallies)),
+        }
+    }
+    merged.sort_by_key(|(g, _)| *g);
+    let groups = merged
+        .into_iter()
+        .map(|(g, t)| (g, t.iter().map(Tally::scores).collect()))
+        .collect();
+    Ok(FamilyScores { maps, groups })
+}
+
+/// The motion groups the situation bar is checked in.
+pub const MOTION_GROUPS: [Group; 6] = [
+    Group::Stopped,
+    Group::Starting,
+    Group::TurningLeft,
+    Group::TurningRight,
+    Group::Straight,
+    Group::InJunction,
+];
+
+fn find(results: &[MethodScores], pick: impl Fn(&MethodScores) -> bool) -> Option<&MethodScores> {
+    results.iter().find(|r| pick(r))
+}
+
+fn step(seconds: f64) -> usize {
+    (seconds / DT).round() as usize
+}
+
+/// Issue 18's bars on the group scores: on the held-out maps MAIP's minFDE₂₀ at 3 s at most
+/// half CTRA's FDE, its K-sample-mean speed RMSE at 3 s below CTRA's, its per-sample yaw RMSE
+/// at 1 s below CTRA's; in every motion group of both map groups the K-sample mean at or
+/// below CTRA (within 2 %) in speed and yaw at every horizon; the held-out maps' minADE₂₀ at
+/// 3 s within 25 % of the training maps'. Needs a horizon of 15 frames.
+pub fn bars(scores: &FamilyScores) -> Vec<Check> {
+    let mut checks = Vec::new();
+    let group = |g: MapGroup| scores.groups.iter().find(|(x, _)| *x == g).map(|(_, r)| r);
+    let maip = |r: &MethodScores| r.kind == Some(ModelKind::Maip);
+    let ctra = |r: &MethodScores| r.kind.is_none() && r.method == "CTRA";
+    let (Some(held), Some(known)) = (group(MapGroup::Test), group(MapGroup::Train)) else {
+        return checks;
+    };
+    let (Some(m), Some(c)) = (find(held, maip), find(held, ctra)) else {
+        return checks;
+    };
+    let (Some(ms), Some(cs)) = (m.groups.get(&Group::All), c.groups.get(&Group::All)) else {
+        return checks;
+    };
+    let (s1, s3) = (step(1.0), step(3.0));
+    if ms.speed_rmse.len() < s3 {
+        return checks;
+    }
+    checks.push(Check {
+        claim: "held-out maps, 3 s: MAIP minFDE₂₀ ≤ ½ CTRA's FDE".into(),
+        holds: ms.min_fde <= 0.5 * cs.min_fde,
+        detail: format!(
+            "{:.3} m against ½ · {:.3} = {:.3} m",
+            ms.min_fde,
+            cs.min_fde,
+            0.5 * cs.min_fde
+        ),
+    });
+    let (mv, cv) = (ms.mean_speed_rmse[s3 - 1], cs.speed_rmse[s3 - 1].mean);
+    checks.push(Check {
+        claim: "held-out maps, 3 s: MAIP K-sample-mean speed RMSE < CTRA's".into(),
+        holds: mv < cv,
+        detail: format!("{mv:.3} against {cv:.3} m/s"),
+    });
+    let (my, cy) = (ms.yaw_rmse_deg[s1 - 1].mean, cs.yaw_rmse_deg[s1 - 1].mean);
+    checks.push(Check {
+        claim: "held-out maps, 1 s: MAIP per-sample yaw RMSE < CTRA's".into(),
+        holds: my < cy,
+        detail: format!("{my:.2}° against {cy:.2}°"),
+    });
+    for (g, results) in &scores.groups {
+        let (Some(m), Some(c)) = (find(results, maip), find(results, ctra)) else {
+            continue;
+        };
+        let mut worse = Vec::new();
+        for mg in MOTION_GROUPS {
+            let (Some(ms), Some(cs)) = (m.groups.get(&mg), c.groups.get(&mg)) else {
+                continue;
+            };
+            if ms.windows == 0 {
+                continue;
+            }
+            for i in 0..ms.mean_speed_rmse.len().min(cs.speed_rmse.len()) {
+                let t = (i + 1) as f64 * DT;
+                let (v, cv) = (ms.mean_speed_rmse[i], cs.speed_rmse[i].mean);
+                let (y, cy) = (ms.mean_yaw_rmse_deg[i], cs.yaw_rmse_deg[i].mean);
+                if v > 1.02 * cv {
+                    worse.push(format!("{} v at {t:.1} s {v:.3} > {cv:.3}", mg.label()));
+                }
+                if y > 1.02 * cy {
+                    worse.push(format!("{} θ at {t:.1} s {y:.2}° > {cy:.2}°", mg.label()));
+                }
+            }
+        }
+        let n = worse.len();
+        worse.truncate(6);
+        checks.push(Check {
+            claim: format!(
+                "{} maps: K-sample mean ≤ 1.02 × CTRA in speed and yaw, every motion group and horizon",
+                g.name()
+            ),
+            holds: n == 0,
+            detail: match n {
+                0 => "no exception".into(),
+                _ => format!("{n} exceptions, e.g. {}", worse.join("; ")),
+            },
+        });
+    }
+    if let (Some(k), Some(h)) = (find(known, maip), find(held, maip))
+        && let (Some(ks), Some(hs)) = (k.groups.get(&Group::All), h.groups.get(&Group::All))
+    {
+        let gap = hs.min_ade / ks.min_ade - 1.0;
+        checks.push(Check {
+            claim: "held-out minADE₂₀ at 3 s within 25 % of the training maps'".into(),
+            holds: gap <= 0.25,
+            detail: format!(
+                "{:.3} m held out against {:.3} m on the training maps' test seeds ({:+.0} %)",
+                hs.min_ade,
+                ks.min_ade,
+                100.0 * gap
+            ),
+        });
+    }
+    checks
+}
