@@ -213,3 +213,90 @@ pub fn bars(scores: &FamilyScores) -> Vec<Check> {
     }
     checks
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::eval::metrics::{MeanStd, Scores};
+    use crate::eval::multimodal::Coverage;
+
+    /// A method with the same errors at each of 15 steps: per-sample yaw `yaw` (°) and speed
+    /// `v` (m/s), its K-sample mean's `mean_v`, and minADE / minFDE.
+    fn method(
+        name: &str,
+        kind: Option<ModelKind>,
+        yaw: f64,
+        v: f64,
+        mean_v: f64,
+        ade: f64,
+        fde: f64,
+    ) -> MethodScores {
+        let s = Scores {
+            windows: 100,
+            samples: if kind.is_some() { 20 } else { 1 },
+            yaw_rmse_deg: vec![
+                MeanStd {
+                    mean: yaw,
+                    std: None
+                };
+                15
+            ],
+            speed_rmse: vec![MeanStd { mean: v, std: None }; 15],
+            min_ade: ade,
+            min_fde: fde,
+            miss_rate: 0.0,
+            mean_ade: ade,
+            mean_fde: fde,
+            mean_yaw_rmse_deg: vec![yaw; 15],
+            mean_speed_rmse: vec![mean_v; 15],
+            spread_yaw_deg: vec![0.0; 15],
+            spread_speed: vec![0.0; 15],
+            kde_nll: None,
+        };
+        let groups = [Group::All]
+            .into_iter()
+            .chain(MOTION_GROUPS)
+            .map(|g| (g, s.clone()))
+            .collect();
+        MethodScores {
+            method: name.into(),
+            kind,
+            groups,
+            multimodality: Coverage::default(),
+        }
+    }
+
+    fn family(held_fde: f64, held_mean_v: f64, held_ade: f64) -> FamilyScores {
+        let ctra = method("CTRA", None, 6.0, 2.0, 2.0, 1.0, 2.0);
+        let known = method("MAIP", Some(ModelKind::Maip), 5.0, 2.0, 1.5, 0.4, 0.8);
+        let held = method(
+            "MAIP",
+            Some(ModelKind::Maip),
+            5.0,
+            2.0,
+            held_mean_v,
+            held_ade,
+            held_fde,
+        );
+        FamilyScores {
+            maps: Vec::new(),
+            groups: vec![
+                (MapGroup::Train, vec![ctra.clone(), known]),
+                (MapGroup::Test, vec![ctra, held]),
+            ],
+        }
+    }
+
+    #[test]
+    fn the_bars_hold_only_where_the_figures_reach_them() {
+        let ok = bars(&family(0.9, 1.5, 0.45));
+        assert_eq!(ok.len(), 6);
+        assert!(ok.iter().all(|c| c.holds), "{ok:?}");
+        // minFDE above half CTRA's FDE; the K-sample mean's speed above CTRA's (and so the
+        // motion groups of the held-out maps); a 50 % gap in minADE.
+        let bad = bars(&family(1.1, 2.1, 0.6));
+        let held: Vec<bool> = bad.iter().map(|c| c.holds).collect();
+        assert_eq!(held, [false, false, true, true, false, false], "{bad:?}");
+        assert!(bad[4].detail.contains("exceptions"), "{}", bad[4].detail);
+    }
+}
