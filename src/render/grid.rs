@@ -24,6 +24,8 @@ pub fn static_colour(value: f32) -> Rgb {
     const OUT: u8 = StaticClass::Outgoing as u8;
     const STOP: u8 = StaticClass::StopLine as u8;
     const HEAD: u8 = StaticClass::SignalHead as u8;
+    const LEFT: u8 = StaticClass::LaneLeft as u8;
+    const RIGHT: u8 = StaticClass::LaneRight as u8;
     match code {
         SIDEWALK => Rgb(150, 150, 150),
         WALKING => Rgb(175, 175, 175),
@@ -36,6 +38,8 @@ pub fn static_colour(value: f32) -> Rgb {
         OUT => Rgb(105, 105, 125),
         STOP => Rgb(255, 255, 255),
         HEAD => Rgb(255, 140, 0),
+        LEFT => Rgb(220, 110, 40),
+        RIGHT => Rgb(40, 180, 170),
         _ => Rgb(30, 30, 30),
     }
 }
