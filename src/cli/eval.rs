@@ -107,22 +107,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         ));
         sources.push(a.ensemble.clone());
     }
-    for m in &methods {
-        let short = match m {
-            Method::Model(art) => Some(art.as_ref()),
-            Method::Ensemble(v) => v.iter().find(|art| art.meta.model.horizon < a.horizon),
-            _ => None,
-        }
-        .filter(|art| art.meta.model.horizon < a.horizon);
-        if let Some(art) = short {
-            anyhow::bail!(
-                "{} predicts {} frames; --horizon {} asks for more",
-                m.name(),
-                art.meta.model.horizon,
-                a.horizon
-            );
-        }
-    }
+    check_horizons(&methods, a.horizon)?;
     let mut layouts = std::collections::BTreeMap::new();
     let (net, groups, _) = maip::map::load_moved(&scenario, maip::map::DEFAULT_RESOLUTION, motion)?;
     let classifier = Classifier::new(&net, &scenario.junction, groups);
@@ -218,6 +203,25 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
+/// Every learned method must predict at least `horizon` frames.
+fn check_horizons(methods: &[Method], horizon: usize) -> anyhow::Result<()> {
+    for m in methods {
+        let arts: Vec<&Artifact> = match m {
+            Method::Model(art) => vec![art.as_ref()],
+            Method::Ensemble(v) => v.iter().collect(),
+            _ => Vec::new(),
+        };
+        if let Some(art) = arts.iter().find(|art| art.meta.model.horizon < horizon) {
+            anyhow::bail!(
+                "{} predicts {} frames; --horizon {horizon} asks for more",
+                m.name(),
+                art.meta.model.horizon
+            );
+        }
+    }
+    Ok(())
+}
+
 /// A family data set: every map's test seeds, per map and per map group, and issue 18's bars.
 fn run_family(a: &Args) -> anyhow::Result<()> {
     use maip::dataset::{FamilyManifest, MapGroup};
@@ -239,15 +243,9 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
     for p in &a.models {
         let art =
             Artifact::load(p, &device()).with_context(|| format!("loading {}", p.display()))?;
-        anyhow::ensure!(
-            art.meta.model.horizon >= a.horizon,
-            "{} predicts {} frames; --horizon {} asks for more",
-            p.display(),
-            art.meta.model.horizon,
-            a.horizon
-        );
         methods.push(Method::Model(Box::new(art)));
     }
+    check_horizons(&methods, a.horizon)?;
     let settings = EvalSettings {
         samples: a.k,
         horizon: a.horizon,
