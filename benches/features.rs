@@ -16,7 +16,8 @@ fn inputs(c: &mut Criterion) {
     #[allow(deprecated)] // NdArray is the design's serving backend; burn 0.22 deprecates it
     let device = burn::tensor::Device::ndarray();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let artifact = maip::model::Artifact::load(&root.join("models/maip"), &device).unwrap();
+    let artifact =
+        maip::model::Artifact::load(&root.join(common::engine::model()), &device).unwrap();
     let branches = artifact
         .sparse_branches()
         .expect("the shipped model has convolutions");

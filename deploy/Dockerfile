@@ -32,13 +32,13 @@ RUN if [ "${FEATURES}" = "wgpu" ]; then \
     && useradd --system --uid 10001 --no-create-home --home-dir /opt/maip maip
 COPY --from=build /usr/local/bin/maip /usr/local/bin/maip-client /usr/local/bin/
 WORKDIR /opt/maip
-COPY models/maip models/maip
+COPY models/maip-family models/maip-family
 COPY scenarios scenarios
 USER 10001
 ENV MAIP_HOST=0.0.0.0 \
     MAIP_HTTP_PORT=8080 \
     MAIP_GRPC_PORT=50051 \
-    MAIP_MODEL=/opt/maip/models/maip \
+    MAIP_MODEL=/opt/maip/models/maip-family \
     MAIP_MAPS=/opt/maip/scenarios \
     MAIP_GRACE_PERIOD_S=10 \
     MAIP_LOG_JSON=true

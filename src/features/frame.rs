@@ -115,7 +115,7 @@ mod tests {
         #[allow(deprecated)]
         let device = burn::tensor::Device::ndarray();
         let art = Artifact::load(
-            &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/maip"),
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/maip-family"),
             &device,
         )
         .unwrap();

@@ -186,6 +186,8 @@ pub struct MapInfo {
     pub resolution_m: f64,
     pub cells: u32,
     pub signal_groups: Vec<String>,
+    /// Whether the served model was trained on this map (false: it never saw it).
+    pub trained: bool,
 }
 
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize, ToSchema)]

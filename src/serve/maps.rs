@@ -18,6 +18,8 @@ pub struct MapEntry {
     pub layout: Layout,
     /// The signal group ids a frame may give colours for.
     pub signal_groups: Vec<String>,
+    /// Whether the model was trained on this map.
+    pub trained: bool,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -88,7 +90,8 @@ impl MapRegistry {
             let scenario = Scenario::load(dir).map_err(|e| err(Box::new(e)))?;
             let (_, groups, layout) = crate::map::load(&scenario, meta.model.resolution_m)
                 .map_err(|e| err(Box::new(e)))?;
-            match meta.maps.iter().find(|m| m.id == scenario.id) {
+            let trained = meta.maps.iter().find(|m| m.id == scenario.id);
+            match trained {
                 Some(trained) => trained.check(&layout)?,
                 None => {
                     let info = MapInfo::of(&scenario.id, &layout);
@@ -105,6 +108,7 @@ impl MapRegistry {
             let entry = MapEntry {
                 id: scenario.id.clone(),
                 signal_groups: groups.ids().map(str::to_owned).collect(),
+                trained: trained.is_some(),
                 layout,
             };
             if maps.insert(scenario.id.clone(), Arc::new(entry)).is_some() {
@@ -142,6 +146,7 @@ impl MapRegistry {
                 resolution_m: m.layout.grid.resolution,
                 cells: m.layout.grid.cells as u32,
                 signal_groups: m.signal_groups.clone(),
+                trained: m.trained,
             })
             .collect()
     }

@@ -78,7 +78,7 @@ pub struct Settings {
     #[arg(long, env = "MAIP_GRPC_PORT", default_value_t = 50051)]
     pub grpc_port: u16,
     /// Model artifact directory.
-    #[arg(long, env = "MAIP_MODEL", default_value = "models/maip")]
+    #[arg(long, env = "MAIP_MODEL", default_value = "models/maip-family")]
     pub model: PathBuf,
     /// Scenario directories whose maps are served, or directories of them (comma-separated in
     /// the variable); by default every shipped map.
@@ -144,7 +144,7 @@ impl Settings {
         s.host = IpAddr::from([127, 0, 0, 1]);
         s.http_port = 0;
         s.grpc_port = 0;
-        s.model = root.join("models/maip");
+        s.model = root.join("models/maip-family");
         s.maps = vec![root.join("scenarios/intersection")];
         s
     }

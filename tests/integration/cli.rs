@@ -92,6 +92,32 @@ fn train_names_the_models_and_presets_it_knows() {
     );
 }
 
+/// What `maip serve` loads by default: the family model, 3 s ahead, trained on exactly the
+/// family's training maps (never a validation or test map), each rasterising as it did then.
+#[test]
+fn the_default_model_looks_3_s_ahead_and_was_trained_on_the_training_maps_only() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let defaults = maip::serve::Settings::defaults();
+    assert_eq!(defaults.model, std::path::Path::new("models/maip-family"));
+    #[allow(deprecated)] // NdArray is the service's CPU backend
+    let device = burn::tensor::Device::ndarray();
+    let a = maip::model::Artifact::load(&root.join(&defaults.model), &device).unwrap();
+    assert_eq!(a.meta.model.horizon, 15);
+    assert!((a.meta.dt - 0.2).abs() < 1e-9);
+    let family =
+        maip::dataset::family::FamilySpec::load(&root.join("scenarios/family.toml")).unwrap();
+    let mut trained: Vec<&str> = a.meta.maps.iter().map(|m| m.id.as_str()).collect();
+    trained.sort();
+    let mut want: Vec<&str> = family.train.iter().map(String::as_str).collect();
+    want.sort();
+    assert_eq!(trained, want);
+    for id in &family.train {
+        let s = maip::scenario::Scenario::load(&root.join("scenarios").join(id)).unwrap();
+        let (_, _, layout) = maip::map::load(&s, a.meta.model.resolution_m).unwrap();
+        a.map(id).unwrap().check(&layout).unwrap();
+    }
+}
+
 #[test]
 fn the_shipped_model_loads_and_matches_the_shipped_map() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));

@@ -111,11 +111,12 @@ async fn grpc_and_http_give_the_same_trajectories_for_a_seed() {
         assert!(v.history_frames >= 1 && v.history_frames <= 10);
         for s in &v.samples {
             let t: Vec<f64> = s.points.iter().map(|p| p.t).collect();
-            assert_eq!(t.len(), 5);
+            // The shipped model looks T_p = 15 frames (3 s) ahead, one point per 0.2 s.
+            assert_eq!(t.len(), 15);
             assert!(
                 t.iter()
-                    .zip([0.2, 0.4, 0.6, 0.8, 1.0])
-                    .all(|(a, b)| (a - b).abs() < 1e-9)
+                    .enumerate()
+                    .all(|(i, a)| (a - 0.2 * (i + 1) as f64).abs() < 1e-9)
             );
             assert!(
                 s.points.iter().all(|p| p.speed >= 0.0
@@ -123,7 +124,7 @@ async fn grpc_and_http_give_the_same_trajectories_for_a_seed() {
                     && p.yaw.abs() <= std::f64::consts::PI)
             );
         }
-        assert_eq!(v.stats.len(), 5);
+        assert_eq!(v.stats.len(), 15);
     }
     // The same seed again: the same futures; another seed: other futures (MAIP samples z).
     let again: api::PredictResponse = post(&running, &req).await.json().await.unwrap();
@@ -288,6 +289,86 @@ async fn a_stream_of_recorded_frames_gets_an_answer_per_frame() {
         i += 1;
     }
     assert_eq!(i, n);
+    running.shutdown().await;
+}
+
+/// `maip serve`'s default maps: every scenario under `scenarios/`. ListMaps says which the model
+/// was trained on (the family's training maps) and which it never saw (its validation and test
+/// maps); a scene on a held-out map 5 km from its net's origin and one on the unsignalised
+/// priority junction (no lights in its frames) get a future per vehicle.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn every_shipped_map_is_served_and_says_whether_the_model_saw_it() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut s = settings();
+    s.maps = vec![root.join("scenarios")];
+    let running = start(&s).await;
+    let maps: api::ListMapsResponse = reqwest::get(http_url(&running, "/v1/maps"))
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    let family =
+        maip::dataset::family::FamilySpec::load(&root.join("scenarios/family.toml")).unwrap();
+    let ids: Vec<&str> = maps.maps.iter().map(|m| m.id.as_str()).collect();
+    let mut all: Vec<String> = common::family().into_iter().map(|s| s.id).collect();
+    all.sort();
+    assert_eq!(ids, all);
+    for m in &maps.maps {
+        assert_eq!(m.trained, family.train.contains(&m.id), "{}", m.id);
+    }
+    assert!(
+        maps.maps
+            .iter()
+            .any(|m| m.id == "priority" && m.signal_groups.is_empty())
+    );
+
+    for (map, seed) in [("far-origin", 9001), ("priority", 9001)] {
+        let scenario = common::family().into_iter().find(|s| s.id == map).unwrap();
+        let settings = maip::sim::RecordSettings {
+            seed,
+            duration_s: 30.0,
+            scale: 1.0,
+        };
+        let ep = maip::sim::record(&common::sumo(), &scenario, &settings).unwrap();
+        let t = (9..ep.frames.len())
+            .max_by_key(|&t| ep.frames[t].vehicles.len())
+            .unwrap();
+        assert!(
+            !ep.frames[t].vehicles.is_empty(),
+            "{map}: vehicles at frame {t}"
+        );
+        let req = api::PredictRequest {
+            map_id: map.into(),
+            frames: ep.frames[t + 1 - 10..=t]
+                .iter()
+                .map(api::Frame::from)
+                .collect(),
+            options: api::PredictOptions {
+                samples: 4,
+                vehicle_ids: Vec::new(),
+                seed: Some(1),
+            },
+        };
+        let res = post(&running, &req).await;
+        assert_eq!(res.status(), 200, "{map}");
+        let p: api::PredictResponse = res.json().await.unwrap();
+        assert_eq!(p.vehicles.len(), ep.frames[t].vehicles.len(), "{map}");
+        // The answers are in the map's own frame: near the vehicles, far from the origin on
+        // far-origin.
+        for v in &p.vehicles {
+            let now = ep.frames[t]
+                .vehicles
+                .iter()
+                .find(|c| c.id == v.vehicle_id)
+                .unwrap();
+            for smp in &v.samples {
+                let first = &smp.points[0];
+                let d = (first.x - now.x).hypot(first.y - now.y);
+                assert!(d < 10.0, "{map}: {} moved {d} m in 0.2 s", v.vehicle_id);
+            }
+        }
+    }
     running.shutdown().await;
 }
 

@@ -158,6 +158,7 @@ pub fn maps(m: api::ListMapsResponse) -> pb::ListMapsResponse {
                 resolution_m: m.resolution_m,
                 cells: m.cells,
                 signal_groups: m.signal_groups,
+                trained: m.trained,
             })
             .collect(),
     }
@@ -304,6 +305,7 @@ pub fn maps_from_pb(m: pb::ListMapsResponse) -> api::ListMapsResponse {
                 resolution_m: m.resolution_m,
                 cells: m.cells,
                 signal_groups: m.signal_groups,
+                trained: m.trained,
             })
             .collect(),
     }
