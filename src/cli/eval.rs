@@ -51,6 +51,11 @@ pub struct Args {
     /// Pictures the document links to (paths relative to it), e.g. `maip render --model` output.
     #[arg(long = "figure")]
     figures: Vec<PathBuf>,
+    /// With `--data` a family: also draw each map group's error against the horizon as SVG,
+    /// at this path with the group's name before the extension (`docs/img/family-horizon.svg`
+    /// → `family-horizon-test.svg`, `family-horizon-train.svg`); `--out`'s document links them.
+    #[arg(long)]
+    chart: Option<PathBuf>,
 }
 
 #[allow(deprecated)] // NdArray is the service's CPU backend
@@ -256,6 +261,7 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
     let scores = evaluate_family(&methods, &a.data, &family, &settings, resolution, &device())?;
     let mut doc = String::new();
     use std::fmt::Write;
+    let horizon_s = a.horizon as f64 * maip::scene::DT;
     for (g, results) in &scores.groups {
         let what = match g {
             MapGroup::Train => "Training maps, their test seeds (new traffic, known geometry)",
@@ -267,18 +273,35 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
             .filter(|m| m.group == *g)
             .map(|m| m.map.as_str())
             .collect();
+        let chart = match &a.chart {
+            None => String::new(),
+            Some(path) => {
+                let path = group_path(path, g.name());
+                let svg = maip::eval::chart::horizon_svg(
+                    results,
+                    Group::All,
+                    a.k,
+                    &format!("{}: error against horizon", maps.join(", ")),
+                )?;
+                std::fs::write(&path, svg)
+                    .with_context(|| format!("writing {}", path.display()))?;
+                format!(
+                    "![error against horizon]({})\n\n",
+                    relative_to_out(&path, a)
+                )
+            }
+        };
         let _ = writeln!(
             doc,
-            "## {what}: {}\n\n### RMSE per horizon\n\n{}\n### Displacement at {:.1} s (K = {})\n\n{}\n\
-             ### What sampling adds (at {:.1} s)\n\n{}\n### By motion (at {:.1} s)\n\n{}",
+            "## {what}: {}\n\n### RMSE per horizon\n\n{}\n### Displacement at {horizon_s:.1} s (K = {})\n\n{}\n\
+             ### Displacement per horizon\n\n{chart}{}\n\
+             ### What sampling adds (at {horizon_s:.1} s)\n\n{}\n### By motion (at {horizon_s:.1} s)\n\n{}",
             maps.join(", "),
             report::table_one(results, Group::All),
-            a.horizon as f64 * maip::scene::DT,
             a.k,
             report::displacement(results, Group::All),
-            a.horizon as f64 * maip::scene::DT,
+            report::displacement_per_second(results, Group::All),
             report::decomposition(results),
-            a.horizon as f64 * maip::scene::DT,
             report::by_groups(results, &MOTION_GROUPS),
         );
     }
@@ -333,6 +356,28 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+/// `dir/name.svg` → `dir/name-<group>.svg`.
+fn group_path(path: &std::path::Path, group: &str) -> PathBuf {
+    let stem = path
+        .file_stem()
+        .map_or("chart".into(), |s| s.to_string_lossy());
+    let ext = path
+        .extension()
+        .map_or("svg".into(), |s| s.to_string_lossy());
+    path.with_file_name(format!("{stem}-{group}.{ext}"))
+}
+
+/// `path` as the `--out` document links it: relative to the document's directory where it
+/// lies below it, else as given.
+fn relative_to_out(path: &std::path::Path, a: &Args) -> String {
+    let dir = a
+        .out
+        .as_deref()
+        .and_then(std::path::Path::parent)
+        .unwrap_or(std::path::Path::new(""));
+    path.strip_prefix(dir).unwrap_or(path).display().to_string()
 }
 
 /// Relative cost of evaluating a method: network passes per frame.

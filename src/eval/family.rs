@@ -252,6 +252,8 @@ mod tests {
             spread_yaw_deg: vec![0.0; 15],
             spread_speed: vec![0.0; 15],
             kde_nll: None,
+            min_fde_at: vec![fde; 15],
+            mean_fde_at: vec![fde; 15],
         };
         let groups = [Group::All]
             .into_iter()

@@ -123,6 +123,12 @@ pub struct Scores {
     /// samples, averaged over the horizon's steps and the windows; `None` for one sample.
     #[serde(default)]
     pub kde_nll: Option<f64>,
+    /// Per horizon step: minFDE as if the horizon ended there (the best sample at that step,
+    /// mean over windows), and the displacement of the samples' mean position there (m).
+    #[serde(default)]
+    pub min_fde_at: Vec<f64>,
+    #[serde(default)]
+    pub mean_fde_at: Vec<f64>,
 }
 
 /// Accumulates windows; every window must come with the same number of samples.
@@ -146,6 +152,9 @@ pub struct Accumulator {
     var_speed: Vec<f64>,
     /// Sum over windows of the mean over steps of −log p̂(truth).
     kde_nll: f64,
+    /// `[step]` sums over windows: the best sample's displacement, the mean position's.
+    min_de: Vec<f64>,
+    mean_de: Vec<f64>,
 }
 
 fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
@@ -170,6 +179,8 @@ impl Accumulator {
             var_yaw: vec![0.0; steps],
             var_speed: vec![0.0; steps],
             kde_nll: 0.0,
+            min_de: vec![0.0; steps],
+            mean_de: vec![0.0; steps],
         }
     }
 
@@ -224,6 +235,13 @@ impl Accumulator {
                 .sum();
             self.kde_nll += nll / t as f64;
         }
+        for (i, m) in mean.iter().enumerate() {
+            self.min_de[i] += samples
+                .iter()
+                .map(|s| dist(s.xy[i], truth.xy[i]))
+                .fold(f64::INFINITY, f64::min);
+            self.mean_de[i] += dist(*m, truth.xy[i]);
+        }
         self.mean_ade += (0..t).map(|i| dist(mean[i], truth.xy[i])).sum::<f64>() / t as f64;
         self.mean_fde += dist(mean[t - 1], truth.xy[t - 1]);
         self.min_ade += best_ade;
@@ -252,6 +270,8 @@ impl Accumulator {
             self.sq_mean_speed[i] += o.sq_mean_speed[i];
             self.var_yaw[i] += o.var_yaw[i];
             self.var_speed[i] += o.var_speed[i];
+            self.min_de[i] += o.min_de[i];
+            self.mean_de[i] += o.mean_de[i];
         }
     }
 
@@ -281,6 +301,8 @@ impl Accumulator {
             spread_yaw_deg: root(&self.var_yaw),
             spread_speed: root(&self.var_speed),
             kde_nll: (self.samples > 1).then(|| self.kde_nll / n),
+            min_fde_at: self.min_de.iter().map(|x| x / n).collect(),
+            mean_fde_at: self.mean_de.iter().map(|x| x / n).collect(),
         }
     }
 }
@@ -405,5 +427,14 @@ mod tests {
         assert_eq!((sc.mean_ade, sc.mean_fde), (0.5, 1.0));
         acc.add(&truth, &[s(5.0, 9.0), s(5.0, 9.0)]);
         assert_eq!(acc.scores().miss_rate, 0.5);
+
+        // Per step, the best sample may differ: step 0 sample 0 (error 0), step 1 sample 1
+        // (error 1); the mean (0.5, 3) is 0.5 and 1 away.
+        let mut acc = Accumulator::new(2, 2);
+        acc.add(&truth, &[s(1.0, 5.0), s(0.0, 1.0)]);
+        let sc = acc.scores();
+        assert_eq!(sc.min_fde_at, vec![0.0, 1.0]);
+        assert_eq!(sc.mean_fde_at, vec![0.5, 1.0]);
+        assert_eq!(sc.min_fde, *sc.min_fde_at.last().unwrap());
     }
 }

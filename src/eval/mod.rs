@@ -1,6 +1,7 @@
 //! `maip eval`: every method on the held-out test split, scored as in the paper's Table I and
 //! with the field's displacement metrics, overall and per situation.
 
+pub mod chart;
 pub mod family;
 pub mod metrics;
 pub mod multimodal;

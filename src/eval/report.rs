@@ -66,6 +66,55 @@ pub fn displacement(results: &[MethodScores], group: Group) -> String {
     out
 }
 
+/// Displacement at every whole second of the horizon: a sampler's minFDE_K and the FDE of its
+/// K-sample mean, a deterministic method's FDE (both columns the same).
+pub fn displacement_per_second(results: &[MethodScores], group: Group) -> String {
+    let mut out = String::new();
+    let Some(steps) = results
+        .iter()
+        .filter_map(|r| r.groups.get(&group))
+        .map(|s| s.min_fde_at.len())
+        .min()
+    else {
+        return out;
+    };
+    let per_s = (1.0 / DT).round() as usize;
+    let at: Vec<usize> = (1..=steps / per_s).map(|s| s * per_s - 1).collect();
+    let head: Vec<String> = at
+        .iter()
+        .map(|&i| format!("{:.0} s", (i + 1) as f64 * DT))
+        .collect();
+    let _ = writeln!(
+        out,
+        "| method | | {} |\n|---|---|{}",
+        head.join(" | "),
+        "---:|".repeat(at.len())
+    );
+    for r in results {
+        let Some(s) = r.groups.get(&group) else {
+            continue;
+        };
+        let row = |v: &[f64]| {
+            at.iter()
+                .map(|&i| format!("{:.3}", v[i]))
+                .collect::<Vec<_>>()
+                .join(" | ")
+        };
+        if s.samples > 1 {
+            let _ = writeln!(
+                out,
+                "| {} | minFDE (m) | {} |",
+                r.method,
+                row(&s.min_fde_at)
+            );
+            let _ = writeln!(out, "| | FDE of the mean (m) | {} |", row(&s.mean_fde_at));
+        } else {
+            let _ = writeln!(out, "| {} | FDE (m) | {} |", r.method, row(&s.mean_fde_at));
+        }
+    }
+    out
+}
+
 /// For the methods with several samples, at the last horizon: the paper's per-sample RMSE
 /// (mean over the samples), the RMSE of the samples' mean, and their spread. For speed the
 /// per-sample MSE is exactly mean² + spread²: the share of Table I's error that sampling adds.
@@ -316,6 +365,8 @@ mod tests {
             spread_yaw_deg: vec![0.0; 5],
             spread_speed: vec![0.0; 5],
             kde_nll: None,
+            min_fde_at: vec![fde; 5],
+            mean_fde_at: vec![fde; 5],
         };
         MethodScores {
             method: method.into(),
@@ -384,6 +435,31 @@ mod tests {
         let md = bar_markdown(&checks);
         assert!(
             md.starts_with("- CNN-CVAE beats constant velocity at every horizon — **fails** (")
+        );
+    }
+
+    #[test]
+    fn displacement_per_second_reads_each_whole_second() {
+        let mut m = scores("MAIP", Some(ModelKind::Maip), [1.0; 5], [1.0; 5], 0.5);
+        let s = m.groups.get_mut(&Group::All).unwrap();
+        s.samples = 20;
+        s.min_fde_at = (1..=10).map(|i| i as f64 / 10.0).collect();
+        s.mean_fde_at = (1..=10).map(|i| i as f64).collect();
+        let cv = scores("CV", None, [1.0; 5], [1.0; 5], 0.5);
+        let mut cv = cv;
+        cv.groups.get_mut(&Group::All).unwrap().mean_fde_at =
+            (1..=10).map(|i| i as f64 * 2.0).collect();
+        cv.groups.get_mut(&Group::All).unwrap().min_fde_at = vec![0.0; 10];
+        let t = displacement_per_second(&[cv, m], Group::All);
+        assert!(
+            t.starts_with("| method | | 1 s | 2 s |\n|---|---|---:|---:|\n"),
+            "{t}"
+        );
+        assert!(t.contains("| CV | FDE (m) | 10.000 | 20.000 |"), "{t}");
+        assert!(t.contains("| MAIP | minFDE (m) | 0.500 | 1.000 |"), "{t}");
+        assert!(
+            t.contains("| | FDE of the mean (m) | 5.000 | 10.000 |"),
+            "{t}"
         );
     }
 }
