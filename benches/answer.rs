@@ -1,0 +1,62 @@
+//! The answer path of a request: from the network's K sampled (speed, yaw) futures to the bytes
+//! sent — positions integrated and per-step statistics (`serve::response::vehicles`), then the
+//! HTTP body (serde_json) or the gRPC message (prost). For 29 vehicles, K = 20, at T_p = 5
+//! (1 s) and T_p = 15 (3 s, the shipped model), to set beside `engine/…/29 vehicles, K=20`.
+
+mod common;
+
+use std::hint::black_box;
+
+use common::{layout, scene};
+use criterion::{BatchSize, Criterion, criterion_group};
+use maip::model::Prediction;
+use maip::serve::grpc::convert;
+use maip::serve::{api, response};
+use prost::Message;
+
+fn answer(c: &mut Criterion) {
+    let layout = layout();
+    let (n, k) = (29, 20);
+    let frames = scene(&layout, n);
+    let targets: Vec<String> = frames[9].vehicles.iter().map(|v| v.id.clone()).collect();
+    for steps in [5, 15] {
+        // Speeds and yaws that vary by vehicle, sample and step, as a network's do (the cost
+        // does not depend on their values, but constant ones could flatter the encoders).
+        let len = n * k * steps;
+        let speed: Vec<f32> = (0..len).map(|i| 8.0 + (i % 17) as f32 * 0.13).collect();
+        let yaw: Vec<f32> = (0..len).map(|i| -3.0 + (i % 23) as f32 * 0.26).collect();
+        let p = Prediction {
+            vehicles: n,
+            samples: k,
+            steps,
+            speed,
+            yaw,
+        };
+        let mut group = c.benchmark_group(format!("answer/{n} vehicles, K={k}, T_p={steps}"));
+        group.bench_function("trajectories and statistics", |b| {
+            b.iter(|| black_box(response::vehicles(&frames, &targets, black_box(&p), 10)))
+        });
+        let body = api::PredictResponse {
+            map_id: "intersection".into(),
+            model_version: "bench".into(),
+            timestamp: frames[9].time,
+            vehicles: response::vehicles(&frames, &targets, &p, 10),
+            timings: api::Timings::default(),
+        };
+        group.bench_function("JSON body", |b| {
+            b.iter(|| black_box(serde_json::to_vec(black_box(&body)).unwrap()))
+        });
+        group.bench_function("protobuf message", |b| {
+            // The transport takes the answer by value: the copy is set-up, not measured.
+            b.iter_batched(
+                || body.clone(),
+                |body| black_box(convert::response(body).encode_to_vec()),
+                BatchSize::LargeInput,
+            )
+        });
+        group.finish();
+    }
+}
+
+criterion_group!(benches, answer);
+bench_main!(benches);
