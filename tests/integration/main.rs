@@ -11,6 +11,7 @@ mod dataset;
 mod deploy;
 mod examples;
 mod features;
+mod golden;
 mod render;
 mod scenario;
 mod serve;
