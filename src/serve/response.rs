@@ -22,6 +22,19 @@ fn offset(s: usize) -> f64 {
     (s + 1) as f64 / (1.0 / DT).round()
 }
 
+/// What an answer's numbers are rounded to: positions and speeds to 0.1 mm and 0.1 mm/s, yaw
+/// to 10⁻⁵ rad (0.0006°) — a thousand times finer than the model's errors. Unrounded, a speed
+/// or yaw (an f32 widened to f64) and an integrated position print as up to 17 significant
+/// digits: the example scene's 3 s answer (7 vehicles, K = 3) was 48.6 KB of JSON, rounded it
+/// is 29.1 KB. (Writing it costs the same either way: `benches/answer.rs`.)
+const PER_METRE: f64 = 1e4;
+const PER_RADIAN: f64 = 1e5;
+
+/// `v` to the nearest 1 / `per`: the f64 nearest that decimal, which prints as it.
+fn rounded(v: f64, per: f64) -> f64 {
+    (v * per).round() / per
+}
+
 /// Mean and population standard deviation.
 fn mean_std(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
     let n = v.clone().count().max(1) as f64;
@@ -77,12 +90,13 @@ pub fn vehicles(
                                 sums[s].0 += h.0;
                                 sums[s].1 += h.1;
                                 at = step(at, speed[s], h);
+                                // Integration goes on from the unrounded position.
                                 api::TrajectoryPoint {
                                     t: offset(s),
-                                    speed: speed[s] as f64,
-                                    yaw: yaw[s] as f64,
-                                    x: at.0,
-                                    y: at.1,
+                                    speed: rounded(speed[s] as f64, PER_METRE),
+                                    yaw: rounded(yaw[s] as f64, PER_RADIAN),
+                                    x: rounded(at.0, PER_METRE),
+                                    y: rounded(at.1, PER_METRE),
                                 }
                             })
                             .collect(),
@@ -91,15 +105,15 @@ pub fn vehicles(
                 .collect();
             let stats = (0..p.steps)
                 .map(|s| {
-                    let speeds = samples.iter().map(|t| t.points[s].speed);
+                    let speeds = (0..p.samples).map(|k| p.speed(b, k)[s] as f64);
                     let (speed_mean, speed_std) = mean_std(speeds);
                     let (yaw_mean, yaw_std) = circular_from_sums(sums[s].0, sums[s].1, p.samples);
                     api::StepStats {
                         t: offset(s),
-                        speed_mean,
-                        speed_std,
-                        yaw_mean,
-                        yaw_std,
+                        speed_mean: rounded(speed_mean, PER_METRE),
+                        speed_std: rounded(speed_std, PER_METRE),
+                        yaw_mean: rounded(yaw_mean, PER_RADIAN),
+                        yaw_std: rounded(yaw_std, PER_RADIAN),
                     }
                 })
                 .collect();
@@ -127,5 +141,27 @@ mod tests {
         assert!((m - 0.3).abs() < 1e-12 && s < 1e-6);
         let (m, s) = mean_std([1.0, 3.0].into_iter());
         assert_eq!((m, s), (2.0, 1.0));
+    }
+
+    #[test]
+    fn answers_are_rounded_below_the_models_error_and_print_short() {
+        // A position as integrated, a speed and a yaw as the network gives them (f32).
+        let (x, v, yaw) = (
+            17.096777961462355,
+            0.021110194_f32 as f64,
+            -3.1412675_f32 as f64,
+        );
+        for (value, per, printed) in [
+            (x, PER_METRE, "17.0968"),
+            (v, PER_METRE, "0.0211"),
+            (yaw, PER_RADIAN, "-3.14127"),
+        ] {
+            let r = rounded(value, per);
+            assert!((r - value).abs() <= 0.5 / per + 1e-12, "{value} → {r}");
+            assert_eq!(serde_json::to_string(&r).unwrap(), printed);
+        }
+        // The seam: ±π stay within (−π, π].
+        let pi = std::f64::consts::PI;
+        assert!(rounded(pi, PER_RADIAN) <= pi && rounded(-pi, PER_RADIAN) >= -pi);
     }
 }
