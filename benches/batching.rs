@@ -12,6 +12,8 @@
 //! `MAIP_BENCH_CLIENTS` (8), `MAIP_BENCH_PAIRS` (40), `MAIP_BENCH_WINDOW_MS` (400); the engine
 //! settings are those of `maip serve` (batching on: `max_batch_vehicles` 128; off: 1). Not a
 //! criterion benchmark: it takes no filter, and `cargo bench` runs it whole (~40 s).
+// A benchmark that reports its ratios on stdout beside criterion's own output.
+#![allow(clippy::print_stdout)]
 
 mod common;
 

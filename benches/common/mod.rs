@@ -16,7 +16,10 @@ static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 pub fn one_thread_per_matmul() {
     if std::env::var_os("MATMUL_NUM_THREADS").is_none() {
         // SAFETY: called before any other thread exists.
-        unsafe { std::env::set_var("MATMUL_NUM_THREADS", "1") };
+        #[allow(unsafe_code)]
+        unsafe {
+            std::env::set_var("MATMUL_NUM_THREADS", "1")
+        };
     }
 }
 

@@ -1,3 +1,5 @@
+// A subcommand whose statistics go to stdout.
+#![allow(clippy::print_stdout)]
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 

@@ -1,3 +1,5 @@
+// A subcommand whose report goes to stdout when no --out is given.
+#![allow(clippy::print_stdout)]
 use std::path::PathBuf;
 
 use anyhow::Context;

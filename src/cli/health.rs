@@ -1,5 +1,7 @@
 //! `maip health`: asks a running server's `grpc.health.v1` whether it is SERVING, and exits
 //! 0 if so, 1 if not — the container's HEALTHCHECK, which needs no curl in the image.
+// A subcommand whose answer goes to stdout.
+#![allow(clippy::print_stdout)]
 
 use std::time::Duration;
 

@@ -4,6 +4,8 @@
 //!     maip-client --http 127.0.0.1:8080 predict --scene s.json --format table
 //!     maip-client replay --episode data/default/test/seed-9001 --from 300 --frames 50 --out out/replay
 //!     maip-client health                                             # exit 0 when ready
+// A command-line tool: its answers and reports go to stdout, its errors to stderr.
+#![allow(clippy::print_stdout, clippy::print_stderr)]
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -9,6 +9,8 @@
 //!
 //! It targets only `--addr`, runs for `--duration-s` (at most an hour) and writes a Markdown
 //! and a JSON report with `--out`.
+// A command-line tool: its answers and reports go to stdout, its errors to stderr.
+#![allow(clippy::print_stdout, clippy::print_stderr)]
 
 use std::path::PathBuf;
 use std::time::Duration;
