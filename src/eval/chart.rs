@@ -78,13 +78,13 @@ fn lines(results: &[MethodScores], group: Group, k: usize) -> (Vec<Line>, Vec<Li
         };
         if sampler {
             disp.push(Line {
-                label: format!("{}: minFDE{k}", r.method),
+                label: format!("{}: minFDE, K = {k}", r.method),
                 colour: c,
                 dashed: false,
                 points: at(&s.min_fde_at),
             });
             disp.push(Line {
-                label: format!("{}: FDE of the mean", r.method),
+                label: format!("{}: FDE of the K-sample mean (dashed)", r.method),
                 colour: c,
                 dashed: true,
                 points: at(&s.mean_fde_at),
@@ -257,8 +257,8 @@ mod tests {
         for label in [
             "held-out maps",
             "CTRA: FDE",
-            "MAIP: minFDE20",
-            "MAIP: FDE of the mean",
+            "MAIP: minFDE, K = 20",
+            "MAIP: FDE of the K-sample mean (dashed)",
             "MAIP: K-sample mean",
             "horizon (s)",
         ] {
