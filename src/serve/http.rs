@@ -188,7 +188,9 @@ async fn ready(State(engine): State<Engine>) -> StatusCode {
     readiness(&engine)
 }
 
-async fn metrics() -> impl IntoResponse {
+async fn metrics(State(engine): State<Engine>) -> impl IntoResponse {
+    // Read at each scrape: admitted requests (HTTP and gRPC) not yet answered.
+    metrics::gauge!("maip_requests_in_flight").set(engine.in_flight() as f64);
     (
         [(
             axum::http::header::CONTENT_TYPE,

@@ -50,3 +50,53 @@ pub fn scenario_copy(edit: impl Fn(String) -> String) -> (tempfile::TempDir, Sce
     let s = Scenario::load(dir.path()).unwrap();
     (dir, s)
 }
+
+/// A `maip serve` child's JSON log lines (`--log-json`), read as they come: what it listens on
+/// (it was started on port 0, so nothing else can take its ports between a probe and the bind),
+/// and every line once it has exited. A line that is not JSON fails the test.
+pub struct ServerLog {
+    rx: tokio::sync::mpsc::UnboundedReceiver<serde_json::Value>,
+    all: tokio::task::JoinHandle<Vec<serde_json::Value>>,
+}
+
+impl ServerLog {
+    /// Follows the child's stderr (spawned with `Stdio::piped()`).
+    pub fn follow(child: &mut tokio::process::Child) -> Self {
+        use tokio::io::AsyncBufReadExt;
+        let (tx, rx) = tokio::sync::mpsc::unbounded_channel();
+        let mut lines =
+            tokio::io::BufReader::new(child.stderr.take().expect("piped stderr")).lines();
+        let all = tokio::spawn(async move {
+            let mut all = Vec::new();
+            while let Ok(Some(l)) = lines.next_line().await {
+                let v: serde_json::Value = serde_json::from_str(&l)
+                    .unwrap_or_else(|e| panic!("a log line not JSON ({e}): {l}"));
+                let _ = tx.send(v.clone());
+                all.push(v);
+            }
+            all
+        });
+        Self { rx, all }
+    }
+
+    /// The HTTP and gRPC addresses of the server's "listening" line (within 60 s).
+    pub async fn listening(&mut self) -> (std::net::SocketAddr, std::net::SocketAddr) {
+        let wait = async {
+            while let Some(l) = self.rx.recv().await {
+                if l["fields"]["message"] == "listening" {
+                    let addr = |k: &str| l["fields"][k].as_str().unwrap().parse().unwrap();
+                    return (addr("http"), addr("grpc"));
+                }
+            }
+            panic!("the server exited before it listened");
+        };
+        tokio::time::timeout(std::time::Duration::from_secs(60), wait)
+            .await
+            .expect("the server logs its addresses within 60 s")
+    }
+
+    /// Every line, once the child has closed its stderr (exited).
+    pub async fn lines(self) -> Vec<serde_json::Value> {
+        self.all.await.unwrap()
+    }
+}

@@ -103,14 +103,6 @@ fn in_repo(img: &Image, path: &str) -> PathBuf {
     )
 }
 
-fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0")
-        .unwrap()
-        .local_addr()
-        .unwrap()
-        .port()
-}
-
 fn yaml_docs(path: &str) -> Vec<Value> {
     let text = std::fs::read_to_string(root().join(path)).unwrap();
     text.split("\n---")
@@ -153,23 +145,22 @@ fn the_image_is_non_root_and_serves_the_shipped_defaults() {
     }
 }
 
-/// The container's process exactly, but on free ports: its entrypoint with its environment
+/// The container's process exactly, but on ports the OS picks (read from its log): its entrypoint with its environment
 /// (paths mapped from the image to the repository), then its HEALTHCHECK command until it
 /// passes, the Kubernetes probes' paths, the metrics Prometheus scrapes, and SIGTERM.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_containers_entrypoint_runs_and_its_checks_pass() {
     let img = image();
-    let (http_port, grpc_port) = (free_port(), free_port());
     let mut env = img.env.clone();
     for k in ["MAIP_MODEL", "MAIP_MAPS"] {
         let mapped = in_repo(&img, &env[k]);
         assert!(mapped.exists(), "{k}: {}", mapped.display());
         env.insert(k.into(), mapped.display().to_string());
     }
-    env.insert("MAIP_HTTP_PORT".into(), http_port.to_string());
-    env.insert("MAIP_GRPC_PORT".into(), grpc_port.to_string());
+    env.insert("MAIP_HTTP_PORT".into(), "0".into());
+    env.insert("MAIP_GRPC_PORT".into(), "0".into());
     env.insert("MAIP_HOST".into(), "127.0.0.1".into());
-    let child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+    let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
         .args(&img.entrypoint[1..])
         .env_clear()
         .envs(&env)
@@ -178,11 +169,13 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
         .kill_on_drop(true)
         .spawn()
         .unwrap();
+    let mut log = crate::common::ServerLog::follow(&mut child);
+    let (http_addr, grpc_addr) = log.listening().await;
 
     let health = |img: &Image| {
         let mut args = img.healthcheck[1..].to_vec();
         let i = args.iter().position(|a| a == "--addr").unwrap() + 1;
-        args[i] = format!("127.0.0.1:{grpc_port}");
+        args[i] = grpc_addr.to_string();
         Command::new(env!("CARGO_BIN_EXE_maip"))
             .args(args)
             .output()
@@ -207,7 +200,7 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
         let path = container[probe]["httpGet"]["path"].as_str().unwrap();
         assert_eq!(container[probe]["httpGet"]["port"], "http", "{probe}");
         let r = http
-            .get(format!("http://127.0.0.1:{http_port}{path}"))
+            .get(format!("http://{http_addr}{path}"))
             .send()
             .await
             .unwrap();
@@ -216,7 +209,7 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
     // One prediction, so that the request series exist too.
     let scene = std::fs::read_to_string(root().join("docs/examples/scene.json")).unwrap();
     let r = http
-        .post(format!("http://127.0.0.1:{http_port}/v1/predict"))
+        .post(format!("http://{http_addr}/v1/predict"))
         .header("content-type", "application/json")
         .body(scene)
         .send()
@@ -228,7 +221,7 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
         .as_str()
         .unwrap();
     let metrics = http
-        .get(format!("http://127.0.0.1:{http_port}{path}"))
+        .get(format!("http://{http_addr}{path}"))
         .send()
         .await
         .unwrap()
@@ -248,20 +241,13 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
             .success()
     );
     let grace: f64 = img.env["MAIP_GRACE_PERIOD_S"].parse().unwrap();
-    let out = tokio::time::timeout(
-        Duration::from_secs_f64(grace + 5.0),
-        child.wait_with_output(),
-    )
-    .await
-    .expect("exits within the grace period")
-    .unwrap();
-    assert!(out.status.success(), "{:?}", out.status);
-    // MAIP_LOG_JSON: every log line is JSON.
-    let logs = String::from_utf8(out.stderr).unwrap();
-    assert!(logs.lines().count() > 2);
-    for l in logs.lines() {
-        serde_json::from_str::<Value>(l).unwrap_or_else(|e| panic!("{e}: {l}"));
-    }
+    let status = tokio::time::timeout(Duration::from_secs_f64(grace + 5.0), child.wait())
+        .await
+        .expect("exits within the grace period")
+        .unwrap();
+    assert!(status.success(), "{status:?}");
+    // MAIP_LOG_JSON: every log line is JSON (ServerLog fails on one that is not).
+    assert!(log.lines().await.len() > 2);
     // And once it is gone, the health check fails.
     assert!(
         !tokio::task::block_in_place(|| health(&img))

@@ -884,22 +884,16 @@ async fn a_deadline_is_honoured() {
     running.shutdown().await;
 }
 
-/// The real binary, as a container runs it: SIGTERM while requests are in flight; every one
-/// is answered and the process exits 0, logging JSON lines.
+/// The real binary, as a container runs it: SIGTERM while four requests are in flight — the
+/// server's own gauge says all four were admitted before the signal is sent, and its
+/// "shutting down" line counts them — every one is answered, and the process exits 0, logging
+/// JSON lines. The ports are the ones the server bound (port 0), read from its log.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn sigterm_drains_in_flight_requests() {
-    let free = || {
-        std::net::TcpListener::bind("127.0.0.1:0")
-            .unwrap()
-            .local_addr()
-            .unwrap()
-            .port()
-    };
-    let (http_port, grpc_port) = (free(), free());
-    let child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+    let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
         .current_dir(env!("CARGO_MANIFEST_DIR"))
-        // Dense convolutions: the four requests below take long enough to be in flight when
-        // the signal comes 60 ms in.
+        // Dense convolutions and K = 100: the four requests take long enough to be seen in
+        // flight.
         .args([
             "serve",
             "--host",
@@ -908,14 +902,16 @@ async fn sigterm_drains_in_flight_requests() {
             "--convolutions",
             "dense",
         ])
-        .env("MAIP_HTTP_PORT", http_port.to_string())
-        .env("MAIP_GRPC_PORT", grpc_port.to_string())
+        .env("MAIP_HTTP_PORT", "0")
+        .env("MAIP_GRPC_PORT", "0")
         .stderr(std::process::Stdio::piped())
         .kill_on_drop(true)
         .spawn()
         .unwrap();
+    let mut log = common::ServerLog::follow(&mut child);
+    let (http_addr, _) = log.listening().await;
+    let base = format!("http://{http_addr}");
     let http = reqwest::Client::new();
-    let base = format!("http://127.0.0.1:{http_port}");
     let mut ready = false;
     for _ in 0..600 {
         if let Ok(r) = http.get(format!("{base}/v2/health/ready")).send().await
@@ -927,47 +923,65 @@ async fn sigterm_drains_in_flight_requests() {
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
     assert!(ready, "the server became ready");
+
     let mut dense = scene(busiest(), None);
     dense.options.samples = 100;
-    let inflight = futures_join((0..4).map(|_| {
-        let (http, url, body) = (http.clone(), format!("{base}/v1/predict"), dense.clone());
-        async move {
-            http.post(url)
-                .json(&body)
+    let inflight: Vec<_> = (0..4)
+        .map(|_| {
+            let (http, url, body) = (http.clone(), format!("{base}/v1/predict"), dense.clone());
+            tokio::spawn(async move {
+                http.post(url)
+                    .json(&body)
+                    .send()
+                    .await
+                    .map(|r| r.status().as_u16())
+            })
+        })
+        .collect();
+    // Wait until the server has admitted all four, then signal.
+    let admitted = async {
+        loop {
+            let m = http
+                .get(format!("{base}/metrics"))
                 .send()
                 .await
-                .map(|r| r.status().as_u16())
-        }
-    }));
-    let term = async {
-        tokio::time::sleep(Duration::from_millis(60)).await;
-        let pid = child.id().unwrap().to_string();
-        assert!(
-            std::process::Command::new("kill")
-                .args(["-TERM", &pid])
-                .status()
                 .unwrap()
-                .success()
-        );
+                .text()
+                .await
+                .unwrap();
+            if m.lines().any(|l| l == "maip_requests_in_flight 4") {
+                return;
+            }
+            tokio::time::sleep(Duration::from_millis(2)).await;
+        }
     };
-    let (codes, ()) = tokio::join!(inflight, term);
-    let codes: Vec<u16> = codes.into_iter().map(|c| c.unwrap()).collect();
+    tokio::time::timeout(Duration::from_secs(20), admitted)
+        .await
+        .expect("four requests in flight");
+    let pid = child.id().unwrap().to_string();
+    assert!(
+        std::process::Command::new("kill")
+            .args(["-TERM", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let mut codes = Vec::new();
+    for r in inflight {
+        codes.push(r.await.unwrap().unwrap());
+    }
     assert_eq!(codes, [200; 4]);
-    let out = tokio::time::timeout(Duration::from_secs(20), child.wait_with_output())
+    let status = tokio::time::timeout(Duration::from_secs(20), child.wait())
         .await
         .unwrap()
         .unwrap();
-    assert!(out.status.success(), "{:?}", out.status);
-    let logs = String::from_utf8(out.stderr).unwrap();
-    let lines: Vec<serde_json::Value> = logs
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
-    let said = |m: &str| lines.iter().any(|l| l["fields"]["message"] == m);
-    assert!(
-        said("signal received") && said("shutting down") && said("drained"),
-        "{logs}"
-    );
+    assert!(status.success(), "{status:?}");
+    let lines = log.lines().await;
+    let said = |m: &str| lines.iter().find(|l| l["fields"]["message"] == m);
+    assert!(said("signal received").is_some(), "{lines:?}");
+    let down = said("shutting down").expect("a shutting-down line");
+    assert_eq!(down["fields"]["in_flight"], 4, "{down}");
+    assert!(said("drained").is_some(), "{lines:?}");
 }
 
 /// The wgpu backend (on CI: Mesa's software Vulkan, WGSL shaders) answers a seeded scene as
