@@ -10,12 +10,15 @@ mod common;
 
 use std::hint::black_box;
 
+#[cfg(feature = "train")]
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::Device;
 use common::{layout, scene};
 use criterion::{BatchSize, Criterion, criterion_group};
 use maip::features::{FeatureBuilder, Normalizer, TargetScale};
+#[cfg(feature = "train")]
 use maip::model::loss::loss;
+#[cfg(feature = "train")]
 use maip::model::sample::normal;
 use maip::model::{ModelConfig, ModelKind, Sampler};
 use rand::SeedableRng;
@@ -60,6 +63,7 @@ fn inference(c: &mut Criterion) {
     }
 }
 
+#[cfg(feature = "train")]
 fn training(c: &mut Criterion) {
     let layout = layout();
     let builder = FeatureBuilder::new(&layout, 10, Normalizer::identity()).unwrap();
@@ -153,5 +157,9 @@ fn worker_pass(c: &mut Criterion) {
     group.finish();
 }
 
+#[cfg(feature = "train")]
 criterion_group!(benches, inference, training, worker_pass);
+// The training step needs the `train` feature (`cargo bench --features train --bench model`).
+#[cfg(not(feature = "train"))]
+criterion_group!(benches, inference, worker_pass);
 bench_main!(benches);

@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 mkdir -p data/logs models/table
-cargo build --release --locked
+cargo build --release --locked --features train
 # A copy, so that rebuilding while this runs cannot change the binary between models.
 bin=data/bin/maip-table
 mkdir -p data/bin

@@ -17,4 +17,5 @@ pub mod scenario;
 pub mod scene;
 pub mod serve;
 pub mod sim;
+#[cfg(feature = "train")]
 pub mod train;

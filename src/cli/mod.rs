@@ -7,7 +7,12 @@ mod net;
 mod render;
 mod serve;
 mod simulate;
+#[cfg(feature = "train")]
 mod train;
+#[cfg(not(feature = "train"))]
+mod train_missing;
+#[cfg(not(feature = "train"))]
+use train_missing as train;
 
 use std::path::PathBuf;
 

@@ -2,12 +2,15 @@
 //! save → load, and learning.
 
 use burn::module::Module;
+#[cfg(feature = "train")]
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
-use super::loss::{kl_divergence, loss};
+use super::loss::kl_divergence;
+#[cfg(feature = "train")]
+use super::loss::loss;
 use super::sample::normal;
 use super::*;
 use crate::features::tests::cpu;
@@ -141,6 +144,7 @@ fn save_then_load_gives_identical_outputs() {
 }
 
 /// Steps of Adam on one fixed batch; returns the loss before and after.
+#[cfg(feature = "train")]
 fn overfit(kind: ModelKind, device: &Device, seed: u64, steps: usize) -> (f32, f32, Maip) {
     let c = small(kind);
     let mut m = c.init_seeded(device, seed);
@@ -168,6 +172,7 @@ fn overfit(kind: ModelKind, device: &Device, seed: u64, steps: usize) -> (f32, f
     (first.unwrap(), last, m)
 }
 
+#[cfg(feature = "train")]
 #[test]
 fn loss_falls_when_overfitting_a_tiny_batch() {
     let device = cpu().autodiff();
@@ -177,6 +182,7 @@ fn loss_falls_when_overfitting_a_tiny_batch() {
     }
 }
 
+#[cfg(feature = "train")]
 #[test]
 fn same_seed_gives_the_same_weights() {
     let device = cpu().autodiff();

@@ -67,6 +67,7 @@ fn unknown_presets_are_named() {
     assert!(err.contains("rush-hour") && err.contains("dense"), "{err}");
 }
 
+#[cfg(feature = "train")]
 #[test]
 fn train_names_the_models_and_presets_it_knows() {
     let out = maip()
@@ -88,6 +89,24 @@ fn train_names_the_models_and_presets_it_knows() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(
         err.contains("unknown preset \"huge\"; one of full, table, smoke"),
+        "{err}"
+    );
+}
+
+/// A build without the `train` feature (what `cargo run --release -- serve` compiles) says how
+/// to get one that trains. (The README's test command builds with it, so this runs in a plain
+/// `cargo test`.)
+#[cfg(not(feature = "train"))]
+#[test]
+fn train_without_the_feature_says_how_to_build_it() {
+    let out = maip()
+        .args(["train", "--model", "maip", "--epochs", "1"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("cargo run --release --features train -- train"),
         "{err}"
     );
 }

@@ -16,4 +16,5 @@ mod render;
 mod scenario;
 mod serve;
 mod simulate;
+#[cfg(feature = "train")]
 mod train;
