@@ -17,8 +17,9 @@ pub struct Args {
     /// Vehicle whose mask and X3 are drawn; default: the one attending to most cells.
     #[arg(long)]
     vehicle: Option<String>,
-    #[arg(long, default_value = "scenarios/intersection")]
-    scenario: PathBuf,
+    /// Scenario directory; by default `scenarios/<the map the episode was recorded at>`.
+    #[arg(long)]
+    scenario: Option<PathBuf>,
     /// Grid resolution, m per cell.
     #[arg(long, default_value_t = maip::map::DEFAULT_RESOLUTION)]
     resolution: f64,
@@ -38,9 +39,21 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
-    let scenario = Scenario::load(&a.scenario)?;
-    let (_, _, layout) = maip::map::load(&scenario, a.resolution)?;
     let episode = format::read_episode(&a.episode)?;
+    let recorded_at = &episode.meta.scenario;
+    let dir = a
+        .scenario
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("scenarios").join(recorded_at));
+    let scenario = Scenario::load(&dir).with_context(|| format!("scenario {}", dir.display()))?;
+    // Drawn on another map, the episode's entities would fall off it or onto the wrong lanes.
+    anyhow::ensure!(
+        &scenario.id == recorded_at,
+        "the episode was recorded at {recorded_at:?}, {} is {:?}",
+        dir.display(),
+        scenario.id
+    );
+    let (_, _, layout) = maip::map::load(&scenario, a.resolution)?;
     let frame = episode
         .frames
         .get(a.frame)

@@ -39,3 +39,53 @@ fn render_writes_pngs_of_a_recorded_frame() {
         assert!(bytes.len() > 1000, "{name} is {} bytes", bytes.len());
     }
 }
+
+/// Without `--scenario`, an episode is drawn on the map it was recorded at (here the held-out
+/// junction 5 km from its net's origin: drawn on the default map its vehicles fell off the
+/// grid and X2 came out black); a `--scenario` of another map is refused.
+#[test]
+fn render_draws_an_episode_on_its_own_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = dir.path().join("ep");
+    let scenario = common::family()
+        .into_iter()
+        .find(|s| s.id == "far-origin")
+        .unwrap();
+    let settings = RecordSettings {
+        seed: 9001,
+        duration_s: 30.0,
+        scale: 1.0,
+    };
+    let episode = record(&common::sumo(), &scenario, &settings).unwrap();
+    let frame = (9..episode.frames.len())
+        .max_by_key(|&t| episode.frames[t].vehicles.len())
+        .unwrap();
+    assert!(!episode.frames[frame].vehicles.is_empty());
+    format::write_episode(&base, &episode).unwrap();
+    let render = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_maip"))
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .arg("render")
+            .arg("--episode")
+            .arg(&base)
+            .args(["--frame", &frame.to_string(), "--out"])
+            .arg(dir.path().join("pictures"))
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let out = render(&[]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let x2 = tiny_skia::Pixmap::load_png(dir.path().join("pictures/x2.png")).unwrap();
+    let lit = x2.pixels().iter().filter(|p| p.red() > 0).count();
+    assert!(lit > 20, "{lit} lit pixels in X2");
+
+    let out = render(&["--scenario", "scenarios/intersection"]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("recorded at \"far-origin\""), "{err}");
+}
