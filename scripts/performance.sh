@@ -98,7 +98,7 @@ sweep="$(sed '1,2d' "$out/sweep.md")"
     echo
     echo "Measured by \`scripts/performance.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores"
     echo "($(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)), release build, the shipped"
-    echo "model (\`models/maip\`) on the CPU backend (NdArray) with sparse convolutions (the default), K = 20,"
+    echo "default model (\`models/maip-family\`, 3 s) on the CPU backend (NdArray) with sparse convolutions (the default), K = 20,"
     echo "server and load generator on the same machine (they share its cores). Scenes: windows"
     echo "of T_h = 10 frames from \`$default\` (about 6 vehicles) and \`$dense\` (29, the dense"
     echo "preset). Client latency percentiles come from an HDR histogram; *server* is the"
