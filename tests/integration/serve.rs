@@ -311,8 +311,9 @@ async fn every_shipped_map_is_served_and_says_whether_the_model_saw_it() {
     let family =
         maip::dataset::family::FamilySpec::load(&root.join("scenarios/family.toml")).unwrap();
     let ids: Vec<&str> = maps.maps.iter().map(|m| m.id.as_str()).collect();
-    let mut all: Vec<String> = common::family().into_iter().map(|s| s.id).collect();
-    all.sort();
+    // Every scenario under scenarios/, loaded once (common::family() sorts them by id).
+    let scenarios = common::family();
+    let all: Vec<&str> = scenarios.iter().map(|s| s.id.as_str()).collect();
     assert_eq!(ids, all);
     for m in &maps.maps {
         assert_eq!(m.trained, family.train.contains(&m.id), "{}", m.id);
@@ -324,13 +325,13 @@ async fn every_shipped_map_is_served_and_says_whether_the_model_saw_it() {
     );
 
     for (map, seed) in [("far-origin", 9001), ("priority", 9001)] {
-        let scenario = common::family().into_iter().find(|s| s.id == map).unwrap();
+        let scenario = scenarios.iter().find(|s| s.id == map).unwrap();
         let settings = maip::sim::RecordSettings {
             seed,
             duration_s: 30.0,
             scale: 1.0,
         };
-        let ep = maip::sim::record(&common::sumo(), &scenario, &settings).unwrap();
+        let ep = maip::sim::record(&common::sumo(), scenario, &settings).unwrap();
         let t = (9..ep.frames.len())
             .max_by_key(|&t| ep.frames[t].vehicles.len())
             .unwrap();
