@@ -1,6 +1,6 @@
 //! The answer path of a request: from the network's K sampled (speed, yaw) futures to the bytes
 //! sent — positions integrated and per-step statistics (`serve::response::vehicles`), then the
-//! HTTP body (serde_json) or the gRPC message (prost). For 29 vehicles, K = 20, at T_p = 5
+//! HTTP body (the generated proto3 JSON mapping, serde_json) or the gRPC message (prost). For 29 vehicles, K = 20, at T_p = 5
 //! (1 s) and T_p = 15 (3 s, the shipped model), to set beside `engine/…/29 vehicles, K=20`.
 
 mod common;
@@ -8,10 +8,10 @@ mod common;
 use std::hint::black_box;
 
 use common::{layout, scene};
-use criterion::{BatchSize, Criterion, criterion_group};
+use criterion::{Criterion, criterion_group};
 use maip::model::Prediction;
-use maip::serve::grpc::convert;
-use maip::serve::{api, response};
+use maip::serve::response;
+use maip_api::v1 as pb;
 use prost::Message;
 
 fn answer(c: &mut Criterion) {
@@ -36,23 +36,18 @@ fn answer(c: &mut Criterion) {
         group.bench_function("trajectories and statistics", |b| {
             b.iter(|| black_box(response::vehicles(&frames, &targets, black_box(&p), 10)))
         });
-        let body = api::PredictResponse {
+        let body = pb::PredictResponse {
             map_id: "intersection".into(),
             model_version: "bench".into(),
             timestamp: frames[9].time,
             vehicles: response::vehicles(&frames, &targets, &p, 10),
-            timings: api::Timings::default(),
+            timings: Some(pb::Timings::default()),
         };
         group.bench_function("JSON body", |b| {
             b.iter(|| black_box(serde_json::to_vec(black_box(&body)).unwrap()))
         });
         group.bench_function("protobuf message", |b| {
-            // The transport takes the answer by value: the copy is set-up, not measured.
-            b.iter_batched(
-                || body.clone(),
-                |body| black_box(convert::response(body).encode_to_vec()),
-                BatchSize::LargeInput,
-            )
+            b.iter(|| black_box(black_box(&body).encode_to_vec()))
         });
         group.finish();
     }

@@ -22,7 +22,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use common::engine::{engine, label, request};
-use maip::serve::{Engine, api};
+use maip::serve::Engine;
+use maip_api::v1 as pb;
 
 fn setting(name: &str, default: u64) -> u64 {
     std::env::var(name).map_or(default, |v| {
@@ -44,7 +45,7 @@ struct Timings {
 }
 
 impl Timings {
-    fn add(&mut self, t: &api::Timings) {
+    fn add(&mut self, t: &pb::Timings) {
         self.merge(Timings {
             requests: 1.0,
             batch_vehicles: t.batch_vehicles as f64,
@@ -87,7 +88,7 @@ impl Timings {
 fn window(
     rt: &tokio::runtime::Runtime,
     e: &Engine,
-    req: &api::PredictRequest,
+    req: &pb::PredictRequest,
     clients: u64,
     length: Duration,
 ) -> (f64, Timings) {
@@ -103,7 +104,7 @@ fn window(
                     while Instant::now() < until {
                         let out = e.predict(r.clone(), None).await.expect("a valid request");
                         vehicles.fetch_add(out.vehicles.len() as u64, Ordering::Relaxed);
-                        timings.add(&out.timings);
+                        timings.add(&out.timings.unwrap_or_default());
                     }
                     timings
                 })

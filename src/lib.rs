@@ -8,13 +8,16 @@
 
 pub mod baselines;
 pub mod dataset;
+#[cfg(feature = "engine")]
 pub mod eval;
 pub mod features;
 pub mod map;
+#[cfg(feature = "engine")]
 pub mod model;
 pub mod render;
 pub mod scenario;
 pub mod scene;
+#[cfg(feature = "engine")]
 pub mod serve;
 pub mod sim;
 #[cfg(feature = "train")]

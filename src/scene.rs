@@ -10,6 +10,7 @@
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 
+use maip_api::v1 as pb;
 use serde::{Deserialize, Serialize};
 
 /// Recording rate of every data set and of the service: 5 Hz.
@@ -48,6 +49,15 @@ pub enum SignalColour {
 }
 
 impl SignalColour {
+    pub fn to_wire(self) -> pb::SignalColour {
+        match self {
+            Self::Red => pb::SignalColour::Red,
+            Self::Yellow => pb::SignalColour::Yellow,
+            Self::Green => pb::SignalColour::Green,
+            Self::Off => pb::SignalColour::Off,
+        }
+    }
+
     /// From one character of a SUMO traffic-light state string.
     pub fn from_sumo_char(c: char) -> Option<Self> {
         match c {
@@ -117,6 +127,45 @@ impl Frame {
     /// The vehicle with this id (a linear scan: live scenes need not be sorted).
     pub fn vehicle(&self, id: &str) -> Option<&Vehicle> {
         self.vehicles.iter().find(|v| v.id == id)
+    }
+
+    /// This recorded frame as a client sends it: what SUMO knew and a sensor would not (lanes,
+    /// routes, movements) is left out.
+    pub fn to_wire(&self) -> pb::Frame {
+        pb::Frame {
+            timestamp: self.time,
+            vehicles: self
+                .vehicles
+                .iter()
+                .map(|v| pb::Vehicle {
+                    id: v.id.clone(),
+                    x: v.x,
+                    y: v.y,
+                    yaw: v.yaw,
+                    speed: v.speed,
+                    acceleration: v.accel,
+                    length: Some(v.length),
+                    width: Some(v.width),
+                })
+                .collect(),
+            pedestrians: self
+                .pedestrians
+                .iter()
+                .map(|p| pb::Pedestrian {
+                    id: p.id.clone(),
+                    x: p.x,
+                    y: p.y,
+                })
+                .collect(),
+            signals: self
+                .signals
+                .iter()
+                .map(|(id, c)| pb::Signal {
+                    id: id.clone(),
+                    colour: c.to_wire() as i32,
+                })
+                .collect(),
+        }
     }
 }
 

@@ -6,7 +6,8 @@
 
 use std::path::Path;
 
-use maip::serve::{Backend, Engine, Settings, api, maps::MapRegistry};
+use maip::serve::{Backend, Engine, Settings, maps::MapRegistry};
+use maip_api::v1 as pb;
 
 pub fn backend() -> Backend {
     use clap::ValueEnum;
@@ -46,18 +47,18 @@ pub fn engine(rt: &tokio::runtime::Runtime, max_batch_vehicles: usize) -> Engine
     e
 }
 
-pub fn request(n: usize) -> api::PredictRequest {
+pub fn request(n: usize) -> pb::PredictRequest {
     let layout = super::layout();
-    api::PredictRequest {
+    pb::PredictRequest {
         map_id: "intersection".into(),
         frames: super::scene(&layout, n)
             .iter()
-            .map(api::Frame::from)
+            .map(maip::scene::Frame::to_wire)
             .collect(),
-        options: api::PredictOptions {
+        options: Some(pb::PredictOptions {
             samples: 20,
             vehicle_ids: Vec::new(),
             seed: Some(1),
-        },
+        }),
     }
 }

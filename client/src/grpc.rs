@@ -1,13 +1,11 @@
 //! The gRPC transport: `maip.v1.Predictor` through the stubs generated from the service's own
-//! proto, plus `grpc.health.v1`. Requests and answers are the API types (`maip::serve::api`),
-//! converted by the same functions the server uses.
+//! proto (`maip-api`), plus `grpc.health.v1`. Requests and answers are the generated messages
+//! themselves, as the HTTP client's are.
 
 use std::time::Duration;
 
-use maip::serve::api;
-use maip::serve::grpc::convert;
-use maip::serve::proto as pb;
-use pb::predictor_client::PredictorClient;
+use maip_api::v1 as api;
+use maip_api::v1::predictor_client::PredictorClient;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::transport::{Channel, Endpoint};
@@ -56,30 +54,27 @@ impl GrpcClient {
         req: &api::PredictRequest,
         timeout: Option<Duration>,
     ) -> Result<api::PredictResponse, Error> {
-        let mut r = tonic::Request::new(convert::request_to_pb(req));
+        let mut r = tonic::Request::new(req.clone());
         if let Some(t) = timeout {
             r.set_timeout(t);
         }
-        let answer = self.predictor().predict(r).await?.into_inner();
-        Ok(convert::response_from_pb(answer))
+        Ok(self.predictor().predict(r).await?.into_inner())
     }
 
     pub async fn list_maps(&self) -> Result<api::ListMapsResponse, Error> {
-        let r = self
+        Ok(self
             .predictor()
-            .list_maps(pb::ListMapsRequest {})
+            .list_maps(api::ListMapsRequest {})
             .await?
-            .into_inner();
-        Ok(convert::maps_from_pb(r))
+            .into_inner())
     }
 
-    pub async fn model_info(&self) -> Result<api::ModelInfo, Error> {
-        let r = self
+    pub async fn model_info(&self) -> Result<api::GetModelInfoResponse, Error> {
+        Ok(self
             .predictor()
-            .get_model_info(pb::GetModelInfoRequest {})
+            .get_model_info(api::GetModelInfoRequest {})
             .await?
-            .into_inner();
-        Ok(convert::model_info_from_pb(r))
+            .into_inner())
     }
 
     /// `grpc.health.v1.Health/Check` for `service` ("" is the whole server): true when
@@ -110,7 +105,7 @@ impl GrpcClient {
         Ok((
             FrameSender {
                 tx,
-                first: Some((map_id.to_owned(), convert::options_to_pb(options))),
+                first: Some((map_id.to_owned(), options.clone())),
             },
             PredictionReceiver { answers },
         ))
@@ -120,8 +115,8 @@ impl GrpcClient {
 /// The sending half of a `PredictStream`.
 #[derive(Debug)]
 pub struct FrameSender {
-    tx: mpsc::Sender<pb::PredictStreamRequest>,
-    first: Option<(String, pb::PredictOptions)>,
+    tx: mpsc::Sender<api::PredictStreamRequest>,
+    first: Option<(String, api::PredictOptions)>,
 }
 
 impl FrameSender {
@@ -131,9 +126,9 @@ impl FrameSender {
             None => (String::new(), None),
         };
         self.tx
-            .send(pb::PredictStreamRequest {
+            .send(api::PredictStreamRequest {
                 map_id,
-                frame: Some(convert::frame_to_pb(frame)),
+                frame: Some(frame.clone()),
                 options,
             })
             .await
@@ -144,7 +139,7 @@ impl FrameSender {
 /// The receiving half of a `PredictStream`.
 #[derive(Debug)]
 pub struct PredictionReceiver {
-    answers: tonic::Streaming<pb::PredictStreamResponse>,
+    answers: tonic::Streaming<api::PredictStreamResponse>,
 }
 
 impl PredictionReceiver {
@@ -152,10 +147,7 @@ impl PredictionReceiver {
     /// server has closed the stream.
     pub async fn next(&mut self) -> Option<Result<(u64, api::PredictResponse), Error>> {
         match self.answers.message().await {
-            Ok(Some(m)) => Some(Ok((
-                m.frame_index,
-                convert::response_from_pb(m.prediction.unwrap_or_default()),
-            ))),
+            Ok(Some(m)) => Some(Ok((m.frame_index, m.prediction.unwrap_or_default()))),
             Ok(None) => None,
             Err(s) => Some(Err(s.into())),
         }

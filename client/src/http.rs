@@ -3,7 +3,7 @@
 
 use std::time::Duration;
 
-use maip::serve::api;
+use maip_api::v1 as api;
 use serde::de::DeserializeOwned;
 
 use crate::error::{Error, code_from_http};
@@ -58,7 +58,7 @@ impl HttpClient {
         read(self.http.get(self.url("/v1/maps")).send().await).await
     }
 
-    pub async fn model_info(&self) -> Result<api::ModelInfo, Error> {
+    pub async fn model_info(&self) -> Result<api::GetModelInfoResponse, Error> {
         read(self.http.get(self.url("/v1/model")).send().await).await
     }
 

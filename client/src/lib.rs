@@ -15,7 +15,9 @@ use std::time::Duration;
 pub use error::Error;
 pub use grpc::GrpcClient;
 pub use http::HttpClient;
-pub use maip::serve::api;
+pub use maip_api;
+/// The wire types, as both transports send and receive them.
+pub use maip_api::v1 as api;
 
 /// Default address of the gRPC endpoint.
 pub const DEFAULT_GRPC_ADDR: &str = "127.0.0.1:50051";
@@ -62,7 +64,7 @@ impl Client {
         }
     }
 
-    pub async fn model_info(&self) -> Result<api::ModelInfo, Error> {
+    pub async fn model_info(&self) -> Result<api::GetModelInfoResponse, Error> {
         match self {
             Self::Grpc(c) => c.model_info().await,
             Self::Http(c) => c.model_info().await,

@@ -74,7 +74,7 @@ pub async fn replay(
         if let Some(p) = period {
             sleep_until(start + p.mul_f64(i as f64)).await;
         }
-        tx.send(&api::Frame::from(&ep.frames[t])).await?;
+        tx.send(&ep.frames[t].to_wire()).await?;
         let Some(answer) = rx.next().await else {
             return Err(ReplayError::Short {
                 sent: i + 1,
@@ -82,7 +82,9 @@ pub async fn replay(
             });
         };
         let (_, prediction) = answer?;
-        summary.server_ms.push(prediction.timings.total_ms);
+        summary
+            .server_ms
+            .push(prediction.timings.as_ref().map_or(0.0, |t| t.total_ms));
         summary.vehicles += prediction.vehicles.len();
         summary.frames += 1;
         if cfg.every > 0 && i % cfg.every == 0 {

@@ -6,7 +6,7 @@ use std::path::Path;
 
 use maip::dataset::format::read_episode;
 use maip::scene::Episode;
-use maip::serve::api;
+use maip_api::v1 as api;
 
 #[derive(Debug, thiserror::Error)]
 pub enum SceneError {
@@ -57,8 +57,11 @@ pub fn request(
     let from = (t + 1).saturating_sub(history);
     api::PredictRequest {
         map_id: map_id.to_owned(),
-        frames: ep.frames[from..=t].iter().map(api::Frame::from).collect(),
-        options: options.clone(),
+        frames: ep.frames[from..=t]
+            .iter()
+            .map(maip::scene::Frame::to_wire)
+            .collect(),
+        options: Some(options.clone()),
     }
 }
 

@@ -77,9 +77,9 @@ async fn both_transports_give_the_same_answers() {
     let mut b = h.predict(&req, Some(Duration::from_secs(5))).await.unwrap();
     assert!(!a.vehicles.is_empty());
     assert_eq!(a.vehicles[0].samples.len(), 20);
-    assert!(a.timings.total_ms > 0.0);
-    a.timings = api::Timings::default();
-    b.timings = api::Timings::default();
+    assert!(a.timings.unwrap().total_ms > 0.0);
+    a.timings = None;
+    b.timings = None;
     assert_eq!(a, b);
     assert_eq!(g.model_info().await.unwrap(), h.model_info().await.unwrap());
     let maps = g.list_maps().await.unwrap();
@@ -99,7 +99,7 @@ async fn errors_keep_the_servers_status_and_message() {
     let mut nan = scene(None);
     nan.frames[9].vehicles[0].speed = f64::NAN;
     let mut too_many = scene(None);
-    too_many.options.samples = 100_000;
+    too_many.options.get_or_insert_default().samples = 100_000;
     let cases = [
         (unknown, Code::NotFound, 404, "atlantis"),
         (
@@ -157,7 +157,7 @@ async fn a_stream_answers_every_frame_in_order() {
         .await
         .unwrap();
     for (i, f) in episode().frames[100..115].iter().enumerate() {
-        let mut frame = api::Frame::from(f);
+        let mut frame = f.to_wire();
         // A moment with nobody on the road: an empty answer, and the stream goes on.
         if i == 7 {
             frame.vehicles.clear();
@@ -176,7 +176,7 @@ fn workload() -> Workload {
     let o = options(None);
     Workload {
         scenes: scenes::at_density(&eps, "intersection", 10, 6, &o).unwrap(),
-        episodes: vec![episode().frames.iter().map(api::Frame::from).collect()],
+        episodes: vec![episode().frames.iter().map(|f| f.to_wire()).collect()],
         map_id: "intersection".into(),
         options: o,
     }

@@ -16,15 +16,22 @@
 //! area, or the client sent fewer frames) has its missing oldest frames filled with copies of
 //! its oldest observed frame — X2, X3, X4 and the mask alike.
 
+// The tensors need burn: only in builds with the engine (maip-client draws scenes with
+// `dynamic` and never builds a batch).
+#[cfg(feature = "engine")]
 mod batch;
 pub mod dynamic;
+#[cfg(feature = "engine")]
 mod frame;
 pub mod mask;
+#[cfg(feature = "engine")]
 pub mod raster;
 pub mod state;
 pub mod target;
 
+#[cfg(feature = "engine")]
 pub use batch::{Batch, BatchTensors, FeatureBuilder};
+#[cfg(feature = "engine")]
 pub use raster::SparseRasters;
 pub use state::{Normalizer, STATE_FEATURES};
 pub use target::{TARGET_CHANNELS, TargetScale};

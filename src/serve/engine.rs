@@ -10,7 +10,8 @@ use rand::SeedableRng;
 use rand::rngs::StdRng;
 use tokio::sync::{Semaphore, oneshot, watch};
 
-use super::api;
+use maip_api::v1 as pb;
+
 use super::error::ServeError;
 use super::maps::{MapEntry, MapRegistry};
 use super::validate::{self, Limits};
@@ -35,7 +36,7 @@ pub struct EngineConfig {
 
 struct Inner {
     maps: MapRegistry,
-    info: api::ModelInfo,
+    info: pb::GetModelInfoResponse,
     limits: Limits,
     normalizer: Normalizer,
     /// Where requests are rasterised: one thread per core, so requests beyond that wait their
@@ -192,7 +193,7 @@ impl Engine {
         config: EngineConfig,
     ) -> std::io::Result<Self> {
         let meta = &artifact.meta;
-        let info = api::ModelInfo {
+        let info = pb::GetModelInfoResponse {
             name: meta.model.kind.name().to_owned(),
             version: meta.version.clone(),
             history_frames: meta.model.history as u32,
@@ -258,12 +259,12 @@ impl Engine {
         })
     }
 
-    pub fn model_info(&self) -> api::ModelInfo {
+    pub fn model_info(&self) -> pb::GetModelInfoResponse {
         self.inner.info.clone()
     }
 
-    pub fn maps(&self) -> api::ListMapsResponse {
-        api::ListMapsResponse {
+    pub fn maps(&self) -> pb::ListMapsResponse {
+        pb::ListMapsResponse {
             maps: self.inner.maps.infos(),
         }
     }
@@ -305,9 +306,9 @@ impl Engine {
     /// DEADLINE_EXCEEDED rather than later than this.
     pub async fn predict(
         &self,
-        req: api::PredictRequest,
+        req: pb::PredictRequest,
         deadline: Option<Instant>,
-    ) -> Result<api::PredictResponse, ServeError> {
+    ) -> Result<pb::PredictResponse, ServeError> {
         let started = Instant::now();
         let permit = self
             .inner
@@ -363,18 +364,18 @@ impl Engine {
         let history = self.inner.limits.history;
         let vehicles = super::response::vehicles(&frames, &scene.targets, &out.prediction, history);
         drop(permit);
-        Ok(api::PredictResponse {
+        Ok(pb::PredictResponse {
             map_id: req.map_id,
             model_version: self.inner.info.version.clone(),
             timestamp: scene.timestamp,
             vehicles,
-            timings: api::Timings {
+            timings: Some(pb::Timings {
                 queue_ms: ms(out.queue),
                 inference_ms: ms(out.inference),
                 features_ms: ms(out.features),
                 total_ms: ms(started.elapsed()),
                 batch_vehicles: out.batch_vehicles as u32,
-            },
+            }),
         })
     }
 }

@@ -14,7 +14,8 @@ use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetReques
 use tower_http::trace::TraceLayer;
 use utoipa::OpenApi;
 
-use super::api;
+use maip_api::v1 as pb;
+
 use super::engine::Engine;
 use super::error::ServeError;
 use super::telemetry;
@@ -24,7 +25,7 @@ pub const TIMEOUT_HEADER: &str = "x-request-timeout-ms";
 
 impl IntoResponse for ServeError {
     fn into_response(self) -> Response {
-        let body = api::ErrorBody {
+        let body = pb::ErrorBody {
             code: self.code_name().to_owned(),
             message: self.to_string(),
         };
@@ -105,22 +106,22 @@ fn rejection(r: JsonRejection) -> ServeError {
 #[utoipa::path(
     post,
     path = "/v1/predict",
-    request_body = api::PredictRequest,
+    request_body = pb::PredictRequest,
     params(("x-request-timeout-ms" = Option<u64>, Header, description = "Deadline in ms; past it the answer is 504")),
     responses(
-        (status = 200, description = "K sampled trajectories per vehicle", body = api::PredictResponse),
-        (status = 400, description = "Malformed JSON", body = api::ErrorBody),
-        (status = 404, description = "Unknown map", body = api::ErrorBody),
-        (status = 413, description = "Body over the limit", body = api::ErrorBody),
-        (status = 422, description = "A field breaks a rule; the message names it", body = api::ErrorBody),
-        (status = 429, description = "Over the concurrency or queue limit", body = api::ErrorBody),
-        (status = 504, description = "The deadline passed", body = api::ErrorBody),
+        (status = 200, description = "K sampled trajectories per vehicle", body = pb::PredictResponse),
+        (status = 400, description = "Malformed JSON", body = pb::ErrorBody),
+        (status = 404, description = "Unknown map", body = pb::ErrorBody),
+        (status = 413, description = "Body over the limit", body = pb::ErrorBody),
+        (status = 422, description = "A field breaks a rule; the message names it", body = pb::ErrorBody),
+        (status = 429, description = "Over the concurrency or queue limit", body = pb::ErrorBody),
+        (status = 504, description = "The deadline passed", body = pb::ErrorBody),
     )
 )]
 async fn predict(
     State(engine): State<Engine>,
     headers: HeaderMap,
-    body: Result<Json<api::PredictRequest>, JsonRejection>,
+    body: Result<Json<pb::PredictRequest>, JsonRejection>,
 ) -> Response {
     let received = Instant::now();
     let result = async {
@@ -131,7 +132,7 @@ async fn predict(
     telemetry::record("http", "Predict", result.as_ref().err(), received.elapsed());
     match result {
         Ok(r) => {
-            let t = &r.timings;
+            let t = r.timings.unwrap_or_default();
             let mut h = HeaderMap::new();
             for (name, ms) in [
                 ("x-queue-time", t.queue_ms),
@@ -150,14 +151,14 @@ async fn predict(
 }
 
 /// The maps this server serves.
-#[utoipa::path(get, path = "/v1/maps", responses((status = 200, description = "The served maps", body = api::ListMapsResponse)))]
-async fn maps(State(engine): State<Engine>) -> Json<api::ListMapsResponse> {
+#[utoipa::path(get, path = "/v1/maps", responses((status = 200, description = "The served maps", body = pb::ListMapsResponse)))]
+async fn maps(State(engine): State<Engine>) -> Json<pb::ListMapsResponse> {
     Json(engine.maps())
 }
 
 /// The model this server runs.
-#[utoipa::path(get, path = "/v1/model", responses((status = 200, description = "The model", body = api::ModelInfo)))]
-async fn model(State(engine): State<Engine>) -> Json<api::ModelInfo> {
+#[utoipa::path(get, path = "/v1/model", responses((status = 200, description = "The model", body = pb::GetModelInfoResponse)))]
+async fn model(State(engine): State<Engine>) -> Json<pb::GetModelInfoResponse> {
     Json(engine.model_info())
 }
 

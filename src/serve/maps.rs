@@ -5,7 +5,8 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::Arc;
 
-use super::api;
+use maip_api::v1 as pb;
+
 use super::error::ServeError;
 use crate::map::Layout;
 use crate::model::{ArtifactMeta, MapInfo};
@@ -138,10 +139,10 @@ impl MapRegistry {
         self.maps.values()
     }
 
-    pub fn infos(&self) -> Vec<api::MapInfo> {
+    pub fn infos(&self) -> Vec<pb::MapInfo> {
         self.maps
             .values()
-            .map(|m| api::MapInfo {
+            .map(|m| pb::MapInfo {
                 id: m.id.clone(),
                 resolution_m: m.layout.grid.resolution,
                 cells: m.layout.grid.cells as u32,

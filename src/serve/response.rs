@@ -1,7 +1,8 @@
 //! A job's sampled (speed, yaw) futures as the API answers them: positions integrated from
 //! the current frame, per-step mean and spread over the K samples.
 
-use super::api;
+use maip_api::v1 as pb;
+
 use crate::model::Prediction;
 use crate::model::trajectory::{heading, step};
 use crate::scene::{DT, Frame, wrap_angle};
@@ -67,7 +68,7 @@ pub fn vehicles(
     targets: &[String],
     p: &Prediction,
     history: usize,
-) -> Vec<api::VehiclePrediction> {
+) -> Vec<pb::VehiclePrediction> {
     let current = frames.last().expect("a validated scene has frames");
     targets
         .iter()
@@ -79,11 +80,11 @@ pub fn vehicles(
             // Each point's heading once, for its position (as `integrate` moves it) and for
             // the step's circular statistics: Σ sin, Σ cos over the samples.
             let mut sums = vec![(0.0, 0.0); p.steps];
-            let samples: Vec<api::Trajectory> = (0..p.samples)
+            let samples: Vec<pb::Trajectory> = (0..p.samples)
                 .map(|k| {
                     let (speed, yaw) = (p.speed(b, k), p.yaw(b, k));
                     let mut at = (v.x, v.y);
-                    api::Trajectory {
+                    pb::Trajectory {
                         points: (0..p.steps)
                             .map(|s| {
                                 let h = heading(yaw[s]);
@@ -91,7 +92,7 @@ pub fn vehicles(
                                 sums[s].1 += h.1;
                                 at = step(at, speed[s], h);
                                 // Integration goes on from the unrounded position.
-                                api::TrajectoryPoint {
+                                pb::TrajectoryPoint {
                                     t: offset(s),
                                     speed: rounded(speed[s] as f64, PER_METRE),
                                     yaw: rounded(yaw[s] as f64, PER_RADIAN),
@@ -108,7 +109,7 @@ pub fn vehicles(
                     let speeds = (0..p.samples).map(|k| p.speed(b, k)[s] as f64);
                     let (speed_mean, speed_std) = mean_std(speeds);
                     let (yaw_mean, yaw_std) = circular_from_sums(sums[s].0, sums[s].1, p.samples);
-                    api::StepStats {
+                    pb::StepStats {
                         t: offset(s),
                         speed_mean: rounded(speed_mean, PER_METRE),
                         speed_std: rounded(speed_std, PER_METRE),
@@ -117,7 +118,7 @@ pub fn vehicles(
                     }
                 })
                 .collect();
-            api::VehiclePrediction {
+            pb::VehiclePrediction {
                 vehicle_id: id.clone(),
                 samples,
                 stats,

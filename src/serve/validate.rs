@@ -3,7 +3,8 @@
 
 use std::collections::{BTreeMap, HashSet};
 
-use super::api;
+use maip_api::v1 as pb;
+
 use super::error::ServeError;
 use crate::scene::{self, DT, SignalColour};
 
@@ -86,18 +87,24 @@ fn id<'a>(
     Ok(())
 }
 
-fn colour(c: api::SignalColour) -> Option<SignalColour> {
-    match c {
-        api::SignalColour::Unspecified => None,
-        api::SignalColour::Red => Some(SignalColour::Red),
-        api::SignalColour::Yellow => Some(SignalColour::Yellow),
-        api::SignalColour::Green => Some(SignalColour::Green),
-        api::SignalColour::Off => Some(SignalColour::Off),
+/// A signal's colour: the wire carries an enum's number, which may be one the proto does not
+/// define (a newer client, or a hand-built message).
+fn colour(field: impl Fn() -> String, v: i32) -> Result<SignalColour, ServeError> {
+    match pb::SignalColour::try_from(v) {
+        Ok(pb::SignalColour::Red) => Ok(SignalColour::Red),
+        Ok(pb::SignalColour::Yellow) => Ok(SignalColour::Yellow),
+        Ok(pb::SignalColour::Green) => Ok(SignalColour::Green),
+        Ok(pb::SignalColour::Off) => Ok(SignalColour::Off),
+        Ok(pb::SignalColour::Unspecified) => Err(ServeError::invalid(field(), "must be set")),
+        Err(_) => Err(ServeError::invalid(
+            field(),
+            format!("unknown SignalColour value {v}"),
+        )),
     }
 }
 
 /// `at()` names the vehicle in an error (built only then: most requests are valid).
-fn vehicle(at: impl Fn() -> String, v: &api::Vehicle) -> Result<scene::Vehicle, ServeError> {
+fn vehicle(at: impl Fn() -> String, v: &pb::Vehicle) -> Result<scene::Vehicle, ServeError> {
     let f = |name: &str| format!("{}.{name}", at());
     let speed = finite(|| f("speed"), v.speed)?;
     if speed < 0.0 {
@@ -135,7 +142,7 @@ fn vehicle(at: impl Fn() -> String, v: &api::Vehicle) -> Result<scene::Vehicle, 
 
 fn frame(
     i: usize,
-    f: &api::Frame,
+    f: &pb::Frame,
     groups: &[String],
     limits: &Limits,
 ) -> Result<scene::Frame, ServeError> {
@@ -183,8 +190,7 @@ fn frame(
                 ),
             ));
         }
-        let c = colour(s.colour)
-            .ok_or_else(|| ServeError::invalid(format!("{}.colour", sat()), "must be set"))?;
+        let c = colour(|| format!("{}.colour", sat()), s.colour)?;
         if signals.insert(s.id.clone(), c).is_some() {
             return Err(ServeError::invalid(
                 format!("{}.id", sat()),
@@ -210,7 +216,7 @@ fn frame(
 
 /// Checks `req` against `limits` and the map's signal `groups`.
 pub fn scene(
-    req: &api::PredictRequest,
+    req: &pb::PredictRequest,
     groups: &[String],
     limits: &Limits,
 ) -> Result<Scene, ServeError> {
@@ -264,7 +270,8 @@ pub fn scene(
             "the current (last) frame has no vehicle to predict",
         ));
     }
-    let o = &req.options;
+    let no_options = pb::PredictOptions::default();
+    let o = req.options.as_ref().unwrap_or(&no_options);
     let samples = match o.samples {
         0 => limits.default_samples,
         k if k > limits.max_samples => {

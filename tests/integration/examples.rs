@@ -1,5 +1,5 @@
 //! The examples a user pastes, run against a real server: the curl script, and the Python
-//! grpcio clients — one from stubs that grpcio-tools generates out of proto/ here, one that
+//! grpcio clients — one from stubs that grpcio-tools generates out of api/proto/ here, one that
 //! knows nothing but what the server's reflection tells it (what grpcurl does; grpcio's
 //! reflection client speaks v1alpha, which the server offers beside v1).
 
@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::Duration;
 
-use maip::serve::{Settings, api, server};
+use maip::serve::{Settings, server};
+use maip_api::v1 as pb;
 use serde_json::Value;
 
 fn root() -> &'static Path {
@@ -43,9 +44,9 @@ fn ok(o: Output, what: &str) -> String {
 }
 
 /// The example scene's answer, from the engine itself.
-async fn reference(r: &server::Running) -> api::PredictResponse {
+async fn reference(r: &server::Running) -> pb::PredictResponse {
     let text = std::fs::read_to_string(root().join("docs/examples/scene.json")).unwrap();
-    let req: api::PredictRequest = serde_json::from_str(&text).unwrap();
+    let req: pb::PredictRequest = serde_json::from_str(&text).unwrap();
     r.engine.predict(req, None).await.unwrap()
 }
 
@@ -59,10 +60,10 @@ async fn the_curl_example_gets_the_seeded_prediction() {
             .output()
             .unwrap()
     });
-    let body: api::PredictResponse = serde_json::from_str(&ok(out, "curl")).unwrap();
+    let body: pb::PredictResponse = serde_json::from_str(&ok(out, "curl")).unwrap();
     let mut want = reference(&running).await;
     assert_eq!(body.vehicles.len(), 7);
-    want.timings = body.timings.clone();
+    want.timings = body.timings;
     // The scene carries a seed: the same futures as the engine gives.
     assert_eq!(body, want);
     running.shutdown().await;
@@ -74,10 +75,10 @@ async fn the_python_client_from_generated_stubs_predicts() {
     let gen_dir = tempfile::tempdir().unwrap();
     let out = Command::new(python())
         .args(["-m", "grpc_tools.protoc", "-I"])
-        .arg(root().join("proto"))
+        .arg(root().join("api/proto"))
         .arg(format!("--python_out={}", gen_dir.path().display()))
         .arg(format!("--grpc_python_out={}", gen_dir.path().display()))
-        .arg(root().join("proto/maip/v1/predictor.proto"))
+        .arg(root().join("api/proto/maip/v1/predictor.proto"))
         .output()
         .unwrap();
     ok(out, "grpc_tools.protoc");

@@ -13,7 +13,8 @@
 use std::path::Path;
 use std::time::Duration;
 
-use maip::serve::{Engine, Settings, api, maps::MapRegistry};
+use maip::serve::{Engine, Settings, maps::MapRegistry};
+use maip_api::v1 as pb;
 
 const TOLERANCE: f64 = 1e-3;
 
@@ -21,7 +22,7 @@ fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
 }
 
-async fn answer() -> api::PredictResponse {
+async fn answer() -> pb::PredictResponse {
     let s = Settings::local(root());
     let device = s.backend.device().unwrap();
     let artifact = maip::model::Artifact::load(&s.model, &device).unwrap();
@@ -29,19 +30,19 @@ async fn answer() -> api::PredictResponse {
     let engine = Engine::start(artifact, device, maps, s.engine()).unwrap();
     assert!(engine.wait_ready(Duration::from_secs(60)).await);
     let text = std::fs::read_to_string(root().join("docs/examples/scene.json")).unwrap();
-    let req: api::PredictRequest = serde_json::from_str(&text).unwrap();
+    let req: pb::PredictRequest = serde_json::from_str(&text).unwrap();
     assert!(
-        req.options.seed.is_some(),
+        req.options.as_ref().and_then(|o| o.seed).is_some(),
         "the example scene carries a seed"
     );
     let mut a = engine.predict(req, None).await.unwrap();
-    a.timings = api::Timings::default();
+    a.timings = Some(pb::Timings::default());
     a
 }
 
 /// Every number of `got` within [`TOLERANCE`] of `want`'s, everything else equal; the first
 /// difference, named by its place, otherwise.
-fn compare(got: &api::PredictResponse, want: &api::PredictResponse) -> Result<(), String> {
+fn compare(got: &pb::PredictResponse, want: &pb::PredictResponse) -> Result<(), String> {
     let close = |what: String, a: f64, b: f64| {
         if (a - b).abs() <= TOLERANCE {
             Ok(())
@@ -62,7 +63,7 @@ fn compare(got: &api::PredictResponse, want: &api::PredictResponse) -> Result<()
             want.timestamp
         ));
     }
-    let ids = |r: &api::PredictResponse| {
+    let ids = |r: &pb::PredictResponse| {
         r.vehicles
             .iter()
             .map(|v| v.vehicle_id.clone())
@@ -118,7 +119,7 @@ async fn the_shipped_model_answers_the_example_scene_as_pinned() {
     if std::env::var_os("MAIP_WRITE_GOLDEN").is_some() {
         std::fs::write(&path, serde_json::to_string_pretty(&got).unwrap() + "\n").unwrap();
     }
-    let want: api::PredictResponse = serde_json::from_str(
+    let want: pb::PredictResponse = serde_json::from_str(
         &std::fs::read_to_string(&path)
             .unwrap_or_else(|e| panic!("{}: {e}; MAIP_WRITE_GOLDEN=1 writes it", path.display())),
     )
@@ -139,26 +140,26 @@ async fn the_shipped_model_answers_the_example_scene_as_pinned() {
 
 #[test]
 fn a_difference_beyond_the_tolerance_is_found_and_named() {
-    let point = |x: f64| api::TrajectoryPoint {
+    let point = |x: f64| pb::TrajectoryPoint {
         t: 0.2,
         speed: 1.0,
         yaw: 0.5,
         x,
         y: 2.0,
     };
-    let answer = |x: f64| api::PredictResponse {
+    let answer = |x: f64| pb::PredictResponse {
         map_id: "m".into(),
         model_version: "v".into(),
         timestamp: 1.0,
-        vehicles: vec![api::VehiclePrediction {
+        vehicles: vec![pb::VehiclePrediction {
             vehicle_id: "a".into(),
-            samples: vec![api::Trajectory {
+            samples: vec![pb::Trajectory {
                 points: vec![point(1.0), point(x)],
             }],
             stats: Vec::new(),
             history_frames: 10,
         }],
-        timings: api::Timings::default(),
+        timings: Some(pb::Timings::default()),
     };
     assert_eq!(
         compare(&answer(3.0), &answer(3.0 + 0.5 * TOLERANCE)),
@@ -166,4 +167,15 @@ fn a_difference_beyond_the_tolerance_is_found_and_named() {
     );
     let e = compare(&answer(3.0), &answer(3.0 + 2.0 * TOLERANCE)).unwrap_err();
     assert!(e.starts_with("a sample 0 point 1 x"), "{e}");
+}
+
+/// The wire format itself: the pinned answer, written by the hand-written JSON types this
+/// service had before its wire layer was generated (pbjson), reads and writes back byte for
+/// byte — same keys, order, number formatting — so that clients see no change.
+#[test]
+fn the_pinned_answer_reads_and_writes_back_byte_for_byte() {
+    let path = root().join("tests/golden/scene-answer.json");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let parsed: pb::PredictResponse = serde_json::from_str(&text).unwrap();
+    assert_eq!(serde_json::to_string_pretty(&parsed).unwrap() + "\n", text);
 }

@@ -8,9 +8,8 @@ use std::sync::OnceLock;
 use std::time::Duration;
 
 use maip::scene::{Episode, Frame};
-use maip::serve::grpc::convert;
-use maip::serve::proto as pb;
-use maip::serve::{Settings, api, server};
+use maip::serve::{Settings, server};
+use maip_api::v1 as pb;
 use pb::predictor_client::PredictorClient;
 use tonic::Code;
 
@@ -44,16 +43,16 @@ async fn start(s: &Settings) -> server::Running {
 }
 
 /// The scene of the T_h frames up to and including `t`.
-fn scene(t: usize, seed: Option<u64>) -> api::PredictRequest {
+fn scene(t: usize, seed: Option<u64>) -> pb::PredictRequest {
     let frames: &[Frame] = &episode().frames[t + 1 - 10..=t];
-    api::PredictRequest {
+    pb::PredictRequest {
         map_id: "intersection".into(),
-        frames: frames.iter().map(api::Frame::from).collect(),
-        options: api::PredictOptions {
+        frames: frames.iter().map(maip::scene::Frame::to_wire).collect(),
+        options: Some(pb::PredictOptions {
             samples: 20,
             vehicle_ids: Vec::new(),
             seed,
-        },
+        }),
     }
 }
 
@@ -73,7 +72,7 @@ async fn grpc(r: &server::Running) -> PredictorClient<tonic::transport::Channel>
     PredictorClient::new(channel(r).await)
 }
 
-async fn post(r: &server::Running, body: &api::PredictRequest) -> reqwest::Response {
+async fn post(r: &server::Running, body: &pb::PredictRequest) -> reqwest::Response {
     reqwest::Client::new()
         .post(http_url(r, "/v1/predict"))
         .json(body)
@@ -83,8 +82,8 @@ async fn post(r: &server::Running, body: &api::PredictRequest) -> reqwest::Respo
 }
 
 /// The prediction without the timings (which differ run to run).
-fn trajectories(mut r: api::PredictResponse) -> api::PredictResponse {
-    r.timings = api::Timings::default();
+fn trajectories(mut r: pb::PredictResponse) -> pb::PredictResponse {
+    r.timings = None;
     r
 }
 
@@ -93,14 +92,9 @@ async fn grpc_and_http_give_the_same_trajectories_for_a_seed() {
     let running = start(&settings()).await;
     let t = busiest();
     let req = scene(t, Some(7));
-    let http: api::PredictResponse = post(&running, &req).await.json().await.unwrap();
+    let http: pb::PredictResponse = post(&running, &req).await.json().await.unwrap();
     let mut client = grpc(&running).await;
-    let g = client
-        .predict(convert::request_to_pb(&req))
-        .await
-        .unwrap()
-        .into_inner();
-    let g = convert::response_from_pb(g);
+    let g = client.predict(req.clone()).await.unwrap().into_inner();
     assert_eq!(trajectories(http.clone()), trajectories(g));
 
     let current = &episode().frames[t];
@@ -127,9 +121,9 @@ async fn grpc_and_http_give_the_same_trajectories_for_a_seed() {
         assert_eq!(v.stats.len(), 15);
     }
     // The same seed again: the same futures; another seed: other futures (MAIP samples z).
-    let again: api::PredictResponse = post(&running, &req).await.json().await.unwrap();
+    let again: pb::PredictResponse = post(&running, &req).await.json().await.unwrap();
     assert_eq!(trajectories(again), trajectories(http.clone()));
-    let other: api::PredictResponse = post(&running, &scene(t, Some(8)))
+    let other: pb::PredictResponse = post(&running, &scene(t, Some(8)))
         .await
         .json()
         .await
@@ -208,7 +202,7 @@ async fn batched_requests_equal_unbatched_ones() {
     assert!(
         together
             .iter()
-            .any(|r| r.timings.batch_vehicles as usize > r.vehicles.len()),
+            .any(|r| r.timings.unwrap_or_default().batch_vehicles as usize > r.vehicles.len()),
         "some requests shared a pass"
     );
     for (a, b) in alone.into_iter().zip(together) {
@@ -252,9 +246,7 @@ async fn a_stream_of_recorded_frames_gets_an_answer_per_frame() {
             } else {
                 String::new()
             },
-            frame: Some(convert::frame_to_pb(&api::Frame::from(
-                &episode().frames[t],
-            ))),
+            frame: Some(episode().frames[t].to_wire()),
             options: (t == first).then(|| pb::PredictOptions {
                 samples: 5,
                 vehicle_ids: vec![],
@@ -302,7 +294,7 @@ async fn every_shipped_map_is_served_and_says_whether_the_model_saw_it() {
     let mut s = settings();
     s.maps = vec![root.join("scenarios")];
     let running = start(&s).await;
-    let maps: api::ListMapsResponse = reqwest::get(http_url(&running, "/v1/maps"))
+    let maps: pb::ListMapsResponse = reqwest::get(http_url(&running, "/v1/maps"))
         .await
         .unwrap()
         .json()
@@ -339,21 +331,21 @@ async fn every_shipped_map_is_served_and_says_whether_the_model_saw_it() {
             !ep.frames[t].vehicles.is_empty(),
             "{map}: vehicles at frame {t}"
         );
-        let req = api::PredictRequest {
+        let req = pb::PredictRequest {
             map_id: map.into(),
             frames: ep.frames[t + 1 - 10..=t]
                 .iter()
-                .map(api::Frame::from)
+                .map(maip::scene::Frame::to_wire)
                 .collect(),
-            options: api::PredictOptions {
+            options: Some(pb::PredictOptions {
                 samples: 4,
                 vehicle_ids: Vec::new(),
                 seed: Some(1),
-            },
+            }),
         };
         let res = post(&running, &req).await;
         assert_eq!(res.status(), 200, "{map}");
-        let p: api::PredictResponse = res.json().await.unwrap();
+        let p: pb::PredictResponse = res.json().await.unwrap();
         assert_eq!(p.vehicles.len(), ep.frames[t].vehicles.len(), "{map}");
         // The answers are in the map's own frame: near the vehicles, far from the origin on
         // far-origin.
@@ -460,7 +452,7 @@ async fn reflection_lists_the_services() {
 /// One bad request, as both transports must refuse it.
 struct Bad {
     name: &'static str,
-    request: api::PredictRequest,
+    request: pb::PredictRequest,
     http: u16,
     grpc: Code,
     /// A piece of the message (naming the field).
@@ -470,7 +462,7 @@ struct Bad {
 fn bad_cases() -> Vec<Bad> {
     let t = busiest();
     let ok = || scene(t, Some(1));
-    let with = |f: &dyn Fn(&mut api::PredictRequest)| {
+    let with = |f: &dyn Fn(&mut pb::PredictRequest)| {
         let mut r = ok();
         f(&mut r);
         r
@@ -527,7 +519,7 @@ fn bad_cases() -> Vec<Bad> {
             request: {
                 let mut r = scene(t, None);
                 r.frames
-                    .insert(0, api::Frame::from(&episode().frames[t - 10]));
+                    .insert(0, maip::scene::Frame::to_wire(&episode().frames[t - 10]));
                 r
             },
             http: 422,
@@ -539,7 +531,7 @@ fn bad_cases() -> Vec<Bad> {
             request: with(&|r| {
                 let v = r.frames[last].vehicles[0].clone();
                 for i in 0..300 {
-                    r.frames[last].vehicles.push(api::Vehicle {
+                    r.frames[last].vehicles.push(pb::Vehicle {
                         id: format!("x{i}"),
                         ..v.clone()
                     })
@@ -551,7 +543,7 @@ fn bad_cases() -> Vec<Bad> {
         },
         Bad {
             name: "K out of range",
-            request: with(&|r| r.options.samples = 1000),
+            request: with(&|r| r.options.get_or_insert_default().samples = 1000),
             http: 422,
             grpc: Code::InvalidArgument,
             says: "options.samples",
@@ -572,7 +564,9 @@ fn bad_cases() -> Vec<Bad> {
         },
         Bad {
             name: "unknown target",
-            request: with(&|r| r.options.vehicle_ids = vec!["ghost".into()]),
+            request: with(&|r| {
+                r.options.get_or_insert_default().vehicle_ids = vec!["ghost".into()]
+            }),
             http: 422,
             grpc: Code::InvalidArgument,
             says: "options.vehicleIds[0]",
@@ -580,9 +574,9 @@ fn bad_cases() -> Vec<Bad> {
         Bad {
             name: "unknown signal group",
             request: with(&|r| {
-                r.frames[0].signals.push(api::Signal {
+                r.frames[0].signals.push(pb::Signal {
                     id: "up".into(),
-                    colour: api::SignalColour::Red,
+                    colour: pb::SignalColour::Red.into(),
                 })
             }),
             http: 422,
@@ -601,7 +595,7 @@ fn bad_cases() -> Vec<Bad> {
 
 /// The request as JSON. serde_json writes a non-finite float as null (and ours are the only
 /// nulls: absent options are skipped); proto3 JSON writes it as the string "NaN".
-fn json(r: &api::PredictRequest) -> String {
+fn json(r: &pb::PredictRequest) -> String {
     fn fix(v: &mut serde_json::Value) {
         match v {
             serde_json::Value::Object(m) => m.values_mut().for_each(fix),
@@ -629,17 +623,14 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
             .await
             .unwrap();
         assert_eq!(res.status().as_u16(), case.http, "{} over HTTP", case.name);
-        let body: api::ErrorBody = res.json().await.unwrap();
+        let body: pb::ErrorBody = res.json().await.unwrap();
         assert!(
             body.message.contains(case.says),
             "{}: {}",
             case.name,
             body.message
         );
-        let status = client
-            .predict(convert::request_to_pb(&case.request))
-            .await
-            .unwrap_err();
+        let status = client.predict(case.request.clone()).await.unwrap_err();
         assert_eq!(
             status.code(),
             case.grpc,
@@ -668,7 +659,7 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
             let code = r.status().as_u16();
             (
                 code,
-                r.json::<api::ErrorBody>()
+                r.json::<pb::ErrorBody>()
                     .await
                     .map(|b| b.message)
                     .unwrap_or_default(),
@@ -700,10 +691,7 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
     // gRPC: a message over the limit (tonic's decoder says OUT_OF_RANGE).
     let mut huge = scene(busiest(), None);
     huge.map_id = "x".repeat(5 << 20);
-    let status = client
-        .predict(convert::request_to_pb(&huge))
-        .await
-        .unwrap_err();
+    let status = client.predict(huge.clone()).await.unwrap_err();
     assert_eq!(status.code(), Code::OutOfRange, "{}", status.message());
     // gRPC only: bytes that are no protobuf message.
     let status = raw_grpc(&running, vec![0xff; 16]).await;
@@ -803,7 +791,7 @@ async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
     assert!(codes.contains(&200) && codes.contains(&429), "{codes:?}");
     let addr = format!("http://{}", running.grpc_addr);
     let results = futures_join((0..16).map(|_| {
-        let (addr, req) = (addr.clone(), convert::request_to_pb(&dense));
+        let (addr, req) = (addr.clone(), dense.clone());
         async move {
             let mut c = PredictorClient::connect(addr).await.unwrap();
             c.predict(req).await.map(|_| ()).map_err(|s| s.code())
@@ -831,7 +819,7 @@ async fn a_deadline_is_honoured() {
     s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
     let mut dense = scene(busiest(), None);
-    dense.options.samples = 100;
+    dense.options.get_or_insert_default().samples = 100;
     let res = reqwest::Client::new()
         .post(http_url(&running, "/v1/predict"))
         .header("x-request-timeout-ms", "1")
@@ -845,7 +833,7 @@ async fn a_deadline_is_honoured() {
     let mut client = grpc(&running).await;
     let mut full = Duration::MAX;
     for _ in 0..4 {
-        let mut req = tonic::Request::new(convert::request_to_pb(&dense));
+        let mut req = tonic::Request::new(dense.clone());
         req.set_timeout(Duration::from_secs(30));
         let started = std::time::Instant::now();
         let done = client.predict(req).await.unwrap().into_inner();
@@ -857,7 +845,7 @@ async fn a_deadline_is_honoured() {
     // over the wire tonic's client also runs its own timer and may report CANCELLED first).
     use pb::predictor_server::Predictor as _;
     let service = maip::serve::grpc::Predictor::new(running.engine.clone());
-    let mut req = tonic::Request::new(convert::request_to_pb(&dense));
+    let mut req = tonic::Request::new(dense.clone());
     let header = format!("{}u", tight.as_micros());
     req.metadata_mut()
         .insert("grpc-timeout", header.parse().unwrap());
@@ -869,7 +857,7 @@ async fn a_deadline_is_honoured() {
         status.message()
     );
     // Over the wire: the call ends at its deadline, not when the prediction would be ready.
-    let mut req = tonic::Request::new(convert::request_to_pb(&dense));
+    let mut req = tonic::Request::new(dense.clone());
     req.set_timeout(tight);
     let started = std::time::Instant::now();
     let status = client.predict(req).await.unwrap_err();
@@ -926,7 +914,7 @@ async fn sigterm_drains_in_flight_requests() {
     assert!(ready, "the server became ready");
 
     let mut dense = scene(busiest(), None);
-    dense.options.samples = 100;
+    dense.options.get_or_insert_default().samples = 100;
     let inflight: Vec<_> = (0..4)
         .map(|_| {
             let (http, url, body) = (http.clone(), format!("{base}/v1/predict"), dense.clone());

@@ -125,11 +125,12 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             timeout_ms,
         } => {
             let mut req = scenes::from_json_file(&scene)?;
+            let options = req.options.get_or_insert_default();
             if let Some(k) = samples {
-                req.options.samples = k;
+                options.samples = k;
             }
             if seed.is_some() {
-                req.options.seed = seed;
+                options.seed = seed;
             }
             let client = Client::connect(&target).await?;
             let answer = client
@@ -250,6 +251,7 @@ fn table(r: &api::PredictResponse) -> String {
             end(|p| p.y),
         ));
     }
+    let t = r.timings.unwrap_or_default();
     s.push_str(&format!(
         "{} vehicles, t = +{:.1} s, server {:.1} ms (queue {:.1}, inference {:.1})\n",
         r.vehicles.len(),
@@ -257,9 +259,9 @@ fn table(r: &api::PredictResponse) -> String {
             .first()
             .and_then(|v| v.stats.last())
             .map_or(0.0, |s| s.t),
-        r.timings.total_ms,
-        r.timings.queue_ms,
-        r.timings.inference_ms
+        t.total_ms,
+        t.queue_ms,
+        t.inference_ms
     ));
     s
 }

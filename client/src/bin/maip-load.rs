@@ -123,7 +123,7 @@ async fn main() -> anyhow::Result<()> {
         scenes: scenes::at_density(&episodes, &map_id, history, a.vehicles, &options)?,
         episodes: episodes
             .iter()
-            .map(|(_, e)| e.frames.iter().map(api::Frame::from).collect())
+            .map(|(_, e)| e.frames.iter().map(maip::scene::Frame::to_wire).collect())
             .collect(),
         map_id,
         options,

@@ -20,7 +20,7 @@ pub use sweep::{SweepResult, sweep};
 
 use std::time::Duration;
 
-use maip::serve::api;
+use maip_api::v1 as api;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]

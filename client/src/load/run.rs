@@ -59,7 +59,10 @@ impl Shared {
         );
         let mut s = self.stats.lock().expect("stats lock");
         match r {
-            Ok(p) => s.ok(done - started, p.timings.total_ms, p.vehicles.len()),
+            Ok(p) => {
+                let server_ms = p.timings.as_ref().map_or(0.0, |t| t.total_ms);
+                s.ok(done - started, server_ms, p.vehicles.len())
+            }
             Err(e) => s.error(e),
         }
     }

@@ -1,8 +1,6 @@
 //! The gRPC transport (tonic): `maip.v1.Predictor`, `grpc.health.v1` and reflection. Thin:
 //! each RPC converts its message and calls the engine.
 
-pub mod codec;
-pub mod convert;
 mod stream;
 
 use std::pin::Pin;
@@ -12,7 +10,8 @@ use tokio_stream::Stream;
 use tonic::{Request, Response, Status};
 
 use super::engine::Engine;
-use super::proto as pb;
+use maip_api::v1 as pb;
+
 use super::telemetry;
 
 pub use stream::StreamHistory;
@@ -66,12 +65,9 @@ impl pb::predictor_server::Predictor for Predictor {
     ) -> Result<Response<pb::PredictResponse>, Status> {
         let received = Instant::now();
         let deadline = deadline(&req, received);
-        let result = match convert::request(req.into_inner()) {
-            Ok(r) => self.engine.predict(r, deadline).await,
-            Err(e) => Err(e),
-        };
+        let result = self.engine.predict(req.into_inner(), deadline).await;
         telemetry::record("grpc", "Predict", result.as_ref().err(), received.elapsed());
-        Ok(Response::new(convert::response(result?)))
+        Ok(Response::new(result?))
     }
 
     type PredictStreamStream = PredictionStream;
@@ -88,14 +84,14 @@ impl pb::predictor_server::Predictor for Predictor {
         &self,
         _: Request<pb::ListMapsRequest>,
     ) -> Result<Response<pb::ListMapsResponse>, Status> {
-        Ok(Response::new(convert::maps(self.engine.maps())))
+        Ok(Response::new(self.engine.maps()))
     }
 
     async fn get_model_info(
         &self,
         _: Request<pb::GetModelInfoRequest>,
     ) -> Result<Response<pb::GetModelInfoResponse>, Status> {
-        Ok(Response::new(convert::model_info(self.engine.model_info())))
+        Ok(Response::new(self.engine.model_info()))
     }
 }
 

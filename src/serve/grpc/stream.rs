@@ -12,21 +12,20 @@ use tokio_stream::Stream;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::Status;
 
-use super::super::api;
+use maip_api::v1 as pb;
+
 use super::super::engine::Engine;
 use super::super::error::ServeError;
-use super::super::proto as pb;
 use super::super::telemetry;
 use super::super::validate::DT_TOLERANCE_S;
-use super::convert;
 use crate::scene::DT;
 
 /// A stream's state: its map, options and recent frames.
 #[derive(Debug, Default)]
 pub struct StreamHistory {
     map_id: String,
-    options: Option<api::PredictOptions>,
-    frames: VecDeque<api::Frame>,
+    options: Option<pb::PredictOptions>,
+    frames: VecDeque<pb::Frame>,
 }
 
 impl StreamHistory {
@@ -35,7 +34,7 @@ impl StreamHistory {
         &mut self,
         msg: pb::PredictStreamRequest,
         history: usize,
-    ) -> Result<api::PredictRequest, ServeError> {
+    ) -> Result<pb::PredictRequest, ServeError> {
         if self.map_id.is_empty() {
             if msg.map_id.is_empty() {
                 return Err(ServeError::invalid(
@@ -53,14 +52,12 @@ impl StreamHistory {
                 ),
             ));
         }
-        if self.options.is_none() && msg.options.is_some() {
-            self.options = Some(convert::options(msg.options));
+        if self.options.is_none() {
+            self.options = msg.options;
         }
-        let frame = convert::frame(
-            msg.frame
-                .ok_or_else(|| ServeError::invalid("frame", "must be set"))?,
-            "frame",
-        )?;
+        let frame = msg
+            .frame
+            .ok_or_else(|| ServeError::invalid("frame", "must be set"))?;
         if !frame.timestamp.is_finite() {
             return Err(ServeError::invalid(
                 "frame.timestamp",
@@ -87,17 +84,20 @@ impl StreamHistory {
         while self.frames.len() > history {
             self.frames.pop_front();
         }
-        Ok(api::PredictRequest {
+        Ok(pb::PredictRequest {
             map_id: self.map_id.clone(),
             frames: self.frames.iter().cloned().collect(),
-            options: self.options.clone().unwrap_or_default(),
+            options: self.options.clone(),
         })
     }
 }
 
 /// The current frame has no vehicle and none was asked for by id.
-fn nobody(req: &api::PredictRequest) -> bool {
-    req.options.vehicle_ids.is_empty() && req.frames.last().is_some_and(|f| f.vehicles.is_empty())
+fn nobody(req: &pb::PredictRequest) -> bool {
+    req.options
+        .as_ref()
+        .is_none_or(|o| o.vehicle_ids.is_empty())
+        && req.frames.last().is_some_and(|f| f.vehicles.is_empty())
 }
 
 /// Answers every frame of `inbound` in order until it ends, fails, or the client goes.
@@ -123,12 +123,12 @@ pub fn run(
             let result = match state.push(msg, history) {
                 // Nobody to predict in this frame (the road is empty for a moment): an empty
                 // answer, and the stream goes on; a unary request without vehicles is refused.
-                Ok(req) if nobody(&req) => Ok(api::PredictResponse {
+                Ok(req) if nobody(&req) => Ok(pb::PredictResponse {
                     map_id: req.map_id,
                     model_version: engine.model_info().version,
                     timestamp: req.frames.last().map_or(0.0, |f| f.timestamp),
                     vehicles: Vec::new(),
-                    timings: api::Timings::default(),
+                    timings: Some(pb::Timings::default()),
                 }),
                 Ok(req) => engine.predict(req, None).await,
                 Err(e) => Err(e),
@@ -141,7 +141,7 @@ pub fn run(
             );
             let reply = result.map(|r| pb::PredictStreamResponse {
                 frame_index: index,
-                prediction: Some(convert::response(r)),
+                prediction: Some(r),
             });
             let failed = reply.is_err();
             if tx.send(reply.map_err(Status::from)).await.is_err() || failed {
