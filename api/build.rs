@@ -118,6 +118,14 @@ fn schema_attributes(
     input: bool,
 ) -> tonic_prost_build::Builder {
     let path = format!(".{PACKAGE}.{}", m.name());
+    // A oneof's JSON is its set member's key in the parent, which a derived schema cannot
+    // say; such messages (PredictStreamResponse) are gRPC-only and get none.
+    if m.field
+        .iter()
+        .any(|f| f.oneof_index.is_some() && !f.proto3_optional())
+    {
+        return b;
+    }
     b = b.message_attribute(
         &path,
         "#[cfg_attr(feature = \"openapi\", derive(utoipa::ToSchema), schema(rename_all = \"camelCase\"))]",

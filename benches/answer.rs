@@ -34,13 +34,13 @@ fn answer(c: &mut Criterion) {
         };
         let mut group = c.benchmark_group(format!("answer/{n} vehicles, K={k}, T_p={steps}"));
         group.bench_function("trajectories and statistics", |b| {
-            b.iter(|| black_box(response::vehicles(&frames, &targets, black_box(&p), 10)))
+            b.iter(|| black_box(response::vehicles(&frames, &targets, black_box(&p), 10).unwrap()))
         });
         let body = pb::PredictResponse {
             map_id: "intersection".into(),
             model_version: "bench".into(),
             timestamp: frames[9].time,
-            vehicles: response::vehicles(&frames, &targets, &p, 10),
+            vehicles: response::vehicles(&frames, &targets, &p, 10).unwrap(),
             timings: Some(pb::Timings::default()),
         };
         group.bench_function("JSON body", |b| {

@@ -68,11 +68,13 @@ fn unknown_fields_and_enum_names_are_refused_by_name() {
 fn answers_write_every_field_in_proto_order() {
     let r = PredictStreamResponse {
         frame_index: 7,
-        prediction: Some(PredictResponse {
-            map_id: "m".into(),
-            timings: Some(Timings::default()),
-            ..PredictResponse::default()
-        }),
+        outcome: Some(predict_stream_response::Outcome::Prediction(
+            PredictResponse {
+                map_id: "m".into(),
+                timings: Some(Timings::default()),
+                ..PredictResponse::default()
+            },
+        )),
     };
     assert_eq!(
         serde_json::to_string(&r).unwrap(),

@@ -5,6 +5,7 @@
 use std::time::Duration;
 
 use maip_api::v1 as api;
+use maip_api::v1::predict_stream_response::Outcome;
 use maip_api::v1::predictor_client::PredictorClient;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
@@ -12,7 +13,7 @@ use tonic::transport::{Channel, Endpoint};
 use tonic_health::pb::health_check_response::ServingStatus;
 use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
 
-use crate::error::Error;
+use crate::error::{Error, code_from_http};
 
 /// A connection to one server's gRPC port. Cheap to clone: clones share the HTTP/2
 /// connection, and concurrent calls are multiplexed on it.
@@ -143,11 +144,23 @@ pub struct PredictionReceiver {
 }
 
 impl PredictionReceiver {
-    /// The next answer: the frame's index in the stream and its prediction; `None` when the
+    /// The next answer: the frame's index in the stream and its prediction, or the error it
+    /// was refused with ([`Error::Status`]; the stream goes on after it); `None` when the
     /// server has closed the stream.
     pub async fn next(&mut self) -> Option<Result<(u64, api::PredictResponse), Error>> {
         match self.answers.message().await {
-            Ok(Some(m)) => Some(Ok((m.frame_index, m.prediction.unwrap_or_default()))),
+            Ok(Some(m)) => Some(match m.outcome {
+                Some(Outcome::Prediction(p)) => Ok((m.frame_index, p)),
+                Some(Outcome::Error(e)) => Err(Error::Status {
+                    code: code_from_http(Some(&e.code), 500),
+                    http_status: None,
+                    message: e.message,
+                }),
+                None => Err(Error::Decode(format!(
+                    "frame {}: the answer has neither a prediction nor an error",
+                    m.frame_index
+                ))),
+            }),
             Ok(None) => None,
             Err(s) => Some(Err(s.into())),
         }

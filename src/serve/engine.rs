@@ -12,9 +12,9 @@ use tokio::sync::{Semaphore, oneshot, watch};
 
 use maip_api::v1 as pb;
 
-use super::error::ServeError;
+use super::error::{ServeError, quote};
 use super::maps::{MapEntry, MapRegistry};
-use super::validate::{self, Limits};
+use super::validate::{self, Limits, MapRules};
 use super::worker::{self, BatchConfig, Job};
 use crate::features::{FeatureBuilder, FeatureError, Normalizer};
 use crate::model::sparse::SparseBranches;
@@ -102,11 +102,11 @@ fn feature_error(e: FeatureError) -> ServeError {
     match e {
         FeatureError::UnknownVehicle(id) => ServeError::invalid(
             "options.vehicleIds",
-            format!("vehicle {id:?} is not in the current frame"),
+            format!("vehicle {} is not in the current frame", quote(&id)),
         ),
         FeatureError::DuplicateVehicle(id) => ServeError::invalid(
             "options.vehicleIds",
-            format!("vehicle {id:?} is listed twice"),
+            format!("vehicle {} is listed twice", quote(&id)),
         ),
         FeatureError::NoFrames => ServeError::invalid("frames", "a scene needs at least one frame"),
         other => ServeError::Internal(other.to_string()),
@@ -269,6 +269,11 @@ impl Engine {
         }
     }
 
+    /// The served map `id`, or NOT_FOUND naming the served ones.
+    pub fn map(&self, id: &str) -> Result<Arc<MapEntry>, ServeError> {
+        self.inner.maps.get(id)
+    }
+
     pub fn limits(&self) -> &Limits {
         &self.inner.limits
     }
@@ -322,7 +327,7 @@ impl Engine {
                 )
             })?;
         let map = self.inner.maps.get(&req.map_id)?;
-        let scene = validate::scene(&req, &map.signal_groups, &self.inner.limits)?;
+        let scene = validate::scene(&req, &MapRules::of(&map), &self.inner.limits)?;
         let seed = scene
             .seed
             .unwrap_or_else(|| mix(self.inner.seeds.fetch_add(1, Ordering::Relaxed)));
@@ -362,7 +367,8 @@ impl Engine {
         })??;
         metrics::histogram!("maip_queue_duration_seconds").record(out.queue.as_secs_f64());
         let history = self.inner.limits.history;
-        let vehicles = super::response::vehicles(&frames, &scene.targets, &out.prediction, history);
+        let vehicles = super::response::vehicles(&frames, &scene.targets, &out.prediction, history)
+            .map_err(|e| ServeError::Internal(e.to_string()))?;
         drop(permit);
         Ok(pb::PredictResponse {
             map_id: req.map_id,

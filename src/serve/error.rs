@@ -3,6 +3,25 @@
 //! internal path.
 
 use axum::http::StatusCode;
+use maip_api::v1 as pb;
+
+/// Characters of a client's id quoted back in an error ([`quote`]).
+pub const QUOTED_ID_CHARS: usize = 64;
+/// Characters of an error message, at most (a gRPC status travels in a header: a long one
+/// turns into RESOURCE_EXHAUSTED on the client, which then retries as if overloaded).
+pub const MAX_MESSAGE_CHARS: usize = 512;
+
+/// A client's id as an error quotes it: `{:?}`-escaped (control characters shown, not sent),
+/// cut to [`QUOTED_ID_CHARS`] with its length said.
+pub fn quote(id: &str) -> String {
+    let n = id.chars().count();
+    if n <= QUOTED_ID_CHARS {
+        format!("{id:?}")
+    } else {
+        let head: String = id.chars().take(QUOTED_ID_CHARS).collect();
+        format!("{head:?}… ({n} characters)")
+    }
+}
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ServeError {
@@ -61,6 +80,25 @@ impl ServeError {
         }
     }
 
+    /// What a client is told: the message, cut to [`MAX_MESSAGE_CHARS`].
+    pub fn message(&self) -> String {
+        let m = self.to_string();
+        if m.chars().count() <= MAX_MESSAGE_CHARS {
+            return m;
+        }
+        let mut cut: String = m.chars().take(MAX_MESSAGE_CHARS - 1).collect();
+        cut.push('…');
+        cut
+    }
+
+    /// The HTTP error body, and a refused stream frame's error.
+    pub fn body(&self) -> pb::ErrorBody {
+        pb::ErrorBody {
+            code: self.code_name().to_owned(),
+            message: self.message(),
+        }
+    }
+
     /// The label of the `code` metric and of the HTTP error body: the gRPC status name.
     pub fn code_name(&self) -> &'static str {
         match self.grpc_code() {
@@ -76,6 +114,6 @@ impl ServeError {
 
 impl From<ServeError> for tonic::Status {
     fn from(e: ServeError) -> Self {
-        tonic::Status::new(e.grpc_code(), e.to_string())
+        tonic::Status::new(e.grpc_code(), e.message())
     }
 }

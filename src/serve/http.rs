@@ -25,11 +25,7 @@ pub const TIMEOUT_HEADER: &str = "x-request-timeout-ms";
 
 impl IntoResponse for ServeError {
     fn into_response(self) -> Response {
-        let body = pb::ErrorBody {
-            code: self.code_name().to_owned(),
-            message: self.to_string(),
-        };
-        (self.http_status(), Json(body)).into_response()
+        (self.http_status(), Json(self.body())).into_response()
     }
 }
 

@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use maip_api::v1 as pb;
 
-use super::error::ServeError;
+use super::error::{ServeError, quote};
 use crate::map::Layout;
 use crate::model::{ArtifactMeta, MapInfo};
 use crate::scenario::Scenario;
@@ -125,7 +125,8 @@ impl MapRegistry {
     pub fn get(&self, id: &str) -> Result<Arc<MapEntry>, ServeError> {
         self.maps.get(id).cloned().ok_or_else(|| {
             ServeError::NotFound(format!(
-                "map {id:?} is not served here; maps: {}",
+                "map {} is not served here; maps: {}",
+                quote(id),
                 self.ids().join(", ")
             ))
         })

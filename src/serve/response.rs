@@ -62,13 +62,22 @@ fn circular_from_sums(s: f64, c: f64, n: usize) -> (f64, f64) {
     )
 }
 
-/// The vehicles of one answered job, in `targets` order (the order of the job's batch).
+/// A future that is not a number: the answer is withheld (validation bounds every input, so
+/// this would be the network's fault).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "the model gave vehicle {0:?} a future that is not a finite number; the answer is withheld"
+)]
+pub struct NonFinite(pub String);
+
+/// The vehicles of one answered job, in `targets` order (the order of the job's batch). Every
+/// number of an answer is finite, or there is no answer.
 pub fn vehicles(
     frames: &[Frame],
     targets: &[String],
     p: &Prediction,
     history: usize,
-) -> Vec<pb::VehiclePrediction> {
+) -> Result<Vec<pb::VehiclePrediction>, NonFinite> {
     let current = frames.last().expect("a validated scene has frames");
     targets
         .iter()
@@ -104,7 +113,7 @@ pub fn vehicles(
                     }
                 })
                 .collect();
-            let stats = (0..p.steps)
+            let stats: Vec<pb::StepStats> = (0..p.steps)
                 .map(|s| {
                     let speeds = (0..p.samples).map(|k| p.speed(b, k)[s] as f64);
                     let (speed_mean, speed_std) = mean_std(speeds);
@@ -118,12 +127,23 @@ pub fn vehicles(
                     }
                 })
                 .collect();
-            pb::VehiclePrediction {
+            let finite = samples.iter().flat_map(|t| &t.points).all(|q| {
+                q.speed.is_finite() && q.yaw.is_finite() && q.x.is_finite() && q.y.is_finite()
+            }) && stats.iter().all(|q: &pb::StepStats| {
+                q.speed_mean.is_finite()
+                    && q.speed_std.is_finite()
+                    && q.yaw_mean.is_finite()
+                    && q.yaw_std.is_finite()
+            });
+            if !finite {
+                return Err(NonFinite(id.clone()));
+            }
+            Ok(pb::VehiclePrediction {
                 vehicle_id: id.clone(),
                 samples,
                 stats,
                 history_frames: history_frames(frames, id, history),
-            }
+            })
         })
         .collect()
 }
@@ -164,5 +184,45 @@ mod tests {
         // The seam: ±π stay within (−π, π].
         let pi = std::f64::consts::PI;
         assert!(rounded(pi, PER_RADIAN) <= pi && rounded(-pi, PER_RADIAN) >= -pi);
+    }
+
+    #[test]
+    fn an_answer_with_a_non_finite_number_is_withheld() {
+        let v = crate::scene::Vehicle {
+            id: "a".into(),
+            x: 1.0,
+            y: 2.0,
+            yaw: 0.0,
+            speed: 5.0,
+            accel: 0.0,
+            length: 5.0,
+            width: 1.8,
+            lane: String::new(),
+            lane_pos: 0.0,
+            movement: crate::scene::Movement::Straight,
+            flagged: false,
+        };
+        let frames = [Frame {
+            step: 0,
+            time: 0.0,
+            vehicles: vec![v],
+            pedestrians: vec![],
+            signals: Default::default(),
+        }];
+        let prediction = |last: f32| Prediction {
+            vehicles: 1,
+            samples: 2,
+            steps: 3,
+            speed: vec![5.0, 5.0, 5.0, 5.0, 5.0, last],
+            yaw: vec![0.0; 6],
+        };
+        let ok = vehicles(&frames, &["a".into()], &prediction(5.0), 10).unwrap();
+        assert_eq!(ok[0].samples[1].points[2].x, 1.0 + 3.0);
+        for bad in [f32::INFINITY, f32::NAN] {
+            assert_eq!(
+                vehicles(&frames, &["a".into()], &prediction(bad), 10),
+                Err(NonFinite("a".into()))
+            );
+        }
     }
 }

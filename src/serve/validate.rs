@@ -1,23 +1,64 @@
 //! A request's scene, checked field by field and turned into the domain's frames. Every
 //! refusal names the field (`frames[2].vehicles[0].speed`) and the rule.
 
-use std::collections::{BTreeMap, HashSet};
+use std::collections::{BTreeMap, HashMap, HashSet};
 
 use maip_api::v1 as pb;
 
-use super::error::ServeError;
+use super::error::{ServeError, quote};
+use super::maps::MapEntry;
 use crate::scene::{self, DT, SignalColour};
 
 /// Frames must be DT apart within this tolerance, s.
 pub const DT_TOLERANCE_S: f64 = 0.05;
-/// Footprint defaults (SUMO's passenger car) and bounds, m.
+/// Footprint defaults (SUMO's passenger car), m.
 pub const DEFAULT_LENGTH_M: f64 = 5.0;
 pub const DEFAULT_WIDTH_M: f64 = 1.8;
-const MAX_LENGTH_M: f64 = 30.0;
-const MAX_WIDTH_M: f64 = 5.0;
-/// Positions further than this from the map's origin cannot be on any map we serve, m.
-const MAX_COORDINATE_M: f64 = 1.0e5;
+
+// What a road vehicle can be and do. Outside these bounds a value is a unit error, a broken
+// tracker or an attack, and the network — trained on 0–20 m/s traffic — would answer it with
+// numbers that mean nothing (a speed of 1e308 overflows the decoder to Infinity).
+/// Footprint bounds, m: a bicycle to an articulated bus.
+const LENGTH_M: (f64, f64) = (1.0, 30.0);
+const WIDTH_M: (f64, f64) = (0.5, 5.0);
+/// 250 km/h.
+pub const MAX_SPEED_MPS: f64 = 70.0;
+/// Harder than any braking or launch of a road vehicle, m/s².
+pub const MAX_ACCELERATION_MPS2: f64 = 20.0;
+/// Yaw may come in (-π, π] or [0, 2π), rad; further is not an angle a tracker reports.
+const MAX_YAW_RAD: f64 = 2.0 * std::f64::consts::PI + 1e-9;
+/// Positions more than this beyond the map's raster square cannot be at its intersection, m.
+pub const AREA_MARGIN_M: f64 = 1000.0;
+/// A vehicle seen in consecutive frames moves at most MAX_SPEED_MPS × gap plus this, m (its
+/// centre can shift when a tracker revises its footprint).
+pub const JUMP_SLACK_M: f64 = 5.0;
+/// Timestamps, s: Unix time in seconds fits with room.
+const MAX_TIMESTAMP_S: f64 = 1.0e11;
 const MAX_ID_CHARS: usize = 128;
+
+/// The map-dependent rules: its signal groups and the area a position may be in.
+#[derive(Debug, Clone, Copy)]
+pub struct MapRules<'a> {
+    pub groups: &'a [String],
+    /// x0, y0, x1, y1, m: the raster square widened by [`AREA_MARGIN_M`].
+    pub area: [f64; 4],
+}
+
+impl<'a> MapRules<'a> {
+    pub fn of(map: &'a MapEntry) -> Self {
+        let g = &map.layout.grid;
+        let size = g.resolution * g.cells as f64;
+        Self {
+            groups: &map.signal_groups,
+            area: [
+                g.x0 - AREA_MARGIN_M,
+                g.y0 - AREA_MARGIN_M,
+                g.x0 + size + AREA_MARGIN_M,
+                g.y0 + size + AREA_MARGIN_M,
+            ],
+        }
+    }
+}
 
 /// What a server accepts.
 #[derive(Debug, Clone)]
@@ -43,7 +84,7 @@ pub struct Scene {
     pub timestamp: f64,
 }
 
-fn finite(field: impl FnOnce() -> String, v: f64) -> Result<f64, ServeError> {
+fn finite(field: impl Fn() -> String, v: f64) -> Result<f64, ServeError> {
     if v.is_finite() {
         Ok(v)
     } else {
@@ -54,21 +95,37 @@ fn finite(field: impl FnOnce() -> String, v: f64) -> Result<f64, ServeError> {
     }
 }
 
-fn coordinate(field: impl FnOnce() -> String, v: f64) -> Result<f64, ServeError> {
-    if !v.is_finite() {
-        return finite(field, v);
-    }
-    if v.abs() > MAX_COORDINATE_M {
+fn within(
+    field: impl Fn() -> String,
+    v: f64,
+    (lo, hi): (f64, f64),
+    unit: &str,
+) -> Result<f64, ServeError> {
+    let v = finite(&field, v)?;
+    if !(lo..=hi).contains(&v) {
         return Err(ServeError::invalid(
             field(),
-            format!("{v} m is further than {MAX_COORDINATE_M} m from the map's origin"),
+            format!("must be in [{lo}, {hi}] {unit}, got {v}"),
+        ));
+    }
+    Ok(v)
+}
+
+fn coordinate(field: impl Fn() -> String, v: f64, (lo, hi): (f64, f64)) -> Result<f64, ServeError> {
+    let v = finite(&field, v)?;
+    if !(lo..=hi).contains(&v) {
+        return Err(ServeError::invalid(
+            field(),
+            format!(
+                "{v} m is outside the map's area, [{lo}, {hi}] m (its raster square and {AREA_MARGIN_M} m around)"
+            ),
         ));
     }
     Ok(v)
 }
 
 fn id<'a>(
-    field: impl FnOnce() -> String,
+    field: impl Fn() -> String,
     id: &'a str,
     seen: &mut HashSet<&'a str>,
 ) -> Result<(), ServeError> {
@@ -81,8 +138,17 @@ fn id<'a>(
             format!("longer than {MAX_ID_CHARS} characters"),
         ));
     }
+    if id.chars().any(char::is_control) {
+        return Err(ServeError::invalid(
+            field(),
+            format!("{} has a control character", quote(id)),
+        ));
+    }
     if !seen.insert(id) {
-        return Err(ServeError::invalid(field(), format!("duplicate id {id:?}")));
+        return Err(ServeError::invalid(
+            field(),
+            format!("duplicate id {}", quote(id)),
+        ));
     }
     Ok(())
 }
@@ -104,7 +170,11 @@ fn colour(field: impl Fn() -> String, v: i32) -> Result<SignalColour, ServeError
 }
 
 /// `at()` names the vehicle in an error (built only then: most requests are valid).
-fn vehicle(at: impl Fn() -> String, v: &pb::Vehicle) -> Result<scene::Vehicle, ServeError> {
+fn vehicle(
+    at: impl Fn() -> String,
+    v: &pb::Vehicle,
+    rules: &MapRules,
+) -> Result<scene::Vehicle, ServeError> {
     let f = |name: &str| format!("{}.{name}", at());
     let speed = finite(|| f("speed"), v.speed)?;
     if speed < 0.0 {
@@ -113,25 +183,37 @@ fn vehicle(at: impl Fn() -> String, v: &pb::Vehicle) -> Result<scene::Vehicle, S
             format!("must be ≥ 0, got {speed}"),
         ));
     }
-    let size = |name: &str, v: Option<f64>, default: f64, max: f64| -> Result<f64, ServeError> {
-        let v = finite(|| f(name), v.unwrap_or(default))?;
-        if v <= 0.0 || v > max {
-            return Err(ServeError::invalid(
-                f(name),
-                format!("must be in (0, {max}] m, got {v}"),
-            ));
-        }
-        Ok(v)
-    };
+    let speed = within(|| f("speed"), speed, (0.0, MAX_SPEED_MPS), "m/s")?;
+    let [x0, y0, x1, y1] = rules.area;
     Ok(scene::Vehicle {
         id: v.id.clone(),
-        x: coordinate(|| f("x"), v.x)?,
-        y: coordinate(|| f("y"), v.y)?,
-        yaw: scene::wrap_angle(finite(|| f("yaw"), v.yaw)?),
+        x: coordinate(|| f("x"), v.x, (x0, x1))?,
+        y: coordinate(|| f("y"), v.y, (y0, y1))?,
+        yaw: scene::wrap_angle(within(
+            || f("yaw"),
+            v.yaw,
+            (-MAX_YAW_RAD, MAX_YAW_RAD),
+            "rad",
+        )?),
         speed,
-        accel: finite(|| f("acceleration"), v.acceleration)?,
-        length: size("length", v.length, DEFAULT_LENGTH_M, MAX_LENGTH_M)?,
-        width: size("width", v.width, DEFAULT_WIDTH_M, MAX_WIDTH_M)?,
+        accel: within(
+            || f("acceleration"),
+            v.acceleration,
+            (-MAX_ACCELERATION_MPS2, MAX_ACCELERATION_MPS2),
+            "m/s²",
+        )?,
+        length: within(
+            || f("length"),
+            v.length.unwrap_or(DEFAULT_LENGTH_M),
+            LENGTH_M,
+            "m",
+        )?,
+        width: within(
+            || f("width"),
+            v.width.unwrap_or(DEFAULT_WIDTH_M),
+            WIDTH_M,
+            "m",
+        )?,
         // Not observable by a client; the features map-match from x, y and yaw instead.
         lane: String::new(),
         lane_pos: 0.0,
@@ -140,14 +222,23 @@ fn vehicle(at: impl Fn() -> String, v: &pb::Vehicle) -> Result<scene::Vehicle, S
     })
 }
 
-fn frame(
-    i: usize,
+/// One frame on its own, as every transport's frames are checked (a stream's included,
+/// vehicles or not); `at()` names it in errors (`frames[2]`, `frame`). `step` numbers it.
+pub fn frame(
+    at: &dyn Fn() -> String,
+    step: u32,
     f: &pb::Frame,
-    groups: &[String],
+    rules: &MapRules,
     limits: &Limits,
 ) -> Result<scene::Frame, ServeError> {
     // Field paths are formatted only for an error: most requests are valid.
-    let at = || format!("frames[{i}]");
+    let groups = rules.groups;
+    within(
+        || format!("{}.timestamp", at()),
+        f.timestamp,
+        (-MAX_TIMESTAMP_S, MAX_TIMESTAMP_S),
+        "s",
+    )?;
     let entities = f.vehicles.len() + f.pedestrians.len();
     if entities > limits.max_entities {
         return Err(ServeError::invalid(
@@ -163,17 +254,18 @@ fn frame(
     for (j, v) in f.vehicles.iter().enumerate() {
         let vat = || format!("{}.vehicles[{j}]", at());
         id(|| format!("{}.id", vat()), &v.id, &mut seen)?;
-        vehicles.push(vehicle(vat, v)?);
+        vehicles.push(vehicle(vat, v, rules)?);
     }
     let mut seen = HashSet::with_capacity(f.pedestrians.len());
     let mut pedestrians = Vec::with_capacity(f.pedestrians.len());
     for (j, p) in f.pedestrians.iter().enumerate() {
         let pat = || format!("{}.pedestrians[{j}]", at());
         id(|| format!("{}.id", pat()), &p.id, &mut seen)?;
+        let [x0, y0, x1, y1] = rules.area;
         pedestrians.push(scene::Pedestrian {
             id: p.id.clone(),
-            x: coordinate(|| format!("{}.x", pat()), p.x)?,
-            y: coordinate(|| format!("{}.y", pat()), p.y)?,
+            x: coordinate(|| format!("{}.x", pat()), p.x, (x0, x1))?,
+            y: coordinate(|| format!("{}.y", pat()), p.y, (y0, y1))?,
             edge: String::new(),
         });
     }
@@ -184,8 +276,8 @@ fn frame(
             return Err(ServeError::invalid(
                 format!("{}.id", sat()),
                 format!(
-                    "{:?} is not a signal group of this map; groups: {}",
-                    s.id,
+                    "{} is not a signal group of this map; groups: {}",
+                    quote(&s.id),
                     groups.join(", ")
                 ),
             ));
@@ -194,7 +286,7 @@ fn frame(
         if signals.insert(s.id.clone(), c).is_some() {
             return Err(ServeError::invalid(
                 format!("{}.id", sat()),
-                format!("duplicate id {:?}", s.id),
+                format!("duplicate id {}", quote(&s.id)),
             ));
         }
     }
@@ -206,7 +298,7 @@ fn frame(
     vehicles.sort_by(|a, b| a.id.cmp(&b.id));
     pedestrians.sort_by(|a, b| a.id.cmp(&b.id));
     Ok(scene::Frame {
-        step: i as u32,
+        step,
         time: f.timestamp,
         vehicles,
         pedestrians,
@@ -214,10 +306,61 @@ fn frame(
     })
 }
 
-/// Checks `req` against `limits` and the map's signal `groups`.
+/// How `next` may follow `prev`, `gap` s later (DT apart, as a scene's frames are): every
+/// vehicle in both moves at most [`MAX_SPEED_MPS`] × gap + [`JUMP_SLACK_M`]. `at()` names
+/// `next`.
+pub fn follows(
+    at: &dyn Fn() -> String,
+    prev: &pb::Frame,
+    next: &pb::Frame,
+) -> Result<(), ServeError> {
+    let gap = next.timestamp - prev.timestamp;
+    let reach = MAX_SPEED_MPS * gap + JUMP_SLACK_M;
+    let before: HashMap<&str, (f64, f64)> = prev
+        .vehicles
+        .iter()
+        .map(|v| (v.id.as_str(), (v.x, v.y)))
+        .collect();
+    for (j, v) in next.vehicles.iter().enumerate() {
+        if let Some(&(x, y)) = before.get(v.id.as_str()) {
+            let moved = (v.x - x).hypot(v.y - y);
+            if moved > reach {
+                return Err(ServeError::invalid(
+                    format!("{}.vehicles[{j}]", at()),
+                    format!(
+                        "vehicle {} moved {moved:.1} m in {gap:.2} s since the previous frame; at most {reach:.1} m ({MAX_SPEED_MPS} m/s)",
+                        quote(&v.id)
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The options on their own (a stream takes them before any scene): gives K.
+pub fn options(o: &pb::PredictOptions, limits: &Limits) -> Result<usize, ServeError> {
+    let samples = match o.samples {
+        0 => limits.default_samples,
+        k if k > limits.max_samples => {
+            return Err(ServeError::invalid(
+                "options.samples",
+                format!("{k}; at most {}", limits.max_samples),
+            ));
+        }
+        k => k,
+    } as usize;
+    let mut seen = HashSet::new();
+    for (j, t) in o.vehicle_ids.iter().enumerate() {
+        id(|| format!("options.vehicleIds[{j}]"), t, &mut seen)?;
+    }
+    Ok(samples)
+}
+
+/// Checks `req` against `limits` and the map's `rules`.
 pub fn scene(
     req: &pb::PredictRequest,
-    groups: &[String],
+    rules: &MapRules,
     limits: &Limits,
 ) -> Result<Scene, ServeError> {
     let n = req.frames.len();
@@ -234,7 +377,12 @@ pub fn scene(
         ));
     }
     for (i, f) in req.frames.iter().enumerate() {
-        finite(|| format!("frames[{i}].timestamp"), f.timestamp)?;
+        within(
+            || format!("frames[{i}].timestamp"),
+            f.timestamp,
+            (-MAX_TIMESTAMP_S, MAX_TIMESTAMP_S),
+            "s",
+        )?;
         if i > 0 {
             let gap = f.timestamp - req.frames[i - 1].timestamp;
             if gap <= 0.0 {
@@ -261,8 +409,11 @@ pub fn scene(
         .frames
         .iter()
         .enumerate()
-        .map(|(i, f)| frame(i, f, groups, limits))
+        .map(|(i, f)| frame(&|| format!("frames[{i}]"), i as u32, f, rules, limits))
         .collect::<Result<Vec<_>, _>>()?;
+    for (i, pair) in req.frames.windows(2).enumerate() {
+        follows(&|| format!("frames[{}]", i + 1), &pair[0], &pair[1])?;
+    }
     let current = frames.last().expect("n > 0");
     if current.vehicles.is_empty() {
         return Err(ServeError::invalid(
@@ -272,16 +423,7 @@ pub fn scene(
     }
     let no_options = pb::PredictOptions::default();
     let o = req.options.as_ref().unwrap_or(&no_options);
-    let samples = match o.samples {
-        0 => limits.default_samples,
-        k if k > limits.max_samples => {
-            return Err(ServeError::invalid(
-                "options.samples",
-                format!("{k}; at most {}", limits.max_samples),
-            ));
-        }
-        k => k,
-    } as usize;
+    let samples = options(o, limits)?;
     let targets = if o.vehicle_ids.is_empty() {
         // In the order the client listed them.
         req.frames[n - 1]
@@ -290,14 +432,12 @@ pub fn scene(
             .map(|v| v.id.clone())
             .collect()
     } else {
-        let mut seen = HashSet::new();
         for (j, t) in o.vehicle_ids.iter().enumerate() {
             let field = || format!("options.vehicleIds[{j}]");
-            id(field, t, &mut seen)?;
             if current.vehicle(t).is_none() {
                 return Err(ServeError::invalid(
                     field(),
-                    format!("vehicle {t:?} is not in the current (last) frame"),
+                    format!("vehicle {} is not in the current (last) frame", quote(t)),
                 ));
             }
         }

@@ -10,6 +10,7 @@ use std::time::Duration;
 use maip::scene::{Episode, Frame};
 use maip::serve::{Settings, server};
 use maip_api::v1 as pb;
+use pb::predict_stream_response::Outcome;
 use pb::predictor_client::PredictorClient;
 use tonic::Code;
 
@@ -27,23 +28,23 @@ fn episode() -> &'static Episode {
 }
 
 /// The frame index of the episode with the most vehicles (at least T_h frames in).
-fn busiest() -> usize {
+pub(crate) fn busiest() -> usize {
     let f = &episode().frames;
     (9..f.len()).max_by_key(|&t| f[t].vehicles.len()).unwrap()
 }
 
-fn settings() -> Settings {
+pub(crate) fn settings() -> Settings {
     Settings::local(Path::new(env!("CARGO_MANIFEST_DIR")))
 }
 
-async fn start(s: &Settings) -> server::Running {
+pub(crate) async fn start(s: &Settings) -> server::Running {
     let running = server::start(s).await.unwrap();
     assert!(running.engine.wait_ready(Duration::from_secs(60)).await);
     running
 }
 
 /// The scene of the T_h frames up to and including `t`.
-fn scene(t: usize, seed: Option<u64>) -> pb::PredictRequest {
+pub(crate) fn scene(t: usize, seed: Option<u64>) -> pb::PredictRequest {
     let frames: &[Frame] = &episode().frames[t + 1 - 10..=t];
     pb::PredictRequest {
         map_id: "intersection".into(),
@@ -56,7 +57,7 @@ fn scene(t: usize, seed: Option<u64>) -> pb::PredictRequest {
     }
 }
 
-fn http_url(r: &server::Running, path: &str) -> String {
+pub(crate) fn http_url(r: &server::Running, path: &str) -> String {
     format!("http://{}{path}", r.http_addr)
 }
 
@@ -68,7 +69,7 @@ async fn channel(r: &server::Running) -> tonic::transport::Channel {
         .unwrap()
 }
 
-async fn grpc(r: &server::Running) -> PredictorClient<tonic::transport::Channel> {
+pub(crate) async fn grpc(r: &server::Running) -> PredictorClient<tonic::transport::Channel> {
     PredictorClient::new(channel(r).await)
 }
 
@@ -262,7 +263,9 @@ async fn a_stream_of_recorded_frames_gets_an_answer_per_frame() {
     let mut i = 0;
     while let Some(a) = answers.message().await.unwrap() {
         assert_eq!(a.frame_index, i as u64);
-        let p = a.prediction.unwrap();
+        let Some(Outcome::Prediction(p)) = a.outcome else {
+            panic!("frame {i}: {:?}", a.outcome);
+        };
         let f = &episode().frames[first + i];
         assert_eq!(p.timestamp, f.time);
         let mut ids: Vec<&str> = p.vehicles.iter().map(|v| v.vehicle_id.as_str()).collect();
@@ -281,6 +284,106 @@ async fn a_stream_of_recorded_frames_gets_an_answer_per_frame() {
         i += 1;
     }
     assert_eq!(i, n);
+    running.shutdown().await;
+}
+
+/// A stream's frames pass the unary request's checks, vehicles or not. A bad frame — or a
+/// first message naming an unknown map — is answered with its error, stays out of the
+/// history, and the stream goes on: the valid frames around it are answered as if it had never
+/// been sent.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_bad_stream_frame_is_refused_alone_and_the_stream_goes_on() {
+    let running = start(&settings()).await;
+    let mut client = grpc(&running).await;
+    let first = 30;
+    let valid = |t: usize| pb::PredictStreamRequest {
+        map_id: "intersection".into(),
+        frame: Some(episode().frames[t].to_wire()),
+        options: Some(pb::PredictOptions {
+            samples: 2,
+            vehicle_ids: vec![],
+            seed: Some(3),
+        }),
+    };
+    let with = |t: usize, f: &dyn Fn(&mut pb::Frame)| {
+        let mut m = valid(t);
+        f(m.frame.as_mut().unwrap());
+        m
+    };
+    let empty_pedestrian = pb::Pedestrian {
+        id: String::new(),
+        x: 0.0,
+        y: 0.0,
+    };
+    let mut unknown_map = valid(first);
+    unknown_map.map_id = "atlantis".into();
+    // (message, None for a valid frame or what its error says)
+    let mut script: Vec<(pb::PredictStreamRequest, Option<&str>)> =
+        vec![(unknown_map, Some("\"atlantis\" is not served"))];
+    for t in first..first + 14 {
+        if t == first + 5 {
+            let bad = [
+                (
+                    with(t, &|f| {
+                        f.vehicles.clear();
+                        f.pedestrians = vec![empty_pedestrian.clone()];
+                    }),
+                    "frame.pedestrians[0].id: must not be empty",
+                ),
+                (
+                    with(t, &|f| f.pedestrians = vec![empty_pedestrian.clone(); 5000]),
+                    "at most 256 per frame",
+                ),
+                (
+                    with(t, &|f| f.vehicles[0].speed = 1e308),
+                    "frame.vehicles[0].speed: must be in [0, 70] m/s",
+                ),
+                (with(t - 1, &|_| {}), "frame.timestamp"),
+                (with(t, &|f| f.vehicles[0].x += 100.0), "moved"),
+            ];
+            script.extend(bad.into_iter().map(|(m, says)| (m, Some(says))));
+        }
+        script.push((valid(t), None));
+    }
+    let messages: Vec<_> = script.iter().map(|(m, _)| m.clone()).collect();
+    let mut answers = client
+        .predict_stream(tokio_stream::iter(messages))
+        .await
+        .unwrap()
+        .into_inner();
+    let mut answered_valid = 0;
+    for (i, (_, says)) in script.iter().enumerate() {
+        let a = answers
+            .message()
+            .await
+            .unwrap()
+            .expect("an answer per message");
+        assert_eq!(a.frame_index, i as u64);
+        match (says, a.outcome) {
+            (Some(says), Some(Outcome::Error(e))) => {
+                let code = if says.contains("atlantis") {
+                    "NOT_FOUND"
+                } else {
+                    "INVALID_ARGUMENT"
+                };
+                assert_eq!(e.code, code, "{i}: {}", e.message);
+                assert!(
+                    e.message.contains(says),
+                    "{i}: {} lacks {says:?}",
+                    e.message
+                );
+            }
+            (None, Some(Outcome::Prediction(p))) => {
+                answered_valid += 1;
+                // The refused frames never entered the history.
+                let most = p.vehicles.iter().map(|v| v.history_frames).max().unwrap();
+                assert_eq!(most as usize, answered_valid.min(10), "{i}");
+            }
+            (says, outcome) => panic!("{i}: wanted {says:?}, got {outcome:?}"),
+        }
+    }
+    assert!(answers.message().await.unwrap().is_none());
+    assert_eq!(answered_valid, 14);
     running.shutdown().await;
 }
 
@@ -590,23 +693,73 @@ fn bad_cases() -> Vec<Bad> {
             grpc: Code::InvalidArgument,
             says: "must be ≥ 0",
         },
+        // Finite but impossible: the network would answer them with Infinity or nonsense.
+        Bad {
+            name: "a speed of 1e308",
+            request: with(&|r| r.frames[last].vehicles[0].speed = 1e308),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[9].vehicles[0].speed: must be in [0, 70] m/s",
+        },
+        Bad {
+            name: "an acceleration of 1e308",
+            request: with(&|r| r.frames[2].vehicles[0].acceleration = 1e308),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[2].vehicles[0].acceleration: must be in [-20, 20]",
+        },
+        Bad {
+            name: "a yaw of 1e308",
+            request: with(&|r| r.frames[last].vehicles[0].yaw = 1e308),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[9].vehicles[0].yaw",
+        },
+        Bad {
+            name: "a footprint of 5e-324 m",
+            request: with(&|r| r.frames[last].vehicles[0].length = Some(5e-324)),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[9].vehicles[0].length: must be in [1, 30] m",
+        },
+        Bad {
+            name: "far outside the map",
+            request: with(&|r| r.frames[last].vehicles[0].x = 5e4),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "outside the map's area",
+        },
+        Bad {
+            name: "a jump of 1 km",
+            request: with(&|r| {
+                let v = &mut r.frames[last].vehicles[0];
+                v.y += if v.y > 0.0 { -700.0 } else { 700.0 };
+                v.x += if v.x > 0.0 { -700.0 } else { 700.0 };
+            }),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "frames[9].vehicles[0]: vehicle",
+        },
+        Bad {
+            name: "an id with a line break",
+            request: with(&|r| r.frames[0].vehicles[0].id = "a\r\nb".into()),
+            http: 422,
+            grpc: Code::InvalidArgument,
+            says: "control character",
+        },
+        Bad {
+            name: "a 12,000-character map id",
+            request: with(&|r| r.map_id = "m".repeat(12_000)),
+            http: 404,
+            grpc: Code::NotFound,
+            says: "(12000 characters) is not served",
+        },
     ]
 }
 
-/// The request as JSON. serde_json writes a non-finite float as null (and ours are the only
-/// nulls: absent options are skipped); proto3 JSON writes it as the string "NaN".
+/// The request as JSON (non-finite numbers as proto3 JSON's "NaN", "Infinity").
 fn json(r: &pb::PredictRequest) -> String {
-    fn fix(v: &mut serde_json::Value) {
-        match v {
-            serde_json::Value::Object(m) => m.values_mut().for_each(fix),
-            serde_json::Value::Array(a) => a.iter_mut().for_each(fix),
-            serde_json::Value::Null => *v = serde_json::Value::String("NaN".into()),
-            _ => {}
-        }
-    }
-    let mut v = serde_json::to_value(r).unwrap();
-    fix(&mut v);
-    v.to_string()
+    serde_json::to_string(r).unwrap()
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -644,6 +797,15 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
             case.name,
             status.message()
         );
+        // Short enough for a status header and a log line, whatever the client sent.
+        for m in [&body.message, status.message()] {
+            assert!(
+                m.chars().count() <= 512,
+                "{}: {} characters",
+                case.name,
+                m.len()
+            );
+        }
     }
     // HTTP only: what is not JSON of the schema.
     let post_raw = |body: String| {
@@ -675,6 +837,11 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
     let (code, msg) = raw("{\"mapId\": \"intersection\", \"colour\": 1}".into()).await;
     assert_eq!(code, 400);
     assert!(msg.contains("unknown field"), "{msg}");
+    // Other shapes than the message's: an array for the body, or for options.
+    let (code, msg) = raw("[{\"mapId\": \"intersection\"}]".into()).await;
+    assert_eq!(code, 400, "{msg}");
+    let (code, msg) = raw("{\"mapId\": \"intersection\", \"options\": []}".into()).await;
+    assert_eq!(code, 400, "{msg}");
     // Over the body limit: the server answers 413 from the Content-Length and closes the
     // connection without reading the rest, so the client, still writing 5 MiB, may see the
     // connection reset before it reads the answer (HTTP/1.1 without 100-continue). Such a

@@ -1,9 +1,15 @@
-//! `PredictStream`: one frame in, one prediction out. Each stream keeps its last T_h frames.
+//! `PredictStream`: one frame in, one answer out, in order. Each stream keeps its last T_h
+//! frames.
 //!
-//! The rule for gaps: a frame about DT after the previous one extends the history; a frame
-//! later than that (frames were lost) starts the history afresh from itself, so no vehicle is
-//! given a made-up past; a frame not after the previous one ends the stream with
-//! INVALID_ARGUMENT. A frame without vehicles gets an answer without predictions.
+//! Every frame is checked on arrival as a unary request's frames are (vehicles or not). The
+//! rule for gaps: a frame about DT after the previous one extends the history; a frame later
+//! than that (frames were lost) starts the history afresh from itself, so no vehicle is given
+//! a made-up past. A frame that breaks a rule — not after the previous one, a vehicle that
+//! jumped, a bad field — or that finds the server over its limits is answered with its error
+//! and left out of the history, and the stream goes on: a client's one bad frame or a moment
+//! of overload must not cost it its history. Only the transport (the client going, a broken
+//! HTTP/2 stream) or the server's shutdown ends a stream. A frame without vehicles gets an
+//! answer without predictions.
 
 use std::collections::VecDeque;
 use std::time::Instant;
@@ -12,58 +18,69 @@ use tokio_stream::Stream;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::Status;
 
+use std::sync::Arc;
+
 use maip_api::v1 as pb;
+use pb::predict_stream_response::Outcome;
 
 use super::super::engine::Engine;
-use super::super::error::ServeError;
+use super::super::error::{ServeError, quote};
+use super::super::maps::MapEntry;
 use super::super::telemetry;
-use super::super::validate::DT_TOLERANCE_S;
+use super::super::validate::{self, DT_TOLERANCE_S, MapRules};
 use crate::scene::DT;
 
-/// A stream's state: its map, options and recent frames.
+/// A stream's state: its map, options and recent frames — only frames that passed the same
+/// checks as a unary request's, so the history holds at most T_h × `max_entities` entities.
 #[derive(Debug, Default)]
 pub struct StreamHistory {
-    map_id: String,
+    map: Option<Arc<MapEntry>>,
     options: Option<pb::PredictOptions>,
     frames: VecDeque<pb::Frame>,
 }
 
 impl StreamHistory {
-    /// Takes one message; gives the scene to predict now.
+    /// Takes one message; gives the scene to predict now. A refused message leaves the state
+    /// as it was (the frame stays out of the history, the map and options untaken).
     pub fn push(
         &mut self,
         msg: pb::PredictStreamRequest,
-        history: usize,
+        engine: &Engine,
     ) -> Result<pb::PredictRequest, ServeError> {
-        if self.map_id.is_empty() {
-            if msg.map_id.is_empty() {
+        let limits = engine.limits();
+        let map = match &self.map {
+            None if msg.map_id.is_empty() => {
                 return Err(ServeError::invalid(
                     "map_id",
                     "the first message of a stream must name the map",
                 ));
             }
-            self.map_id = msg.map_id;
-        } else if !msg.map_id.is_empty() && msg.map_id != self.map_id {
-            return Err(ServeError::invalid(
-                "map_id",
-                format!(
-                    "this stream serves map {:?}, not {:?}",
-                    self.map_id, msg.map_id
-                ),
-            ));
-        }
-        if self.options.is_none() {
-            self.options = msg.options;
-        }
+            None => engine.map(&msg.map_id)?,
+            Some(m) if !msg.map_id.is_empty() && msg.map_id != m.id => {
+                return Err(ServeError::invalid(
+                    "map_id",
+                    format!(
+                        "this stream serves map {}, not {}",
+                        quote(&m.id),
+                        quote(&msg.map_id)
+                    ),
+                ));
+            }
+            Some(m) => m.clone(),
+        };
+        let options = match (&self.options, msg.options) {
+            (None, Some(o)) => {
+                validate::options(&o, limits)?;
+                Some(o)
+            }
+            (kept, _) => kept.clone(),
+        };
         let frame = msg
             .frame
             .ok_or_else(|| ServeError::invalid("frame", "must be set"))?;
-        if !frame.timestamp.is_finite() {
-            return Err(ServeError::invalid(
-                "frame.timestamp",
-                format!("must be a finite number, got {}", frame.timestamp),
-            ));
-        }
+        let at = || "frame".to_owned();
+        validate::frame(&at, 0, &frame, &MapRules::of(&map), limits)?;
+        let mut restart = false;
         if let Some(prev) = self.frames.back() {
             let gap = frame.timestamp - prev.timestamp;
             if gap <= 0.0 {
@@ -75,17 +92,34 @@ impl StreamHistory {
                     ),
                 ));
             }
+            if gap < DT - DT_TOLERANCE_S {
+                return Err(ServeError::invalid(
+                    "frame.timestamp",
+                    format!(
+                        "{gap:.3} s after the previous frame; frames come {DT} s ± {DT_TOLERANCE_S} s apart"
+                    ),
+                ));
+            }
             if gap > DT + DT_TOLERANCE_S {
-                tracing::debug!(gap, "frames lost: the stream's history starts afresh");
-                self.frames.clear();
+                // Frames were lost: no vehicle is given a made-up past.
+                restart = true;
+            } else {
+                validate::follows(&at, prev, &frame)?;
             }
         }
+        // Accepted: only now does the state change.
+        self.map = Some(map);
+        self.options = options;
+        if restart {
+            tracing::debug!("frames lost: the stream's history starts afresh");
+            self.frames.clear();
+        }
         self.frames.push_back(frame);
-        while self.frames.len() > history {
+        while self.frames.len() > limits.history {
             self.frames.pop_front();
         }
         Ok(pb::PredictRequest {
-            map_id: self.map_id.clone(),
+            map_id: self.map.as_ref().map(|m| m.id.clone()).unwrap_or_default(),
             frames: self.frames.iter().cloned().collect(),
             options: self.options.clone(),
         })
@@ -108,7 +142,6 @@ pub fn run(
     let (tx, rx) = tokio::sync::mpsc::channel(4);
     tokio::spawn(async move {
         let mut state = StreamHistory::default();
-        let history = engine.limits().history;
         let mut index = 0u64;
         loop {
             let msg = match inbound.message().await {
@@ -120,7 +153,7 @@ pub fn run(
                 }
             };
             let received = Instant::now();
-            let result = match state.push(msg, history) {
+            let result = match state.push(msg, &engine) {
                 // Nobody to predict in this frame (the road is empty for a moment): an empty
                 // answer, and the stream goes on; a unary request without vehicles is refused.
                 Ok(req) if nobody(&req) => Ok(pb::PredictResponse {
@@ -139,12 +172,16 @@ pub fn run(
                 result.as_ref().err(),
                 received.elapsed(),
             );
-            let reply = result.map(|r| pb::PredictStreamResponse {
+            // A refused frame is answered with its error and the stream goes on.
+            let outcome = match result {
+                Ok(r) => Outcome::Prediction(r),
+                Err(e) => Outcome::Error(e.body()),
+            };
+            let reply = pb::PredictStreamResponse {
                 frame_index: index,
-                prediction: Some(r),
-            });
-            let failed = reply.is_err();
-            if tx.send(reply.map_err(Status::from)).await.is_err() || failed {
+                outcome: Some(outcome),
+            };
+            if tx.send(Ok(reply)).await.is_err() {
                 break;
             }
             index += 1;
