@@ -48,6 +48,8 @@ struct Inner {
     max_concurrent: usize,
     queue: std::sync::mpsc::SyncSender<Job>,
     ready: watch::Sender<bool>,
+    /// True once shutdown has begun (readiness is also false while starting).
+    stopping: watch::Sender<bool>,
     /// Seeds for requests that bring none.
     seeds: AtomicU64,
 }
@@ -254,6 +256,7 @@ impl Engine {
                 max_concurrent: config.max_concurrent_requests,
                 queue,
                 ready,
+                stopping: watch::channel(false).0,
                 seeds: AtomicU64::new(mix(start)),
             }),
         })
@@ -290,8 +293,15 @@ impl Engine {
 
     /// Readiness goes false: load balancers stop sending; admitted requests still finish.
     pub fn begin_shutdown(&self) {
+        self.inner.stopping.send_replace(true);
         self.inner.ready.send_replace(false);
         metrics::gauge!("maip_ready").set(0.0);
+    }
+
+    /// Resolves once shutdown has begun.
+    pub async fn stopping(&self) {
+        let mut rx = self.inner.stopping.subscribe();
+        let _ = rx.wait_for(|s| *s).await;
     }
 
     /// Waits until the engine is ready, at most `timeout`.

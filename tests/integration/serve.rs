@@ -387,6 +387,51 @@ async fn a_bad_stream_frame_is_refused_alone_and_the_stream_goes_on() {
     running.shutdown().await;
 }
 
+/// At shutdown an open stream is ended at once with UNAVAILABLE (its client should reconnect,
+/// to another replica), not held open for the grace period and then cut.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn shutdown_tells_an_open_stream_to_go_at_once() {
+    let mut s = settings();
+    s.grace_period_s = 20.0;
+    let running = start(&s).await;
+    let mut client = grpc(&running).await;
+    let (tx, rx) = tokio::sync::mpsc::channel(4);
+    tx.send(pb::PredictStreamRequest {
+        map_id: "intersection".into(),
+        frame: Some(episode().frames[busiest()].to_wire()),
+        options: None,
+    })
+    .await
+    .unwrap();
+    let mut answers = client
+        .predict_stream(tokio_stream::wrappers::ReceiverStream::new(rx))
+        .await
+        .unwrap()
+        .into_inner();
+    let first = answers.message().await.unwrap().unwrap();
+    assert!(matches!(first.outcome, Some(Outcome::Prediction(_))));
+    // The client keeps its side open (tx lives) and sends nothing more.
+    let started = std::time::Instant::now();
+    let shutdown = tokio::spawn(running.shutdown());
+    let end = tokio::time::timeout(Duration::from_secs(10), answers.message())
+        .await
+        .expect("the stream ends well inside the grace period");
+    let status = end.unwrap_err();
+    assert_eq!(status.code(), Code::Unavailable, "{}", status.message());
+    assert!(
+        status.message().contains("shutting down"),
+        "{}",
+        status.message()
+    );
+    shutdown.await.unwrap();
+    assert!(
+        started.elapsed() < Duration::from_secs(10),
+        "shutdown took {:?} with a grace period of 20 s",
+        started.elapsed()
+    );
+    drop(tx);
+}
+
 /// `maip serve`'s default maps: every scenario under `scenarios/`. ListMaps says which the model
 /// was trained on (the family's training maps) and which it never saw (its validation and test
 /// maps); a scene on a held-out map 5 km from its net's origin and one on the unsignalised

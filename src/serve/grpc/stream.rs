@@ -144,7 +144,21 @@ pub fn run(
         let mut state = StreamHistory::default();
         let mut index = 0u64;
         loop {
-            let msg = match inbound.message().await {
+            // A stream lasts as long as its client wants: at shutdown it is told to go now
+            // (UNAVAILABLE: reconnect, to another replica) rather than holding the drain
+            // for the whole grace period and being cut then.
+            let next = tokio::select! {
+                m = inbound.message() => m,
+                () = engine.stopping() => {
+                    let _ = tx
+                        .send(Err(Status::unavailable(
+                            "the server is shutting down: open the stream again (on another replica)",
+                        )))
+                        .await;
+                    break;
+                }
+            };
+            let msg = match next {
                 Ok(Some(m)) => m,
                 Ok(None) => break,
                 Err(status) => {
