@@ -4,8 +4,8 @@
 //! or off the 5 Hz grid, unknown signal groups and colours, options over their limits — at every
 //! frame of a T_h scene. Each case goes over HTTP/JSON and gRPC (422 / INVALID_ARGUMENT, the
 //! message naming the field); each frame-local case also goes down one `PredictStream` as a
-//! frame of its own, which must be refused by its field name while the stream goes on. The
-//! server answers a valid scene the same after all of them.
+//! frame of its own, which must be refused by its field name while the stream goes on. Good
+//! requests sent between them (one in 50, both transports) are all answered.
 
 use std::time::Duration;
 
@@ -290,7 +290,22 @@ async fn a_thousand_bad_inputs_get_their_status_over_http_grpc_and_the_stream() 
     let http = reqwest::Client::new();
     let mut client = grpc(&running).await;
     let mut stream_messages = Vec::new();
-    for case in &cases {
+    let mut good = 0;
+    for (n, case) in cases.iter().enumerate() {
+        // Good requests between the bad, over both transports: all answered.
+        if n % 50 == 0 {
+            let a = client.predict(valid.clone()).await.unwrap().into_inner();
+            let res = http
+                .post(http_url(&running, "/v1/predict"))
+                .json(&valid)
+                .send()
+                .await
+                .unwrap();
+            assert_eq!(res.status().as_u16(), 200);
+            let b: pb::PredictResponse = res.json().await.unwrap();
+            assert_eq!(a.vehicles.len(), b.vehicles.len());
+            good += 2;
+        }
         let mut req = valid.clone();
         (case.mutate)(&mut req);
         let e = client.predict(req.clone()).await.unwrap_err();
@@ -382,5 +397,6 @@ async fn a_thousand_bad_inputs_get_their_status_over_http_grpc_and_the_stream() 
     // Nothing above harmed the server.
     let ok = client.predict(valid.clone()).await.unwrap().into_inner();
     assert!(!ok.vehicles.is_empty());
+    assert!(good >= 2 * cases.len() / 50);
     running.shutdown().await;
 }
