@@ -59,6 +59,10 @@ pub fn router(engine: Engine, max_body_bytes: usize) -> axum::Router {
         .route("/metrics", get(metrics))
         .route("/openapi.json", get(openapi))
         .layer(DefaultBodyLimit::max(max_body_bytes))
+        .layer(axum::middleware::from_fn_with_state(
+            max_body_bytes,
+            declared_length,
+        ))
         .layer(PropagateRequestIdLayer::new(x_request_id.clone()))
         .layer(TraceLayer::new_for_http().make_span_with(|req: &axum::http::Request<_>| {
             let id = req
@@ -70,6 +74,28 @@ pub fn router(engine: Engine, max_body_bytes: usize) -> axum::Router {
         }))
         .layer(SetRequestIdLayer::new(x_request_id, MakeRequestUuid))
         .with_state(engine)
+}
+
+/// 413 from the declared Content-Length, before any of the body is read. (axum's limit counts
+/// the bytes as they come: a client that declares 100 MB and sends 1 KB would hold the request
+/// open until it gave up.)
+async fn declared_length(
+    State(max): State<usize>,
+    req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let declared = req
+        .headers()
+        .get(axum::http::header::CONTENT_LENGTH)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.trim().parse::<u64>().ok());
+    match declared {
+        Some(n) if n > max as u64 => ServeError::TooLarge(format!(
+            "the body declares {n} bytes; at most {max} (--max-body-bytes)"
+        ))
+        .into_response(),
+        _ => next.run(req).await,
+    }
 }
 
 fn deadline(headers: &HeaderMap, received: Instant) -> Result<Option<Instant>, ServeError> {

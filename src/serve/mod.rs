@@ -11,6 +11,7 @@ pub use engine::{Engine, EngineConfig};
 pub use error::ServeError;
 pub mod grpc;
 pub mod http;
+pub mod listen;
 pub mod server;
 pub mod settings;
 pub mod telemetry;

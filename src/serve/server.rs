@@ -5,12 +5,14 @@
 use std::future::Future;
 use std::net::SocketAddr;
 
-use axum::serve::ListenerExt;
+use std::time::Duration;
+
 use tokio::net::TcpListener;
 use tokio::sync::watch;
 use tokio::task::JoinHandle;
 
 use super::engine::Engine;
+use super::listen::{self, Connections};
 use super::maps::{MapLoadError, MapRegistry};
 use super::settings::Settings;
 use crate::model::{Artifact, ArtifactError};
@@ -90,35 +92,30 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
         SocketAddr::new(settings.host, settings.grpc_port),
     )?;
     let (stop, stopped) = watch::channel(false);
-    let until = |mut rx: watch::Receiver<bool>| async move {
-        let _ = rx.wait_for(|s| *s).await;
-    };
-    // No Nagle: an answer goes out in several writes (HTTP/2: headers, data, trailers), and
-    // holding the last one back until the client's delayed ACK costs ~40 ms per call.
-    let nodelay = |s: &mut tokio::net::TcpStream| {
-        if let Err(e) = s.set_nodelay(true) {
-            tracing::warn!(error = %e, "TCP_NODELAY not set");
-        }
-    };
-    let router = super::http::router(engine.clone(), settings.max_body_bytes);
-    let http = tokio::spawn(
-        axum::serve(http_listener.tap_io(nodelay), router)
-            .with_graceful_shutdown(until(stopped.clone()))
-            .into_future(),
+    let connections = Connections::new(
+        settings.max_connections,
+        Duration::from_millis(settings.header_timeout_ms),
     );
+    let router = super::http::router(engine.clone(), settings.max_body_bytes);
+    let http = tokio::spawn(listen::serve(
+        "http",
+        http_listener,
+        router,
+        connections.clone(),
+        stopped.clone(),
+    ));
     // gRPC on its own port, served by hyper through axum (HTTP/2 without TLS) rather than
     // tonic's transport: tonic's server answers an expired `grpc-timeout` with CANCELLED on
     // its own timer, racing the engine's deadline, which answers DEADLINE_EXCEEDED as gRPC
     // defines.
     let routes = super::grpc::routes(engine.clone(), settings.max_body_bytes).await;
-    let grpc = tokio::spawn(
-        axum::serve(
-            grpc_listener.tap_io(nodelay),
-            routes.prepare().into_axum_router(),
-        )
-        .with_graceful_shutdown(until(stopped))
-        .into_future(),
-    );
+    let grpc = tokio::spawn(listen::serve(
+        "grpc",
+        grpc_listener,
+        routes.prepare().into_axum_router(),
+        connections.clone(),
+        stopped,
+    ));
     tracing::info!(http = %http_addr, grpc = %grpc_addr, "listening");
     Ok(Running {
         http_addr,

@@ -115,6 +115,14 @@ pub struct Settings {
     /// Vehicles plus pedestrians per frame.
     #[arg(long, env = "MAIP_MAX_ENTITIES", default_value_t = 256)]
     pub max_entities: usize,
+    /// Open connections, both ports together; past it a new one is closed at once (keep it
+    /// below the process's file limit, `ulimit -n`).
+    #[arg(long, env = "MAIP_MAX_CONNECTIONS", default_value_t = 768)]
+    pub max_connections: usize,
+    /// A connection's first bytes, and each HTTP/1 request's head, must arrive within this,
+    /// ms; else the connection is closed (an idle keep-alive connection too).
+    #[arg(long, env = "MAIP_HEADER_TIMEOUT_MS", default_value_t = 5000)]
+    pub header_timeout_ms: u64,
     /// Largest request body (HTTP) or message (gRPC), bytes.
     #[arg(long, env = "MAIP_MAX_BODY_BYTES", default_value_t = 4 << 20)]
     pub max_body_bytes: usize,
@@ -156,6 +164,8 @@ impl Settings {
             ("queue-capacity", self.queue_capacity),
             ("max-entities", self.max_entities),
             ("max-body-bytes", self.max_body_bytes),
+            ("max-connections", self.max_connections),
+            ("header-timeout-ms", self.header_timeout_ms as usize),
             ("max-samples", self.max_samples as usize),
             ("default-samples", self.default_samples as usize),
         ];

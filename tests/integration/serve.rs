@@ -432,6 +432,88 @@ async fn shutdown_tells_an_open_stream_to_go_at_once() {
     drop(tx);
 }
 
+/// Reads from `c` until the server closes it or `within` passes: what it sent, and whether
+/// it closed.
+async fn read_until_closed(c: &mut tokio::net::TcpStream, within: Duration) -> (String, bool) {
+    use tokio::io::AsyncReadExt;
+    let mut got = Vec::new();
+    let mut buf = [0u8; 4096];
+    let until = tokio::time::Instant::now() + within;
+    loop {
+        match tokio::time::timeout_at(until, c.read(&mut buf)).await {
+            Ok(Ok(0)) | Ok(Err(_)) => return (String::from_utf8_lossy(&got).into_owned(), true),
+            Ok(Ok(n)) => got.extend_from_slice(&buf[..n]),
+            Err(_) => return (String::from_utf8_lossy(&got).into_owned(), false),
+        }
+    }
+}
+
+/// A client cannot hold the server's sockets for nothing: a connection that sends nothing,
+/// or half a request head, is closed after `--header-timeout-ms`; past `--max-connections` a
+/// new one is closed at once; a body declared larger than the limit is answered 413 before
+/// it is sent; and once the idle ones are gone a good request is answered.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn idle_and_excess_connections_are_closed_and_good_ones_served() {
+    use tokio::io::AsyncWriteExt;
+    use tokio::net::TcpStream;
+    let mut s = settings();
+    s.header_timeout_ms = 500;
+    s.max_connections = 4;
+    let running = start(&s).await;
+    let (http, grpc) = (running.http_addr, running.grpc_addr);
+    // Four idle connections fill the cap: one silent on each port, two with half a head.
+    let mut silent_http = TcpStream::connect(http).await.unwrap();
+    let mut silent_grpc = TcpStream::connect(grpc).await.unwrap();
+    let mut half = Vec::new();
+    for _ in 0..2 {
+        let mut c = TcpStream::connect(http).await.unwrap();
+        c.write_all(b"POST /v1/predict HTTP/1.1\r\nHost: maip\r\n")
+            .await
+            .unwrap();
+        half.push(c);
+    }
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    // The fifth is over the cap: closed before anything is read.
+    let mut fifth = TcpStream::connect(http).await.unwrap();
+    let started = std::time::Instant::now();
+    let (_, closed) = read_until_closed(&mut fifth, Duration::from_millis(300)).await;
+    assert!(closed, "a connection over the cap is closed at once");
+    assert!(started.elapsed() < Duration::from_millis(300));
+    // The idle ones are closed once the header timeout passes (0.5 s), not held.
+    for (what, c) in [
+        ("silent HTTP", &mut silent_http),
+        ("silent gRPC", &mut silent_grpc),
+    ]
+    .into_iter()
+    .chain(half.iter_mut().map(|c| ("half a head", c)))
+    {
+        let (_, closed) = read_until_closed(c, Duration::from_secs(3)).await;
+        assert!(
+            closed,
+            "{what}: still open 3 s after the 0.5 s header timeout"
+        );
+    }
+    // A body declared over --max-body-bytes gets 413 without being sent.
+    let mut c = TcpStream::connect(http).await.unwrap();
+    c.write_all(
+        b"POST /v1/predict HTTP/1.1\r\nHost: maip\r\ncontent-type: application/json\r\ncontent-length: 100000000\r\n\r\n{\"mapId\"",
+    )
+    .await
+    .unwrap();
+    let (answer, _) = read_until_closed(&mut c, Duration::from_secs(2)).await;
+    assert!(answer.starts_with("HTTP/1.1 413"), "{answer:?}");
+    // The slots are free again: good requests over both transports.
+    let req = scene(busiest(), Some(1));
+    assert_eq!(post(&running, &req).await.status(), 200);
+    let a = grpc_client_predict(&running, req).await;
+    assert!(!a.vehicles.is_empty());
+    running.shutdown().await;
+}
+
+async fn grpc_client_predict(r: &server::Running, req: pb::PredictRequest) -> pb::PredictResponse {
+    grpc(r).await.predict(req).await.unwrap().into_inner()
+}
+
 /// `maip serve`'s default maps: every scenario under `scenarios/`. ListMaps says which the model
 /// was trained on (the family's training maps) and which it never saw (its validation and test
 /// maps); a scene on a held-out map 5 km from its net's origin and one on the unsignalised

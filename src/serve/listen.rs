@@ -1,0 +1,149 @@
+//! The ports' accept loop: hyper's connection builder driven directly (axum::serve sets no
+//! timeouts), so that a client cannot hold the server's sockets for nothing.
+//!
+//! - **A cap on open connections**, both ports together ([`Connections::max`]): past it a new
+//!   connection is closed at once, before anything is read, rather than queued — the file
+//!   limit (often 1024) is never reached, so the process can still open files and accept the
+//!   connections it frees.
+//! - **The first bytes within [`Connections::header_timeout`]**: a connection that sends
+//!   nothing is closed then (hyper's protocol detection would wait for ever).
+//! - **HTTP/1: the request head within the same timeout**, for every request of a keep-alive
+//!   connection — which is also its idle timeout.
+//! - **HTTP/2: keep-alive pings** (every 20 s, 10 s to answer) close dead peers; at most 256
+//!   concurrent streams and 16 KiB of headers per request, past which a client is refused
+//!   (REFUSED_STREAM, or a 431-like stream reset) instead of the whole connection being torn
+//!   down; the body and message size limits are the transports' own (413 / OUT_OF_RANGE).
+//! - **Graceful shutdown**: on `stop` the listener closes, HTTP/1 connections finish their
+//!   request, HTTP/2 ones get GOAWAY and finish their streams.
+
+use std::sync::Arc;
+use std::time::Duration;
+
+use axum::extract::Request;
+use hyper::body::Incoming;
+use hyper_util::rt::{TokioExecutor, TokioIo, TokioTimer};
+use hyper_util::server::conn::auto::Builder;
+use hyper_util::server::graceful::GracefulShutdown;
+use hyper_util::service::TowerToHyperService;
+use tokio::net::TcpListener;
+use tokio::sync::{Semaphore, watch};
+use tower::ServiceExt;
+
+/// HTTP/2 streams a connection may have open at once.
+pub const MAX_CONCURRENT_STREAMS: u32 = 256;
+/// Request headers, bytes (HTTP/2's header list; HTTP/1's head buffer).
+pub const MAX_HEADER_BYTES: usize = 16 << 10;
+const KEEP_ALIVE_INTERVAL: Duration = Duration::from_secs(20);
+const KEEP_ALIVE_TIMEOUT: Duration = Duration::from_secs(10);
+
+/// What both ports allow their clients, shared between them.
+#[derive(Debug, Clone)]
+pub struct Connections {
+    permits: Arc<Semaphore>,
+    max: usize,
+    header_timeout: Duration,
+}
+
+impl Connections {
+    pub fn new(max: usize, header_timeout: Duration) -> Self {
+        Self {
+            permits: Arc::new(Semaphore::new(max)),
+            max,
+            header_timeout,
+        }
+    }
+
+    /// Connections open now, both ports.
+    pub fn open(&self) -> usize {
+        self.max - self.permits.available_permits()
+    }
+
+    pub fn max(&self) -> usize {
+        self.max
+    }
+
+    pub fn header_timeout(&self) -> Duration {
+        self.header_timeout
+    }
+}
+
+fn builder(header_timeout: Duration) -> Builder<TokioExecutor> {
+    let mut b = Builder::new(TokioExecutor::new());
+    b.http1()
+        .timer(TokioTimer::new())
+        .header_read_timeout(header_timeout)
+        .max_buf_size(MAX_HEADER_BYTES);
+    b.http2()
+        .timer(TokioTimer::new())
+        .keep_alive_interval(KEEP_ALIVE_INTERVAL)
+        .keep_alive_timeout(KEEP_ALIVE_TIMEOUT)
+        .max_concurrent_streams(MAX_CONCURRENT_STREAMS)
+        .max_header_list_size(MAX_HEADER_BYTES as u32);
+    b
+}
+
+/// Serves `router` on `listener` until `stop` turns true, then drains its connections.
+/// `port` names it in logs and metrics ("http", "grpc").
+pub async fn serve(
+    port: &'static str,
+    listener: TcpListener,
+    router: axum::Router,
+    connections: Connections,
+    mut stop: watch::Receiver<bool>,
+) -> std::io::Result<()> {
+    let builder = Arc::new(builder(connections.header_timeout));
+    let graceful = GracefulShutdown::new();
+    loop {
+        let (stream, peer) = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok(a) => a,
+                Err(e) => {
+                    // Out of file descriptors, or a connection reset before it was accepted:
+                    // wait a moment rather than spin.
+                    tracing::warn!(port, error = %e, "accept failed");
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+            _ = async { stop.wait_for(|s| *s).await.map(|_| ()) } => break,
+        };
+        let Ok(permit) = connections.permits.clone().try_acquire_owned() else {
+            metrics::counter!("maip_connections_refused_total", "port" => port).increment(1);
+            tracing::debug!(port, %peer, max = connections.max, "over the connection limit: closed");
+            drop(stream);
+            continue;
+        };
+        // No Nagle: an answer goes out in several writes (HTTP/2: headers, data, trailers),
+        // and holding the last one back until the client's delayed ACK costs ~40 ms per call.
+        if let Err(e) = stream.set_nodelay(true) {
+            tracing::warn!(error = %e, "TCP_NODELAY not set");
+        }
+        let service = TowerToHyperService::new(
+            router
+                .clone()
+                .map_request(|r: Request<Incoming>| r.map(axum::body::Body::new)),
+        );
+        let builder = builder.clone();
+        let timeout = connections.header_timeout;
+        let watcher = graceful.watcher();
+        tokio::spawn(async move {
+            let _permit = permit;
+            // The first bytes, or nothing is served (hyper's protocol detection has no timer).
+            let mut first = [0u8; 1];
+            match tokio::time::timeout(timeout, stream.peek(&mut first)).await {
+                Ok(Ok(n)) if n > 0 => {}
+                _ => {
+                    tracing::debug!(port, %peer, "nothing sent in time: closed");
+                    return;
+                }
+            }
+            let conn = builder.serve_connection_with_upgrades(TokioIo::new(stream), service);
+            if let Err(e) = watcher.watch(conn.into_owned()).await {
+                tracing::debug!(port, %peer, error = %e, "connection ended");
+            }
+        });
+    }
+    drop(listener);
+    graceful.shutdown().await;
+    Ok(())
+}
