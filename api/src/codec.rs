@@ -3,9 +3,12 @@
 
 use std::marker::PhantomData;
 
+use prost::bytes::Buf;
 use tonic::Status;
 use tonic::codec::{BufferSettings, Codec, DecodeBuf, Decoder};
 use tonic_prost::{ProstDecoder, ProstEncoder};
+
+use crate::prescan::Prescan;
 
 #[derive(Debug, Clone)]
 pub struct StrictCodec<T, U> {
@@ -21,7 +24,7 @@ impl<T, U> Default for StrictCodec<T, U> {
 impl<T, U> Codec for StrictCodec<T, U>
 where
     T: prost::Message + Send + 'static,
-    U: prost::Message + Default + Send + 'static,
+    U: prost::Message + Default + Prescan + Send + 'static,
 {
     type Encode = T;
     type Decode = U;
@@ -40,14 +43,17 @@ where
 #[derive(Debug, Clone)]
 pub struct StrictDecoder<U>(ProstDecoder<U>);
 
-impl<U: prost::Message + Default> Decoder for StrictDecoder<U> {
+impl<U: prost::Message + Default + Prescan> Decoder for StrictDecoder<U> {
     type Item = U;
     type Error = Status;
 
     fn decode(&mut self, buf: &mut DecodeBuf<'_>) -> Result<Option<U>, Status> {
-        self.0.decode(buf).map_err(|e| {
-            Status::invalid_argument(format!("malformed protobuf message: {}", e.message()))
-        })
+        // Counted before decoding (crate::prescan says why); contiguous as tonic buffers it.
+        let wire = buf.copy_to_bytes(buf.remaining());
+        U::prescan(&wire).map_err(Status::invalid_argument)?;
+        U::decode(wire)
+            .map(Some)
+            .map_err(|e| Status::invalid_argument(format!("malformed protobuf message: {e}")))
     }
 
     fn buffer_settings(&self) -> BufferSettings {

@@ -7,6 +7,7 @@
 
 pub mod codec;
 mod json;
+pub mod prescan;
 
 /// `maip.v1`: the messages, `predictor_client` and `predictor_server`.
 pub mod v1 {

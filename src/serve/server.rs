@@ -69,6 +69,8 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
     );
     let engine =
         Engine::start(artifact, device, maps, settings.engine()).map_err(StartError::Worker)?;
+    // gRPC messages are counted against these before they are decoded.
+    maip_api::prescan::set_limits(engine.limits().history, settings.max_entities);
     let bind = |what: &'static str, port: u16| async move {
         let addr = SocketAddr::new(settings.host, port);
         TcpListener::bind(addr)

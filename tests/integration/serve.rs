@@ -987,6 +987,19 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
     huge.map_id = "x".repeat(5 << 20);
     let status = client.predict(huge.clone()).await.unwrap_err();
     assert_eq!(status.code(), Code::OutOfRange, "{}", status.message());
+    // gRPC: 1.5 million empty vehicles (3 MB on the wire, ~150 MB decoded) are refused by
+    // their count before they are decoded.
+    let mut many = scene(busiest(), None);
+    many.frames[1].vehicles = vec![pb::Vehicle::default(); 1_500_000];
+    let status = client.predict(many).await.unwrap_err();
+    assert_eq!(status.code(), Code::InvalidArgument, "{}", status.message());
+    assert!(
+        status
+            .message()
+            .starts_with("frames[1].vehicles: more than 256"),
+        "{}",
+        status.message()
+    );
     // gRPC only: bytes that are no protobuf message.
     let status = raw_grpc(&running, vec![0xff; 16]).await;
     assert_eq!(status.code(), Code::InvalidArgument, "{}", status.message());
