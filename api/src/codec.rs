@@ -50,7 +50,7 @@ impl<U: prost::Message + Default + Prescan> Decoder for StrictDecoder<U> {
     fn decode(&mut self, buf: &mut DecodeBuf<'_>) -> Result<Option<U>, Status> {
         // Counted before decoding (crate::prescan says why); contiguous as tonic buffers it.
         let wire = buf.copy_to_bytes(buf.remaining());
-        U::prescan(&wire).map_err(Status::invalid_argument)?;
+        U::prescan(&wire).map_err(|e| Status::invalid_argument(e.to_string()))?;
         U::decode(wire)
             .map(Some)
             .map_err(|e| Status::invalid_argument(format!("malformed protobuf message: {e}")))

@@ -5,7 +5,8 @@
 use std::time::{Duration, Instant};
 
 use axum::Json;
-use axum::extract::rejection::JsonRejection;
+use axum::body::Bytes;
+use axum::extract::rejection::BytesRejection;
 use axum::extract::{DefaultBodyLimit, State};
 use axum::http::{HeaderMap, HeaderName, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
@@ -116,12 +117,35 @@ fn deadline(headers: &HeaderMap, received: Instant) -> Result<Option<Instant>, S
     Ok(Some(received + Duration::from_millis(ms)))
 }
 
-fn rejection(r: JsonRejection) -> ServeError {
-    if r.status() == StatusCode::PAYLOAD_TOO_LARGE {
+fn rejection(status: StatusCode, text: String) -> ServeError {
+    if status == StatusCode::PAYLOAD_TOO_LARGE {
         ServeError::TooLarge("the request body is over the server's limit".into())
     } else {
-        ServeError::Malformed(r.body_text())
+        ServeError::Malformed(text)
     }
+}
+
+/// The body as a request: JSON by its content type, its arrays counted before it is parsed
+/// (`maip_api::prescan`: an empty `{}` is 3 bytes and ~100 parsed), then parsed (axum's
+/// messages name the path of what does not fit the schema).
+fn parse(headers: &HeaderMap, body: &Bytes) -> Result<pb::PredictRequest, ServeError> {
+    let json = headers
+        .get(axum::http::header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.split(';').next())
+        .is_some_and(|m| {
+            let m = m.trim();
+            m.eq_ignore_ascii_case("application/json") || m.ends_with("+json")
+        });
+    if !json {
+        return Err(ServeError::Malformed(
+            "Expected request with `Content-Type: application/json`".into(),
+        ));
+    }
+    maip_api::prescan::json_request(body).map_err(|e| ServeError::invalid(e.field, e.message))?;
+    Json::<pb::PredictRequest>::from_bytes(body)
+        .map(|Json(r)| r)
+        .map_err(|r| rejection(r.status(), r.body_text()))
 }
 
 /// Predict K futures for every vehicle of a scene.
@@ -143,11 +167,14 @@ fn rejection(r: JsonRejection) -> ServeError {
 async fn predict(
     State(engine): State<Engine>,
     headers: HeaderMap,
-    body: Result<Json<pb::PredictRequest>, JsonRejection>,
+    body: Result<Bytes, BytesRejection>,
 ) -> Response {
     let received = Instant::now();
     let result = async {
-        let Json(req) = body.map_err(rejection)?;
+        let req = parse(
+            &headers,
+            &body.map_err(|r| rejection(r.status(), r.body_text()))?,
+        )?;
         engine.predict(req, deadline(&headers, received)?).await
     }
     .await;

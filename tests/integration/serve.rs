@@ -331,10 +331,6 @@ async fn a_bad_stream_frame_is_refused_alone_and_the_stream_goes_on() {
                     "frame.pedestrians[0].id: must not be empty",
                 ),
                 (
-                    with(t, &|f| f.pedestrians = vec![empty_pedestrian.clone(); 5000]),
-                    "at most 256 per frame",
-                ),
-                (
                     with(t, &|f| f.vehicles[0].speed = 1e308),
                     "frame.vehicles[0].speed: must be in [0, 70] m/s",
                 ),
@@ -384,6 +380,35 @@ async fn a_bad_stream_frame_is_refused_alone_and_the_stream_goes_on() {
     }
     assert!(answers.message().await.unwrap().is_none());
     assert_eq!(answered_valid, 14);
+
+    // The exception: a message with more entities than the limit is refused as it is decoded
+    // (counted on the wire, never materialised), which ends the stream like any message that
+    // does not decode.
+    let over = with(first, &|f| {
+        f.pedestrians = vec![empty_pedestrian.clone(); 5000]
+    });
+    let mut answers = client
+        .predict_stream(tokio_stream::iter(vec![
+            valid(first),
+            over,
+            valid(first + 1),
+        ]))
+        .await
+        .unwrap()
+        .into_inner();
+    assert!(matches!(
+        answers.message().await.unwrap().unwrap().outcome,
+        Some(Outcome::Prediction(_))
+    ));
+    let status = answers.message().await.unwrap_err();
+    assert_eq!(status.code(), Code::InvalidArgument);
+    assert!(
+        status
+            .message()
+            .starts_with("frame.vehicles: more than 256"),
+        "{}",
+        status.message()
+    );
     running.shutdown().await;
 }
 

@@ -8,8 +8,10 @@
 //! jumped, a bad field — or that finds the server over its limits is answered with its error
 //! and left out of the history, and the stream goes on: a client's one bad frame or a moment
 //! of overload must not cost it its history. Only the transport (the client going, a broken
-//! HTTP/2 stream) or the server's shutdown ends a stream. A frame without vehicles gets an
-//! answer without predictions.
+//! HTTP/2 stream), a message that does not decode — not protobuf, or more entities than the
+//! limit, which are counted on the wire so as never to be materialised
+//! (`maip_api::prescan`) — or the server's shutdown ends a stream. A frame without vehicles
+//! gets an answer without predictions.
 
 use std::collections::VecDeque;
 use std::time::Instant;
