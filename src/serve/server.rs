@@ -46,6 +46,7 @@ pub struct Running {
     http: JoinHandle<std::io::Result<()>>,
     grpc: JoinHandle<std::io::Result<()>>,
     grace: std::time::Duration,
+    drain_delay: std::time::Duration,
 }
 
 /// Loads the model and maps, starts the engine and binds both ports. Returns at once; the
@@ -127,6 +128,7 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
         http,
         grpc,
         grace: settings.grace_period(),
+        drain_delay: Duration::from_secs_f64(settings.drain_delay_s),
     })
 }
 
@@ -137,9 +139,17 @@ impl Running {
         self.shutdown().await;
     }
 
-    /// Readiness false, stop accepting, answer what was admitted (at most the grace period).
+    /// Readiness false, go on accepting for the drain delay (load balancers notice), stop
+    /// accepting, answer what was admitted (at most the grace period).
     pub async fn shutdown(self) {
         self.engine.begin_shutdown();
+        if !self.drain_delay.is_zero() {
+            tracing::info!(
+                delay_s = self.drain_delay.as_secs_f64(),
+                "readiness is false; still accepting while load balancers notice"
+            );
+            tokio::time::sleep(self.drain_delay).await;
+        }
         tracing::info!(in_flight = self.engine.in_flight(), "shutting down");
         let _ = self.stop.send(true);
         let both = async {

@@ -126,6 +126,11 @@ pub struct Settings {
     /// Largest request body (HTTP) or message (gRPC), bytes.
     #[arg(long, env = "MAIP_MAX_BODY_BYTES", default_value_t = 4 << 20)]
     pub max_body_bytes: usize,
+    /// After SIGTERM/SIGINT, how long the server goes on accepting with readiness already
+    /// false, s: the time a load balancer's health checks need to notice and stop sending
+    /// (Kubernetes' preStop hook does this job there: leave it 0).
+    #[arg(long, env = "MAIP_DRAIN_DELAY_S", default_value_t = 0.0)]
+    pub drain_delay_s: f64,
     /// After SIGTERM/SIGINT, how long in-flight requests get before the process exits, s.
     #[arg(long, env = "MAIP_GRACE_PERIOD_S", default_value_t = 10.0)]
     pub grace_period_s: f64,
@@ -182,6 +187,9 @@ impl Settings {
         }
         if !(self.grace_period_s.is_finite() && self.grace_period_s >= 0.0) {
             return Err("--grace-period-s must be a non-negative number".into());
+        }
+        if !(self.drain_delay_s.is_finite() && (0.0..=3600.0).contains(&self.drain_delay_s)) {
+            return Err("--drain-delay-s must be a number of seconds in [0, 3600]".into());
         }
         if self.maps.is_empty() {
             return Err("give at least one --map".into());

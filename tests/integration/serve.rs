@@ -539,6 +539,40 @@ async fn grpc_client_predict(r: &server::Running, req: pb::PredictRequest) -> pb
     grpc(r).await.predict(req).await.unwrap().into_inner()
 }
 
+/// With a drain delay, shutdown turns readiness false at once but goes on answering new
+/// requests for the delay (load balancers notice the probe first), then stops accepting.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_drain_delay_keeps_answering_with_readiness_false() {
+    let mut s = settings();
+    s.drain_delay_s = 1.5;
+    let running = start(&s).await;
+    let ready = http_url(&running, "/v2/health/ready");
+    let predict = http_url(&running, "/v1/predict");
+    let req = scene(busiest(), Some(1));
+    let started = std::time::Instant::now();
+    let shutdown = tokio::spawn(running.shutdown());
+    tokio::time::sleep(Duration::from_millis(200)).await;
+    let http = reqwest::Client::new();
+    assert_eq!(reqwest::get(&ready).await.unwrap().status(), 503);
+    let answer = http.post(&predict).json(&req).send().await.unwrap();
+    assert_eq!(
+        answer.status(),
+        200,
+        "a request during the delay is answered"
+    );
+    shutdown.await.unwrap();
+    assert!(started.elapsed() >= Duration::from_millis(1500));
+    assert!(
+        reqwest::Client::new()
+            .post(&predict)
+            .json(&req)
+            .send()
+            .await
+            .is_err(),
+        "after the delay the port no longer accepts"
+    );
+}
+
 /// `maip serve`'s default maps: every scenario under `scenarios/`. ListMaps says which the model
 /// was trained on (the family's training maps) and which it never saw (its validation and test
 /// maps); a scene on a held-out map 5 km from its net's origin and one on the unsignalised
