@@ -12,7 +12,8 @@
 //! - **HTTP/2: keep-alive pings** (every 20 s, 10 s to answer) close dead peers; at most 256
 //!   concurrent streams and 16 KiB of headers per request, past which a client is refused
 //!   (REFUSED_STREAM, or a 431-like stream reset) instead of the whole connection being torn
-//!   down; the body and message size limits are the transports' own (413 / OUT_OF_RANGE).
+//!   down; an HTTP/1 head must fit 64 KiB. The body and message size limits are the
+//!   transports' own (413 / OUT_OF_RANGE).
 //! - **Graceful shutdown**: on `stop` the listener closes, HTTP/1 connections finish their
 //!   request, HTTP/2 ones get GOAWAY and finish their streams.
 
@@ -31,8 +32,11 @@ use tower::ServiceExt;
 
 /// HTTP/2 streams a connection may have open at once.
 pub const MAX_CONCURRENT_STREAMS: u32 = 256;
-/// Request headers, bytes (HTTP/2's header list; HTTP/1's head buffer).
+/// HTTP/2's header list per request, bytes.
 pub const MAX_HEADER_BYTES: usize = 16 << 10;
+/// HTTP/1's read buffer, which bounds a request head (and is what a body is read through: not
+/// so small that a 4 MB body takes thousands of reads), bytes.
+const HTTP1_BUFFER_BYTES: usize = 64 << 10;
 const KEEP_ALIVE_INTERVAL: Duration = Duration::from_secs(20);
 const KEEP_ALIVE_TIMEOUT: Duration = Duration::from_secs(10);
 
@@ -72,7 +76,7 @@ fn builder(header_timeout: Duration) -> Builder<TokioExecutor> {
     b.http1()
         .timer(TokioTimer::new())
         .header_read_timeout(header_timeout)
-        .max_buf_size(MAX_HEADER_BYTES);
+        .max_buf_size(HTTP1_BUFFER_BYTES);
     b.http2()
         .timer(TokioTimer::new())
         .keep_alive_interval(KEEP_ALIVE_INTERVAL)

@@ -14,13 +14,12 @@
 //! gets an answer without predictions.
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 use std::time::Instant;
 
 use tokio_stream::Stream;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::Status;
-
-use std::sync::Arc;
 
 use maip_api::v1 as pb;
 use pb::predict_stream_response::Outcome;
