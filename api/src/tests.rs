@@ -81,3 +81,60 @@ fn answers_write_every_field_in_proto_order() {
         r#"{"frameIndex":"7","prediction":{"mapId":"m","modelVersion":"","timestamp":0.0,"vehicles":[],"timings":{"queueMs":0.0,"inferenceMs":0.0,"featuresMs":0.0,"totalMs":0.0,"batchVehicles":0}}}"#
     );
 }
+
+/// The hand-written scanners (`prescan`) against mangled input: the example scene as JSON and
+/// as protobuf, cut, with bytes flipped, dropped and repeated, 20 000 times each (a seeded
+/// generator: a failure is reproducible). Neither the counts nor the parsers after them may
+/// panic, and whatever the counts pass a parser must be able to take or refuse on its own.
+#[test]
+fn mangled_requests_never_panic_the_counts_or_the_parsers() {
+    use prost::Message;
+    use rand::{RngExt, SeedableRng};
+
+    use crate::prescan::{self, Prescan};
+
+    prescan::set_limits(10, 256);
+    let json = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../docs/examples/scene.json"
+    ))
+    .unwrap();
+    let req: PredictRequest = serde_json::from_slice(&json).unwrap();
+    let wire = req.encode_to_vec();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(23);
+    let mut mangle = |input: &[u8]| {
+        let mut b = input.to_vec();
+        for _ in 0..rng.random_range(1..8) {
+            if b.is_empty() {
+                break;
+            }
+            let at = rng.random_range(0..b.len());
+            match rng.random_range(0..4) {
+                0 => b[at] = rng.random(),
+                1 => {
+                    b.remove(at);
+                }
+                2 => b.truncate(at),
+                _ => {
+                    let piece = b[at..(at + 64).min(b.len())].to_vec();
+                    b.splice(
+                        at..at,
+                        piece.into_iter().cycle().take(rng.random_range(1..4096)),
+                    );
+                }
+            }
+        }
+        b
+    };
+    for _ in 0..20_000 {
+        let j = mangle(&json);
+        if prescan::json_request(&j).is_ok() {
+            let _ = serde_json::from_slice::<PredictRequest>(&j);
+        }
+        let w = mangle(&wire);
+        if PredictRequest::prescan(&w).is_ok() {
+            let _ = PredictRequest::decode(w.as_slice());
+        }
+        let _ = PredictStreamRequest::prescan(&w);
+    }
+}
