@@ -56,18 +56,18 @@ impl Connections {
             header_timeout,
         }
     }
+}
 
-    /// Connections open now, both ports.
-    pub fn open(&self) -> usize {
-        self.max - self.permits.available_permits()
-    }
+/// A connection's slot under the cap, and its place in `maip_connections_open`, for as long as
+/// it lives.
+struct Open {
+    port: &'static str,
+    _permit: tokio::sync::OwnedSemaphorePermit,
+}
 
-    pub fn max(&self) -> usize {
-        self.max
-    }
-
-    pub fn header_timeout(&self) -> Duration {
-        self.header_timeout
+impl Drop for Open {
+    fn drop(&mut self) {
+        metrics::gauge!("maip_connections_open", "port" => self.port).decrement(1.0);
     }
 }
 
@@ -130,8 +130,13 @@ pub async fn serve(
         let builder = builder.clone();
         let timeout = connections.header_timeout;
         let watcher = graceful.watcher();
+        metrics::gauge!("maip_connections_open", "port" => port).increment(1.0);
         tokio::spawn(async move {
-            let _permit = permit;
+            // Released, and counted out, however the connection ends.
+            let _open = Open {
+                port,
+                _permit: permit,
+            };
             // The first bytes, or nothing is served (hyper's protocol detection has no timer).
             let mut first = [0u8; 1];
             match tokio::time::timeout(timeout, stream.peek(&mut first)).await {

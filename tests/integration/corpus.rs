@@ -290,7 +290,6 @@ async fn a_thousand_bad_inputs_get_their_status_over_http_grpc_and_the_stream() 
     let http = reqwest::Client::new();
     let mut client = grpc(&running).await;
     let mut stream_messages = Vec::new();
-    let mut good = 0;
     for (n, case) in cases.iter().enumerate() {
         // Good requests between the bad, over both transports: all answered.
         if n % 50 == 0 {
@@ -304,7 +303,6 @@ async fn a_thousand_bad_inputs_get_their_status_over_http_grpc_and_the_stream() 
             assert_eq!(res.status().as_u16(), 200);
             let b: pb::PredictResponse = res.json().await.unwrap();
             assert_eq!(a.vehicles.len(), b.vehicles.len());
-            good += 2;
         }
         let mut req = valid.clone();
         (case.mutate)(&mut req);
@@ -397,6 +395,5 @@ async fn a_thousand_bad_inputs_get_their_status_over_http_grpc_and_the_stream() 
     // Nothing above harmed the server.
     let ok = client.predict(valid.clone()).await.unwrap().into_inner();
     assert!(!ok.vehicles.is_empty());
-    assert!(good >= 2 * cases.len() / 50);
     running.shutdown().await;
 }
