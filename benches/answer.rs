@@ -9,7 +9,7 @@ use std::hint::black_box;
 
 use common::{layout, scene};
 use criterion::{Criterion, criterion_group};
-use maip::model::Prediction;
+use maip::infer::Prediction;
 use maip::serve::response;
 use maip_api::v1 as pb;
 use prost::Message;

@@ -16,11 +16,12 @@ use burn::tensor::Device;
 use common::{layout, scene};
 use criterion::{BatchSize, Criterion, criterion_group};
 use maip::features::{FeatureBuilder, Normalizer, TargetScale};
+use maip::infer::{Convolver, Sampler};
 #[cfg(feature = "train")]
 use maip::model::loss::loss;
 #[cfg(feature = "train")]
-use maip::model::sample::normal;
-use maip::model::{ModelConfig, ModelKind, Sampler};
+use maip::model::loss::normal;
+use maip::model::{ModelConfig, ModelKind};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
 
@@ -42,7 +43,7 @@ fn inference(c: &mut Criterion) {
                 normalizer: &norm,
                 scale: TargetScale::IDENTITY,
                 horizon: config.horizon,
-                sparse: None,
+                convolver: Convolver::Device,
             };
             let st = model.static_features(builder.x1_tensor(&device));
             for n in [6, 29] {
@@ -121,7 +122,7 @@ fn worker_pass(c: &mut Criterion) {
         normalizer: &norm,
         scale: TargetScale::IDENTITY,
         horizon: config.horizon,
-        sparse: Some(&branches),
+        convolver: Convolver::Host(std::sync::Arc::new(branches)),
     };
     let st = model.static_features(builder.x1_tensor(&device));
     let pool = rayon::ThreadPoolBuilder::new()
@@ -131,7 +132,9 @@ fn worker_pass(c: &mut Criterion) {
     let frames = scene(&layout, 6);
     let ids: Vec<String> = frames[9].vehicles.iter().map(|v| v.id.clone()).collect();
     let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
-    let one = sampler.prepare(builder.build(&frames, &ids).unwrap());
+    let one = sampler
+        .convolver
+        .prepare(builder.build(&frames, &ids).unwrap());
     let mut group = c.benchmark_group("worker pass after host convolutions");
     for requests in [1, 2, 4, 8] {
         let mut prepared = one.clone();
@@ -145,7 +148,7 @@ fn worker_pass(c: &mut Criterion) {
             b.iter_batched(
                 || prepared.clone(),
                 |p| {
-                    let mut noise = maip::model::sample::FromRng(&mut rng);
+                    let mut noise = maip::infer::FromRng(&mut rng);
                     pool.install(|| {
                         black_box(sampler.sample_prepared(&st, p, 20, &mut noise, &device))
                     })

@@ -11,6 +11,8 @@ pub mod dataset;
 #[cfg(feature = "engine")]
 pub mod eval;
 pub mod features;
+#[cfg(feature = "engine")]
+pub mod infer;
 pub mod map;
 #[cfg(feature = "engine")]
 pub mod model;

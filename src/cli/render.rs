@@ -3,6 +3,7 @@ use std::path::PathBuf;
 use anyhow::Context;
 use maip::dataset::format;
 use maip::features::{FeatureBuilder, Normalizer, mask::mask};
+use maip::infer::{Convolver, Sampler};
 use maip::render::{grid, scene};
 use maip::scenario::Scenario;
 
@@ -139,15 +140,19 @@ fn predictions(
             .collect();
         let mut canvas = scene::scene_view(&layout, frame, None)?;
         if !ids.is_empty() {
-            let p =
-                art.sampler()
-                    .sample(&st, fb.build(&frames[..=t], &ids)?, a.k, &mut rng, &device);
+            let p = Sampler::new(&art, Convolver::Device).sample(
+                &st,
+                fb.build(&frames[..=t], &ids)?,
+                a.k,
+                &mut rng,
+                &device,
+            );
             for (b, id) in ids.iter().enumerate() {
                 let v = frame.vehicle(id).expect("listed from this frame");
                 for j in 0..p.samples {
                     let mut line = vec![[v.x, v.y]];
                     line.extend(
-                        maip::model::trajectory::integrate(v.x, v.y, p.speed(b, j), p.yaw(b, j))
+                        maip::infer::trajectory::integrate(v.x, v.y, p.speed(b, j), p.yaw(b, j))
                             .into_iter()
                             .map(|(x, y)| [x, y]),
                     );

@@ -17,8 +17,9 @@ use serde::{Deserialize, Serialize};
 use crate::baselines::{Future, constant_velocity, ctra, idm};
 use crate::dataset::situations::{Classifier, Situation};
 use crate::features::{FeatureBuilder, FeatureError};
+use crate::infer::trajectory::integrate;
+use crate::infer::{Convolver, Sampler};
 use crate::map::Layout;
-use crate::model::trajectory::integrate;
 use crate::model::{Artifact, ModelKind};
 use crate::scene::{Episode, Frame, Vehicle};
 use metrics::{Accumulator, Sampled, Scores, Truth};
@@ -271,7 +272,7 @@ fn predict(
             let fb = FeatureBuilder::new(layout, a.meta.model.history, a.meta.normalizer.clone())?;
             let batch = fb.build(&frames[..=t], &names)?;
             let st = a.model.static_features(fb.x1_tensor(device));
-            let p = a.sparse_sampler().sample(&st, batch, k, rng, device);
+            let p = Sampler::new(a, Convolver::host(a)).sample(&st, batch, k, rng, device);
             Ok(ids
                 .iter()
                 .enumerate()

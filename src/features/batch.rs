@@ -67,21 +67,12 @@ impl Batch {
         self.x4.extend(other.x4);
     }
 
-    /// X4 alone `[B, T, F]` (when X̂2 and X3 are consumed on the host).
-    pub fn into_x4_tensor(self, device: &Device) -> Tensor<3> {
-        let (b, t) = (self.len(), self.history);
-        Tensor::<3>::from_data(TensorData::new(self.x4, [b, t, STATE_FEATURES]), device)
-    }
-
     /// The batch on `device`, X̂2 and X3 densified.
     pub fn into_tensors(self, device: &Device) -> BatchTensors {
         let (b, t, n) = (self.len(), self.history, self.cells);
-        let map = |r: &SparseRasters| {
-            Tensor::<4>::from_data(TensorData::new(r.densify(), [b, t, n, n]), device)
-        };
         BatchTensors {
-            x2: map(&self.x2),
-            x3: map(&self.x3),
+            x2: self.x2.to_tensor([b, t, n, n], device),
+            x3: self.x3.to_tensor([b, t, n, n], device),
             x4: Tensor::<3>::from_data(TensorData::new(self.x4, [b, t, STATE_FEATURES]), device),
         }
     }
@@ -157,7 +148,7 @@ impl<'a> FeatureBuilder<'a> {
         pos: Option<crate::map::layout::Position<'_>>,
         previous: Option<f64>,
     ) -> [f32; STATE_FEATURES] {
-        state_row(self.layout, v, pos, previous, &window[s].signals)
+        state_row(self.layout, v, pos, previous, &window[s].signals).to_array()
     }
 
     /// Fits the X4 normaliser on every `every`-th window of the given (training) episodes.

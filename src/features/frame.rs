@@ -119,7 +119,7 @@ mod tests {
             &device,
         )
         .unwrap();
-        let sampler = art.sparse_sampler();
+        let sampler = crate::infer::Sampler::new(&art, crate::infer::Convolver::host(&art));
         let history = art.meta.model.history;
         // The far-origin map moved back to the origin, the others out to a city's frame.
         for (name, shift) in [

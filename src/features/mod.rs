@@ -33,7 +33,7 @@ pub mod target;
 pub use batch::{Batch, BatchTensors, FeatureBuilder};
 #[cfg(feature = "engine")]
 pub use raster::SparseRasters;
-pub use state::{Normalizer, STATE_FEATURES};
+pub use state::{Normalizer, STATE_FEATURES, X4Row};
 pub use target::{TARGET_CHANNELS, TargetScale};
 
 #[derive(Debug, thiserror::Error, PartialEq)]

@@ -93,6 +93,18 @@ impl SparseRasters {
         out
     }
 
+    /// Every plane, dense, on `device` as `shape` (`[B, T, H, W]`: B·T planes of H·W cells).
+    pub fn to_tensor(
+        &self,
+        shape: [usize; 4],
+        device: &burn::tensor::Device,
+    ) -> burn::tensor::Tensor<4> {
+        burn::tensor::Tensor::from_data(
+            burn::tensor::TensorData::new(self.densify(), shape),
+            device,
+        )
+    }
+
     /// Every plane, dense and in order: `[planes · H · W]`.
     pub fn densify(&self) -> Vec<f32> {
         let mut out = vec![0.0; self.planes() * self.plane_len];

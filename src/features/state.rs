@@ -22,8 +22,61 @@ pub const STATE_FEATURES: usize = 8;
 pub const STATE_NAMES: [&str; STATE_FEATURES] = [
     "x", "y", "cos_yaw", "sin_yaw", "speed", "accel", "yaw_rate", "signal",
 ];
-/// Column of the signal state (held when a prediction is fed back into X4).
-pub const SIGNAL_COLUMN: usize = 7;
+
+/// One row of X4 by name, not normalised. [`X4Row::to_array`] and [`X4Row::from_array`] are
+/// the one place the columns get their positions ([`STATE_NAMES`]'s order): the features
+/// pipeline writes rows through it and the sampler reads and advances them through it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct X4Row {
+    /// m, from the map's centre.
+    pub x: f32,
+    pub y: f32,
+    pub cos_yaw: f32,
+    pub sin_yaw: f32,
+    /// m/s
+    pub speed: f32,
+    /// m/s²
+    pub accel: f32,
+    /// rad/s
+    pub yaw_rate: f32,
+    /// 0 red, 0.5 yellow, 1 green or none.
+    pub signal: f32,
+}
+
+impl X4Row {
+    pub fn to_array(self) -> [f32; STATE_FEATURES] {
+        [
+            self.x,
+            self.y,
+            self.cos_yaw,
+            self.sin_yaw,
+            self.speed,
+            self.accel,
+            self.yaw_rate,
+            self.signal,
+        ]
+    }
+
+    pub fn from_array(
+        [x, y, cos_yaw, sin_yaw, speed, accel, yaw_rate, signal]: [f32; STATE_FEATURES],
+    ) -> Self {
+        Self {
+            x,
+            y,
+            cos_yaw,
+            sin_yaw,
+            speed,
+            accel,
+            yaw_rate,
+            signal,
+        }
+    }
+
+    /// rad, (−π, π].
+    pub fn yaw(&self) -> f32 {
+        self.sin_yaw.atan2(self.cos_yaw)
+    }
+}
 
 pub fn signal_value(c: SignalColour) -> f32 {
     match c {
@@ -80,19 +133,18 @@ pub fn state_row(
     pos: Option<Position<'_>>,
     previous_yaw: Option<f64>,
     signals: &BTreeMap<String, SignalColour>,
-) -> [f32; STATE_FEATURES] {
-    let signal = controlling_signal(layout, pos, signals).map_or(1.0, signal_value);
+) -> X4Row {
     let [cx, cy] = layout.centre();
-    [
-        (v.x - cx) as f32,
-        (v.y - cy) as f32,
-        v.yaw.cos() as f32,
-        v.yaw.sin() as f32,
-        v.speed as f32,
-        v.accel as f32,
-        yaw_rate(v.yaw, previous_yaw) as f32,
-        signal,
-    ]
+    X4Row {
+        x: (v.x - cx) as f32,
+        y: (v.y - cy) as f32,
+        cos_yaw: v.yaw.cos() as f32,
+        sin_yaw: v.yaw.sin() as f32,
+        speed: v.speed as f32,
+        accel: v.accel as f32,
+        yaw_rate: yaw_rate(v.yaw, previous_yaw) as f32,
+        signal: controlling_signal(layout, pos, signals).map_or(1.0, signal_value),
+    }
 }
 
 /// Per-feature mean and standard deviation of X4 on the training split; stored with the model.
@@ -175,6 +227,32 @@ mod tests {
     }
 
     #[test]
+    fn a_row_by_name_sits_in_the_columns_its_names_give() {
+        let row = X4Row {
+            x: 1.0,
+            y: 2.0,
+            cos_yaw: 0.6,
+            sin_yaw: 0.8,
+            speed: 5.0,
+            accel: 6.0,
+            yaw_rate: 7.0,
+            signal: 0.5,
+        };
+        let a = row.to_array();
+        let at = |name: &str| a[STATE_NAMES.iter().position(|n| *n == name).unwrap()];
+        assert_eq!(
+            [at("x"), at("y"), at("cos_yaw"), at("sin_yaw")],
+            [1.0, 2.0, 0.6, 0.8]
+        );
+        assert_eq!(
+            [at("speed"), at("accel"), at("yaw_rate"), at("signal")],
+            [5.0, 6.0, 7.0, 0.5]
+        );
+        assert_eq!(X4Row::from_array(a), row);
+        assert!((row.yaw() - 0.8f32.atan2(0.6)).abs() < 1e-7);
+    }
+
+    #[test]
     fn normalisation_round_trip() {
         let rows = [
             [1.0, 2.0, 1.0, 0.0, 5.0, -1.0, 0.5, 1.0],
@@ -183,7 +261,7 @@ mod tests {
         let n = Normalizer::fit(rows.iter());
         assert_eq!(n.mean[0], 2.0);
         assert_eq!(n.std[1], 2.0);
-        assert_eq!(n.std[SIGNAL_COLUMN], 1.0, "constant feature");
+        assert_eq!(n.std[7], 1.0, "constant feature: the signal");
         let mut r = rows[1];
         n.apply(&mut r);
         assert_eq!(r[0], 1.0);
@@ -213,13 +291,13 @@ mod tests {
         let mut v = vehicle("v");
         (v.x, v.y, v.yaw) = (-4.8, 30.0, -std::f64::consts::FRAC_PI_2);
         assert_eq!(
-            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), None, &s)[SIGNAL_COLUMN],
+            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), None, &s).signal,
             0.0,
             "N2C under the red north–south group"
         );
         (v.x, v.y, v.yaw) = (-30.0, -4.8, 0.0);
         assert_eq!(
-            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), None, &s)[SIGNAL_COLUMN],
+            state_row(&l, &v, l.locate(v.x, v.y, v.yaw), None, &s).signal,
             1.0,
             "W2C under green"
         );

@@ -11,7 +11,6 @@ use serde::{Deserialize, Serialize};
 
 use super::config::ModelConfig;
 use super::network::Maip;
-use super::sample::Sampler;
 use super::sparse::SparseBranches;
 use crate::features::{Normalizer, TargetScale};
 use crate::map::Layout;
@@ -223,38 +222,16 @@ impl Artifact {
         })
     }
 
-    pub fn sampler(&self) -> Sampler<'_> {
-        Sampler {
-            model: &self.model,
-            normalizer: &self.meta.normalizer,
-            scale: self.meta.target_scale,
-            horizon: self.meta.model.horizon,
-            sparse: None,
-        }
-    }
-
-    /// [`Self::sampler`] with CNN2's and CNN3's convolutions computed on the host from the
-    /// rasters' non-zero cells, as the service runs them (equal to the dense pass within float
-    /// rounding, tested; many times faster on the CPU).
-    pub fn sparse_sampler(&self) -> Sampler<'_> {
-        Sampler {
-            sparse: self.sparse_cell().as_deref(),
-            ..self.sampler()
-        }
-    }
-
     /// CNN2's and CNN3's convolutions on the host (built once), for preparing batches away
-    /// from the sampler ([`crate::model::Prepared`]). `None` for a model without them.
+    /// ([`crate::infer::Convolver`]). `None` for a model without them.
     pub fn sparse_branches(&self) -> Option<Arc<SparseBranches>> {
-        self.sparse_cell().clone()
-    }
-
-    fn sparse_cell(&self) -> &Option<Arc<SparseBranches>> {
-        self.sparse.get_or_init(|| {
-            self.model
-                .sparse_branches(self.meta.model.grid_cells)
-                .map(Arc::new)
-        })
+        self.sparse
+            .get_or_init(|| {
+                self.model
+                    .sparse_branches(self.meta.model.grid_cells)
+                    .map(Arc::new)
+            })
+            .clone()
     }
 
     pub fn map(&self, id: &str) -> Option<&MapInfo> {

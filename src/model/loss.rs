@@ -1,8 +1,17 @@
 //! Eq. 5: ‖Y − Ŷ‖² + β · KL[Q(z | X_out, Y) ‖ N(0, I)], with the reparameterisation trick.
 
-use burn::tensor::Tensor;
+use burn::tensor::{Device, Tensor, TensorData};
+use rand::{Rng, RngExt};
+use rand_distr::StandardNormal;
 
 use super::network::{Maip, Posterior};
+
+/// Standard normal noise `[n, l]` from `rng` (so a seed makes training reproducible): the ε of
+/// the reparameterisation trick.
+pub fn normal(rng: &mut (impl Rng + ?Sized), n: usize, l: usize, device: &Device) -> Tensor<2> {
+    let values: Vec<f32> = (0..n * l).map(|_| rng.sample(StandardNormal)).collect();
+    Tensor::from_data(TensorData::new(values, [n, l]), device)
+}
 
 /// The loss of a batch and its two terms (each a mean over the batch, `[1]`).
 #[derive(Debug, Clone)]

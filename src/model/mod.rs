@@ -6,20 +6,17 @@
 //! - [`config`]: every size, the paper's values as defaults; [`ModelKind`] picks the variant.
 //! - [`network`]: CNN1..3 + LSTM → X_out (eq. 4), the CVAE encoder and decoder.
 //! - [`loss`]: eq. 5 with the reparameterisation trick.
-//! - [`sample`]: inference, decoder only, z ~ N(0, I), K futures per vehicle.
+//! - [`sparse`]: CNN2's and CNN3's convolutions from the rasters' non-zero cells, on the host.
 //! - [`artifact`]: the shipped model directory (config + weights + feature statistics).
 
 pub mod artifact;
 pub mod config;
 pub mod loss;
 pub mod network;
-pub mod sample;
 pub mod sparse;
-pub mod trajectory;
 
 pub use artifact::{Artifact, ArtifactError, ArtifactMeta, MapInfo, TrainingSummary};
 pub use config::{ModelConfig, ModelKind};
 pub use network::{Maip, Posterior, StaticFeatures};
-pub use sample::{Prediction, Prepared, Sampler};
 #[cfg(test)]
 mod tests;

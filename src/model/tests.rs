@@ -11,7 +11,7 @@ use rand::{RngExt, SeedableRng};
 use super::loss::kl_divergence;
 #[cfg(feature = "train")]
 use super::loss::loss;
-use super::sample::normal;
+use super::loss::normal;
 use super::*;
 use crate::features::tests::cpu;
 

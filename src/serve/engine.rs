@@ -17,8 +17,8 @@ use super::maps::{MapEntry, MapRegistry};
 use super::validate::{self, Limits, MapRules};
 use super::worker::{self, BatchConfig, Job};
 use crate::features::{FeatureBuilder, FeatureError, Normalizer};
-use crate::model::sparse::SparseBranches;
-use crate::model::{Artifact, Prepared};
+use crate::infer::{Convolutions, Convolver, Prepared};
+use crate::model::Artifact;
 
 /// The engine's knobs (the server's settings pass them on).
 #[derive(Debug, Clone)]
@@ -30,6 +30,7 @@ pub struct EngineConfig {
     /// Jobs waiting for the model worker; more get RESOURCE_EXHAUSTED / 429.
     pub queue_capacity: usize,
     pub batch: BatchConfig,
+    pub convolutions: Convolutions,
     /// Name of the backend, for `GetModelInfo`.
     pub backend: String,
 }
@@ -42,8 +43,9 @@ struct Inner {
     /// Where requests are rasterised: one thread per core, so requests beyond that wait their
     /// turn instead of time-slicing with each other and with the model worker.
     rasterisers: rayon::ThreadPool,
-    /// CNN2's and CNN3's convolutions, run as each request is rasterised (host mode).
-    host_convolutions: Option<Arc<SparseBranches>>,
+    /// Where CNN2's and CNN3's convolutions run: on the host as each request is rasterised,
+    /// or in the worker's forward pass.
+    convolver: Convolver,
     permits: Arc<Semaphore>,
     max_concurrent: usize,
     queue: std::sync::mpsc::SyncSender<Job>,
@@ -68,21 +70,21 @@ fn mix(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// Rasterises the vehicles of one request and, with host convolutions, runs CNN2 and CNN3
-/// over them ([`Prepared`]). Called on the rasterising pool: a request of at least two
+/// Rasterises the vehicles of one request and prepares them for the forward pass (on the
+/// host path CNN2 and CNN3 run here: [`Convolver::prepare`]). Called on the rasterising pool: a request of at least two
 /// [`MIN_CHUNK`]s is split over its threads (each chunk draws the frames' shared X2 once more)
 /// and joined in order, so a lone dense request's features take a fraction of the time, and
 /// the model worker — one thread, shared by every request — is left only the part of the
 /// network that batching shares.
 fn build_in_parallel(
     fb: &FeatureBuilder<'_>,
-    host: Option<&SparseBranches>,
+    convolver: &Convolver,
     frames: &[crate::scene::Frame],
     ids: &[&str],
     threads: usize,
 ) -> Result<Prepared, FeatureError> {
     use rayon::prelude::*;
-    let build = |ids: &[&str]| fb.build(frames, ids).map(|b| Prepared::new(b, host));
+    let build = |ids: &[&str]| fb.build(frames, ids).map(|b| convolver.prepare(b));
     let chunks = threads.min(ids.len() / MIN_CHUNK).max(1);
     if chunks == 1 {
         return build(ids);
@@ -133,7 +135,7 @@ impl PendingJob {
         self,
         history: usize,
         norm: Normalizer,
-        host: Option<&SparseBranches>,
+        convolver: &Convolver,
         threads: usize,
         queue: &std::sync::mpsc::SyncSender<Job>,
     ) {
@@ -147,7 +149,7 @@ impl PendingJob {
         let started = Instant::now();
         let built = FeatureBuilder::new(&self.map.layout, history, norm).and_then(|fb| {
             let ids: Vec<&str> = self.targets.iter().map(String::as_str).collect();
-            build_in_parallel(&fb, host, &self.frames, &ids, threads)
+            build_in_parallel(&fb, convolver, &self.frames, &ids, threads)
         });
         let inputs = match built {
             Ok(inputs) => inputs,
@@ -220,11 +222,7 @@ impl Engine {
             }
         };
         // Built here, once, before the worker starts: readiness includes them.
-        let host_convolutions = config
-            .batch
-            .sparse_convolutions
-            .then(|| artifact.sparse_branches())
-            .flatten();
+        let convolver = Convolver::new(&artifact, config.convolutions);
         let rasterisers = rayon::ThreadPoolBuilder::new()
             .num_threads(std::thread::available_parallelism().map_or(1, |n| n.get()))
             .thread_name(|i| format!("maip-features-{i}"))
@@ -238,6 +236,7 @@ impl Engine {
             device,
             &maps,
             config.batch,
+            convolver.clone(),
             config.queue_capacity,
             on_ready,
         )?;
@@ -251,7 +250,7 @@ impl Engine {
                 limits,
                 normalizer,
                 rasterisers,
-                host_convolutions,
+                convolver,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
                 max_concurrent: config.max_concurrent_requests,
                 queue,
@@ -358,12 +357,12 @@ impl Engine {
             reply: tx,
         };
         let (history, norm) = (self.inner.limits.history, self.inner.normalizer.clone());
-        let host = self.inner.host_convolutions.clone();
+        let convolver = self.inner.convolver.clone();
         let threads = self.inner.rasterisers.current_num_threads();
         let queue = self.inner.queue.clone();
-        self.inner.rasterisers.spawn(move || {
-            job.rasterise_and_queue(history, norm, host.as_deref(), threads, &queue)
-        });
+        self.inner
+            .rasterisers
+            .spawn(move || job.rasterise_and_queue(history, norm, &convolver, threads, &queue));
         // Requests beyond the pool's threads wait for one: the deadline holds there too (and
         // a request given up on is skipped when its turn comes).
         let answer = match deadline {

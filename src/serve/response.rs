@@ -3,8 +3,8 @@
 
 use maip_api::v1 as pb;
 
-use crate::model::Prediction;
-use crate::model::trajectory::{heading, step};
+use crate::infer::Prediction;
+use crate::infer::trajectory::{heading, step};
 use crate::scene::{DT, Frame, wrap_angle};
 
 /// Frames of `id`'s history in `frames` (the run of frames that reaches the last), at most

@@ -9,6 +9,7 @@ use burn::tensor::Device;
 use super::engine::EngineConfig;
 use super::validate::Limits;
 use super::worker::BatchConfig;
+pub use crate::infer::Convolutions;
 
 /// Where the network runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -20,15 +21,6 @@ pub enum Backend {
     /// burn-wgpu (WGSL shaders) on the best adapter wgpu finds: a GPU, or a software Vulkan
     /// such as Mesa's lavapipe. Needs a build with `--features wgpu`.
     Wgpu,
-}
-
-/// How the dynamic branches' (CNN2, CNN3) convolutions are computed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum Convolutions {
-    /// From the rasters' non-zero cells, on the host (the rasters are ~99 % zeros).
-    Sparse,
-    /// burn's dense convolution, on the backend's device.
-    Dense,
 }
 
 /// Why a backend's device could not be had.
@@ -215,8 +207,8 @@ impl Settings {
             batch: BatchConfig {
                 max_batch_vehicles: self.max_batch_vehicles,
                 max_queue_delay: Duration::from_millis(self.max_queue_delay_ms),
-                sparse_convolutions: self.convolutions == Convolutions::Sparse,
             },
+            convolutions: self.convolutions,
             backend: self.backend.name().to_owned(),
         }
     }

@@ -17,8 +17,8 @@ use tokio::sync::oneshot;
 use super::error::ServeError;
 use super::maps::{MapEntry, MapRegistry};
 use crate::features::FeatureBuilder;
-use crate::model::sample::{FromRng, Noise};
-use crate::model::{Artifact, Prediction, Prepared, StaticFeatures};
+use crate::infer::{Convolver, PerPart, Prediction, Prepared, Sampler};
+use crate::model::{Artifact, StaticFeatures};
 
 /// One request's vehicles, ready for the network.
 pub struct Job {
@@ -54,18 +54,15 @@ pub struct BatchConfig {
     pub max_batch_vehicles: usize,
     /// How long to wait for more work once a job is in hand (0: take only what is queued).
     pub max_queue_delay: Duration,
-    /// CNN2's and CNN3's convolutions from the rasters' non-zero cells on the host, as the
-    /// engine prepares each request (else burn's dense convolutions on the device, in the
-    /// forward pass).
-    pub sparse_convolutions: bool,
 }
 
-/// The one seam where the network runs: the artifact on its device. The dynamic branches'
-/// convolutions are part of the pass for jobs prepared with rasters, done already for jobs
-/// prepared on the host ([`Prepared`]).
+/// The network on its device. The dynamic branches' convolutions are part of the pass for
+/// jobs prepared with rasters, done already for jobs prepared on the host ([`Prepared`]).
 struct Forward {
     artifact: Artifact,
     device: Device,
+    /// The engine's, which prepared every job.
+    convolver: Convolver,
 }
 
 /// Each map's static branch (CNN1 → FC1), computed once per map.
@@ -99,12 +96,13 @@ pub fn static_features(artifact: &Artifact, map: &MapEntry, device: &Device) -> 
 }
 
 /// Starts the worker thread. It caches every map's static features first, then calls
-/// `on_ready`; it ends when every sender is gone.
+/// `on_ready`; it ends when every sender is gone. Jobs come prepared by `convolver`.
 pub fn spawn(
     artifact: Artifact,
     device: Device,
     maps: &MapRegistry,
     config: BatchConfig,
+    convolver: Convolver,
     queue_capacity: usize,
     on_ready: impl FnOnce() + Send + 'static,
 ) -> std::io::Result<(SyncSender<Job>, std::thread::JoinHandle<()>)> {
@@ -122,9 +120,14 @@ pub fn spawn(
                     .insert(m.id.clone(), static_features(&artifact, m, &device));
                 tracing::info!(map = %m.id, "static features cached");
             }
-            let net = Forward { artifact, device };
-            // burn's dense convolutions are work worth both cores: they keep rayon's pool.
-            let pool = config.sparse_convolutions.then(ops_pool).flatten();
+            // With CNN2 and CNN3 done on the host the pass is small ops only; burn's dense
+            // convolutions are work worth both cores: they keep rayon's pool.
+            let pool = convolver.on_host().then(ops_pool).flatten();
+            let net = Forward {
+                artifact,
+                device,
+                convolver,
+            };
             on_ready();
             let mut work = move || run(&net, &mut cache, &rx, config);
             match pool {
@@ -183,23 +186,6 @@ fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfi
     }
 }
 
-/// Draws each job's rows from its own generator, in batch order.
-struct PerJob<'a> {
-    parts: Vec<(&'a mut StdRng, usize)>,
-}
-
-impl Noise for PerJob<'_> {
-    fn draw(&mut self, rows: usize, latent: usize) -> Vec<f32> {
-        let vehicles: usize = self.parts.iter().map(|(_, b)| b).sum();
-        let per_vehicle = rows / vehicles.max(1);
-        let mut out = Vec::with_capacity(rows * latent);
-        for (rng, b) in &mut self.parts {
-            out.extend(FromRng(&mut **rng).draw(*b * per_vehicle, latent));
-        }
-        out
-    }
-}
-
 fn serve(net: &Forward, cache: &mut StaticCache, jobs: Vec<Job>) {
     let now = Instant::now();
     let mut live = Vec::with_capacity(jobs.len());
@@ -240,7 +226,7 @@ fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
     }
     let result = {
         let st = cache.get(&net.artifact, &map, &net.device).clone();
-        let mut noise = PerJob {
+        let mut noise = PerPart {
             parts: group
                 .iter_mut()
                 .map(|j| &mut j.rng)
@@ -249,9 +235,13 @@ fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
         };
         // A panic inside the network must not take the worker (and every later request) down.
         std::panic::catch_unwind(AssertUnwindSafe(|| {
-            net.artifact
-                .sampler()
-                .sample_prepared(&st, inputs, k, &mut noise, &net.device)
+            Sampler::new(&net.artifact, net.convolver.clone()).sample_prepared(
+                &st,
+                inputs,
+                k,
+                &mut noise,
+                &net.device,
+            )
         }))
     };
     let inference = started.elapsed();
@@ -269,19 +259,9 @@ fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
             return;
         }
     };
-    let per = prediction.samples * prediction.steps;
-    let mut offset = 0;
-    for (j, b) in group.into_iter().zip(sizes) {
-        let range = offset * per..(offset + b) * per;
-        offset += b;
+    for (j, prediction) in group.into_iter().zip(prediction.split(&sizes)) {
         let out = Output {
-            prediction: Prediction {
-                vehicles: b,
-                samples: prediction.samples,
-                steps: prediction.steps,
-                speed: prediction.speed[range.clone()].to_vec(),
-                yaw: prediction.yaw[range].to_vec(),
-            },
+            prediction,
             queue: started.saturating_duration_since(j.enqueued),
             inference,
             features: j.features,

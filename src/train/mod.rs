@@ -34,7 +34,7 @@ use crate::dataset::{FamilyManifest, Manifest, MapGroup, WindowSpec};
 use crate::features::{FeatureBuilder, FeatureError, Normalizer, TARGET_CHANNELS, TargetScale};
 use crate::model::artifact::{ArtifactMeta, EpochSummary, FORMAT_VERSION};
 use crate::model::loss::loss;
-use crate::model::sample::normal;
+use crate::model::loss::normal;
 use crate::model::{
     Artifact, ArtifactError, Maip, MapInfo, ModelConfig, ModelKind, StaticFeatures, TrainingSummary,
 };

@@ -156,10 +156,13 @@ async fn the_server_equals_the_offline_dense_pipeline_with_fresh_static_features
     let ids: Vec<&str> = frames[9].vehicles.iter().map(|v| v.id.as_str()).collect();
     let st = artifact.model.static_features(fb.x1_tensor(&device));
     let mut rng = rand::rngs::StdRng::seed_from_u64(11);
-    let offline =
-        artifact
-            .sampler()
-            .sample(&st, fb.build(frames, &ids).unwrap(), 20, &mut rng, &device);
+    let offline = maip::infer::Sampler::new(&artifact, maip::infer::Convolver::Device).sample(
+        &st,
+        fb.build(frames, &ids).unwrap(),
+        20,
+        &mut rng,
+        &device,
+    );
     // The server computes CNN2's and CNN3's convolutions sparsely on the host, the offline
     // pipeline with burn's dense ones: equal up to float summation order.
     assert_eq!(s.convolutions, maip::serve::Convolutions::Sparse);

@@ -9,6 +9,7 @@ use std::sync::OnceLock;
 use burn::tensor::Device;
 use maip::dataset::{Manifest, WindowSpec, build, windows};
 use maip::features::FeatureBuilder;
+use maip::infer::{Convolver, Sampler};
 use maip::model::{Artifact, ModelKind};
 use maip::scenario::{Scenario, Split};
 use maip::train::{TrainConfig, TrainJob, train};
@@ -64,7 +65,7 @@ fn ndarray() -> Device {
 }
 
 /// Every vehicle of the first test window's scene, through `artifact` with K = 20.
-fn predict(artifact: &Artifact, device: &Device) -> maip::model::Prediction {
+fn predict(artifact: &Artifact, device: &Device) -> maip::infer::Prediction {
     let (root, scenario) = dataset();
     let test = Manifest::read(root)
         .unwrap()
@@ -83,7 +84,7 @@ fn predict(artifact: &Artifact, device: &Device) -> maip::model::Prediction {
     let batch = fb.build(&frames[..=w.current], &ids).unwrap();
     let st = artifact.model.static_features(fb.x1_tensor(device));
     let mut rng = rand::rngs::StdRng::seed_from_u64(3);
-    artifact.sampler().sample(&st, batch, 20, &mut rng, device)
+    Sampler::new(artifact, Convolver::Device).sample(&st, batch, 20, &mut rng, device)
 }
 
 #[test]

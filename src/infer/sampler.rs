@@ -1,15 +1,16 @@
-//! Inference: K sampled futures per vehicle from the decoder with z ~ N(0, I).
+//! The forward pass and its decoding: K sampled futures per vehicle from the decoder with
+//! z ~ N(0, I).
 
 use burn::tensor::{Device, Tensor, TensorData};
-use rand::{Rng, RngExt};
-use rand_distr::StandardNormal;
+use rand::Rng;
 
-use super::network::{Maip, StaticFeatures};
-use super::sparse::{Convolved, SparseBranches};
+use super::convolver::{Convolver, Prepared};
+use super::noise::{FromRng, Noise};
 use super::trajectory::integrate;
-use crate::features::state::{SIGNAL_COLUMN, yaw_rate};
+use crate::features::state::{X4Row, yaw_rate};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, decode};
 use crate::features::{Batch, Normalizer, STATE_FEATURES};
+use crate::model::{Artifact, Maip, StaticFeatures};
 use crate::scene::DT;
 
 /// K sampled futures for each of B vehicles, T_p frames each, as flat `[B, K, T_p]` buffers.
@@ -38,93 +39,47 @@ impl Prediction {
     pub fn yaw(&self, b: usize, k: usize) -> &[f32] {
         &self.yaw[self.range(b, k)]
     }
-}
 
-/// The state a vehicle's future is decoded from: its current (last) X4 row, not normalised.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Current {
-    row: [f32; STATE_FEATURES],
-}
-
-impl Current {
-    fn x(&self) -> f32 {
-        self.row[0]
-    }
-    fn y(&self) -> f32 {
-        self.row[1]
-    }
-    fn yaw(&self) -> f32 {
-        self.row[3].atan2(self.row[2])
-    }
-    fn speed(&self) -> f32 {
-        self.row[4]
-    }
-
-    /// The state one frame later at `(speed, yaw)`, for feeding a prediction back into X4:
-    /// position integrated as in [`integrate`], acceleration and yaw rate the changes over Δt,
-    /// the signal held.
-    fn advance(&self, speed: f32, yaw: f32) -> Self {
-        let (x, y) = integrate(self.x() as f64, self.y() as f64, &[speed], &[yaw])[0];
-        let accel = (speed - self.speed()) / DT as f32;
-        Self {
-            row: [
-                x as f32,
-                y as f32,
-                yaw.cos(),
-                yaw.sin(),
-                speed,
-                accel,
-                yaw_rate(yaw as f64, Some(self.yaw() as f64)) as f32,
-                self.row[SIGNAL_COLUMN],
-            ],
-        }
+    /// The futures of consecutive parts of the batch, `sizes` vehicles each (summing to B).
+    pub fn split(&self, sizes: &[usize]) -> Vec<Prediction> {
+        let per = self.samples * self.steps;
+        let mut offset = 0;
+        sizes
+            .iter()
+            .map(|&b| {
+                let range = offset * per..(offset + b) * per;
+                offset += b;
+                Prediction {
+                    vehicles: b,
+                    samples: self.samples,
+                    steps: self.steps,
+                    speed: self.speed[range.clone()].to_vec(),
+                    yaw: self.yaw[range].to_vec(),
+                }
+            })
+            .collect()
     }
 }
 
-/// A batch ready for the forward pass. Given the host convolutions, [`Prepared::new`] runs
-/// CNN2 and CNN3 at once and drops the rasters: that per-vehicle work then happens where the
-/// batch is built (the service's rasterising threads, in parallel, ahead of its one model
-/// worker), and a forward pass over several requests' batches runs only the rest of the
-/// network. Without them the rasters go to the device's dense convolutions.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct Prepared {
-    /// X4 always; X̂2 and X3 only while not convolved.
-    batch: Batch,
-    convolved: Option<Convolved>,
-}
-
-impl Prepared {
-    pub fn new(mut batch: Batch, sparse: Option<&SparseBranches>) -> Self {
-        let convolved = sparse.map(|s| {
-            let c = s.convolve(&batch.x2, &batch.x3, batch.len());
-            batch.x2 = Default::default();
-            batch.x3 = Default::default();
-            c
-        });
-        Self { batch, convolved }
-    }
-
-    /// Vehicles.
-    pub fn len(&self) -> usize {
-        self.batch.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.batch.is_empty()
-    }
-
-    /// Appends `other`'s vehicles after these (prepared the same way).
-    pub fn extend(&mut self, other: Prepared) {
-        match (&mut self.convolved, other.convolved) {
-            (Some(a), Some(b)) => a.extend(b),
-            (None, None) => {}
-            _ => panic!("batches prepared alike"),
-        }
-        self.batch.extend(other.batch);
+/// `row` one frame later at `(speed, yaw)`, for feeding a prediction back into X4: position
+/// integrated as in [`integrate`], acceleration and yaw rate the changes over Δt, the signal
+/// held.
+fn advance(row: &X4Row, speed: f32, yaw: f32) -> X4Row {
+    let (x, y) = integrate(row.x as f64, row.y as f64, &[speed], &[yaw])[0];
+    X4Row {
+        x: x as f32,
+        y: y as f32,
+        cos_yaw: yaw.cos(),
+        sin_yaw: yaw.sin(),
+        speed,
+        accel: (speed - row.speed) / DT as f32,
+        yaw_rate: yaw_rate(yaw as f64, Some(row.yaw() as f64)) as f32,
+        signal: row.signal,
     }
 }
 
-/// What decoding needs besides the weights: X4's normaliser, the target scale and T_p.
+/// What decoding needs besides the weights: X4's normaliser, the target scale and T_p, and
+/// where the convolutions run.
 #[derive(Debug, Clone)]
 pub struct Sampler<'a> {
     pub model: &'a Maip,
@@ -132,35 +87,7 @@ pub struct Sampler<'a> {
     pub scale: TargetScale,
     /// T_p: frames to predict.
     pub horizon: usize,
-    /// CNN2's and CNN3's convolutions on the host from the rasters' non-zero cells (the
-    /// service's default); `None`: burn's dense convolutions on the device.
-    pub sparse: Option<&'a SparseBranches>,
-}
-
-/// Standard normal noise `[n, l]`, from `rng` (so a seed makes the sampling reproducible).
-pub fn normal(rng: &mut impl Rng, n: usize, l: usize, device: &Device) -> Tensor<2> {
-    let mut rng = FromRng(rng);
-    Tensor::from_data(TensorData::new(rng.draw(n, l), [n, l]), device)
-}
-
-/// Where the latent z comes from. `draw(rows, latent)` gives `rows × latent` standard normal
-/// values, row-major, the rows ordered (vehicle, sample) as the batch's vehicles are; the
-/// recursive variant draws once per predicted frame. A server that batches several requests
-/// draws each request's rows from its own generator, so a seeded request gets the same
-/// futures alone or batched with others.
-pub trait Noise {
-    fn draw(&mut self, rows: usize, latent: usize) -> Vec<f32>;
-}
-
-/// Noise from one random generator.
-pub struct FromRng<'a, R: Rng + ?Sized>(pub &'a mut R);
-
-impl<R: Rng + ?Sized> Noise for FromRng<'_, R> {
-    fn draw(&mut self, rows: usize, latent: usize) -> Vec<f32> {
-        (0..rows * latent)
-            .map(|_| self.0.sample(StandardNormal))
-            .collect()
-    }
+    pub convolver: Convolver,
 }
 
 /// `[B, C]` → `[B·K, C]`, each row repeated K times in place (row b·K + j is sample j of b).
@@ -177,7 +104,18 @@ fn to_vec(t: Tensor<2>) -> Vec<f32> {
         .expect("the model computes in f32")
 }
 
-impl Sampler<'_> {
+impl<'a> Sampler<'a> {
+    /// `artifact`'s network with its normaliser, target scale and T_p.
+    pub fn new(artifact: &'a Artifact, convolver: Convolver) -> Self {
+        Self {
+            model: &artifact.model,
+            normalizer: &artifact.meta.normalizer,
+            scale: artifact.meta.target_scale,
+            horizon: artifact.meta.model.horizon,
+            convolver,
+        }
+    }
+
     /// K futures for every vehicle of `batch`, the static branch `st` cached. The
     /// deterministic variant computes one future and repeats it K times.
     pub fn sample(
@@ -200,12 +138,7 @@ impl Sampler<'_> {
         noise: &mut dyn Noise,
         device: &Device,
     ) -> Prediction {
-        self.sample_prepared(st, self.prepare(batch), k, noise, device)
-    }
-
-    /// `batch` prepared for this sampler's convolutions.
-    pub fn prepare(&self, batch: Batch) -> Prepared {
-        Prepared::new(batch, self.sparse)
+        self.sample_prepared(st, self.convolver.prepare(batch), k, noise, device)
     }
 
     /// [`Self::sample_with`] from a prepared batch (whichever way it was prepared).
@@ -217,8 +150,7 @@ impl Sampler<'_> {
         noise: &mut dyn Noise,
         device: &Device,
     ) -> Prediction {
-        let Prepared { batch, convolved } = prepared;
-        let (b, t) = (batch.len(), batch.history);
+        let (b, t) = (prepared.len(), prepared.history());
         let k = k.max(1);
         let mut pred = Prediction {
             vehicles: b,
@@ -230,33 +162,27 @@ impl Sampler<'_> {
         if b == 0 {
             return pred;
         }
-        let currents: Vec<Current> = (0..b)
-            .map(|i| {
-                let at = (i * t + t - 1) * STATE_FEATURES;
-                let mut row: [f32; STATE_FEATURES] = batch.x4[at..at + STATE_FEATURES]
+        // Each vehicle's current (last) X4 row, not normalised: what its future decodes from.
+        let currents: Vec<X4Row> = prepared
+            .x4()
+            .chunks(t * STATE_FEATURES)
+            .map(|seq| {
+                let mut row: [f32; STATE_FEATURES] = seq[(t - 1) * STATE_FEATURES..]
                     .try_into()
                     .expect("X4 rows have STATE_FEATURES columns");
                 self.normalizer.invert(&mut row);
-                Current { row }
+                X4Row::from_array(row)
             })
             .collect();
         let recursive = self.model.steps() < self.horizon;
         // The recursive rollout rewrites X4 on the host; the one-pass decode needs no copy.
         let host_x4 = if recursive {
-            batch.x4.clone()
+            prepared.x4().to_vec()
         } else {
             Vec::new()
         };
-        let (maps, x4) = match convolved {
-            Some(conv) => {
-                let maps = self.model.map_features_convolved(st, conv, device);
-                (maps, batch.into_x4_tensor(device))
-            }
-            None => {
-                let inputs = batch.into_tensors(device);
-                (self.model.map_features(st, inputs.x2, inputs.x3), inputs.x4)
-            }
-        };
+        let x4 = prepared.x4_tensor(device);
+        let maps = prepared.map_features(self.model, st, device);
         // Samples actually computed: the deterministic variant's are all equal.
         let kc = if self.model.latent() == 0 { 1 } else { k };
         let latent = self.model.latent();
@@ -270,14 +196,14 @@ impl Sampler<'_> {
             })
         };
         // Per computed row (vehicle b, sample j), the state each frame is decoded from.
-        let mut state: Vec<Current> = currents
+        let mut state: Vec<X4Row> = currents
             .iter()
             .flat_map(|c| std::iter::repeat_n(*c, kc))
             .collect();
-        let mut write = |step: usize, out: &[f32], state: &mut Vec<Current>, advance: bool| {
+        let mut write = |step: usize, out: &[f32], state: &mut Vec<X4Row>, feed_back: bool| {
             for (r, s) in state.iter_mut().enumerate() {
                 let o = &out[r * TARGET_CHANNELS..(r + 1) * TARGET_CHANNELS];
-                let (v, yaw) = decode(s.speed(), s.yaw(), [o[0], o[1]], self.scale);
+                let (v, yaw) = decode(s.speed, s.yaw(), [o[0], o[1]], self.scale);
                 let (vb, j) = (r / kc, r % kc);
                 // Spread computed sample j over every requested sample it stands for.
                 for jj in (j..k).step_by(kc) {
@@ -285,8 +211,8 @@ impl Sampler<'_> {
                     pred.speed[at] = v;
                     pred.yaw[at] = yaw;
                 }
-                if advance {
-                    *s = s.advance(v, yaw);
+                if feed_back {
+                    *s = advance(s, v, yaw);
                 }
             }
         };
@@ -309,11 +235,9 @@ impl Sampler<'_> {
             // and X3 stay those observed, so their branches run once; X4 differs per sample
             // from the second frame on.
             let maps = repeat_rows(maps, kc);
-            let mut rows: Vec<f32> = (0..b)
-                .flat_map(|i| {
-                    let v = &host_x4[i * t * STATE_FEATURES..(i + 1) * t * STATE_FEATURES];
-                    std::iter::repeat_n(v, kc).flatten().copied()
-                })
+            let mut rows: Vec<f32> = host_x4
+                .chunks(t * STATE_FEATURES)
+                .flat_map(|v| std::iter::repeat_n(v, kc).flatten().copied())
                 .collect();
             for step in 0..self.horizon {
                 let x4 = Tensor::<3>::from_data(
@@ -332,11 +256,55 @@ impl Sampler<'_> {
                     let seq = &mut rows[r * t * STATE_FEATURES..(r + 1) * t * STATE_FEATURES];
                     seq.copy_within(STATE_FEATURES.., 0);
                     let last = &mut seq[(t - 1) * STATE_FEATURES..];
-                    last.copy_from_slice(&s.row);
+                    last.copy_from_slice(&s.to_array());
                     self.normalizer.apply(last);
                 }
             }
         }
         pred
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn advancing_a_row_moves_it_along_its_new_heading_and_holds_the_signal() {
+        let row = X4Row {
+            x: 1.0,
+            y: 2.0,
+            cos_yaw: 1.0,
+            sin_yaw: 0.0,
+            speed: 4.0,
+            accel: 0.0,
+            yaw_rate: 0.0,
+            signal: 0.5,
+        };
+        let yaw = 0.1f32;
+        let next = advance(&row, 5.0, yaw);
+        let d = 5.0 * DT as f32;
+        assert!((next.x - (1.0 + d * yaw.cos())).abs() < 1e-5);
+        assert!((next.y - (2.0 + d * yaw.sin())).abs() < 1e-5);
+        assert!((next.yaw() - yaw).abs() < 1e-6);
+        assert!((next.accel - 1.0 / DT as f32).abs() < 1e-4);
+        assert!((next.yaw_rate - yaw / DT as f32).abs() < 1e-4);
+        assert_eq!((next.speed, next.signal), (5.0, 0.5));
+    }
+
+    #[test]
+    fn a_prediction_splits_into_its_parts() {
+        let (b, k, t) = (3, 2, 4);
+        let p = Prediction {
+            vehicles: b,
+            samples: k,
+            steps: t,
+            speed: (0..b * k * t).map(|i| i as f32).collect(),
+            yaw: (0..b * k * t).map(|i| -(i as f32)).collect(),
+        };
+        let parts = p.split(&[2, 1]);
+        assert_eq!(parts[0].vehicles, 2);
+        assert_eq!(parts[1].speed(0, 1), p.speed(2, 1));
+        assert_eq!(parts[0].yaw(1, 0), p.yaw(1, 0));
     }
 }

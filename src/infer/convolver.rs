@@ -1,0 +1,238 @@
+//! Where the dynamic branches' (CNN2, CNN3) convolutions run, and the batch that choice
+//! prepares.
+//!
+//! On the CPU the host path is the default: the rasters are ~99 % zeros, and convolving only
+//! their non-zero cells ([`SparseBranches`]) is many times faster than burn's dense
+//! convolution (equal within float rounding, tested). It also moves that per-vehicle work to
+//! where the batch is built: the service's rasterising threads, in parallel, ahead of its one
+//! model worker, so a forward pass over several requests runs only the part batching shares.
+
+use std::sync::Arc;
+
+use burn::tensor::{Device, Tensor};
+
+use crate::features::raster::SparseRasters;
+use crate::features::{Batch, STATE_FEATURES};
+use crate::model::Artifact;
+use crate::model::sparse::{Convolved, SparseBranches};
+
+/// How CNN2's and CNN3's convolutions are computed: what a user picks (`maip serve
+/// --convolutions`). [`Convolver::new`] turns it into the means.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Convolutions {
+    /// From the rasters' non-zero cells, on the host.
+    Sparse,
+    /// burn's dense convolution, on the backend's device.
+    Dense,
+}
+
+/// Where CNN2's and CNN3's convolutions run: the one value every caller passes.
+#[derive(Debug, Clone)]
+pub enum Convolver {
+    /// On the host from the rasters' non-zero cells, as each batch is prepared.
+    Host(Arc<SparseBranches>),
+    /// In the forward pass, burn's dense convolutions on the device.
+    Device,
+}
+
+impl Convolver {
+    /// `choice` for `artifact`'s network. A network whose convolutions the host path cannot
+    /// run (none of the shipped ones) gets the device's.
+    pub fn new(artifact: &Artifact, choice: Convolutions) -> Self {
+        match choice {
+            Convolutions::Dense => Self::Device,
+            Convolutions::Sparse => Self::host(artifact),
+        }
+    }
+
+    /// The host path where `artifact`'s network allows it.
+    pub fn host(artifact: &Artifact) -> Self {
+        match artifact.sparse_branches() {
+            Some(b) => Self::Host(b),
+            None => {
+                tracing::warn!("the network's convolutions have no host path: dense on the device");
+                Self::Device
+            }
+        }
+    }
+
+    pub fn on_host(&self) -> bool {
+        matches!(self, Self::Host(_))
+    }
+
+    /// `batch` ready for the forward pass: on the host path CNN2 and CNN3 run here and the
+    /// rasters are dropped.
+    pub fn prepare(&self, batch: Batch) -> Prepared {
+        let Batch {
+            ids,
+            history,
+            cells,
+            x2,
+            x3,
+            x4,
+        } = batch;
+        let vehicles = ids.len();
+        let maps = match self {
+            Self::Host(branches) => MapInputs::Convolved(branches.convolve(&x2, &x3, vehicles)),
+            Self::Device => MapInputs::Rasters {
+                vehicles,
+                cells,
+                x2,
+                x3,
+            },
+        };
+        Prepared {
+            vehicles,
+            history,
+            x4,
+            runs: vec![maps],
+        }
+    }
+}
+
+/// A batch ready for the forward pass ([`Convolver::prepare`]); batches of one model
+/// concatenate ([`Prepared::extend`]).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Prepared {
+    vehicles: usize,
+    /// T_h
+    history: usize,
+    /// X4, normalised: `[B, T_h, F]`, row-major.
+    x4: Vec<f32>,
+    /// What the map branches take, in runs of consecutive vehicles prepared alike. A batch
+    /// joined from parts prepared by different convolvers is two runs, each computed its own
+    /// way: there is no mix to refuse. One convolver (the service's case) gives one run.
+    runs: Vec<MapInputs>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum MapInputs {
+    /// X̂2 and X3, `[b, T_h, H, W]` each as non-zero cells, for the device's convolutions.
+    Rasters {
+        vehicles: usize,
+        cells: usize,
+        x2: SparseRasters,
+        x3: SparseRasters,
+    },
+    /// CNN2's and CNN3's outputs, computed on the host.
+    Convolved(Convolved),
+}
+
+impl MapInputs {
+    /// Appends `other` if it was prepared the same way; gives it back otherwise.
+    fn absorb(&mut self, other: MapInputs) -> Option<MapInputs> {
+        match (self, other) {
+            (
+                MapInputs::Rasters {
+                    vehicles,
+                    cells,
+                    x2,
+                    x3,
+                },
+                MapInputs::Rasters {
+                    vehicles: v,
+                    cells: c,
+                    x2: a,
+                    x3: b,
+                },
+            ) if *cells == c => {
+                *vehicles += v;
+                x2.extend(&a);
+                x3.extend(&b);
+                None
+            }
+            (MapInputs::Convolved(a), MapInputs::Convolved(b))
+                if (a.cnn2_shape, a.cnn3_shape) == (b.cnn2_shape, b.cnn3_shape) =>
+            {
+                a.extend(b);
+                None
+            }
+            (_, other) => Some(other),
+        }
+    }
+}
+
+impl Prepared {
+    /// Vehicles.
+    pub fn len(&self) -> usize {
+        self.vehicles
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.vehicles == 0
+    }
+
+    /// T_h.
+    pub fn history(&self) -> usize {
+        self.history
+    }
+
+    /// X4, normalised: `[B, T_h, F]`, row-major.
+    pub fn x4(&self) -> &[f32] {
+        &self.x4
+    }
+
+    /// Appends `other`'s vehicles after these (the same model's T_h).
+    pub fn extend(&mut self, other: Prepared) {
+        if other.is_empty() {
+            return;
+        }
+        if self.is_empty() {
+            *self = other;
+            return;
+        }
+        assert_eq!(self.history, other.history, "batches of one model's T_h");
+        self.vehicles += other.vehicles;
+        self.x4.extend(other.x4);
+        for run in other.runs {
+            let left = match self.runs.last_mut() {
+                Some(last) => last.absorb(run),
+                None => Some(run),
+            };
+            self.runs.extend(left);
+        }
+    }
+
+    /// X4 on `device`: `[B, T_h, F]`.
+    pub fn x4_tensor(&self, device: &Device) -> Tensor<3> {
+        Tensor::from_data(
+            burn::tensor::TensorData::new(
+                self.x4.clone(),
+                [self.vehicles, self.history, STATE_FEATURES],
+            ),
+            device,
+        )
+    }
+
+    /// The map branches' part of eq. 4's sum for every vehicle, `[B, branch_units]`, the
+    /// static branch `st` cached: the one seam where the convolution path shows in the
+    /// forward pass.
+    pub fn map_features(
+        self,
+        model: &crate::model::Maip,
+        st: &crate::model::StaticFeatures,
+        device: &Device,
+    ) -> Tensor<2> {
+        let history = self.history;
+        let mut parts: Vec<Tensor<2>> = self
+            .runs
+            .into_iter()
+            .map(|run| match run {
+                MapInputs::Rasters {
+                    vehicles,
+                    cells,
+                    x2,
+                    x3,
+                } => {
+                    let shape = [vehicles, history, cells, cells];
+                    model.map_features(st, x2.to_tensor(shape, device), x3.to_tensor(shape, device))
+                }
+                MapInputs::Convolved(c) => model.map_features_convolved(st, c, device),
+            })
+            .collect();
+        match parts.len() {
+            1 => parts.pop().expect("one run"),
+            _ => Tensor::cat(parts, 0),
+        }
+    }
+}
