@@ -53,12 +53,12 @@ pub fn layout() -> Layout {
 
 /// `n` vehicles over T_h = 10 frames.
 pub fn scene(layout: &Layout, n: usize) -> Vec<Frame> {
-    let lanes: Vec<(&String, bool)> = layout
-        .roles
+    let lanes: Vec<(&maip::map::lanes::Strip, bool)> = layout
+        .lanes
         .iter()
-        .filter_map(|(id, r)| match r {
-            Role::Incoming { .. } => Some((id, false)),
-            Role::Internal { .. } => Some((id, true)),
+        .filter_map(|l| match l.role {
+            Role::Incoming { .. } => Some((&l.strip, false)),
+            Role::Internal { .. } => Some((&l.strip, true)),
             Role::Outgoing | Role::Other { .. } => None,
         })
         .collect();
@@ -71,8 +71,7 @@ pub fn scene(layout: &Layout, n: usize) -> Vec<Frame> {
         .map(|t| {
             let vehicles = (0..n)
                 .map(|k| {
-                    let (lane, internal) = lanes[k % lanes.len()];
-                    let strip = &layout.lanes[lane];
+                    let (strip, internal) = lanes[k % lanes.len()];
                     let base = if internal {
                         0.5 * strip.length
                     } else {
@@ -98,8 +97,9 @@ pub fn scene(layout: &Layout, n: usize) -> Vec<Frame> {
                 .collect();
             let pedestrians = layout
                 .crosswalks
-                .values()
-                .map(|(_, s)| point_at(&s.line, 0.3 * s.length + 0.1 * t as f64))
+                .iter()
+                .map(|c| &c.strip)
+                .map(|s| point_at(&s.line, 0.3 * s.length + 0.1 * t as f64))
                 .enumerate()
                 .map(|(i, [x, y])| Pedestrian {
                     id: format!("p{i}"),

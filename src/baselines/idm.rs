@@ -75,14 +75,20 @@ impl IdmParams {
 }
 
 /// The nearest vehicle ahead of `ego` on its lane: (bumper-to-bumper gap, its speed).
-fn leader(layout: &Layout, frame: &Frame, ego: &Vehicle, lane: &str, s: f64) -> Option<(f64, f64)> {
+fn leader(
+    layout: &Layout,
+    frame: &Frame,
+    ego: &Vehicle,
+    lane: usize,
+    s: f64,
+) -> Option<(f64, f64)> {
     frame
         .vehicles
         .iter()
         .filter(|o| o.id != ego.id)
         .filter_map(|o| {
             let p = layout.locate(o.x, o.y, o.yaw)?;
-            (p.lane == lane && p.s > s)
+            (p.index == lane && p.s > s)
                 .then_some((p.s - s - 0.5 * (o.length + ego.length), o.speed))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))
@@ -108,8 +114,8 @@ pub fn predict(
         }
         return out;
     };
-    let lane = &layout.lanes[pos.lane];
-    let lead = leader(layout, frame, ego, pos.lane, pos.s);
+    let lane = &layout.lane_at(&pos).strip;
+    let lead = leader(layout, frame, ego, pos.index, pos.s);
     let (mut v, mut s) = (ego.speed, pos.s);
     // The leader at constant speed: its gap changes by (v_lead − v) Δt per step.
     let (mut gap, v_lead) = lead.unwrap_or((f64::INFINITY, 0.0));

@@ -179,5 +179,10 @@ fn attended(
     v: &maip::scene::Vehicle,
     signals: &std::collections::BTreeMap<String, maip::scene::SignalColour>,
 ) -> Vec<f32> {
-    mask(layout, v, layout.locate(v.x, v.y, v.yaw), signals)
+    mask(
+        layout,
+        v,
+        layout.locate(v.x, v.y, v.yaw),
+        &layout.colours(signals),
+    )
 }

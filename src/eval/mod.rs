@@ -156,7 +156,7 @@ impl Group {
         }
         let junction = layout.locate(now.x, now.y, now.yaw).is_some_and(|p| {
             matches!(
-                layout.roles[p.lane],
+                layout.lane_at(&p).role,
                 crate::map::layout::Role::Internal { .. }
             )
         });

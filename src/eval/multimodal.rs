@@ -20,7 +20,7 @@ pub const TURN_DEG: f64 = 10.0;
 /// The turn a straight-or-turn lane allows besides straight, if `v` is a case.
 pub fn case(layout: &Layout, now: &Vehicle, later: &Vehicle) -> Option<Movement> {
     let pos = layout.locate(now.x, now.y, now.yaw)?;
-    let Role::Incoming { movements, .. } = &layout.roles[pos.lane] else {
+    let Role::Incoming { movements, .. } = &layout.lane_at(&pos).role else {
         return None;
     };
     let turn = match (movements.len(), movements.contains(&Movement::Straight)) {
@@ -29,7 +29,7 @@ pub fn case(layout: &Layout, now: &Vehicle, later: &Vehicle) -> Option<Movement>
     };
     let in_junction = layout
         .locate(later.x, later.y, later.yaw)
-        .is_some_and(|p| matches!(layout.roles[p.lane], Role::Internal { .. }));
+        .is_some_and(|p| matches!(layout.lane_at(&p).role, Role::Internal { .. }));
     let took = now.movement;
     (in_junction && (took == Movement::Straight || took == turn)).then_some(turn)
 }

@@ -134,21 +134,11 @@ impl<'a> FeatureBuilder<'a> {
             .map(|s| {
                 let v = &window[s].vehicles[seen[s].expect("sources point at frames with it")];
                 let previous = previous_yaw(window, &seen, s);
-                self.state(window, s, v, self.layout.locate(v.x, v.y, v.yaw), previous)
+                let pos = self.layout.locate(v.x, v.y, v.yaw);
+                let colours = self.layout.colours(&window[s].signals);
+                state_row(self.layout, v, pos, previous, &colours).to_array()
             })
             .collect())
-    }
-
-    /// X4's row of `v` at `window[s]`, not normalised; `previous` its yaw in `window[s − 1]`.
-    fn state(
-        &self,
-        window: &[Frame],
-        s: usize,
-        v: &crate::scene::Vehicle,
-        pos: Option<crate::map::layout::Position<'_>>,
-        previous: Option<f64>,
-    ) -> [f32; STATE_FEATURES] {
-        state_row(self.layout, v, pos, previous, &window[s].signals).to_array()
     }
 
     /// Fits the X4 normaliser on every `every`-th window of the given (training) episodes.
@@ -214,12 +204,13 @@ impl<'a> FeatureBuilder<'a> {
                 let v = &f.vehicles[index];
                 // Map matching once per vehicle and frame: the mask and X4 both need it.
                 let pos = self.layout.locate(v.x, v.y, v.yaw);
-                let m = mask_into(self.layout, v, pos, &f.signals, &mut buffer);
-                // X̂2 = M ⊙ X2 (eq. 6) on X2's non-zero cells.
                 let drawn = x2_frames[s].as_ref().expect("drawn above");
+                let m = mask_into(self.layout, v, pos, &drawn.colours, &mut buffer);
+                // X̂2 = M ⊙ X2 (eq. 6) on X2's non-zero cells.
                 x2.push_plane(drawn.x2.iter().filter(|&&(c, _)| m.attended(c)).copied());
                 x3.push_plane(drawn.footprint(index).iter().map(|&c| (c, VEHICLE)));
-                let mut row = self.state(window, s, v, pos, previous_yaw(window, seen, s));
+                let previous = previous_yaw(window, seen, s);
+                let mut row = state_row(self.layout, v, pos, previous, &drawn.colours).to_array();
                 self.norm.apply(&mut row);
                 let at = (bi * t + k) * STATE_FEATURES;
                 x4[at..at + STATE_FEATURES].copy_from_slice(&row);
@@ -360,7 +351,11 @@ mod tests {
         let paint_x2 = |l: &Layout, f: &Frame| {
             let mut out = vec![0.0; l.grid.len()];
             for h in &l.heads {
-                let code = f.signals.get(&h.group).copied().map_or(0.0, light_code);
+                let code = f
+                    .signals
+                    .get(l.group_name(h.group))
+                    .copied()
+                    .map_or(0.0, light_code);
                 for &c in &h.cells {
                     out[c] = code;
                 }
@@ -399,7 +394,7 @@ mod tests {
             for (k, &s) in src.iter().enumerate() {
                 let f = &window[s];
                 let v = f.vehicle(id).unwrap();
-                let m = mask(&l, v, l.locate(v.x, v.y, v.yaw), &f.signals);
+                let m = mask(&l, v, l.locate(v.x, v.y, v.yaw), &l.colours(&f.signals));
                 let x2: Vec<f32> = paint_x2(&l, f).iter().zip(&m).map(|(d, m)| d * m).collect();
                 let mut x3 = vec![0.0; l.grid.len()];
                 draw_vehicle(&l, v, &mut x3);

@@ -6,6 +6,7 @@
 //! Later classes cover earlier ones (a vehicle over a light's cell wins).
 
 use crate::map::Layout;
+use crate::map::layout::Colours;
 use crate::scene::{Frame, SignalColour, Vehicle};
 
 pub const VEHICLE: f32 = 1.0;
@@ -30,7 +31,8 @@ pub fn draw_x2(layout: &Layout, frame: &Frame) -> Vec<f32> {
         .map(|v| vehicle_cells(layout, v))
         .collect();
     let mut out = vec![0.0; layout.grid.len()];
-    paint(layout, frame, &footprints, |c, v| out[c] = v);
+    let colours = layout.colours(&frame.signals);
+    paint(layout, frame, &colours, &footprints, |c, v| out[c] = v);
     out
 }
 
@@ -39,11 +41,12 @@ pub fn draw_x2(layout: &Layout, frame: &Frame) -> Vec<f32> {
 fn paint(
     layout: &Layout,
     frame: &Frame,
+    colours: &Colours,
     footprints: &[Vec<usize>],
     mut set: impl FnMut(usize, f32),
 ) {
     for h in &layout.heads {
-        let code = frame.signals.get(&h.group).copied().map_or(0.0, light_code);
+        let code = light_code(colours.of(h.group));
         for &c in &h.cells {
             set(c, code);
         }
@@ -70,6 +73,8 @@ fn paint(
 pub struct FrameRaster {
     pub x2: Vec<(usize, f32)>,
     footprints: Vec<Vec<usize>>,
+    /// The frame's signal colours by group, resolved once for its vehicles' masks and X4.
+    pub colours: Colours,
 }
 
 impl FrameRaster {
@@ -85,12 +90,17 @@ impl FrameRaster {
             .iter()
             .map(|v| vehicle_cells(layout, v))
             .collect();
+        let colours = layout.colours(&frame.signals);
         let x2 = WRITES.with_borrow_mut(|w| {
             w.fit(layout.grid.len());
-            paint(layout, frame, &footprints, |c, v| w.set(c, v));
+            paint(layout, frame, &colours, &footprints, |c, v| w.set(c, v));
             w.nonzero()
         });
-        Self { x2, footprints }
+        Self {
+            x2,
+            footprints,
+            colours,
+        }
     }
 
     /// The footprint of the frame's `index`-th vehicle.
@@ -200,7 +210,7 @@ mod tests {
                 })
                 .into(),
             // The first head's group green, the other group's off.
-            signals: [(head.group.clone(), SignalColour::Green)].into(),
+            signals: [(l.group_name(head.group).to_owned(), SignalColour::Green)].into(),
         };
         let dense = draw_x2(&l, &frame);
         let expected: Vec<(usize, f32)> = dense

@@ -9,7 +9,7 @@ mod tests {
     use rand::SeedableRng;
 
     use crate::features::FeatureBuilder;
-    use crate::map::layout::{Layout, Role};
+    use crate::map::layout::{Layout, Role, Strip};
     use crate::map::{Net, SignalGroups};
     use crate::model::Artifact;
     use crate::scene::{Frame, Pedestrian, SignalColour, Vehicle};
@@ -36,11 +36,11 @@ mod tests {
     /// Ten frames: a vehicle driving down each incoming lane (1 m a frame, from 30 m before
     /// its end) and a pedestrian walking along each crosswalk; groups alternate in colour.
     fn scene(l: &Layout, groups: &SignalGroups) -> (Vec<Frame>, Vec<String>) {
-        let lanes: Vec<&String> = l
-            .roles
+        let lanes: Vec<&Strip> = l
+            .lanes
             .iter()
-            .filter(|(_, r)| matches!(r, Role::Incoming { .. }))
-            .map(|(id, _)| id)
+            .filter(|x| matches!(x.role, Role::Incoming { .. }))
+            .map(|x| &x.strip)
             .collect();
         let point = |line: &[[f64; 2]], back: f64| {
             let (end, before) = (line[line.len() - 1], line[line.len() - 2]);
@@ -55,7 +55,7 @@ mod tests {
                     .iter()
                     .enumerate()
                     .map(|(i, id)| {
-                        let ([x, y], yaw) = point(&l.lanes[*id].line, 30.0 - f64::from(t));
+                        let ([x, y], yaw) = point(&id.line, 30.0 - f64::from(t));
                         Vehicle {
                             id: format!("v{i}"),
                             x,
@@ -71,9 +71,10 @@ mod tests {
                     .collect(),
                 pedestrians: l
                     .crosswalks
-                    .values()
+                    .iter()
                     .enumerate()
-                    .map(|(i, (_, cw))| {
+                    .map(|(i, c)| {
+                        let cw = &c.strip;
                         let ([x, y], _) = point(&cw.line, 2.0 + 0.3 * f64::from(t));
                         Pedestrian {
                             id: format!("p{i}"),

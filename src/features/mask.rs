@@ -20,26 +20,24 @@
 //!
 //! [`Link::attend`]: crate::map::layout::Link::attend
 
-use std::collections::BTreeMap;
-
 use crate::map::attention::{Beyond, CellSet, LaneAttention};
-use crate::map::layout::{Layout, Position};
-use crate::scene::{SignalColour, Vehicle};
+use crate::map::layout::{Colours, Layout, Position};
+use crate::scene::Vehicle;
 
 /// The corridor of rule 4, m.
 const CORRIDOR_AHEAD: f64 = 30.0;
 const CORRIDOR_WIDTH: f64 = 7.0;
 
-/// M for `v` at `pos` (its map-matched position, `layout.locate(..)`) under the signal colours
-/// `signals`: `[H, W]`, 1 = attend, 0 = masked.
+/// M for `v` at `pos` (its map-matched position, `layout.locate(..)`) under the frame's signal
+/// `colours`: `[H, W]`, 1 = attend, 0 = masked.
 pub fn mask(
     layout: &Layout,
     v: &Vehicle,
     pos: Option<Position<'_>>,
-    signals: &BTreeMap<String, SignalColour>,
+    colours: &Colours,
 ) -> Vec<f32> {
     let mut buffer = MaskBuffer::new(layout.grid.len());
-    let m = mask_into(layout, v, pos, signals, &mut buffer);
+    let m = mask_into(layout, v, pos, colours, &mut buffer);
     (0..layout.grid.len())
         .map(|c| if m.attended(c) { 1.0 } else { 0.0 })
         .collect()
@@ -84,7 +82,7 @@ pub fn mask_into<'m>(
     layout: &'m Layout,
     v: &Vehicle,
     pos: Option<Position<'_>>,
-    signals: &BTreeMap<String, SignalColour>,
+    colours: &Colours,
     m: &'m mut MaskBuffer,
 ) -> Mask<'m> {
     assert!(
@@ -114,7 +112,7 @@ pub fn mask_into<'m>(
             always,
             links,
         } => {
-            let green = LaneAttention::green_links(groups, signals);
+            let green = LaneAttention::green_links(groups, colours);
             match unions.get(green) {
                 Some(u) => u,
                 None => {
@@ -142,7 +140,8 @@ mod tests {
     use super::*;
     use crate::dataset::windows::tests::vehicle;
     use crate::map::layout::tests::shipped;
-    use crate::scene::Movement;
+    use crate::scene::{Movement, SignalColour};
+    use std::collections::BTreeMap;
     use std::f64::consts::FRAC_PI_2;
 
     fn at(x: f64, y: f64, yaw: f64) -> Vehicle {
@@ -167,7 +166,7 @@ mod tests {
     }
 
     fn mask_of(l: &Layout, v: &Vehicle, s: &BTreeMap<String, SignalColour>) -> Vec<f32> {
-        mask(l, v, l.locate(v.x, v.y, v.yaw), s)
+        mask(l, v, l.locate(v.x, v.y, v.yaw), &l.colours(s))
     }
 
     fn on(l: &Layout, m: &[f32], x: f64, y: f64) -> bool {
@@ -230,7 +229,8 @@ mod tests {
     }
 
     /// The mask as the rules read, cell set after cell set, through the layout's own lookups
-    /// (how it was drawn before the map's precomputed sets).
+    /// and the frame's colours by group id string (how it was drawn before the map's
+    /// precomputed sets and resolved colours).
     fn drawn(
         layout: &Layout,
         v: &Vehicle,
@@ -249,33 +249,41 @@ mod tests {
             return m;
         };
         let from = (p.s - 0.5 * v.length) as f32;
-        set(&mut layout.lanes[p.lane]
+        set(&mut layout.lanes[p.index]
+            .strip
             .cells
             .iter()
             .filter(|(_, s)| *s >= from)
             .map(|(c, _)| *c));
-        match &layout.roles[p.lane] {
+        let lane = &layout.lanes[p.index];
+        match &lane.role {
             Role::Incoming { edge, .. } => {
-                if let Some(cells) = layout.stop_lines.get(p.lane) {
-                    set(&mut cells.iter().copied());
-                }
-                for h in layout.heads_of(p.lane) {
+                set(&mut lane.stop_line.iter().copied());
+                for h in layout.heads_of(p.index) {
                     set(&mut h.cells.iter().copied());
                 }
-                for cw in layout.crosswalks_over(edge) {
-                    set(&mut cw.cells.iter().map(|(c, _)| *c));
+                // Every crosswalk over the lane's edge, found by the edge's name.
+                for cw in layout
+                    .crosswalks
+                    .iter()
+                    .filter(|c| c.crosses.contains(edge))
+                {
+                    set(&mut cw.strip.cells.iter().map(|(c, _)| *c));
                 }
-                for link in layout.links_from(p.lane) {
-                    if layout.link_colour(link, signals) == SignalColour::Green {
+                for link in layout.links.iter().filter(|l| l.from == p.index) {
+                    let green = link.group.is_none_or(|g| {
+                        signals.get(layout.group_name(g)) == Some(&SignalColour::Green)
+                    });
+                    if green {
                         set(&mut link.attend.iter().copied());
                     }
                 }
             }
             Role::Internal { link } => {
-                let link = &layout.links[link];
-                let here = link.path.iter().position(|l| l == p.lane).unwrap_or(0);
-                for l in &link.path[here + 1..] {
-                    set(&mut layout.lanes[l].cells.iter().map(|(c, _)| *c));
+                let link = &layout.links[*link];
+                let here = link.path.iter().position(|&l| l == p.index).unwrap_or(0);
+                for &l in &link.path[here + 1..] {
+                    set(&mut layout.lanes[l].strip.cells.iter().map(|(c, _)| *c));
                 }
                 set(&mut link.attend.iter().copied());
             }
@@ -306,7 +314,7 @@ mod tests {
     /// corridor), under every combination of the groups' colours and none: every cell.
     fn masks_equal_the_drawn_ones(l: &Layout) {
         use crate::map::grid::heading_at;
-        let groups: Vec<String> = l.heads.iter().map(|h| h.group.clone()).collect();
+        let groups: Vec<String> = l.groups.clone();
         let colours = [SignalColour::Green, SignalColour::Red, SignalColour::Yellow];
         // Every combination of the groups' colours, and no signals at all.
         let mut states: Vec<BTreeMap<String, SignalColour>> = vec![BTreeMap::new()];
@@ -324,7 +332,8 @@ mod tests {
         }
         let mut buffer = MaskBuffer::new(l.grid.len());
         let mut masks = 0;
-        for (id, strip) in &l.lanes {
+        for lane in &l.lanes {
+            let (id, strip) = (&lane.id, &lane.strip);
             let mut s = 0.0;
             while s < strip.length {
                 let (x, y) = along(&strip.line, s);
@@ -333,7 +342,7 @@ mod tests {
                 // Also off every lane: the corridor.
                 for (v, pos) in [(v.clone(), pos), (v, None)] {
                     for signals in &states {
-                        let m = mask_into(l, &v, pos, signals, &mut buffer);
+                        let m = mask_into(l, &v, pos, &l.colours(signals), &mut buffer);
                         let want = drawn(l, &v, pos, signals);
                         for (c, &w) in want.iter().enumerate() {
                             assert_eq!(m.attended(c), w, "lane {id} at {s} m, cell {c}");

@@ -9,12 +9,10 @@
 //! junction, or a free right turn). The controlling signal is the head at the end of its
 //! map-matched incoming lane, or the group of the movement whose path it is on.
 
-use std::collections::BTreeMap;
-
 use serde::{Deserialize, Serialize};
 
 use super::FeatureError;
-use crate::map::layout::{Layout, Position, Role};
+use crate::map::layout::{Colours, Layout, Position, Role};
 use crate::scene::{DT, SignalColour, Vehicle, wrap_angle};
 
 /// Columns of X4.
@@ -87,26 +85,21 @@ pub fn signal_value(c: SignalColour) -> f32 {
 }
 
 /// The colour of the signal that controls a vehicle at `pos` (its map-matched position), if one
-/// does.
+/// does, under the frame's `colours`.
 pub fn controlling_signal(
     layout: &Layout,
     pos: Option<Position<'_>>,
-    signals: &BTreeMap<String, SignalColour>,
+    colours: &Colours,
 ) -> Option<SignalColour> {
     let p = pos?;
-    match &layout.roles[p.lane] {
+    match &layout.lane_at(&p).role {
         // With several heads (a shared lane whose movements have their own signals), the most
         // permissive: the vehicle's movement is not known, and it may go if any shows green.
         Role::Incoming { .. } => layout
-            .heads_of(p.lane)
-            .map(|h| signals.get(&h.group).copied().unwrap_or(SignalColour::Off))
+            .heads_of(p.index)
+            .map(|h| colours.of(h.group))
             .max_by_key(|c| permissiveness(*c)),
-        Role::Internal { link } => {
-            let link = &layout.links[link];
-            link.group
-                .as_ref()
-                .map(|_| layout.link_colour(link, signals))
-        }
+        Role::Internal { link } => layout.links[*link].group.map(|g| colours.of(g)),
         Role::Outgoing | Role::Other { .. } => None,
     }
 }
@@ -132,7 +125,7 @@ pub fn state_row(
     v: &Vehicle,
     pos: Option<Position<'_>>,
     previous_yaw: Option<f64>,
-    signals: &BTreeMap<String, SignalColour>,
+    colours: &Colours,
 ) -> X4Row {
     let [cx, cy] = layout.centre();
     X4Row {
@@ -143,7 +136,7 @@ pub fn state_row(
         speed: v.speed as f32,
         accel: v.accel as f32,
         yaw_rate: yaw_rate(v.yaw, previous_yaw) as f32,
-        signal: controlling_signal(layout, pos, signals).map_or(1.0, signal_value),
+        signal: controlling_signal(layout, pos, colours).map_or(1.0, signal_value),
     }
 }
 
@@ -283,11 +276,13 @@ mod tests {
     #[test]
     fn the_controlling_signal() {
         let l = shipped(1.0);
-        let s: BTreeMap<String, SignalColour> = [
-            ("ns".to_owned(), SignalColour::Red),
-            ("ew".to_owned(), SignalColour::Green),
-        ]
-        .into();
+        let s = l.colours(
+            &[
+                ("ns".to_owned(), SignalColour::Red),
+                ("ew".to_owned(), SignalColour::Green),
+            ]
+            .into(),
+        );
         let mut v = vehicle("v");
         (v.x, v.y, v.yaw) = (-4.8, 30.0, -std::f64::consts::FRAC_PI_2);
         assert_eq!(

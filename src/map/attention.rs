@@ -4,11 +4,10 @@
 //! everything else the rule adds for a vehicle there — for an incoming lane one union for
 //! each combination of its links' signals. Masking a frame then asks, for each of X2's
 //! non-zero cells, one arc-length comparison and one bit, instead of drawing the whole mask
-//! (~1 000 cells, through string-keyed lookups) for every vehicle and frame.
+//! (~1 000 cells) for every vehicle and frame.
 
-use super::layout::{Layout, Role};
+use super::lanes::{Colours, Crosswalk, GroupId, Lane, Link, Role, SignalHead};
 use crate::scene::SignalColour;
-use std::collections::BTreeMap;
 
 /// Links beyond this many from one lane take their union at mask time instead of one
 /// precomputed union per combination of their signals (2ⁿ sets).
@@ -66,7 +65,7 @@ pub enum Beyond {
     /// has more than [`MAX_PRECOMPUTED_LINKS`] links: then `always` and `links` are joined at
     /// mask time.
     Incoming {
-        groups: Vec<Option<String>>,
+        groups: Vec<Option<GroupId>>,
         unions: Vec<CellSet>,
         always: CellSet,
         links: Vec<CellSet>,
@@ -85,59 +84,62 @@ pub struct LaneAttention {
 }
 
 impl LaneAttention {
-    /// The lane's links showing green under `signals`, as the bits of an index into
+    /// The lane's links showing green under `colours`, as the bits of an index into
     /// `unions`.
-    pub fn green_links(
-        groups: &[Option<String>],
-        signals: &BTreeMap<String, SignalColour>,
-    ) -> usize {
-        groups.iter().enumerate().fold(0, |g, (j, group)| {
-            let green = group
-                .as_ref()
-                .is_none_or(|id| signals.get(id) == Some(&SignalColour::Green));
+    pub fn green_links(groups: &[Option<GroupId>], colours: &Colours) -> usize {
+        groups.iter().enumerate().fold(0, |g, (j, &group)| {
+            let green = colours.link(group) == SignalColour::Green;
             g | (usize::from(green) << j)
         })
     }
 }
 
-/// Per lane of `layout.lanes`, in its order; unions precomputed for lanes with at most
-/// `max_precomputed_links` links (the map uses [`MAX_PRECOMPUTED_LINKS`]).
-pub fn lane_attention(layout: &Layout, max_precomputed_links: usize) -> Vec<LaneAttention> {
-    let cells = layout.grid.len();
+/// Per lane of `lanes`, in its order; unions precomputed for lanes with at most
+/// `max_precomputed_links` links (the map uses [`MAX_PRECOMPUTED_LINKS`]). `cells`: the grid's.
+pub fn lane_attention(
+    lanes: &[Lane],
+    links: &[Link],
+    heads: &[SignalHead],
+    crosswalks: &[Crosswalk],
+    cells: usize,
+    max_precomputed_links: usize,
+) -> Vec<LaneAttention> {
     let set_of = |it: &mut dyn Iterator<Item = usize>| {
         let mut s = CellSet::new(cells);
         s.extend(it);
         s
     };
-    layout
-        .lanes
+    lanes
         .iter()
-        .map(|(id, strip)| {
+        .enumerate()
+        .map(|(index, lane)| {
             let mut arc = vec![f32::NEG_INFINITY; cells];
-            for &(c, s) in &strip.cells {
+            for &(c, s) in &lane.strip.cells {
                 arc[c] = s;
             }
-            let beyond = match &layout.roles[id] {
-                Role::Incoming { edge, .. } => {
+            let beyond = match &lane.role {
+                Role::Incoming { .. } => {
                     let mut always = CellSet::new(cells);
-                    if let Some(c) = layout.stop_lines.get(id) {
-                        always.extend(c.iter().copied());
+                    always.extend(lane.stop_line.iter().copied());
+                    for &h in &lane.heads {
+                        always.extend(heads[h].cells.iter().copied());
                     }
-                    for h in layout.heads_of(id) {
-                        always.extend(h.cells.iter().copied());
+                    for &cw in &lane.crosswalks {
+                        always.extend(crosswalks[cw].strip.cells.iter().map(|(c, _)| *c));
                     }
-                    for cw in layout.crosswalks_over(edge) {
-                        always.extend(cw.cells.iter().map(|(c, _)| *c));
-                    }
-                    let (groups, links): (Vec<_>, Vec<_>) = layout
-                        .links_from(id)
-                        .map(|l| (l.group.clone(), set_of(&mut l.attend.iter().copied())))
+                    let (groups, sets): (Vec<_>, Vec<_>) = lane
+                        .links
+                        .iter()
+                        .map(|&l| {
+                            let l = &links[l];
+                            (l.group, set_of(&mut l.attend.iter().copied()))
+                        })
                         .unzip();
-                    let unions = if links.len() <= max_precomputed_links {
-                        (0..1usize << links.len())
+                    let unions = if sets.len() <= max_precomputed_links {
+                        (0..1usize << sets.len())
                             .map(|g| {
                                 let mut u = always.clone();
-                                for (j, l) in links.iter().enumerate() {
+                                for (j, l) in sets.iter().enumerate() {
                                     if g & (1 << j) != 0 {
                                         u.union_with(l);
                                     }
@@ -152,15 +154,15 @@ pub fn lane_attention(layout: &Layout, max_precomputed_links: usize) -> Vec<Lane
                         groups,
                         unions,
                         always,
-                        links,
+                        links: sets,
                     }
                 }
                 Role::Internal { link } => {
-                    let link = &layout.links[link];
-                    let here = link.path.iter().position(|l| l == id).unwrap_or(0);
+                    let link = &links[*link];
+                    let here = link.path.iter().position(|&l| l == index).unwrap_or(0);
                     let mut u = set_of(&mut link.attend.iter().copied());
-                    for l in &link.path[here + 1..] {
-                        u.extend(layout.lanes[l].cells.iter().map(|(c, _)| *c));
+                    for &l in &link.path[here + 1..] {
+                        u.extend(lanes[l].strip.cells.iter().map(|(c, _)| *c));
                     }
                     Beyond::Internal(u)
                 }

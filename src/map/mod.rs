@@ -3,7 +3,9 @@
 
 pub mod attention;
 pub mod grid;
+pub mod lanes;
 pub mod layout;
+pub mod matching;
 pub mod net;
 pub mod signals;
 

@@ -34,15 +34,15 @@ pub fn scene_view(
         c.polygon(w, Rgb(190, 190, 185), 255);
     }
     c.polygon(&layout.junction_shape, Rgb(70, 70, 72), 255);
-    for (id, strip) in &layout.lanes {
-        if !matches!(layout.roles[id], Role::Internal { .. }) {
-            c.line(&strip.line, strip.width, Rgb(70, 70, 72), 255);
+    for lane in &layout.lanes {
+        if !matches!(lane.role, Role::Internal { .. }) {
+            c.line(&lane.strip.line, lane.strip.width, Rgb(70, 70, 72), 255);
         }
     }
     // Lane separators: thin light lines along each lane's centre would hide vehicles; draw the
     // lane class as a faint centre line instead, as the paper's Fig. 2 colours its lanes.
-    for (id, strip) in &layout.lanes {
-        let colour = match &layout.roles[id] {
+    for lane in &layout.lanes {
+        let colour = match &lane.role {
             Role::Incoming { movements, .. } => match movements.len() {
                 1 => Rgb(150, 80, 200),
                 _ if movements.contains(&crate::scene::Movement::Left) => Rgb(230, 200, 40),
@@ -51,18 +51,18 @@ pub fn scene_view(
             Role::Internal { .. } => Rgb(110, 110, 110),
             Role::Outgoing | Role::Other { .. } => Rgb(100, 100, 110),
         };
-        c.line(&strip.line, 0.25, colour, 200);
+        c.line(&lane.strip.line, 0.25, colour, 200);
     }
-    for (_, cw) in layout.crosswalks.values() {
-        c.line(&cw.line, cw.width, Rgb(230, 230, 230), 170);
+    for cw in &layout.crosswalks {
+        c.line(&cw.strip.line, cw.strip.width, Rgb(230, 230, 230), 170);
     }
     for h in &layout.heads {
         let colour = frame
             .signals
-            .get(&h.group)
+            .get(layout.group_name(h.group))
             .copied()
             .unwrap_or(SignalColour::Off);
-        let lane = &layout.lanes[&h.lane];
+        let lane = &layout.lanes[h.lane].strip;
         let [x, y] = *lane.line.last().expect("lanes have two points");
         c.circle(x, y, 0.9, light_rgb(colour));
     }
