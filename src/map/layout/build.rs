@@ -565,14 +565,17 @@ fn draw_x1(layout: &Layout) -> Vec<f32> {
     x1.into_iter().map(|c| c as u8 as f32 / MAX_CODE).collect()
 }
 
-/// The link index of a connection at an unsignalised `junction` from its first internal lane
-/// (`:J_4_0` → 4).
+/// The link index of a connection at an unsignalised `junction` from its first internal lane.
+/// SUMO names an internal edge after the link index of its first lane and gives each further
+/// lane the next link: `:J_4_0` is link 4, `:J_4_1` link 5 (no edge `:J_5` then exists).
 pub(super) fn internal_link_index(junction: &str, via: Option<&str>) -> Option<usize> {
     let rest = via?
         .strip_prefix(':')?
         .strip_prefix(junction)?
         .strip_prefix('_')?;
-    rest.split('_').next()?.parse().ok()
+    let (edge, lane) = rest.split_once('_')?;
+    let (edge, lane): (usize, usize) = (edge.parse().ok()?, lane.parse().ok()?);
+    edge.checked_add(lane)
 }
 
 pub(super) fn lane_class(movements: &BTreeSet<Movement>) -> StaticClass {

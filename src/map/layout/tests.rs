@@ -120,6 +120,10 @@ mod family {
                 if let Role::Incoming { movements, .. } = &lane.role {
                     assert!(!movements.is_empty(), "{name}: {id} allows nothing");
                     assert!(!lane.stop_line.is_empty(), "{name}: {id} has no stop line");
+                    // Each movement the lane allows is a link of the map (none lost to another's
+                    // index).
+                    let linked: BTreeSet<Movement> = l.links_from(i).map(|k| k.movement).collect();
+                    assert_eq!(&linked, movements, "{name}: {id}'s links");
                     // Every held link of the lane has a head showing its group.
                     for link in l.links_from(i) {
                         assert_eq!(link.from, i);
@@ -198,6 +202,8 @@ mod family {
     #[test]
     fn unsignalised_junctions_have_their_paths_and_conflicts() {
         assert_eq!(internal_link_index("J", Some(":J_4_0")), Some(4));
+        // The second lane of a two-lane internal edge is the next link (priority's W2J).
+        assert_eq!(internal_link_index("J", Some(":J_11_1")), Some(12));
         assert_eq!(internal_link_index("J", Some(":K_4_0")), None);
         assert_eq!(internal_link_index("J", None), None);
         for name in ["priority", "y-junction"] {
