@@ -23,7 +23,7 @@ use std::time::Instant;
 use burn::config::Config;
 use burn::module::Module;
 use burn::optim::grad_clipping::GradientClippingConfig;
-use burn::optim::{AdamConfig, GradientsParams};
+use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::{Device, Int, Tensor, TensorData};
 use indicatif::{ProgressBar, ProgressStyle};
 use rand::SeedableRng;
@@ -216,6 +216,88 @@ impl Run<'_> {
         StaticFeatures(all.select(0, idx))
     }
 
+    /// One epoch over `train_set` in a shuffled order (seeded by the epoch): the updated
+    /// model, the summed loss and the windows seen.
+    #[allow(clippy::too_many_arguments)] // the loop's state, passed once per epoch
+    fn epoch(
+        &self,
+        model: Maip,
+        optim: &mut ModuleOptimizer,
+        train_set: &WindowSet,
+        x1s: &Tensor<4>,
+        epoch: usize,
+        progress: bool,
+        device: &Device,
+    ) -> Result<(Maip, f64, usize), TrainError> {
+        let (config, steps) = (self.config, self.steps);
+        let epoch_start = Instant::now();
+        let n_batches = train_set.len().div_ceil(config.batch_size);
+        let mut order: Vec<usize> = (0..train_set.len()).collect();
+        order.shuffle(&mut epoch_rng(config.seed, epoch, 0));
+        let mut noise = epoch_rng(config.seed, epoch, 1);
+        let bar = if progress {
+            ProgressBar::new(n_batches as u64)
+        } else {
+            ProgressBar::hidden()
+        };
+        bar.set_style(
+            ProgressStyle::with_template(
+                "{prefix} {bar:30} {pos}/{len} batches · {msg} · {elapsed_precise} < {eta_precise}",
+            )
+            .expect("a valid template"),
+        );
+        bar.set_prefix(format!("epoch {epoch}/{}", config.max_epochs));
+        let (mut loss_sum, mut seen) = (0f64, 0usize);
+        // Batches are rasterised on a second thread while the model trains on this one.
+        // The model moves into the scope and back out, updated.
+        let current = model;
+        let result = std::thread::scope(|scope| -> Result<Maip, TrainError> {
+            let mut model = current;
+            let (tx, rx) = mpsc::sync_channel::<Result<LabelledBatch, FeatureError>>(4);
+            let (run, order) = (self, &order);
+            scope.spawn(move || {
+                for chunk in order.chunks(run.config.batch_size) {
+                    let b = train_set.batch(&run.builders, run.scale, run.steps, chunk);
+                    if tx.send(b).is_err() {
+                        return;
+                    }
+                }
+            });
+            for (i, b) in rx.into_iter().enumerate() {
+                let b = b?;
+                let n = b.inputs.len();
+                let y = labels_tensor(&b, steps, device);
+                let st = Run::static_features(&model, x1s, &b, device);
+                let t = b.inputs.into_tensors(device);
+                let x_out = model.encode(&st, t.x2, t.x3, t.x4);
+                let eps = normal(&mut noise, n, model.latent().max(1), device);
+                let l = loss(&model, x_out, y, eps, config.model.beta);
+                let value = scalar(l.total.clone());
+                if !value.is_finite() {
+                    return Err(TrainError::Diverged { epoch, batch: i });
+                }
+                let grads = GradientsParams::from_grads(l.total.backward(), &model);
+                model = optim.step(config.learning_rate, model, grads);
+                loss_sum += value * n as f64;
+                seen += n;
+                let secs = epoch_start.elapsed().as_secs_f64();
+                bar.set_message(format!(
+                    "loss {:.4} · {:.0} samples/s",
+                    loss_sum / seen as f64,
+                    seen as f64 / secs
+                ));
+                bar.inc(1);
+                if !progress && (i + 1) % (n_batches / 10).max(1) == 0 {
+                    // No terminal (CI, a log file): a line per tenth of the epoch instead.
+                    tracing::info!(epoch, batch = i + 1, of = n_batches, "{}", bar.message());
+                }
+            }
+            Ok(model)
+        });
+        bar.finish_and_clear();
+        Ok((result?, loss_sum, seen))
+    }
+
     /// Validation loss, with fixed noise so epochs compare.
     fn evaluate(&self, model: &Maip, set: &WindowSet, device: &Device) -> Result<Eval, TrainError> {
         let x1s = self.x1s(device);
@@ -250,28 +332,9 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     let started = Instant::now();
     let mut config = job.config.clone();
     config.check()?;
-    let data = TrainingData::read(job, config.model.resolution_m)?;
-    let grid = data.layouts[0].grid.cells;
-    if let Some(l) = data.layouts.iter().find(|l| l.grid.cells != grid) {
-        return Err(TrainError::Settings(format!(
-            "map {} rasterises to {} cells a side, the first map to {grid}",
-            l.id, l.grid.cells
-        )));
-    }
-    config.model.grid_cells = grid;
-    let spec = WindowSpec::new(config.model.history, config.model.horizon)
-        .map_err(TrainError::Settings)?;
-    let steps = config.model.net_steps();
-
-    let train_set = WindowSet::of_maps(data.train, spec, config.train_stride, config.train_limit);
-    let val_set = WindowSet::of_maps(data.validation, spec, config.val_stride, config.val_limit);
+    let (data, train_set, val_set) = datasets(job, &mut config)?;
+    let (grid, steps) = (config.model.grid_cells, config.model.net_steps());
     let layouts = &data.layouts;
-    if train_set.is_empty() {
-        return Err(TrainError::Empty("training"));
-    }
-    if val_set.is_empty() {
-        return Err(TrainError::Empty("validation"));
-    }
     // Feature statistics come from the training split only.
     let builders = |norm: &Normalizer| {
         layouts
@@ -298,38 +361,8 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     );
 
     let device = training_device();
-    let mut model = config.model.init_seeded(&device, config.seed);
-    let mut optim = AdamConfig::new()
-        .with_grad_clipping(Some(GradientClippingConfig::Norm(config.grad_clip)))
-        .init();
     let ckpt = Checkpoint::new(job.checkpoint);
-    let mut state = State::new(&config);
-    if job.resume
-        && let Some(saved) = ckpt.read_state()?
-    {
-        // Extending a run (more epochs, more patience) is what resuming is for; anything
-        // else would silently mix two trainings.
-        let same = TrainConfig {
-            max_epochs: config.max_epochs,
-            patience: config.patience,
-            ..saved.config.clone()
-        };
-        if same != config {
-            return Err(TrainError::Checkpoint {
-                path: job.checkpoint.to_owned(),
-                detail: "it was written by a run with other settings; drop --resume or use \
-                         another --checkpoint-dir"
-                    .into(),
-            });
-        }
-        model = ckpt.load_model(model)?;
-        optim = ckpt.load_optim(optim)?;
-        tracing::info!(epoch = saved.epoch, "resuming");
-        state = State {
-            config: config.clone(),
-            ..saved
-        };
-    }
+    let (mut model, mut optim, mut state) = start_or_resume(job, &ckpt, &config, &device)?;
     let wall_before = state.wall_s;
 
     let meta = |summary: Option<TrainingSummary>, best_epoch: usize| ArtifactMeta {
@@ -347,76 +380,21 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
             .collect(),
         training: summary,
     };
-    let n_batches = train_set.len().div_ceil(config.batch_size);
     let x1s = run.x1s(&device);
     let mut stopped = format!("max_epochs {} reached", config.max_epochs);
     while state.epoch < config.max_epochs {
         let epoch = state.epoch + 1;
         let epoch_start = Instant::now();
-        let mut order: Vec<usize> = (0..train_set.len()).collect();
-        order.shuffle(&mut epoch_rng(config.seed, epoch, 0));
-        let mut noise = epoch_rng(config.seed, epoch, 1);
-        let bar = if job.progress {
-            ProgressBar::new(n_batches as u64)
-        } else {
-            ProgressBar::hidden()
-        };
-        bar.set_style(
-            ProgressStyle::with_template(
-                "{prefix} {bar:30} {pos}/{len} batches · {msg} · {elapsed_precise} < {eta_precise}",
-            )
-            .expect("a valid template"),
-        );
-        bar.set_prefix(format!("epoch {epoch}/{}", config.max_epochs));
-        let (mut loss_sum, mut seen) = (0f64, 0usize);
-        // Batches are rasterised on a second thread while the model trains on this one.
-        // The model moves into the scope and back out, updated.
-        let current = model;
-        let result = std::thread::scope(|scope| -> Result<Maip, TrainError> {
-            let mut model = current;
-            let (tx, rx) = mpsc::sync_channel::<Result<LabelledBatch, FeatureError>>(4);
-            let (run, order, train_set) = (&run, &order, &train_set);
-            scope.spawn(move || {
-                for chunk in order.chunks(run.config.batch_size) {
-                    let b = train_set.batch(&run.builders, run.scale, run.steps, chunk);
-                    if tx.send(b).is_err() {
-                        return;
-                    }
-                }
-            });
-            for (i, b) in rx.into_iter().enumerate() {
-                let b = b?;
-                let n = b.inputs.len();
-                let y = labels_tensor(&b, steps, &device);
-                let st = Run::static_features(&model, &x1s, &b, &device);
-                let t = b.inputs.into_tensors(&device);
-                let x_out = model.encode(&st, t.x2, t.x3, t.x4);
-                let eps = normal(&mut noise, n, model.latent().max(1), &device);
-                let l = loss(&model, x_out, y, eps, config.model.beta);
-                let value = scalar(l.total.clone());
-                if !value.is_finite() {
-                    return Err(TrainError::Diverged { epoch, batch: i });
-                }
-                let grads = GradientsParams::from_grads(l.total.backward(), &model);
-                model = optim.step(config.learning_rate, model, grads);
-                loss_sum += value * n as f64;
-                seen += n;
-                let secs = epoch_start.elapsed().as_secs_f64();
-                bar.set_message(format!(
-                    "loss {:.4} · {:.0} samples/s",
-                    loss_sum / seen as f64,
-                    seen as f64 / secs
-                ));
-                bar.inc(1);
-                if !job.progress && (i + 1) % (n_batches / 10).max(1) == 0 {
-                    // No terminal (CI, a log file): a line per tenth of the epoch instead.
-                    tracing::info!(epoch, batch = i + 1, of = n_batches, "{}", bar.message());
-                }
-            }
-            Ok(model)
-        });
-        model = result?;
-        bar.finish_and_clear();
+        let (trained, loss_sum, seen) = run.epoch(
+            model,
+            &mut optim,
+            &train_set,
+            &x1s,
+            epoch,
+            job.progress,
+            &device,
+        )?;
+        model = trained;
         let train_s = epoch_start.elapsed().as_secs_f64();
         state.train_s += train_s;
         state.train_samples += seen;
@@ -483,6 +461,85 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     let weights = Artifact::load(job.out, &Device::flex())?.model;
     Artifact::save(&best, weights, job.out)?;
     Ok(summary)
+}
+
+/// The run's data: every map's layout and episodes, the training and validation windows.
+/// Sets `config`'s grid size from the maps (which must agree).
+fn datasets(
+    job: &TrainJob<'_>,
+    config: &mut TrainConfig,
+) -> Result<(TrainingData, WindowSet, WindowSet), TrainError> {
+    let mut data = TrainingData::read(job, config.model.resolution_m)?;
+    let grid = data.layouts[0].grid.cells;
+    if let Some(l) = data.layouts.iter().find(|l| l.grid.cells != grid) {
+        return Err(TrainError::Settings(format!(
+            "map {} rasterises to {} cells a side, the first map to {grid}",
+            l.id, l.grid.cells
+        )));
+    }
+    config.model.grid_cells = grid;
+    let spec = WindowSpec::new(config.model.history, config.model.horizon)
+        .map_err(TrainError::Settings)?;
+    let train_set = WindowSet::of_maps(
+        std::mem::take(&mut data.train),
+        spec,
+        config.train_stride,
+        config.train_limit,
+    );
+    let val_set = WindowSet::of_maps(
+        std::mem::take(&mut data.validation),
+        spec,
+        config.val_stride,
+        config.val_limit,
+    );
+    if train_set.is_empty() {
+        return Err(TrainError::Empty("training"));
+    }
+    if val_set.is_empty() {
+        return Err(TrainError::Empty("validation"));
+    }
+    Ok((data, train_set, val_set))
+}
+
+/// A fresh model and optimiser, or with `--resume` the checkpoint's (which must have been
+/// written with the same settings, bar the epochs and the patience).
+fn start_or_resume(
+    job: &TrainJob<'_>,
+    ckpt: &Checkpoint,
+    config: &TrainConfig,
+    device: &Device,
+) -> Result<(Maip, ModuleOptimizer, State), TrainError> {
+    let model = config.model.init_seeded(device, config.seed);
+    let optim = AdamConfig::new()
+        .with_grad_clipping(Some(GradientClippingConfig::Norm(config.grad_clip)))
+        .init();
+    let fresh = State::new(config);
+    let Some(saved) = job.resume.then(|| ckpt.read_state()).transpose()?.flatten() else {
+        return Ok((model, optim, fresh));
+    };
+    // Extending a run (more epochs, more patience) is what resuming is for; anything else
+    // would silently mix two trainings.
+    let same = TrainConfig {
+        max_epochs: config.max_epochs,
+        patience: config.patience,
+        ..saved.config.clone()
+    };
+    if same != *config {
+        return Err(TrainError::Checkpoint {
+            path: job.checkpoint.to_owned(),
+            detail: "it was written by a run with other settings; drop --resume or use \
+                     another --checkpoint-dir"
+                .into(),
+        });
+    }
+    let model = ckpt.load_model(model)?;
+    let optim = ckpt.load_optim(optim)?;
+    tracing::info!(epoch = saved.epoch, "resuming");
+    let state = State {
+        config: config.clone(),
+        ..saved
+    };
+    Ok((model, optim, state))
 }
 
 /// What a run trains and validates on: the maps' layouts and, per split, each map's episodes.
