@@ -236,3 +236,87 @@ impl Prepared {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::features::FeatureBuilder;
+    use crate::infer::{FromRng, Sampler};
+    use crate::scene::{Frame, SignalColour, Vehicle};
+    use rand::SeedableRng;
+
+    /// Three southbound cars on N2C's lanes, 1 m a frame.
+    fn frames() -> Vec<Frame> {
+        (0..10)
+            .map(|t| Frame {
+                step: t,
+                time: f64::from(t) * 0.2,
+                vehicles: [-8.0, -4.8, -1.6]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &x)| Vehicle {
+                        x,
+                        y: 45.0 - f64::from(t) - 6.0 * i as f64,
+                        yaw: -std::f64::consts::FRAC_PI_2,
+                        speed: 5.0,
+                        ..crate::dataset::windows::tests::vehicle(&format!("v{i}"))
+                    })
+                    .collect(),
+                pedestrians: vec![],
+                signals: [
+                    ("ns".to_owned(), SignalColour::Green),
+                    ("ew".to_owned(), SignalColour::Red),
+                ]
+                .into(),
+            })
+            .collect()
+    }
+
+    /// Parts prepared by different convolvers join into one batch of two runs, and its
+    /// futures are those of the batch prepared one way (within the host path's float
+    /// rounding): the mix that once panicked is simply computed.
+    #[test]
+    fn a_batch_prepared_two_ways_gives_the_futures_of_one_way() {
+        #[allow(deprecated)]
+        let device = Device::ndarray();
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let art = Artifact::load(&root.join("models/maip-family"), &device).unwrap();
+        let layout = crate::map::layout::tests::shipped(art.meta.model.resolution_m);
+        let fb = FeatureBuilder::new(&layout, art.meta.model.history, art.meta.normalizer.clone())
+            .unwrap();
+        let frames = frames();
+        let host = Convolver::host(&art);
+        assert!(host.on_host());
+        let st = art.model.static_features(fb.x1_tensor(&device));
+        let sample = |p: Prepared| {
+            let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+            Sampler::new(&art, Convolver::Device).sample_prepared(
+                &st,
+                p,
+                4,
+                &mut FromRng(&mut rng),
+                &device,
+            )
+        };
+        let all = host.prepare(fb.build(&frames, &["v0", "v1", "v2"]).unwrap());
+        let mut mixed = host.prepare(fb.build(&frames, &["v0"]).unwrap());
+        mixed.extend(Convolver::Device.prepare(fb.build(&frames, &["v1"]).unwrap()));
+        mixed.extend(host.prepare(fb.build(&frames, &["v2"]).unwrap()));
+        assert_eq!(mixed.len(), 3);
+        assert_eq!(mixed.runs.len(), 3, "host, device, host");
+        assert_eq!(mixed.x4(), all.x4());
+        let (a, b) = (sample(all), sample(mixed));
+        for (p, q) in a
+            .speed
+            .iter()
+            .chain(&a.yaw)
+            .zip(b.speed.iter().chain(&b.yaw))
+        {
+            assert!((p - q).abs() < 1e-4, "{p} vs {q}");
+        }
+        // Parts prepared alike join into one run.
+        let mut alike = host.prepare(fb.build(&frames, &["v0"]).unwrap());
+        alike.extend(host.prepare(fb.build(&frames, &["v1", "v2"]).unwrap()));
+        assert_eq!(alike.runs.len(), 1);
+    }
+}
