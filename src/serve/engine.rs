@@ -12,6 +12,7 @@ use tokio::sync::{Semaphore, oneshot, watch};
 
 use maip_api::v1 as pb;
 
+use super::backlog::Backlog;
 use super::error::{ServeError, quote};
 use super::maps::{MapEntry, MapRegistry};
 use super::validate::{self, Limits, MapRules};
@@ -29,6 +30,9 @@ pub struct EngineConfig {
     pub max_concurrent_requests: usize,
     /// Jobs waiting for the model worker; more get RESOURCE_EXHAUSTED / 429.
     pub queue_capacity: usize,
+    /// A request whose expected wait (the vehicles admitted ahead of it at the measured drain
+    /// rate) exceeds this is refused at once with RESOURCE_EXHAUSTED / 429; `None`: no budget.
+    pub max_queue: Option<Duration>,
     pub batch: BatchConfig,
     pub convolutions: Convolutions,
     /// Name of the backend, for `GetModelInfo`.
@@ -48,6 +52,8 @@ struct Inner {
     convolver: Convolver,
     permits: Arc<Semaphore>,
     max_concurrent: usize,
+    backlog: Arc<Backlog>,
+    max_queue: Option<Duration>,
     queue: std::sync::mpsc::SyncSender<Job>,
     ready: watch::Sender<bool>,
     /// True once shutdown has begun (readiness is also false while starting).
@@ -138,6 +144,7 @@ impl PendingJob {
         convolver: &Convolver,
         threads: usize,
         queue: &std::sync::mpsc::SyncSender<Job>,
+        backlog: &Backlog,
     ) {
         if self.reply.is_closed() {
             return; // the caller has gone
@@ -160,6 +167,8 @@ impl PendingJob {
         };
         let features = started.elapsed();
         metrics::histogram!("maip_features_duration_seconds").record(features.as_secs_f64());
+        backlog.rasterised(features, inputs.len());
+        let retry_after = backlog.expected_wait();
         let job = Job {
             map: self.map,
             inputs,
@@ -174,8 +183,9 @@ impl PendingJob {
             Ok(()) => {}
             Err(std::sync::mpsc::TrySendError::Full(job)) => {
                 metrics::counter!("maip_rejected_total", "reason" => "queue").increment(1);
-                let _ = job.reply.send(Err(ServeError::Overloaded(
-                    "the model queue is full; retry later".into(),
+                let _ = job.reply.send(Err(ServeError::overloaded(
+                    "the model queue is full; retry later",
+                    retry_after,
                 )));
             }
             Err(std::sync::mpsc::TrySendError::Disconnected(job)) => {
@@ -223,8 +233,9 @@ impl Engine {
         };
         // Built here, once, before the worker starts: readiness includes them.
         let convolver = Convolver::new(&artifact, config.convolutions);
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
         let rasterisers = rayon::ThreadPoolBuilder::new()
-            .num_threads(std::thread::available_parallelism().map_or(1, |n| n.get()))
+            .num_threads(threads)
             .thread_name(|i| format!("maip-features-{i}"))
             // A panic answers its request with an error (its reply is dropped) and leaves
             // the pool running.
@@ -253,6 +264,8 @@ impl Engine {
                 convolver,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
                 max_concurrent: config.max_concurrent_requests,
+                backlog: Backlog::new(threads),
+                max_queue: config.max_queue,
                 queue,
                 ready,
                 stopping: watch::channel(false).0,
@@ -311,6 +324,11 @@ impl Engine {
             .is_ok_and(|r| r.is_ok())
     }
 
+    /// What is admitted and not answered, and how fast it drains.
+    pub fn backlog(&self) -> &Backlog {
+        &self.inner.backlog
+    }
+
     /// Requests admitted and not yet answered.
     pub fn in_flight(&self) -> usize {
         self.inner.max_concurrent - self.inner.permits.available_permits()
@@ -331,12 +349,37 @@ impl Engine {
             .try_acquire_owned()
             .map_err(|_| {
                 metrics::counter!("maip_rejected_total", "reason" => "concurrency").increment(1);
-                ServeError::Overloaded(
-                    "the server is at its limit of concurrent requests; retry later".into(),
+                ServeError::overloaded(
+                    "the server is at its limit of concurrent requests; retry later",
+                    self.inner.backlog.expected_wait(),
                 )
             })?;
         let map = self.inner.maps.get(&req.map_id)?;
         let scene = validate::scene(&req, &MapRules::of(&map), &self.inner.limits)?;
+        // Overload by latency, before any work: the wait the vehicles ahead will cause.
+        let backlog = &self.inner.backlog;
+        let wait = backlog.expected_wait();
+        let left = deadline.map(|d| d.saturating_duration_since(started));
+        let (budget, what) = match (self.inner.max_queue, left) {
+            (Some(m), Some(l)) if l < m => (l, "time left to the deadline"),
+            (Some(m), _) => (m, "queue-time budget"),
+            (None, Some(l)) => (l, "time left to the deadline"),
+            (None, None) => (Duration::MAX, ""),
+        };
+        if wait > budget {
+            metrics::counter!("maip_rejected_total", "reason" => "queue_time").increment(1);
+            return Err(ServeError::overloaded(
+                format!(
+                    "the expected wait, {:.1} ms for the {} vehicles ahead, exceeds the {what} \
+                     ({:.1} ms); retry later",
+                    ms(wait),
+                    backlog.vehicles(),
+                    ms(budget)
+                ),
+                wait - budget,
+            ));
+        }
+        let _place = backlog.admit(scene.targets.len());
         let seed = scene
             .seed
             .unwrap_or_else(|| mix(self.inner.seeds.fetch_add(1, Ordering::Relaxed)));
@@ -360,9 +403,10 @@ impl Engine {
         let convolver = self.inner.convolver.clone();
         let threads = self.inner.rasterisers.current_num_threads();
         let queue = self.inner.queue.clone();
-        self.inner
-            .rasterisers
-            .spawn(move || job.rasterise_and_queue(history, norm, &convolver, threads, &queue));
+        let pool_backlog = self.inner.backlog.clone();
+        self.inner.rasterisers.spawn(move || {
+            job.rasterise_and_queue(history, norm, &convolver, threads, &queue, &pool_backlog)
+        });
         // Requests beyond the pool's threads wait for one: the deadline holds there too (and
         // a request given up on is skipped when its turn comes).
         let answer = match deadline {
@@ -375,6 +419,7 @@ impl Engine {
             ServeError::Internal("the request was dropped while rasterising or in the model".into())
         })??;
         metrics::histogram!("maip_queue_duration_seconds").record(out.queue.as_secs_f64());
+        backlog.inferred(out.inference, out.batch_vehicles);
         let history = self.inner.limits.history;
         let vehicles = super::response::vehicles(&frames, &scene.targets, &out.prediction, history)
             .map_err(|e| ServeError::Internal(e.to_string()))?;

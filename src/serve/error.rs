@@ -2,6 +2,8 @@
 //! gRPC code. Messages are safe to show a client: they name the field or limit, never an
 //! internal path.
 
+use std::time::Duration;
+
 use axum::http::StatusCode;
 use maip_api::v1 as pb;
 
@@ -30,9 +32,13 @@ pub enum ServeError {
     InvalidArgument { field: String, message: String },
     #[error("{0}")]
     NotFound(String),
-    /// Over the concurrency or queue limit: try again later.
-    #[error("{0}")]
-    Overloaded(String),
+    /// Over the concurrency limit, the queue's capacity or its time budget: try again after
+    /// `retry_after` (HTTP `Retry-After`, gRPC `grpc-retry-pushback-ms`).
+    #[error("{message}")]
+    Overloaded {
+        message: String,
+        retry_after: Duration,
+    },
     #[error("the deadline passed before the prediction was ready")]
     DeadlineExceeded,
     /// Body over the size limit (HTTP 413; gRPC refuses it in its decoder).
@@ -49,6 +55,21 @@ pub enum ServeError {
 }
 
 impl ServeError {
+    pub fn overloaded(message: impl Into<String>, retry_after: Duration) -> Self {
+        Self::Overloaded {
+            message: message.into(),
+            retry_after,
+        }
+    }
+
+    /// How long an overloaded client should wait before trying again.
+    pub fn retry_after(&self) -> Option<Duration> {
+        match self {
+            Self::Overloaded { retry_after, .. } => Some(*retry_after),
+            _ => None,
+        }
+    }
+
     pub fn invalid(field: impl Into<String>, message: impl Into<String>) -> Self {
         Self::InvalidArgument {
             field: field.into(),
@@ -60,7 +81,7 @@ impl ServeError {
         match self {
             Self::InvalidArgument { .. } => StatusCode::UNPROCESSABLE_ENTITY,
             Self::NotFound(_) => StatusCode::NOT_FOUND,
-            Self::Overloaded(_) => StatusCode::TOO_MANY_REQUESTS,
+            Self::Overloaded { .. } => StatusCode::TOO_MANY_REQUESTS,
             Self::DeadlineExceeded => StatusCode::GATEWAY_TIMEOUT,
             Self::TooLarge(_) => StatusCode::PAYLOAD_TOO_LARGE,
             Self::Malformed(_) => StatusCode::BAD_REQUEST,
@@ -73,7 +94,7 @@ impl ServeError {
         match self {
             Self::InvalidArgument { .. } | Self::Malformed(_) => tonic::Code::InvalidArgument,
             Self::NotFound(_) => tonic::Code::NotFound,
-            Self::Overloaded(_) | Self::TooLarge(_) => tonic::Code::ResourceExhausted,
+            Self::Overloaded { .. } | Self::TooLarge(_) => tonic::Code::ResourceExhausted,
             Self::DeadlineExceeded => tonic::Code::DeadlineExceeded,
             Self::Unavailable(_) => tonic::Code::Unavailable,
             Self::Internal(_) => tonic::Code::Internal,
@@ -113,7 +134,21 @@ impl ServeError {
 }
 
 impl From<ServeError> for tonic::Status {
+    /// With the retry hint of gRPC's retry design (A6), `grpc-retry-pushback-ms`, on an
+    /// overload.
     fn from(e: ServeError) -> Self {
-        tonic::Status::new(e.grpc_code(), e.message())
+        let mut status = tonic::Status::new(e.grpc_code(), e.message());
+        if let Some(after) = e.retry_after() {
+            status.metadata_mut().insert(
+                "grpc-retry-pushback-ms",
+                (after.as_millis().clamp(1, u64::MAX as u128) as u64).into(),
+            );
+        }
+        status
     }
+}
+
+/// `Retry-After` in whole seconds (HTTP's unit), at least 1.
+pub fn retry_after_seconds(after: Duration) -> u64 {
+    after.as_secs_f64().ceil().max(1.0) as u64
 }

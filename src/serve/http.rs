@@ -26,7 +26,14 @@ pub const TIMEOUT_HEADER: &str = "x-request-timeout-ms";
 
 impl IntoResponse for ServeError {
     fn into_response(self) -> Response {
-        (self.http_status(), Json(self.body())).into_response()
+        let mut response = (self.http_status(), Json(self.body())).into_response();
+        if let Some(after) = self.retry_after() {
+            response.headers_mut().insert(
+                axum::http::header::RETRY_AFTER,
+                super::error::retry_after_seconds(after).into(),
+            );
+        }
+        response
     }
 }
 
@@ -241,6 +248,10 @@ async fn ready(State(engine): State<Engine>) -> StatusCode {
 async fn metrics(State(engine): State<Engine>) -> impl IntoResponse {
     // Read at each scrape: admitted requests (HTTP and gRPC) not yet answered.
     metrics::gauge!("maip_requests_in_flight").set(engine.in_flight() as f64);
+    // The overload estimate: vehicles admitted ahead of a new request, and its expected wait.
+    let backlog = engine.backlog();
+    metrics::gauge!("maip_backlog_vehicles").set(backlog.vehicles() as f64);
+    metrics::gauge!("maip_expected_wait_seconds").set(backlog.expected_wait().as_secs_f64());
     (
         [(
             axum::http::header::CONTENT_TYPE,

@@ -99,6 +99,12 @@ pub struct Settings {
     /// Requests waiting for the model; more are refused with 429 / RESOURCE_EXHAUSTED.
     #[arg(long, env = "MAIP_QUEUE_CAPACITY", default_value_t = 64)]
     pub queue_capacity: usize,
+    /// The longest a request may expect to wait behind those admitted before it, ms (the
+    /// vehicles ahead at the measured drain rate); a request over it, or over its own
+    /// deadline, is refused at once with 429 / RESOURCE_EXHAUSTED and a retry hint. 0: no
+    /// budget (deadlines still hold).
+    #[arg(long, env = "MAIP_MAX_QUEUE_MS", default_value_t = 50)]
+    pub max_queue_ms: u64,
     /// K when a request gives none.
     #[arg(long, env = "MAIP_DEFAULT_SAMPLES", default_value_t = 20)]
     pub default_samples: u32,
@@ -204,6 +210,7 @@ impl Settings {
             },
             max_concurrent_requests: self.max_concurrent_requests,
             queue_capacity: self.queue_capacity,
+            max_queue: (self.max_queue_ms > 0).then(|| Duration::from_millis(self.max_queue_ms)),
             batch: BatchConfig {
                 max_batch_vehicles: self.max_batch_vehicles,
                 max_queue_delay: Duration::from_millis(self.max_queue_delay_ms),

@@ -33,8 +33,12 @@ pub(crate) fn busiest() -> usize {
     (9..f.len()).max_by_key(|&t| f[t].vehicles.len()).unwrap()
 }
 
+/// The local defaults, without the queue-time budget: refusals by expected wait depend on
+/// this machine's speed, and only the tests of that budget turn it on.
 pub(crate) fn settings() -> Settings {
-    Settings::local(Path::new(env!("CARGO_MANIFEST_DIR")))
+    let mut s = Settings::local(Path::new(env!("CARGO_MANIFEST_DIR")));
+    s.max_queue_ms = 0;
+    s
 }
 
 pub(crate) async fn start(s: &Settings) -> server::Running {
@@ -1143,6 +1147,84 @@ async fn a_full_model_queue_is_refused_while_queued_requests_succeed() {
     running.shutdown().await;
 }
 
+/// Overload by latency: with a 1 ms budget and requests of tens of ms (dense convolutions), a
+/// burst is refused by its expected wait with 429 and `Retry-After`, or RESOURCE_EXHAUSTED and
+/// `grpc-retry-pushback-ms`; the admitted are answered.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn an_expected_wait_over_the_budget_is_refused_with_a_retry_hint() {
+    let mut s = settings();
+    s.max_queue_ms = 1;
+    s.convolutions = maip::serve::Convolutions::Dense;
+    let running = start(&s).await;
+    let dense = scene(busiest(), None);
+    let http = reqwest::Client::new();
+    let url = http_url(&running, "/v1/predict");
+    // One alone: the drain rate is measured on it (nothing is refused before a measurement).
+    let first = http.post(&url).json(&dense).send().await.unwrap();
+    assert_eq!(first.status().as_u16(), 200);
+    let answers = futures_join((0..16).map(|_| {
+        let (http, url, body) = (http.clone(), url.clone(), dense.clone());
+        async move {
+            let r = http.post(url).json(&body).send().await.unwrap();
+            let retry = r
+                .headers()
+                .get("retry-after")
+                .map(|v| v.to_str().unwrap().parse::<u64>().unwrap());
+            (r.status().as_u16(), retry, r.text().await.unwrap())
+        }
+    }))
+    .await;
+    let refused: Vec<_> = answers.iter().filter(|(c, _, _)| *c == 429).collect();
+    let admitted = answers.iter().filter(|(c, _, _)| *c == 200).count();
+    assert!(admitted >= 1 && !refused.is_empty(), "{answers:?}");
+    assert_eq!(admitted + refused.len(), 16, "{answers:?}");
+    for (_, retry, body) in &refused {
+        assert!(body.contains("queue-time budget"), "{body}");
+        assert!(retry.is_some_and(|s| s >= 1), "{retry:?}");
+    }
+    // Every place in the backlog given back, refused and admitted alike.
+    assert_eq!(running.engine.backlog().vehicles(), 0);
+    let metrics = http
+        .get(http_url(&running, "/metrics"))
+        .send()
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    assert!(metrics.contains("maip_expected_wait_seconds"), "{metrics}");
+    // gRPC: the same refusal with its pushback.
+    let addr = format!("http://{}", running.grpc_addr);
+    let results = futures_join((0..16).map(|_| {
+        let (addr, req) = (addr.clone(), dense.clone());
+        async move {
+            let mut c = PredictorClient::connect(addr).await.unwrap();
+            c.predict(req).await.map(|_| ())
+        }
+    }))
+    .await;
+    let pushed: Vec<u64> = results
+        .iter()
+        .filter_map(|r| r.as_ref().err())
+        .map(|s| {
+            assert_eq!(s.code(), Code::ResourceExhausted, "{s:?}");
+            s.metadata()
+                .get("grpc-retry-pushback-ms")
+                .expect("a retry hint")
+                .to_str()
+                .unwrap()
+                .parse()
+                .unwrap()
+        })
+        .collect();
+    assert!(
+        !pushed.is_empty() && pushed.iter().all(|&ms| ms >= 1),
+        "{results:?}"
+    );
+    assert!(results.iter().any(|r| r.is_ok()), "{results:?}");
+    running.shutdown().await;
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
     let mut s = settings();
@@ -1259,6 +1341,9 @@ async fn sigterm_drains_in_flight_requests() {
             "--log-json",
             "--convolutions",
             "dense",
+            // A drain test: every request admitted, whatever the expected wait.
+            "--max-queue-ms",
+            "0",
         ])
         .env("MAIP_HTTP_PORT", "0")
         .env("MAIP_GRPC_PORT", "0")

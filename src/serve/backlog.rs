@@ -1,0 +1,139 @@
+//! Overload by latency: what the engine has admitted and not answered, and how fast it drains,
+//! so that a request whose expected wait would break the queue-time budget (or its deadline)
+//! is refused at once — before it is rasterised — with a `Retry-After` from the drain rate.
+//!
+//! The service has two stages in a row: the rasterising pool (one thread per core: features,
+//! and CNN2/CNN3 on the host path) and the one model worker. The slower one sets the drain
+//! rate. Each keeps a moving average of its time per vehicle, measured on the requests it
+//! serves; the expected wait of a new request is the vehicles admitted ahead of it times the
+//! slower stage's time per vehicle.
+
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::time::Duration;
+
+/// Weight of a new measurement in the moving averages, in 1/1024ths (≈ the last 8 requests).
+const NEW_WEIGHT: u64 = 128;
+
+#[derive(Debug)]
+pub struct Backlog {
+    /// Vehicles admitted and not yet answered.
+    vehicles: AtomicUsize,
+    /// The rasterising pool's time per vehicle, ns (one thread's).
+    raster_ns: AtomicU64,
+    /// The model worker's time per vehicle of a forward pass, ns.
+    model_ns: AtomicU64,
+    /// Rasterising threads.
+    threads: u64,
+}
+
+/// One admitted request's place in the backlog; gives it back when dropped.
+#[derive(Debug)]
+pub struct Place {
+    backlog: Arc<Backlog>,
+    vehicles: usize,
+}
+
+impl Drop for Place {
+    fn drop(&mut self) {
+        self.backlog
+            .vehicles
+            .fetch_sub(self.vehicles, Ordering::Relaxed);
+    }
+}
+
+fn average(cell: &AtomicU64, sample_ns: u64) {
+    let _ = cell.fetch_update(Ordering::Relaxed, Ordering::Relaxed, |old| {
+        Some(if old == 0 {
+            sample_ns
+        } else {
+            (old * (1024 - NEW_WEIGHT) + sample_ns * NEW_WEIGHT) / 1024
+        })
+    });
+}
+
+fn per_vehicle(d: Duration, vehicles: usize) -> u64 {
+    (d.as_nanos() / vehicles.max(1) as u128).min(u64::MAX as u128) as u64
+}
+
+impl Backlog {
+    pub fn new(threads: usize) -> Arc<Self> {
+        Arc::new(Self {
+            vehicles: AtomicUsize::new(0),
+            raster_ns: AtomicU64::new(0),
+            model_ns: AtomicU64::new(0),
+            threads: threads.max(1) as u64,
+        })
+    }
+
+    /// Vehicles admitted and not yet answered.
+    pub fn vehicles(&self) -> usize {
+        self.vehicles.load(Ordering::Relaxed)
+    }
+
+    /// The slower stage's time per vehicle: how long each vehicle ahead adds to a wait.
+    pub fn per_vehicle(&self) -> Duration {
+        let raster = self.raster_ns.load(Ordering::Relaxed) / self.threads;
+        Duration::from_nanos(raster.max(self.model_ns.load(Ordering::Relaxed)))
+    }
+
+    /// The expected wait of a request admitted now, before its own work starts.
+    pub fn expected_wait(&self) -> Duration {
+        self.per_vehicle().saturating_mul(self.vehicles() as u32)
+    }
+
+    /// Takes a place for `vehicles` vehicles.
+    pub fn admit(self: &Arc<Self>, vehicles: usize) -> Place {
+        self.vehicles.fetch_add(vehicles, Ordering::Relaxed);
+        Place {
+            backlog: self.clone(),
+            vehicles,
+        }
+    }
+
+    /// A request's rasterising took `d` for `vehicles` vehicles.
+    pub fn rasterised(&self, d: Duration, vehicles: usize) {
+        average(&self.raster_ns, per_vehicle(d, vehicles));
+    }
+
+    /// A forward pass took `d` for `vehicles` vehicles.
+    pub fn inferred(&self, d: Duration, vehicles: usize) {
+        average(&self.model_ns, per_vehicle(d, vehicles));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_wait_is_the_vehicles_ahead_at_the_slower_stages_pace() {
+        let b = Backlog::new(2);
+        assert_eq!(
+            b.expected_wait(),
+            Duration::ZERO,
+            "nothing measured, nothing ahead"
+        );
+        // Rasterising 1 ms a vehicle on each of two threads; the model 0.2 ms a vehicle.
+        b.rasterised(Duration::from_millis(6), 6);
+        b.inferred(Duration::from_micros(1200), 6);
+        assert_eq!(b.per_vehicle(), Duration::from_micros(500));
+        let first = b.admit(10);
+        let second = b.admit(4);
+        assert_eq!(b.vehicles(), 14);
+        assert_eq!(b.expected_wait(), Duration::from_millis(7));
+        drop(first);
+        assert_eq!(b.expected_wait(), Duration::from_millis(2));
+        drop(second);
+        assert_eq!(b.vehicles(), 0);
+        // A slower model now sets the pace; the average moves towards it.
+        for _ in 0..64 {
+            b.inferred(Duration::from_millis(12), 6);
+        }
+        let p = b.per_vehicle();
+        assert!(
+            p > Duration::from_micros(1900) && p <= Duration::from_millis(2),
+            "{p:?}"
+        );
+    }
+}
