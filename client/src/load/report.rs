@@ -71,6 +71,8 @@ pub struct Report {
     pub latency_ms: Percentiles,
     /// The server's `timings.totalMs` (validation to answer, without the transport).
     pub server_ms: Percentiles,
+    /// As the client saw the answers that were errors (refusals: how fast overload is told).
+    pub error_latency_ms: Percentiles,
 }
 
 impl Report {
@@ -83,6 +85,7 @@ impl Report {
             vehicles_per_s: stats.vehicles as f64 / measured_s,
             latency_ms: Percentiles::of(&stats.latency),
             server_ms: Percentiles::of(&stats.server),
+            error_latency_ms: Percentiles::of(&stats.error_latency),
             errors: stats.errors,
             error_messages: stats.first_messages,
         }
@@ -149,6 +152,12 @@ impl Report {
                 let m = self.error_messages.get(label).map_or("", String::as_str);
                 let _ = writeln!(s, "| {label} | {n} | {} |", m.replace('|', "\\|"));
             }
+            let e = &self.error_latency_ms;
+            let _ = writeln!(
+                s,
+                "\nErrors answered in p50 {:.2} ms, p99 {:.2} ms, max {:.2} ms.",
+                e.p50, e.p99, e.max
+            );
         }
         s
     }

@@ -63,7 +63,7 @@ impl Shared {
                 let server_ms = p.timings.as_ref().map_or(0.0, |t| t.total_ms);
                 s.ok(done - started, server_ms, p.vehicles.len())
             }
-            Err(e) => s.error(e),
+            Err(e) => s.error_after(e, done - started),
         }
     }
 

@@ -15,6 +15,9 @@ pub struct Stats {
     pub latency: Histogram<u64>,
     /// The server's own `timings.total_ms`, µs.
     pub server: Histogram<u64>,
+    /// Client-side latency of the answers that were errors (refusals above all), µs: an
+    /// overloaded server should refuse fast.
+    pub error_latency: Histogram<u64>,
     pub ok: u64,
     pub vehicles: u64,
     pub errors: BTreeMap<String, u64>,
@@ -28,6 +31,7 @@ impl Default for Stats {
         Self {
             latency: h(),
             server: h(),
+            error_latency: h(),
             ok: 0,
             vehicles: 0,
             errors: BTreeMap::new(),
@@ -52,6 +56,13 @@ impl Stats {
         self.first_messages
             .entry(label)
             .or_insert_with(|| e.to_string());
+    }
+
+    /// An error answered `latency` after the request was sent (or due).
+    pub fn error_after(&mut self, e: &crate::Error, latency: Duration) {
+        self.error(e);
+        self.error_latency
+            .saturating_record((latency.as_micros() as u64).clamp(1, MAX_US));
     }
 
     pub fn error_count(&self) -> u64 {
