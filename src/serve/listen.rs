@@ -1,10 +1,12 @@
 //! The ports' accept loop: hyper's connection builder driven directly (axum::serve sets no
 //! timeouts), so that a client cannot hold the server's sockets for nothing.
 //!
-//! - **A cap on open connections**, both ports together ([`Connections::max`]): past it a new
-//!   connection is closed at once, before anything is read, rather than queued — the file
-//!   limit (often 1024) is never reached, so the process can still open files and accept the
-//!   connections it frees.
+//! - **A cap on open connections**, both ports together ([`Connections::max`]), below the file
+//!   limit (often 1024), so the process can still open files and accept. At the cap a new
+//!   connection takes the slot of the oldest connection that has not yet had a request served
+//!   (one that sent nothing, or half a request head), which is closed — so idle and half-open
+//!   connections can never lock good clients out; when every open connection has had a
+//!   request served the new one is closed at once, before anything is read.
 //! - **The first bytes within [`Connections::header_timeout`]**: a connection that sends
 //!   nothing is closed then (hyper's protocol detection would wait for ever).
 //! - **HTTP/1: the request head within the same timeout**, for every request of a keep-alive
@@ -17,7 +19,9 @@
 //! - **Graceful shutdown**: on `stop` the listener closes, HTTP/1 connections finish their
 //!   request, HTTP/2 ones get GOAWAY and finish their streams.
 
-use std::sync::Arc;
+use std::collections::VecDeque;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex, Weak};
 use std::time::Duration;
 
 use axum::extract::Request;
@@ -27,7 +31,7 @@ use hyper_util::server::conn::auto::Builder;
 use hyper_util::server::graceful::GracefulShutdown;
 use hyper_util::service::TowerToHyperService;
 use tokio::net::TcpListener;
-use tokio::sync::{Semaphore, watch};
+use tokio::sync::{Notify, Semaphore, watch};
 use tower::ServiceExt;
 
 /// HTTP/2 streams a connection may have open at once.
@@ -40,12 +44,25 @@ const HTTP1_BUFFER_BYTES: usize = 64 << 10;
 const KEEP_ALIVE_INTERVAL: Duration = Duration::from_secs(20);
 const KEEP_ALIVE_TIMEOUT: Duration = Duration::from_secs(10);
 
+/// How long the accept loop waits for an evicted connection to give its slot back.
+const EVICTION_WAIT: Duration = Duration::from_millis(200);
+
 /// What both ports allow their clients, shared between them.
 #[derive(Debug, Clone)]
 pub struct Connections {
     permits: Arc<Semaphore>,
     max: usize,
     header_timeout: Duration,
+    /// Open connections that have not had a request served yet, oldest first.
+    unproven: Arc<Mutex<VecDeque<Weak<Standing>>>>,
+}
+
+/// A connection's standing: proven once a request of it reaches the service; until then the
+/// accept loop may tell it to go.
+#[derive(Debug, Default)]
+struct Standing {
+    proven: AtomicBool,
+    evict: Notify,
 }
 
 impl Connections {
@@ -54,7 +71,48 @@ impl Connections {
             permits: Arc::new(Semaphore::new(max)),
             max,
             header_timeout,
+            unproven: Arc::default(),
         }
+    }
+
+    /// A slot for a new connection: a free one, or the slot of the oldest unproven
+    /// connection, told to close. `None`: every open connection is proven.
+    async fn slot(&self) -> Option<tokio::sync::OwnedSemaphorePermit> {
+        if let Ok(p) = self.permits.clone().try_acquire_owned() {
+            return Some(p);
+        }
+        let victim = {
+            let mut q = self.unproven.lock().expect("unproven lock");
+            loop {
+                match q.pop_front() {
+                    Some(w) => match w.upgrade() {
+                        Some(s) if !s.proven.load(Ordering::Acquire) => break Some(s),
+                        _ => continue,
+                    },
+                    None => break None,
+                }
+            }
+        }?;
+        victim.evict.notify_one();
+        tokio::time::timeout(EVICTION_WAIT, self.permits.clone().acquire_owned())
+            .await
+            .ok()?
+            .ok()
+    }
+
+    fn register(&self) -> Arc<Standing> {
+        let s = Arc::new(Standing::default());
+        let mut q = self.unproven.lock().expect("unproven lock");
+        // Drop the entries of connections gone or proven, so the queue stays as long as the
+        // unproven connections are many.
+        if q.len() >= self.max {
+            q.retain(|w| {
+                w.upgrade()
+                    .is_some_and(|s| !s.proven.load(Ordering::Acquire))
+            });
+        }
+        q.push_back(Arc::downgrade(&s));
+        s
     }
 }
 
@@ -111,22 +169,28 @@ pub async fn serve(
             },
             _ = async { stop.wait_for(|s| *s).await.map(|_| ()) } => break,
         };
-        let Ok(permit) = connections.permits.clone().try_acquire_owned() else {
+        let had_room = connections.permits.available_permits() > 0;
+        let Some(permit) = connections.slot().await else {
             metrics::counter!("maip_connections_refused_total", "port" => port).increment(1);
             tracing::debug!(port, %peer, max = connections.max, "over the connection limit: closed");
             drop(stream);
             continue;
         };
+        if !had_room {
+            metrics::counter!("maip_connections_evicted_total", "port" => port).increment(1);
+        }
+        let standing = connections.register();
         // No Nagle: an answer goes out in several writes (HTTP/2: headers, data, trailers),
         // and holding the last one back until the client's delayed ACK costs ~40 ms per call.
         if let Err(e) = stream.set_nodelay(true) {
             tracing::warn!(error = %e, "TCP_NODELAY not set");
         }
-        let service = TowerToHyperService::new(
-            router
-                .clone()
-                .map_request(|r: Request<Incoming>| r.map(axum::body::Body::new)),
-        );
+        let proof = standing.clone();
+        let service =
+            TowerToHyperService::new(router.clone().map_request(move |r: Request<Incoming>| {
+                proof.proven.store(true, Ordering::Release);
+                r.map(axum::body::Body::new)
+            }));
         let builder = builder.clone();
         let timeout = connections.header_timeout;
         let watcher = graceful.watcher();
@@ -139,7 +203,14 @@ pub async fn serve(
             };
             // The first bytes, or nothing is served (hyper's protocol detection has no timer).
             let mut first = [0u8; 1];
-            match tokio::time::timeout(timeout, stream.peek(&mut first)).await {
+            let peeked = tokio::select! {
+                p = tokio::time::timeout(timeout, stream.peek(&mut first)) => p,
+                _ = standing.evict.notified() => {
+                    tracing::debug!(port, %peer, "silent at the connection cap: evicted");
+                    return;
+                }
+            };
+            match peeked {
                 Ok(Ok(n)) if n > 0 => {}
                 _ => {
                     tracing::debug!(port, %peer, "nothing sent in time: closed");
@@ -147,8 +218,25 @@ pub async fn serve(
                 }
             }
             let conn = builder.serve_connection_with_upgrades(TokioIo::new(stream), service);
-            if let Err(e) = watcher.watch(conn.into_owned()).await {
-                tracing::debug!(port, %peer, error = %e, "connection ended");
+            let conn = watcher.watch(conn.into_owned());
+            tokio::pin!(conn);
+            loop {
+                tokio::select! {
+                    ended = &mut conn => {
+                        if let Err(e) = ended {
+                            tracing::debug!(port, %peer, error = %e, "connection ended");
+                        }
+                        break;
+                    }
+                    // Told to go while no request of it has been served: dropping the
+                    // connection closes it.
+                    _ = standing.evict.notified(), if !standing.proven.load(Ordering::Acquire) => {
+                        if !standing.proven.load(Ordering::Acquire) {
+                            tracing::debug!(port, %peer, "no request yet at the connection cap: evicted");
+                            break;
+                        }
+                    }
+                }
             }
         });
     }

@@ -481,12 +481,13 @@ async fn read_until_closed(c: &mut tokio::net::TcpStream, within: Duration) -> (
 }
 
 /// A client cannot hold the server's sockets for nothing: a connection that sends nothing,
-/// or half a request head, is closed after `--header-timeout-ms`; past `--max-connections` a
-/// new one is closed at once; a body declared larger than the limit is answered 413 before
-/// it is sent; and once the idle ones are gone a good request is answered.
+/// or half a request head, is closed after `--header-timeout-ms`, and at `--max-connections`
+/// a new one takes the slot of the oldest of them (closed at once) — or, when every open
+/// connection has had a request served, is itself closed at once; a body declared larger
+/// than the limit is answered 413 before it is sent.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn idle_and_excess_connections_are_closed_and_good_ones_served() {
-    use tokio::io::AsyncWriteExt;
+    use tokio::io::{AsyncReadExt, AsyncWriteExt};
     use tokio::net::TcpStream;
     let mut s = settings();
     s.header_timeout_ms = 500;
@@ -505,18 +506,28 @@ async fn idle_and_excess_connections_are_closed_and_good_ones_served() {
         half.push(c);
     }
     tokio::time::sleep(Duration::from_millis(100)).await;
-    // The fifth is over the cap: closed before anything is read.
-    let mut fifth = TcpStream::connect(http).await.unwrap();
+    // A good request on a fifth connection is served at once, in the slot of the oldest idle
+    // connection (the silent HTTP one), which is closed.
     let started = std::time::Instant::now();
-    let (_, closed) = read_until_closed(&mut fifth, Duration::from_millis(300)).await;
-    assert!(closed, "a connection over the cap is closed at once");
-    assert!(started.elapsed() < Duration::from_millis(300));
+    let live = reqwest::get(http_url(&running, "/v2/health/live"))
+        .await
+        .unwrap();
+    assert_eq!(live.status(), 200);
+    assert!(
+        started.elapsed() < Duration::from_millis(400),
+        "{:?}",
+        started.elapsed()
+    );
+    let req = scene(busiest(), Some(1));
+    let (_, closed) = read_until_closed(&mut silent_http, Duration::from_millis(300)).await;
+    assert!(closed, "the oldest idle connection made room");
     // The idle ones are closed once the header timeout passes (0.5 s), not held.
     for (what, c) in [
         ("silent HTTP", &mut silent_http),
         ("silent gRPC", &mut silent_grpc),
     ]
     .into_iter()
+    .skip(1)
     .chain(half.iter_mut().map(|c| ("half a head", c)))
     {
         let (_, closed) = read_until_closed(c, Duration::from_secs(3)).await;
@@ -535,10 +546,37 @@ async fn idle_and_excess_connections_are_closed_and_good_ones_served() {
     let (answer, _) = read_until_closed(&mut c, Duration::from_secs(2)).await;
     assert!(answer.starts_with("HTTP/1.1 413"), "{answer:?}");
     // The slots are free again: good requests over both transports.
-    let req = scene(busiest(), Some(1));
     assert_eq!(post(&running, &req).await.status(), 200);
     let a = grpc_client_predict(&running, req).await;
     assert!(!a.vehicles.is_empty());
+    // Connections that have each had a request served are never evicted: once they fill the
+    // cap, a new connection is closed at once.
+    let mut served = Vec::new();
+    let mut refused = None;
+    for i in 0..8 {
+        let mut c = TcpStream::connect(http).await.unwrap();
+        let _ = c
+            .write_all(b"GET /v2/health/live HTTP/1.1\r\nHost: maip\r\n\r\n")
+            .await;
+        let started = std::time::Instant::now();
+        let mut buf = [0u8; 256];
+        let n = tokio::time::timeout(Duration::from_secs(2), c.read(&mut buf))
+            .await
+            .expect("an answer or a close")
+            .unwrap_or(0);
+        if n == 0 {
+            refused = Some((i, started.elapsed()));
+            break;
+        }
+        assert!(buf[..n].starts_with(b"HTTP/1.1 200"));
+        served.push(c);
+    }
+    let (i, after) = refused.expect("a connection over a cap of proven ones is closed");
+    assert!(
+        i <= 4 && after < Duration::from_millis(300),
+        "{i} {after:?}"
+    );
+    drop(served);
     running.shutdown().await;
 }
 
