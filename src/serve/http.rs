@@ -178,6 +178,7 @@ async fn predict(
     body: Result<Bytes, BytesRejection>,
 ) -> Response {
     let received = Instant::now();
+    let counted = telemetry::Counted::new("http", "Predict", received);
     let result = async {
         let req = parse(
             &headers,
@@ -186,7 +187,7 @@ async fn predict(
         engine.predict(req, deadline(&headers, received)?).await
     }
     .await;
-    telemetry::record("http", "Predict", result.as_ref().err(), received.elapsed());
+    counted.answered(result.as_ref().err());
     match result {
         Ok(r) => {
             let t = r.timings.unwrap_or_default();

@@ -30,6 +30,47 @@ pub fn prometheus() -> &'static PrometheusHandle {
     })
 }
 
+/// A unary request being answered: counted once, by [`Counted::answered`] — or, if the
+/// client goes first (it cancelled, or its deadline passed on its side, and the handler is
+/// dropped), as `CANCELLED` when dropped.
+pub struct Counted {
+    transport: &'static str,
+    rpc: &'static str,
+    received: std::time::Instant,
+    done: bool,
+}
+
+impl Counted {
+    pub fn new(transport: &'static str, rpc: &'static str, received: std::time::Instant) -> Self {
+        Self {
+            transport,
+            rpc,
+            received,
+            done: false,
+        }
+    }
+
+    pub fn answered(mut self, error: Option<&ServeError>) {
+        self.done = true;
+        record(self.transport, self.rpc, error, self.received.elapsed());
+    }
+}
+
+impl Drop for Counted {
+    fn drop(&mut self) {
+        if !self.done {
+            metrics::counter!("maip_requests_total", "transport" => self.transport,
+                "rpc" => self.rpc, "code" => "CANCELLED")
+            .increment(1);
+            tracing::debug!(
+                transport = self.transport,
+                rpc = self.rpc,
+                "the client went first"
+            );
+        }
+    }
+}
+
 /// Counts one answered request by transport, RPC and status code, and its latency.
 pub fn record(
     transport: &'static str,

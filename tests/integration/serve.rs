@@ -1300,6 +1300,47 @@ async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
     running.shutdown().await;
 }
 
+/// A request the client gives up on before the answer (its call dropped: HTTP/2 resets the
+/// stream) is still counted, as CANCELLED.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_request_the_client_cancels_is_counted() {
+    let mut s = settings();
+    s.convolutions = maip::serve::Convolutions::Dense;
+    let running = start(&s).await;
+    let cancelled = || async {
+        let m = reqwest::get(http_url(&running, "/metrics"))
+            .await
+            .unwrap()
+            .text()
+            .await
+            .unwrap();
+        m.lines()
+            .find_map(|l| {
+                l.strip_prefix(
+                    r#"maip_requests_total{transport="grpc",rpc="Predict",code="CANCELLED"} "#,
+                )
+            })
+            .map_or(0, |n| n.parse::<u64>().unwrap())
+    };
+    let before = cancelled().await;
+    let mut dense = scene(busiest(), None);
+    dense.options.get_or_insert_default().samples = 100;
+    let mut c = grpc(&running).await;
+    // Dense convolutions take tens of ms: 2 ms is surely before the answer.
+    let gave_up = tokio::time::timeout(Duration::from_millis(2), c.predict(dense)).await;
+    assert!(gave_up.is_err(), "answered within 2 ms");
+    let mut counted = false;
+    for _ in 0..100 {
+        if cancelled().await > before {
+            counted = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    }
+    assert!(counted, "the cancelled call is counted");
+    running.shutdown().await;
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_deadline_is_honoured() {
     // The dense convolutions make a request take long enough (tens of ms) that a deadline a

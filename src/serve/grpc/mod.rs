@@ -64,9 +64,10 @@ impl pb::predictor_server::Predictor for Predictor {
         req: Request<pb::PredictRequest>,
     ) -> Result<Response<pb::PredictResponse>, Status> {
         let received = Instant::now();
+        let counted = telemetry::Counted::new("grpc", "Predict", received);
         let deadline = deadline(&req, received);
         let result = self.engine.predict(req.into_inner(), deadline).await;
-        telemetry::record("grpc", "Predict", result.as_ref().err(), received.elapsed());
+        counted.answered(result.as_ref().err());
         Ok(Response::new(result?))
     }
 
