@@ -24,11 +24,17 @@ cp docs/examples/*.json fuzz/corpus/json_request/ 2>/dev/null || true
 for t in "${targets[@]}"; do
     echo "== $t: ${seconds} s"
     # -rss_limit_mb: a request the limits let through must fit in 2 GB.
+    log="fuzz/artifacts/$t.log"
+    mkdir -p fuzz/artifacts
+    status=0
     cargo +nightly fuzz run --fuzz-dir fuzz "$t" -- \
-        -max_total_time="$seconds" -rss_limit_mb=2048 -print_final_stats=1 2>&1 |
-        grep -E "^(Done|stat::|#[0-9]+ +DONE|==[0-9]+==ERROR|SUMMARY)" || true
-    if compgen -G "fuzz/artifacts/$t/crash-*" >/dev/null; then
-        echo "$t: a crash, in fuzz/artifacts/$t/" >&2
+        -max_total_time="$seconds" -rss_limit_mb=2048 -print_final_stats=1 >"$log" 2>&1 ||
+        status=$?
+    grep -E "^(Done|stat::|==[0-9]+==ERROR|SUMMARY)" "$log" || true
+    if [ "$status" -ne 0 ]; then
+        # A build error, or a crash (its input under fuzz/artifacts/<target>/).
+        tail -30 "$log" >&2
+        echo "$t: failed (exit $status); the whole output is in $log" >&2
         exit 1
     fi
 done

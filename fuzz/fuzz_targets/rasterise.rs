@@ -36,42 +36,51 @@ fuzz_target!(|data: &[u8]| {
         SignalColour::Green,
         SignalColour::Off,
     ];
-    let frames: Vec<Frame> = (0..frames_n)
-        .map(|t| Frame {
+    let mut frames = Vec::with_capacity(frames_n);
+    for t in 0..frames_n {
+        let mut vs = Vec::new();
+        for i in 0..vehicles {
+            // Vehicle 0 is in every frame, every vehicle in the last; the others come and go.
+            if i != 0 && t + 1 != frames_n && b.u8() % 4 == 0 {
+                continue;
+            }
+            vs.push(Vehicle {
+                id: format!("v{i}"),
+                x: b.coordinate(),
+                y: b.coordinate(),
+                yaw: f64::from(b.i16()) * std::f64::consts::PI / 32768.0,
+                speed: f64::from(b.u8()) * 0.25,
+                accel: f64::from(b.u8() as i8) * 0.1,
+                length: 1.0 + f64::from(b.u8()) * 0.1,
+                width: 0.5 + f64::from(b.u8()) * 0.02,
+                lane: String::new(),
+                lane_pos: 0.0,
+                movement: Movement::Straight,
+                flagged: false,
+            });
+        }
+        let mut ps = Vec::new();
+        for i in 0..pedestrians {
+            ps.push(Pedestrian {
+                id: format!("p{i}"),
+                x: b.coordinate(),
+                y: b.coordinate(),
+                edge: String::new(),
+            });
+        }
+        let signals = [
+            ("ns".to_owned(), colours[usize::from(b.u8() % 4)]),
+            ("ew".to_owned(), colours[usize::from(b.u8() % 4)]),
+        ]
+        .into();
+        frames.push(Frame {
             step: t as u32,
             time: t as f64 * 0.2,
-            vehicles: (0..vehicles)
-                .filter(|&i| i == 0 || t + 1 == frames_n || b.u8() % 4 != 0)
-                .map(|i| Vehicle {
-                    id: format!("v{i}"),
-                    x: b.coordinate(),
-                    y: b.coordinate(),
-                    yaw: f64::from(b.i16()) * std::f64::consts::PI / 32768.0,
-                    speed: f64::from(b.u8()) * 0.25,
-                    accel: f64::from(b.u8() as i8) * 0.1,
-                    length: 1.0 + f64::from(b.u8()) * 0.1,
-                    width: 0.5 + f64::from(b.u8()) * 0.02,
-                    lane: String::new(),
-                    lane_pos: 0.0,
-                    movement: Movement::Straight,
-                    flagged: false,
-                })
-                .collect(),
-            pedestrians: (0..pedestrians)
-                .map(|i| Pedestrian {
-                    id: format!("p{i}"),
-                    x: b.coordinate(),
-                    y: b.coordinate(),
-                    edge: String::new(),
-                })
-                .collect(),
-            signals: [
-                ("ns".to_owned(), colours[usize::from(b.u8() % 4)]),
-                ("ew".to_owned(), colours[usize::from(b.u8() % 4)]),
-            ]
-            .into(),
-        })
-        .collect();
+            vehicles: vs,
+            pedestrians: ps,
+            signals,
+        });
+    }
     let last = frames.last().expect("at least one frame");
     let targets: Vec<String> = last.vehicles.iter().map(|v| v.id.clone()).collect();
     maip_fuzz::rasterise(&frames, &targets);
