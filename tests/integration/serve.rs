@@ -1149,8 +1149,16 @@ async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Status {
         .unwrap_err()
 }
 
-/// `n` POSTs of the busiest recorded scene at once over HTTP: each answer's status and body.
-async fn dense_http_burst(running: &server::Running, n: usize) -> Vec<(u16, String)> {
+/// One HTTP answer of a burst: its status, `Retry-After` (s) and body.
+#[derive(Debug)]
+struct Answer {
+    status: u16,
+    retry_after: Option<u64>,
+    body: String,
+}
+
+/// `n` POSTs of the busiest recorded scene at once over HTTP.
+async fn dense_http_burst(running: &server::Running, n: usize) -> Vec<Answer> {
     let dense = scene(busiest(), None);
     let http = reqwest::Client::new();
     let url = http_url(running, "/v1/predict");
@@ -1158,7 +1166,29 @@ async fn dense_http_burst(running: &server::Running, n: usize) -> Vec<(u16, Stri
         let (http, url, body) = (http.clone(), url.clone(), dense.clone());
         async move {
             let r = http.post(url).json(&body).send().await.unwrap();
-            (r.status().as_u16(), r.text().await.unwrap())
+            let retry_after = r
+                .headers()
+                .get("retry-after")
+                .map(|v| v.to_str().unwrap().parse::<u64>().unwrap());
+            Answer {
+                status: r.status().as_u16(),
+                retry_after,
+                body: r.text().await.unwrap(),
+            }
+        }
+    }))
+    .await
+}
+
+/// `n` `Predict` calls of the busiest recorded scene at once over gRPC, a channel each.
+async fn dense_grpc_burst(running: &server::Running, n: usize) -> Vec<Result<(), tonic::Status>> {
+    let dense = scene(busiest(), None);
+    let addr = format!("http://{}", running.grpc_addr);
+    futures_join((0..n).map(|_| {
+        let (addr, req) = (addr.clone(), dense.clone());
+        async move {
+            let mut c = PredictorClient::connect(addr).await.unwrap();
+            c.predict(req).await.map(|_| ())
         }
     }))
     .await
@@ -1174,14 +1204,13 @@ async fn a_full_model_queue_is_refused_while_queued_requests_succeed() {
     s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
     let answers = dense_http_burst(&running, 16).await;
-    assert!(answers.iter().any(|(c, _)| *c == 200), "{answers:?}");
+    assert!(answers.iter().any(|a| a.status == 200), "{answers:?}");
     assert!(
-        answers
-            .iter()
-            .all(|(c, body)| *c == 200 || (*c == 429 && body.contains("model queue is full"))),
+        answers.iter().all(|a| a.status == 200
+            || (a.status == 429 && a.body.contains("model queue is full"))),
         "{answers:?}"
     );
-    assert!(answers.iter().any(|(c, _)| *c == 429), "{answers:?}");
+    assert!(answers.iter().any(|a| a.status == 429), "{answers:?}");
     running.shutdown().await;
 }
 
@@ -1200,25 +1229,14 @@ async fn an_expected_wait_over_the_budget_is_refused_with_a_retry_hint() {
     // One alone: the drain rate is measured on it (nothing is refused before a measurement).
     let first = http.post(&url).json(&dense).send().await.unwrap();
     assert_eq!(first.status().as_u16(), 200);
-    let answers = futures_join((0..16).map(|_| {
-        let (http, url, body) = (http.clone(), url.clone(), dense.clone());
-        async move {
-            let r = http.post(url).json(&body).send().await.unwrap();
-            let retry = r
-                .headers()
-                .get("retry-after")
-                .map(|v| v.to_str().unwrap().parse::<u64>().unwrap());
-            (r.status().as_u16(), retry, r.text().await.unwrap())
-        }
-    }))
-    .await;
-    let refused: Vec<_> = answers.iter().filter(|(c, _, _)| *c == 429).collect();
-    let admitted = answers.iter().filter(|(c, _, _)| *c == 200).count();
+    let answers = dense_http_burst(&running, 16).await;
+    let refused: Vec<_> = answers.iter().filter(|a| a.status == 429).collect();
+    let admitted = answers.iter().filter(|a| a.status == 200).count();
     assert!(admitted >= 1 && !refused.is_empty(), "{answers:?}");
     assert_eq!(admitted + refused.len(), 16, "{answers:?}");
-    for (_, retry, body) in &refused {
-        assert!(body.contains("queue-time budget"), "{body}");
-        assert!(retry.is_some_and(|s| s >= 1), "{retry:?}");
+    for a in &refused {
+        assert!(a.body.contains("queue-time budget"), "{a:?}");
+        assert!(a.retry_after.is_some_and(|s| s >= 1), "{a:?}");
     }
     // Every place in the backlog given back, refused and admitted alike.
     assert_eq!(running.engine.backlog().vehicles(), 0);
@@ -1232,15 +1250,7 @@ async fn an_expected_wait_over_the_budget_is_refused_with_a_retry_hint() {
         .unwrap();
     assert!(metrics.contains("maip_expected_wait_seconds"), "{metrics}");
     // gRPC: the same refusal with its pushback.
-    let addr = format!("http://{}", running.grpc_addr);
-    let results = futures_join((0..16).map(|_| {
-        let (addr, req) = (addr.clone(), dense.clone());
-        async move {
-            let mut c = PredictorClient::connect(addr).await.unwrap();
-            c.predict(req).await.map(|_| ())
-        }
-    }))
-    .await;
+    let results = dense_grpc_burst(&running, 16).await;
     let pushed: Vec<u64> = results
         .iter()
         .filter_map(|r| r.as_ref().err())
@@ -1270,23 +1280,18 @@ async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
     // Requests of tens of ms (dense convolutions), so that 16 at once surely overlap.
     s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
-    let dense = scene(busiest(), None);
     let codes: Vec<u16> = dense_http_burst(&running, 16)
         .await
         .into_iter()
-        .map(|(c, _)| c)
+        .map(|a| a.status)
         .collect();
     assert!(codes.iter().all(|c| *c == 200 || *c == 429), "{codes:?}");
     assert!(codes.contains(&200) && codes.contains(&429), "{codes:?}");
-    let addr = format!("http://{}", running.grpc_addr);
-    let results = futures_join((0..16).map(|_| {
-        let (addr, req) = (addr.clone(), dense.clone());
-        async move {
-            let mut c = PredictorClient::connect(addr).await.unwrap();
-            c.predict(req).await.map(|_| ()).map_err(|s| s.code())
-        }
-    }))
-    .await;
+    let results: Vec<Result<(), Code>> = dense_grpc_burst(&running, 16)
+        .await
+        .into_iter()
+        .map(|r| r.map_err(|s| s.code()))
+        .collect();
     assert!(
         results
             .iter()
