@@ -139,6 +139,8 @@ fn schema_attributes(
                 Some("String")
             }
             Type::Enum => Some(short),
+            // The JSON mapping's bytes are a base64 string.
+            Type::Bytes => Some("String"),
             // An answer's message fields are always set.
             Type::Message if !input && f.label() != Label::Repeated => Some(short),
             _ => None,
@@ -151,6 +153,9 @@ fn schema_attributes(
                 (false, false) => t.to_owned(),
             };
             schema.push(format!("value_type = {t}"));
+        }
+        if f.r#type() == Type::Bytes {
+            schema.push("format = Byte".to_owned());
         }
         schema.push(format!("required = {}", !input && !f.proto3_optional()));
         b = b.field_attribute(

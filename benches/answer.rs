@@ -42,6 +42,7 @@ fn answer(c: &mut Criterion) {
             timestamp: frames[9].time,
             vehicles: response::vehicles(&frames, &targets, &p, 10).unwrap(),
             timings: Some(pb::Timings::default()),
+            ..Default::default()
         };
         group.bench_function("JSON body", |b| {
             b.iter(|| black_box(serde_json::to_vec(black_box(&body)).unwrap()))

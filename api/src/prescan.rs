@@ -149,6 +149,12 @@ impl Prescan for v1::PredictResponse {}
 impl Prescan for v1::PredictStreamResponse {}
 impl Prescan for v1::ListMapsResponse {}
 impl Prescan for v1::GetModelInfoResponse {}
+// A registration's size is bounded by the transport's message limit and checked again, after
+// decompression, where the net is read.
+impl Prescan for v1::RegisterMapRequest {}
+impl Prescan for v1::RegisterMapResponse {}
+impl Prescan for v1::DeleteMapRequest {}
+impl Prescan for v1::DeleteMapResponse {}
 
 /// The same counts over a request's proto3 JSON, before it is parsed (an empty `{}` in an
 /// array is 3 bytes and ~100 decoded): arrays named `frames` at the top, and `vehicles`,

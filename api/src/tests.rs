@@ -78,7 +78,7 @@ fn answers_write_every_field_in_proto_order() {
     };
     assert_eq!(
         serde_json::to_string(&r).unwrap(),
-        r#"{"frameIndex":"7","prediction":{"mapId":"m","modelVersion":"","timestamp":0.0,"vehicles":[],"timings":{"queueMs":0.0,"inferenceMs":0.0,"featuresMs":0.0,"totalMs":0.0,"batchVehicles":0}}}"#
+        r#"{"frameIndex":"7","prediction":{"mapId":"m","modelVersion":"","timestamp":0.0,"vehicles":[],"timings":{"queueMs":0.0,"inferenceMs":0.0,"featuresMs":0.0,"totalMs":0.0,"batchVehicles":0},"mapVersion":"","vehiclesOutsideMap":[]}}"#
     );
 }
 

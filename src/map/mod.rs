@@ -82,16 +82,48 @@ pub fn load_moved(
     if let Some(m) = motion {
         net.transform(|x, y| m.point(x, y));
     }
-    let groups = SignalGroups::new(&net, &scenario.junction, &scenario.signal_groups)?;
-    let layout = Layout::new(
+    let (groups, layout) = build(
         &scenario.id,
         &net,
-        &scenario.junction,
-        &groups,
-        2.0 * scenario.aoi_half_size_m,
+        &Source {
+            junction: &scenario.junction,
+            names: &scenario.signal_groups,
+            area_half_size_m: scenario.aoi_half_size_m,
+        },
         resolution,
     )?;
     Ok((net, groups, layout))
+}
+
+/// What a map adds to its net: a scenario's `scenario.toml`, or a registration.
+#[derive(Debug, Clone, Copy)]
+pub struct Source<'a> {
+    /// The junction the area is centred on.
+    pub junction: &'a str,
+    /// Names for the program's signal groups (group → incoming edges or `edge:movement`).
+    pub names: &'a std::collections::BTreeMap<String, Vec<String>>,
+    /// Half the side of the square area of interest, m.
+    pub area_half_size_m: f64,
+}
+
+/// The signal groups and layout of map `id`: `net` around `source.junction` at `resolution`
+/// m per cell. What scenario loading and run-time registration share.
+pub fn build(
+    id: &str,
+    net: &Net,
+    source: &Source<'_>,
+    resolution: f64,
+) -> Result<(SignalGroups, Layout), MapError> {
+    let groups = SignalGroups::new(net, source.junction, source.names)?;
+    let layout = Layout::new(
+        id,
+        net,
+        source.junction,
+        &groups,
+        2.0 * source.area_half_size_m,
+        resolution,
+    )?;
+    Ok((groups, layout))
 }
 
 /// The default grid resolution, m per cell (see [`grid`]).

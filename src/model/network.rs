@@ -142,6 +142,13 @@ impl Mlp {
 #[derive(Debug, Clone)]
 pub struct StaticFeatures(pub Tensor<2>);
 
+impl StaticFeatures {
+    /// Its size in memory (f32 elements).
+    pub fn bytes(&self) -> usize {
+        self.0.shape().num_elements() * std::mem::size_of::<f32>()
+    }
+}
+
 /// What the CVAE's encoder gives for a batch: the latent's mean and log-variance, `[B, L]`.
 #[derive(Debug, Clone)]
 pub struct Posterior {

@@ -12,8 +12,10 @@ use tokio::sync::{Semaphore, oneshot, watch};
 
 use maip_api::v1 as pb;
 
+use super::admin::Admin;
 use super::backlog::Backlog;
 use super::error::{ServeError, quote};
+use super::maps::store::MapStore;
 use super::maps::{MapEntry, MapRegistry};
 use super::validate::{self, Limits, MapRules};
 use super::worker::{self, BatchConfig, Job};
@@ -37,10 +39,19 @@ pub struct EngineConfig {
     pub convolutions: Convolutions,
     /// Name of the backend, for `GetModelInfo`.
     pub backend: String,
+    /// Maps whose static features the worker keeps (least recently used evicted).
+    pub max_cached_maps: std::num::NonZeroUsize,
+    /// The token admin calls need; `None`: administration is off.
+    pub admin_token: Option<String>,
+    /// Where registered maps are kept; `None`: in memory only.
+    pub map_store: Option<std::path::PathBuf>,
+    /// A registered net's size limit, uncompressed.
+    pub max_net_bytes: usize,
 }
 
 struct Inner {
-    maps: MapRegistry,
+    maps: Arc<MapRegistry>,
+    admin: Arc<Admin>,
     info: pb::GetModelInfoResponse,
     limits: Limits,
     normalizer: Normalizer,
@@ -198,8 +209,9 @@ impl PendingJob {
 }
 
 impl Engine {
-    /// Starts the model worker on `device`; the engine is ready once every map's static
-    /// features are cached (watch [`Engine::readiness`]).
+    /// Starts the model worker on `device`, after restoring the map store's maps beside
+    /// `maps`; the engine is ready once the static features of the maps (as many as the cache
+    /// holds) are cached (watch [`Engine::readiness`]).
     pub fn start(
         artifact: Artifact,
         device: Device,
@@ -207,13 +219,32 @@ impl Engine {
         config: EngineConfig,
     ) -> std::io::Result<Self> {
         let meta = &artifact.meta;
+        let store = config
+            .map_store
+            .as_deref()
+            .map(MapStore::open)
+            .transpose()
+            .map_err(std::io::Error::other)?;
+        let admin = Admin::new(
+            config.admin_token.clone(),
+            store,
+            meta.clone(),
+            config.max_net_bytes,
+        );
+        let restored = admin.sync(&maps).map_err(std::io::Error::other)?;
+        if restored.added > 0 {
+            tracing::info!(
+                maps = restored.added,
+                "registered maps restored from the store"
+            );
+        }
         let info = pb::GetModelInfoResponse {
             name: meta.model.kind.name().to_owned(),
             version: meta.version.clone(),
             history_frames: meta.model.history as u32,
             horizon_frames: meta.model.horizon as u32,
             dt: meta.dt,
-            maps: maps.ids(),
+            maps: Vec::new(),
             default_samples: config.limits.default_samples,
             max_samples: config.limits.max_samples,
             backend: config.backend.clone(),
@@ -245,10 +276,11 @@ impl Engine {
         let (queue, _worker) = worker::spawn(
             artifact,
             device,
-            &maps,
+            maps.entries(),
             config.batch,
             convolver.clone(),
             config.queue_capacity,
+            config.max_cached_maps,
             on_ready,
         )?;
         let start = std::time::SystemTime::now()
@@ -256,7 +288,8 @@ impl Engine {
             .map_or(0, |d| d.as_nanos() as u64);
         Ok(Self {
             inner: Arc::new(Inner {
-                maps,
+                maps: Arc::new(maps),
+                admin: Arc::new(admin),
                 info,
                 limits,
                 normalizer,
@@ -275,7 +308,38 @@ impl Engine {
     }
 
     pub fn model_info(&self) -> pb::GetModelInfoResponse {
-        self.inner.info.clone()
+        pb::GetModelInfoResponse {
+            maps: self.inner.maps.ids(),
+            ..self.inner.info.clone()
+        }
+    }
+
+    /// The admin token's check, for the transports.
+    pub fn authorize(&self, authorization: Option<&[u8]>) -> Result<(), ServeError> {
+        self.inner.admin.authorize(authorization)
+    }
+
+    /// Registers or replaces a map (the caller has been authorised).
+    pub async fn register_map(
+        &self,
+        req: pb::RegisterMapRequest,
+    ) -> Result<pb::RegisterMapResponse, ServeError> {
+        self.inner.admin.register(&self.inner.maps, req).await
+    }
+
+    /// Applies what changed in the map store since it was last read (another replica's
+    /// registrations, on a shared store).
+    pub async fn rescan_store(&self) -> Result<super::admin::Synced, ServeError> {
+        self.inner
+            .admin
+            .rescan(&self.inner.maps)
+            .await
+            .map_err(|e| ServeError::Unavailable(e.to_string()))
+    }
+
+    /// Deletes a registered map (the caller has been authorised).
+    pub async fn delete_map(&self, id: &str) -> Result<pb::DeleteMapResponse, ServeError> {
+        self.inner.admin.delete(&self.inner.maps, id).await
     }
 
     pub fn maps(&self) -> pb::ListMapsResponse {
@@ -356,6 +420,25 @@ impl Engine {
             })?;
         let map = self.inner.maps.get(&req.map_id)?;
         let scene = validate::scene(&req, &MapRules::of(&map), &self.inner.limits)?;
+        if !scene.outside.is_empty() {
+            metrics::counter!("maip_vehicles_outside_map_total")
+                .increment(scene.outside.len() as u64);
+        }
+        if scene.targets.is_empty() {
+            // Every vehicle is off the map: nothing for the network.
+            return Ok(pb::PredictResponse {
+                map_id: req.map_id,
+                model_version: self.inner.info.version.clone(),
+                timestamp: scene.timestamp,
+                vehicles: Vec::new(),
+                timings: Some(pb::Timings {
+                    total_ms: ms(started.elapsed()),
+                    ..Default::default()
+                }),
+                map_version: map.version.clone(),
+                vehicles_outside_map: scene.outside,
+            });
+        }
         // Overload by latency, before any work: the wait the vehicles ahead will cause.
         let backlog = &self.inner.backlog;
         let wait = backlog.expected_wait();
@@ -390,6 +473,7 @@ impl Engine {
         // failure on the way comes back on the same reply channel.
         let (tx, rx) = oneshot::channel();
         let frames = Arc::new(scene.frames);
+        let map_version = map.version.clone();
         let job = PendingJob {
             map,
             frames: frames.clone(),
@@ -436,6 +520,8 @@ impl Engine {
                 total_ms: ms(started.elapsed()),
                 batch_vehicles: out.batch_vehicles as u32,
             }),
+            map_version,
+            vehicles_outside_map: scene.outside,
         })
     }
 }

@@ -50,6 +50,15 @@ pub enum ServeError {
     /// Shutting down, or not ready yet.
     #[error("{0}")]
     Unavailable(String),
+    /// An admin call without credentials (HTTP 401 with `WWW-Authenticate: Bearer`).
+    #[error("{0}")]
+    Unauthenticated(String),
+    /// An admin call with the wrong token, or administration off.
+    #[error("{0}")]
+    PermissionDenied(String),
+    /// The call conflicts with the server's state (replacing a shipped map): HTTP 409.
+    #[error("{0}")]
+    FailedPrecondition(String),
     #[error("internal error: {0}")]
     Internal(String),
 }
@@ -86,6 +95,9 @@ impl ServeError {
             Self::TooLarge(_) => StatusCode::PAYLOAD_TOO_LARGE,
             Self::Malformed(_) => StatusCode::BAD_REQUEST,
             Self::Unavailable(_) => StatusCode::SERVICE_UNAVAILABLE,
+            Self::Unauthenticated(_) => StatusCode::UNAUTHORIZED,
+            Self::PermissionDenied(_) => StatusCode::FORBIDDEN,
+            Self::FailedPrecondition(_) => StatusCode::CONFLICT,
             Self::Internal(_) => StatusCode::INTERNAL_SERVER_ERROR,
         }
     }
@@ -97,6 +109,9 @@ impl ServeError {
             Self::Overloaded { .. } | Self::TooLarge(_) => tonic::Code::ResourceExhausted,
             Self::DeadlineExceeded => tonic::Code::DeadlineExceeded,
             Self::Unavailable(_) => tonic::Code::Unavailable,
+            Self::Unauthenticated(_) => tonic::Code::Unauthenticated,
+            Self::PermissionDenied(_) => tonic::Code::PermissionDenied,
+            Self::FailedPrecondition(_) => tonic::Code::FailedPrecondition,
             Self::Internal(_) => tonic::Code::Internal,
         }
     }
@@ -128,6 +143,9 @@ impl ServeError {
             tonic::Code::ResourceExhausted => "RESOURCE_EXHAUSTED",
             tonic::Code::DeadlineExceeded => "DEADLINE_EXCEEDED",
             tonic::Code::Unavailable => "UNAVAILABLE",
+            tonic::Code::Unauthenticated => "UNAUTHENTICATED",
+            tonic::Code::PermissionDenied => "PERMISSION_DENIED",
+            tonic::Code::FailedPrecondition => "FAILED_PRECONDITION",
             _ => "INTERNAL",
         }
     }

@@ -1,5 +1,5 @@
 //! The HTTP/JSON transport (axum): `POST /v1/predict`, `GET /v1/maps`, `GET /v1/model`,
-//! health (`/health`, KServe's `/v2/health/live` and `/v2/health/ready`), `/metrics` and the
+//! map administration (`PUT`, `GET`, `DELETE /v1/maps/{id}`), health (`/health`, KServe's `/v2/health/live` and `/v2/health/ready`), `/metrics` and the
 //! OpenAPI document. Thin: each handler parses, calls the engine, and answers.
 
 use std::time::{Duration, Instant};
@@ -7,10 +7,10 @@ use std::time::{Duration, Instant};
 use axum::Json;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
-use axum::extract::{DefaultBodyLimit, State};
+use axum::extract::{DefaultBodyLimit, Path, Query, State};
 use axum::http::{HeaderMap, HeaderName, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
-use axum::routing::{get, post};
+use axum::routing::{get, post, put};
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
 use tower_http::trace::TraceLayer;
 use utoipa::OpenApi;
@@ -27,6 +27,12 @@ pub const TIMEOUT_HEADER: &str = "x-request-timeout-ms";
 impl IntoResponse for ServeError {
     fn into_response(self) -> Response {
         let mut response = (self.http_status(), Json(self.body())).into_response();
+        if matches!(self, ServeError::Unauthenticated(_)) {
+            response.headers_mut().insert(
+                axum::http::header::WWW_AUTHENTICATE,
+                HeaderValue::from_static("Bearer realm=\"maip-admin\""),
+            );
+        }
         if let Some(after) = self.retry_after() {
             response.headers_mut().insert(
                 axum::http::header::RETRY_AFTER,
@@ -43,9 +49,31 @@ impl IntoResponse for ServeError {
         title = "maip",
         description = "Multi-agent interactive trajectory prediction (MAIP) at urban intersections: K sampled futures per vehicle."
     ),
-    paths(predict, maps, model, health, live, ready)
+    paths(predict, maps, map, register_map, delete_map, model, health, live, ready),
+    modifiers(&AdminToken)
 )]
 pub struct ApiDoc;
+
+/// The admin calls' bearer token, as a security scheme.
+struct AdminToken;
+
+impl utoipa::Modify for AdminToken {
+    fn modify(&self, openapi: &mut utoipa::openapi::OpenApi) {
+        use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityScheme};
+        openapi
+            .components
+            .get_or_insert_with(Default::default)
+            .add_security_scheme(
+                "admin_token",
+                SecurityScheme::Http(
+                    HttpBuilder::new()
+                        .scheme(HttpAuthScheme::Bearer)
+                        .description(Some("The server's --admin-token / MAIP_ADMIN_TOKEN"))
+                        .build(),
+                ),
+            );
+    }
+}
 
 /// The OpenAPI document, as `GET /openapi.json` serves it (and `docs/openapi.json` holds it).
 pub fn openapi_json() -> String {
@@ -54,23 +82,52 @@ pub fn openapi_json() -> String {
         .expect("the document serialises")
 }
 
+/// The body limits: a prediction's, and a map registration's (a net, base64 in JSON).
+#[derive(Debug, Clone, Copy)]
+pub struct BodyLimits {
+    pub predict: usize,
+    pub register: usize,
+}
+
+impl BodyLimits {
+    /// `max_net_bytes` as base64 (4/3) with room for the rest of the JSON.
+    pub fn new(max_body_bytes: usize, max_net_bytes: usize) -> Self {
+        Self {
+            predict: max_body_bytes,
+            register: (max_net_bytes / 3 * 4).saturating_add(64 << 10),
+        }
+    }
+
+    fn of(&self, method: &axum::http::Method, path: &str) -> usize {
+        if method == axum::http::Method::PUT && path.starts_with("/v1/maps/") {
+            self.register
+        } else {
+            self.predict
+        }
+    }
+}
+
 /// Every route, with a request id (`x-request-id`, made if absent) on every request and span.
-pub fn router(engine: Engine, max_body_bytes: usize) -> axum::Router {
+pub fn router(engine: Engine, limits: BodyLimits) -> axum::Router {
     let x_request_id = HeaderName::from_static("x-request-id");
     axum::Router::new()
         .route("/v1/predict", post(predict))
         .route("/v1/maps", get(maps))
+        .route(
+            "/v1/maps/{id}",
+            put(register_map)
+                .get(map)
+                .delete(delete_map)
+                .with_state((engine.clone(), limits.register)),
+        )
         .route("/v1/model", get(model))
         .route("/health", get(health))
         .route("/v2/health/live", get(live))
         .route("/v2/health/ready", get(ready))
         .route("/metrics", get(metrics))
         .route("/openapi.json", get(openapi))
-        .layer(DefaultBodyLimit::max(max_body_bytes))
-        .layer(axum::middleware::from_fn_with_state(
-            max_body_bytes,
-            declared_length,
-        ))
+        .layer(DefaultBodyLimit::max(limits.predict))
+        .layer(axum::middleware::from_fn_with_state(limits, declared_length))
         .layer(PropagateRequestIdLayer::new(x_request_id.clone()))
         .layer(TraceLayer::new_for_http().make_span_with(|req: &axum::http::Request<_>| {
             let id = req
@@ -88,10 +145,11 @@ pub fn router(engine: Engine, max_body_bytes: usize) -> axum::Router {
 /// the bytes as they come: a client that declares 100 MB and sends 1 KB would hold the request
 /// open until it gave up.)
 async fn declared_length(
-    State(max): State<usize>,
+    State(limits): State<BodyLimits>,
     req: axum::extract::Request,
     next: axum::middleware::Next,
 ) -> Response {
+    let max = limits.of(req.method(), req.uri().path());
     let declared = req
         .headers()
         .get(axum::http::header::CONTENT_LENGTH)
@@ -99,7 +157,7 @@ async fn declared_length(
         .and_then(|v| v.trim().parse::<u64>().ok());
     match declared {
         Some(n) if n > max as u64 => ServeError::TooLarge(format!(
-            "the body declares {n} bytes; at most {max} (--max-body-bytes)"
+            "the body declares {n} bytes; at most {max} (--max-body-bytes, --max-net-bytes)"
         ))
         .into_response(),
         _ => next.run(req).await,
@@ -214,6 +272,192 @@ async fn maps(State(engine): State<Engine>) -> Json<pb::ListMapsResponse> {
     Json(engine.maps())
 }
 
+/// One served map.
+#[utoipa::path(get, path = "/v1/maps/{id}", params(("id" = String, Path, description = "Map id")),
+    responses((status = 200, description = "The map", body = pb::MapInfo), (status = 404, description = "Not served", body = pb::ErrorBody)))]
+async fn map(
+    State((engine, _)): State<(Engine, usize)>,
+    Path(id): Path<String>,
+) -> Result<Json<pb::MapInfo>, ServeError> {
+    Ok(Json(engine.map(&id)?.info()))
+}
+
+/// A raw net's registration, in the query (the JSON body carries the same fields).
+#[derive(Debug, serde::Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct RegisterQuery {
+    junction: Option<String>,
+    area_half_size_m: Option<f64>,
+}
+
+fn content_type(headers: &HeaderMap) -> String {
+    headers
+        .get(axum::http::header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .and_then(|v| v.split(';').next())
+        .map(|m| m.trim().to_ascii_lowercase())
+        .unwrap_or_default()
+}
+
+/// The registration a `PUT /v1/maps/{id}` carries: JSON (RegisterMapRequest's mapping, `net`
+/// base64), or the net itself (XML or gzip) with `junction` and `areaHalfSizeM` in the query.
+fn registration(
+    id: String,
+    headers: &HeaderMap,
+    query: Option<RegisterQuery>,
+    body: Bytes,
+) -> Result<pb::RegisterMapRequest, ServeError> {
+    let ct = content_type(headers);
+    let json = ct == "application/json" || ct.ends_with("+json");
+    let raw = matches!(
+        ct.as_str(),
+        "application/xml"
+            | "text/xml"
+            | "application/gzip"
+            | "application/x-gzip"
+            | "application/octet-stream"
+    );
+    if json {
+        if query
+            .as_ref()
+            .is_some_and(|q| q.junction.is_some() || q.area_half_size_m.is_some())
+        {
+            return Err(ServeError::Malformed(
+                "with a JSON body, the registration's fields go in the body, not the query".into(),
+            ));
+        }
+        let mut req = Json::<pb::RegisterMapRequest>::from_bytes(&body)
+            .map(|Json(r)| r)
+            .map_err(|r| rejection(r.status(), r.body_text()))?;
+        if !req.map_id.is_empty() && req.map_id != id {
+            return Err(ServeError::invalid(
+                "mapId",
+                format!(
+                    "{} differs from the path's {}",
+                    super::error::quote(&req.map_id),
+                    super::error::quote(&id)
+                ),
+            ));
+        }
+        req.map_id = id;
+        Ok(req)
+    } else if raw {
+        let q = query.unwrap_or(RegisterQuery {
+            junction: None,
+            area_half_size_m: None,
+        });
+        Ok(pb::RegisterMapRequest {
+            map_id: id,
+            net: body.to_vec(),
+            junction: q.junction.unwrap_or_default(),
+            area_half_size_m: q.area_half_size_m.unwrap_or(0.0),
+            signal_groups: Vec::new(),
+        })
+    } else {
+        Err(ServeError::Malformed(
+            "a map registration is `Content-Type: application/json` (RegisterMapRequest), or \
+             the net itself as application/xml or application/gzip"
+                .into(),
+        ))
+    }
+}
+
+/// Registers a map, or replaces a registered one (needs the admin token).
+#[utoipa::path(put, path = "/v1/maps/{id}",
+    params(
+        ("id" = String, Path, description = "Map id: 1..64 of [A-Za-z0-9._-]"),
+        ("junction" = Option<String>, Query, description = "With a raw net body: the junction the map is centred on"),
+        ("areaHalfSizeM" = Option<f64>, Query, description = "With a raw net body: half the area's side, m (default: the model's grid)"),
+    ),
+    request_body(content = pb::RegisterMapRequest, description = "JSON; or the net itself as application/xml / application/gzip with the query's fields"),
+    security(("admin_token" = [])),
+    responses(
+        (status = 201, description = "Registered", body = pb::RegisterMapResponse),
+        (status = 200, description = "A registered map replaced", body = pb::RegisterMapResponse),
+        (status = 400, description = "Malformed body", body = pb::ErrorBody),
+        (status = 401, description = "No admin token", body = pb::ErrorBody),
+        (status = 403, description = "Another token, or administration off", body = pb::ErrorBody),
+        (status = 409, description = "The id is a shipped map's", body = pb::ErrorBody),
+        (status = 413, description = "Body over the limit", body = pb::ErrorBody),
+        (status = 422, description = "The map does not build; the message says why", body = pb::ErrorBody),
+    ))]
+async fn register_map(
+    State((engine, limit)): State<(Engine, usize)>,
+    Path(id): Path<String>,
+    headers: HeaderMap,
+    query: Result<Query<RegisterQuery>, axum::extract::rejection::QueryRejection>,
+    body: axum::body::Body,
+) -> Response {
+    let counted = telemetry::Counted::new("http", "RegisterMap", Instant::now());
+    let result = async {
+        // Authorised before a byte of the body is read.
+        engine.authorize(bearer(&headers))?;
+        let query = query.map_err(|e| ServeError::Malformed(e.body_text()))?.0;
+        let body = axum::body::to_bytes(body, limit).await.map_err(|_| {
+            ServeError::TooLarge(format!("the body is over the limit of {limit} bytes"))
+        })?;
+        let req = registration(id, &headers, Some(query), body)?;
+        engine.register_map(req).await
+    }
+    .await;
+    counted.answered(result.as_ref().err());
+    match result {
+        Ok(r) => {
+            let status = if r.replaced {
+                StatusCode::OK
+            } else {
+                StatusCode::CREATED
+            };
+            let location = r
+                .map
+                .as_ref()
+                .and_then(|m| HeaderValue::from_str(&format!("/v1/maps/{}", m.id)).ok());
+            let mut response = (status, Json(r)).into_response();
+            if let Some(l) = location {
+                response
+                    .headers_mut()
+                    .insert(axum::http::header::LOCATION, l);
+            }
+            response
+        }
+        Err(e) => e.into_response(),
+    }
+}
+
+/// Stops serving a registered map and removes it from the store (needs the admin token).
+#[utoipa::path(delete, path = "/v1/maps/{id}", params(("id" = String, Path, description = "Map id")),
+    security(("admin_token" = [])),
+    responses(
+        (status = 200, description = "Deleted: the version that was served", body = pb::DeleteMapResponse),
+        (status = 401, description = "No admin token", body = pb::ErrorBody),
+        (status = 403, description = "Another token, or administration off", body = pb::ErrorBody),
+        (status = 404, description = "Not served", body = pb::ErrorBody),
+        (status = 409, description = "A shipped map", body = pb::ErrorBody),
+    ))]
+async fn delete_map(
+    State((engine, _)): State<(Engine, usize)>,
+    Path(id): Path<String>,
+    headers: HeaderMap,
+) -> Response {
+    let counted = telemetry::Counted::new("http", "DeleteMap", Instant::now());
+    let result = async {
+        engine.authorize(bearer(&headers))?;
+        engine.delete_map(&id).await
+    }
+    .await;
+    counted.answered(result.as_ref().err());
+    match result {
+        Ok(r) => Json(r).into_response(),
+        Err(e) => e.into_response(),
+    }
+}
+
+fn bearer(headers: &HeaderMap) -> Option<&[u8]> {
+    headers
+        .get(axum::http::header::AUTHORIZATION)
+        .map(|v| v.as_bytes())
+}
+
 /// The model this server runs.
 #[utoipa::path(get, path = "/v1/model", responses((status = 200, description = "The model", body = pb::GetModelInfoResponse)))]
 async fn model(State(engine): State<Engine>) -> Json<pb::GetModelInfoResponse> {
@@ -292,6 +536,7 @@ mod tests {
         for path in [
             "/v1/predict",
             "/v1/maps",
+            "/v1/maps/{id}",
             "/v1/model",
             "/health",
             "/v2/health/live",
@@ -300,5 +545,13 @@ mod tests {
             assert!(doc["paths"][path].is_object(), "{path} missing");
         }
         assert!(doc["components"]["schemas"]["PredictRequest"].is_object());
+        assert!(doc["components"]["schemas"]["RegisterMapRequest"].is_object());
+        assert!(doc["components"]["securitySchemes"]["admin_token"].is_object());
+        for method in ["put", "get", "delete"] {
+            assert!(
+                doc["paths"]["/v1/maps/{id}"][method].is_object(),
+                "{method}"
+            );
+        }
     }
 }

@@ -1,5 +1,6 @@
 //! The prediction service.
 
+pub mod admin;
 pub mod backlog;
 pub mod engine;
 pub mod error;

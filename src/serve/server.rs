@@ -99,7 +99,10 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
         settings.max_connections,
         Duration::from_millis(settings.header_timeout_ms),
     );
-    let router = super::http::router(engine.clone(), settings.max_body_bytes);
+    let router = super::http::router(
+        engine.clone(),
+        super::http::BodyLimits::new(settings.max_body_bytes, settings.max_net_bytes),
+    );
     let http = tokio::spawn(listen::serve(
         "http",
         http_listener,
@@ -111,7 +114,12 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
     // tonic's transport: tonic's server answers an expired `grpc-timeout` with CANCELLED on
     // its own timer, racing the engine's deadline, which answers DEADLINE_EXCEEDED as gRPC
     // defines.
-    let routes = super::grpc::routes(engine.clone(), settings.max_body_bytes).await;
+    let routes = super::grpc::routes(
+        engine.clone(),
+        settings.max_body_bytes,
+        settings.max_net_bytes,
+    )
+    .await;
     let grpc = tokio::spawn(listen::serve(
         "grpc",
         grpc_listener,
@@ -119,6 +127,12 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
         connections.clone(),
         stopped,
     ));
+    if settings.map_store_rescan_s > 0.0 {
+        tokio::spawn(rescan_store(
+            engine.clone(),
+            Duration::from_secs_f64(settings.map_store_rescan_s),
+        ));
+    }
     tracing::info!(http = %http_addr, grpc = %grpc_addr, "listening");
     Ok(Running {
         http_addr,
@@ -168,6 +182,29 @@ impl Running {
             );
         } else {
             tracing::info!("drained");
+        }
+    }
+}
+
+/// Reads the map store again every `every` until shutdown begins.
+async fn rescan_store(engine: Engine, every: Duration) {
+    let mut tick = tokio::time::interval(every);
+    tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    tick.tick().await;
+    loop {
+        tokio::select! {
+            _ = tick.tick() => {}
+            () = engine.stopping() => return,
+        }
+        match engine.rescan_store().await {
+            Ok(s) if s.added + s.replaced + s.removed > 0 => tracing::info!(
+                added = s.added,
+                replaced = s.replaced,
+                removed = s.removed,
+                "map store changed"
+            ),
+            Ok(_) => {}
+            Err(e) => tracing::warn!(error = %e, "cannot read the map store"),
         }
     }
 }

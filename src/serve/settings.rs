@@ -132,6 +132,26 @@ pub struct Settings {
     /// After SIGTERM/SIGINT, how long in-flight requests get before the process exits, s.
     #[arg(long, env = "MAIP_GRACE_PERIOD_S", default_value_t = 10.0)]
     pub grace_period_s: f64,
+    /// The token map administration needs (`authorization: Bearer <token>` on both ports);
+    /// without one, RegisterMap / DeleteMap (PUT / DELETE /v1/maps/{id}) are refused. Prefer
+    /// the variable to the flag: a flag shows in the process list.
+    #[arg(long, env = "MAIP_ADMIN_TOKEN", hide_env_values = true)]
+    pub admin_token: Option<String>,
+    /// Where registered maps are kept (one file each, written atomically) and read again at
+    /// start-up; created when administration is on. Empty: registrations are not kept.
+    #[arg(long, env = "MAIP_MAP_STORE", default_value = "map-store")]
+    pub map_store: PathBuf,
+    /// How often the map store is read again for entries other replicas sharing it wrote or
+    /// removed, s (0: only at start-up).
+    #[arg(long, env = "MAIP_MAP_STORE_RESCAN_S", default_value_t = 10.0)]
+    pub map_store_rescan_s: f64,
+    /// Maps whose static features (CNN1 → FC1) stay cached; past it the least recently used
+    /// is evicted and rebuilt when next asked for.
+    #[arg(long, env = "MAIP_MAX_CACHED_MAPS", default_value_t = 64)]
+    pub max_cached_maps: usize,
+    /// A registered net's size, uncompressed, bytes.
+    #[arg(long, env = "MAIP_MAX_NET_BYTES", default_value_t = super::maps::register::DEFAULT_MAX_NET_BYTES)]
+    pub max_net_bytes: usize,
     /// Logs as JSON lines (else human-readable).
     #[arg(long, env = "MAIP_LOG_JSON")]
     pub log_json: bool,
@@ -157,6 +177,7 @@ impl Settings {
         s.grpc_port = 0;
         s.model = root.join("models/maip-family");
         s.maps = vec![root.join("scenarios/intersection")];
+        s.map_store = PathBuf::new();
         s
     }
 
@@ -170,6 +191,8 @@ impl Settings {
             ("max-connections", self.max_connections),
             ("header-timeout-ms", self.header_timeout_ms as usize),
             ("max-samples", self.max_samples as usize),
+            ("max-cached-maps", self.max_cached_maps),
+            ("max-net-bytes", self.max_net_bytes),
             ("default-samples", self.default_samples as usize),
         ];
         for (name, v) in positive {
@@ -191,6 +214,11 @@ impl Settings {
         }
         if self.maps.is_empty() {
             return Err("give at least one --map".into());
+        }
+        if !(self.map_store_rescan_s.is_finite()
+            && (0.0..=86400.0).contains(&self.map_store_rescan_s))
+        {
+            return Err("--map-store-rescan-s must be a number of seconds in [0, 86400]".into());
         }
         Ok(())
     }
@@ -217,6 +245,14 @@ impl Settings {
             },
             convolutions: self.convolutions,
             backend: self.backend.name().to_owned(),
+            max_cached_maps: std::num::NonZeroUsize::new(self.max_cached_maps)
+                .unwrap_or(std::num::NonZeroUsize::MIN),
+            admin_token: self.admin_token.clone().filter(|t| !t.is_empty()),
+            // A store is read where one exists, and made only where maps can be registered.
+            map_store: (!self.map_store.as_os_str().is_empty()
+                && (self.map_store.exists() || self.admin_token.is_some()))
+            .then(|| self.map_store.clone()),
+            max_net_bytes: self.max_net_bytes,
         }
     }
 }

@@ -42,6 +42,9 @@ pub struct MapRules<'a> {
     pub groups: &'a [String],
     /// x0, y0, x1, y1, m: the raster square widened by [`AREA_MARGIN_M`].
     pub area: [f64; 4],
+    /// x0, y0, x1, y1, m: the raster square. A vehicle of the current frame outside it is not
+    /// predicted ([`Scene::outside`]).
+    pub square: [f64; 4],
 }
 
 impl<'a> MapRules<'a> {
@@ -56,6 +59,7 @@ impl<'a> MapRules<'a> {
                 g.x0 + size + AREA_MARGIN_M,
                 g.y0 + size + AREA_MARGIN_M,
             ],
+            square: [g.x0, g.y0, g.x0 + size, g.y0 + size],
         }
     }
 }
@@ -75,8 +79,12 @@ pub struct Limits {
 #[derive(Debug, Clone)]
 pub struct Scene {
     pub frames: Vec<scene::Frame>,
-    /// Vehicles to predict, in the order answered.
+    /// Vehicles to predict, in the order answered: inside the map's raster square.
     pub targets: Vec<String>,
+    /// Vehicles of the current frame outside the raster square, not predicted: the network
+    /// knows nothing of the roads there. Only when the request named no vehicles (naming one
+    /// outside is refused).
+    pub outside: Vec<String>,
     /// K.
     pub samples: usize,
     pub seed: Option<u64>,
@@ -424,29 +432,43 @@ pub fn scene(
     let no_options = pb::PredictOptions::default();
     let o = req.options.as_ref().unwrap_or(&no_options);
     let samples = options(o, limits)?;
-    let targets = if o.vehicle_ids.is_empty() {
+    let [x0, y0, x1, y1] = rules.square;
+    let inside = |v: &pb::Vehicle| (x0..x1).contains(&v.x) && (y0..y1).contains(&v.y);
+    let (targets, outside) = if o.vehicle_ids.is_empty() {
         // In the order the client listed them.
-        req.frames[n - 1]
-            .vehicles
-            .iter()
-            .map(|v| v.id.clone())
-            .collect()
+        let (inside, outside): (Vec<&pb::Vehicle>, Vec<&pb::Vehicle>) =
+            req.frames[n - 1].vehicles.iter().partition(|v| inside(v));
+        let ids = |vs: Vec<&pb::Vehicle>| vs.into_iter().map(|v| v.id.clone()).collect();
+        (ids(inside), ids(outside))
     } else {
         for (j, t) in o.vehicle_ids.iter().enumerate() {
             let field = || format!("options.vehicleIds[{j}]");
-            if current.vehicle(t).is_none() {
+            let Some(v) = req.frames[n - 1].vehicles.iter().find(|v| v.id == *t) else {
                 return Err(ServeError::invalid(
                     field(),
                     format!("vehicle {} is not in the current (last) frame", quote(t)),
                 ));
+            };
+            if !inside(v) {
+                return Err(ServeError::invalid(
+                    field(),
+                    format!(
+                        "vehicle {} at ({}, {}) m is outside the map's raster square \
+                         [{x0}, {x1}] × [{y0}, {y1}] m, where nothing can be predicted",
+                        quote(t),
+                        v.x,
+                        v.y
+                    ),
+                ));
             }
         }
-        o.vehicle_ids.clone()
+        (o.vehicle_ids.clone(), Vec::new())
     };
     Ok(Scene {
         timestamp: req.frames[n - 1].timestamp,
         frames,
         targets,
+        outside,
         samples,
         seed: o.seed,
     })

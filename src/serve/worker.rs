@@ -4,7 +4,6 @@
 //! same map and K through one forward pass, and answers each job on its oneshot channel.
 //! Jobs whose caller has gone are skipped; jobs past their deadline are answered as such.
 
-use std::collections::HashMap;
 use std::panic::AssertUnwindSafe;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, SyncSender};
@@ -15,7 +14,7 @@ use rand::rngs::StdRng;
 use tokio::sync::oneshot;
 
 use super::error::ServeError;
-use super::maps::{MapEntry, MapRegistry};
+use super::maps::MapEntry;
 use crate::features::FeatureBuilder;
 use crate::infer::{Convolver, PerPart, Prediction, Prepared, Sampler};
 use crate::model::{Artifact, StaticFeatures};
@@ -65,22 +64,54 @@ struct Forward {
     convolver: Convolver,
 }
 
-/// Each map's static branch (CNN1 → FC1), computed once per map.
+/// Each map's static branch (CNN1 → FC1), computed once per map version and kept for the
+/// `capacity` most recently used: a server with many registered maps holds a bounded number,
+/// and rebuilds an evicted one when a request for it comes (a miss: one CNN1 pass).
 struct StaticCache {
-    features: HashMap<String, StaticFeatures>,
+    /// By map version (the X1 fingerprint): the features depend on X1 alone, so a replaced
+    /// map that rasterises the same keeps them, and one that does not cannot be served stale.
+    features: lru::LruCache<String, StaticFeatures>,
+}
+
+/// The cache's size and its bytes, as gauges.
+fn cache_gauges(cache: &lru::LruCache<String, StaticFeatures>) {
+    let bytes: usize = cache.iter().map(|(_, f)| f.bytes()).sum();
+    metrics::gauge!("maip_static_cache_maps").set(cache.len() as f64);
+    metrics::gauge!("maip_static_cache_bytes").set(bytes as f64);
 }
 
 impl StaticCache {
+    fn new(capacity: std::num::NonZeroUsize) -> Self {
+        Self {
+            features: lru::LruCache::new(capacity),
+        }
+    }
+
     fn get(&mut self, artifact: &Artifact, map: &MapEntry, device: &Device) -> &StaticFeatures {
-        if self.features.contains_key(&map.id) {
+        if self.features.contains(&map.version) {
             metrics::counter!("maip_static_cache_hits_total", "map" => map.id.clone()).increment(1);
         } else {
             metrics::counter!("maip_static_cache_misses_total", "map" => map.id.clone())
                 .increment(1);
-            self.features
-                .insert(map.id.clone(), static_features(artifact, map, device));
+            self.build(artifact, map, device);
         }
-        &self.features[&map.id]
+        self.features
+            .get(&map.version)
+            .expect("present: found or just built")
+    }
+
+    /// Computes `map`'s features and caches them, evicting the least recently used if full.
+    fn build(&mut self, artifact: &Artifact, map: &MapEntry, device: &Device) {
+        let started = Instant::now();
+        let features = static_features(artifact, map, device);
+        metrics::histogram!("maip_static_build_duration_seconds")
+            .record(started.elapsed().as_secs_f64());
+        if let Some((old, _)) = self.features.push(map.version.clone(), features)
+            && old != map.version
+        {
+            metrics::counter!("maip_static_cache_evictions_total").increment(1);
+        }
+        cache_gauges(&self.features);
     }
 }
 
@@ -95,31 +126,30 @@ pub fn static_features(artifact: &Artifact, map: &MapEntry, device: &Device) -> 
     artifact.model.static_features(fb.x1_tensor(device))
 }
 
-/// Starts the worker thread. It caches every map's static features first, then calls
-/// `on_ready`; it ends when every sender is gone. Jobs come prepared by `convolver`.
+/// Starts the worker thread. It caches the static features of `maps` first (as many as the
+/// cache holds), then calls `on_ready`; it ends when every sender is gone. Jobs come prepared
+/// by `convolver`.
+#[allow(clippy::too_many_arguments)]
 pub fn spawn(
     artifact: Artifact,
     device: Device,
-    maps: &MapRegistry,
+    maps: Vec<Arc<MapEntry>>,
     config: BatchConfig,
     convolver: Convolver,
     queue_capacity: usize,
+    cached_maps: std::num::NonZeroUsize,
     on_ready: impl FnOnce() + Send + 'static,
 ) -> std::io::Result<(SyncSender<Job>, std::thread::JoinHandle<()>)> {
     let (tx, rx) = std::sync::mpsc::sync_channel::<Job>(queue_capacity);
-    let maps: Vec<Arc<MapEntry>> = maps.iter().cloned().collect();
     let handle = std::thread::Builder::new()
         .name("maip-model".into())
         .spawn(move || {
-            let mut cache = StaticCache {
-                features: HashMap::new(),
-            };
-            for m in &maps {
-                cache
-                    .features
-                    .insert(m.id.clone(), static_features(&artifact, m, &device));
-                tracing::info!(map = %m.id, "static features cached");
+            let mut cache = StaticCache::new(cached_maps);
+            for m in maps.iter().take(cached_maps.get()) {
+                cache.build(&artifact, m, &device);
+                tracing::info!(map = %m.id, version = %m.version, "static features cached");
             }
+            cache_gauges(&cache.features);
             // With CNN2 and CNN3 done on the host the pass is small ops only; burn's dense
             // convolutions are work worth both cores: they keep rayon's pool.
             let pool = convolver.on_host().then(ops_pool).flatten();
@@ -204,7 +234,7 @@ fn serve(net: &Forward, cache: &mut StaticCache, jobs: Vec<Job>) {
     for j in live {
         match groups
             .iter_mut()
-            .find(|g| g[0].map.id == j.map.id && g[0].samples == j.samples)
+            .find(|g| g[0].map.version == j.map.version && g[0].samples == j.samples)
         {
             Some(g) => g.push(j),
             None => groups.push(vec![j]),

@@ -160,6 +160,7 @@ fn a_difference_beyond_the_tolerance_is_found_and_named() {
             history_frames: 10,
         }],
         timings: Some(pb::Timings::default()),
+        ..Default::default()
     };
     assert_eq!(
         compare(&answer(3.0), &answer(3.0 + 0.5 * TOLERANCE)),

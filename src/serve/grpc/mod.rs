@@ -96,9 +96,42 @@ impl pb::predictor_server::Predictor for Predictor {
     }
 }
 
-/// The routes of the gRPC port: the predictor, health (SERVING while the engine is ready)
-/// and reflection.
-pub async fn routes(engine: Engine, max_message_bytes: usize) -> tonic::service::Routes {
+/// `maip.v1.MapAdmin`. Its calls are authorised before their message is decoded (the
+/// interceptor in [`routes`] sees only the metadata).
+pub struct MapAdmin {
+    engine: Engine,
+}
+
+#[tonic::async_trait]
+impl pb::map_admin_server::MapAdmin for MapAdmin {
+    async fn register_map(
+        &self,
+        req: Request<pb::RegisterMapRequest>,
+    ) -> Result<Response<pb::RegisterMapResponse>, Status> {
+        let counted = telemetry::Counted::new("grpc", "RegisterMap", Instant::now());
+        let result = self.engine.register_map(req.into_inner()).await;
+        counted.answered(result.as_ref().err());
+        Ok(Response::new(result?))
+    }
+
+    async fn delete_map(
+        &self,
+        req: Request<pb::DeleteMapRequest>,
+    ) -> Result<Response<pb::DeleteMapResponse>, Status> {
+        let counted = telemetry::Counted::new("grpc", "DeleteMap", Instant::now());
+        let result = self.engine.delete_map(&req.into_inner().map_id).await;
+        counted.answered(result.as_ref().err());
+        Ok(Response::new(result?))
+    }
+}
+
+/// The routes of the gRPC port: the predictor, the map admin (its messages may be as large as
+/// a net), health (SERVING while the engine is ready) and reflection.
+pub async fn routes(
+    engine: Engine,
+    max_message_bytes: usize,
+    max_net_bytes: usize,
+) -> tonic::service::Routes {
     let (reporter, health) = tonic_health::server::health_reporter();
     let mut ready = engine.readiness();
     tokio::spawn(async move {
@@ -133,9 +166,22 @@ pub async fn routes(engine: Engine, max_message_bytes: usize) -> tonic::service:
     let reflection_v1alpha = reflection()
         .build_v1alpha()
         .expect("the embedded descriptor sets are valid");
+    let authorizer = engine.clone();
+    let admin = pb::map_admin_server::MapAdminServer::new(MapAdmin {
+        engine: engine.clone(),
+    })
+    // The net, and room for the rest of the message.
+    .max_decoding_message_size(max_net_bytes.saturating_add(64 << 10));
+    let admin =
+        tonic::service::interceptor::InterceptedService::new(admin, move |req: Request<()>| {
+            let token = req.metadata().get("authorization").map(|v| v.as_bytes());
+            authorizer.authorize(token).map_err(Status::from)?;
+            Ok(req)
+        });
     let predictor = pb::predictor_server::PredictorServer::new(Predictor::new(engine))
         .max_decoding_message_size(max_message_bytes);
     tonic::service::Routes::new(predictor)
+        .add_service(admin)
         .add_service(health)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)

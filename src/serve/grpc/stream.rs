@@ -172,11 +172,16 @@ pub fn run(
                 // Nobody to predict in this frame (the road is empty for a moment): an empty
                 // answer, and the stream goes on; a unary request without vehicles is refused.
                 Ok(req) if nobody(&req) => Ok(pb::PredictResponse {
-                    map_id: req.map_id,
+                    map_id: req.map_id.clone(),
                     model_version: engine.model_info().version,
                     timestamp: req.frames.last().map_or(0.0, |f| f.timestamp),
                     vehicles: Vec::new(),
                     timings: Some(pb::Timings::default()),
+                    map_version: engine
+                        .map(&req.map_id)
+                        .map(|m| m.version.clone())
+                        .unwrap_or_default(),
+                    vehicles_outside_map: Vec::new(),
                 }),
                 Ok(req) => engine.predict(req, None).await,
                 Err(e) => Err(e),

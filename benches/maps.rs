@@ -1,0 +1,79 @@
+//! A map registration's cost on the server: the net read within bounds (gzip inflated, the XML
+//! scanned, deserialised), the layout built and X1 rasterised (`maps::register::build`, what a
+//! `PUT /v1/maps/{id}` does before the swap), and the static features a first request for it
+//! computes (CNN1 → FC1, a cache miss). Shipped nets: the smallest and the largest.
+//!
+//!     cargo bench --bench maps
+
+use std::hint::black_box;
+use std::io::Write;
+use std::path::Path;
+use std::time::SystemTime;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use maip::serve::maps::register;
+use maip_api::v1 as pb;
+
+fn registration(name: &str) -> pb::RegisterMapRequest {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let s = maip::scenario::Scenario::load(&root.join("scenarios").join(name)).unwrap();
+    pb::RegisterMapRequest {
+        map_id: format!("bench-{name}"),
+        net: std::fs::read(&s.net).unwrap(),
+        junction: s.junction.clone(),
+        area_half_size_m: s.aoi_half_size_m,
+        signal_groups: s
+            .signal_groups
+            .iter()
+            .map(|(id, links)| pb::SignalGroupName {
+                id: id.clone(),
+                links: links.clone(),
+            })
+            .collect(),
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let device = maip::serve::Backend::Cpu.device().unwrap();
+    let artifact = maip::model::Artifact::load(&root.join("models/maip-family"), &device).unwrap();
+    let mut group = c.benchmark_group("register");
+    for name in ["y-junction", "five-arm"] {
+        let plain = registration(name);
+        let mut gz = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+        gz.write_all(&plain.net).unwrap();
+        let gzipped = pb::RegisterMapRequest {
+            net: gz.finish().unwrap(),
+            ..plain.clone()
+        };
+        let max = register::DEFAULT_MAX_NET_BYTES;
+        let at = SystemTime::now();
+        let kb = plain.net.len() / 1024;
+        group.bench_function(format!("{name} ({kb} KB net)/build"), |b| {
+            b.iter(|| {
+                black_box(register::build(black_box(&plain), &artifact.meta, max, at).unwrap())
+            })
+        });
+        group.bench_function(format!("{name} ({kb} KB net)/build from gzip"), |b| {
+            b.iter(|| {
+                black_box(register::build(black_box(&gzipped), &artifact.meta, max, at).unwrap())
+            })
+        });
+        let entry = register::build(&plain, &artifact.meta, max, at).unwrap();
+        group.bench_function(format!("{name} ({kb} KB net)/static features"), |b| {
+            b.iter(|| {
+                black_box(maip::serve::worker::static_features(
+                    &artifact, &entry, &device,
+                ))
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(20);
+    targets = bench
+}
+criterion_main!(benches);
