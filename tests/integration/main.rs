@@ -13,6 +13,7 @@ mod deploy;
 mod examples;
 mod features;
 mod golden;
+mod maps;
 mod render;
 mod scenario;
 mod serve;
