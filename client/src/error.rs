@@ -114,7 +114,10 @@ pub(crate) fn code_from_http(name: Option<&str>, status: u16) -> Code {
     }
     match status {
         400 | 422 => Code::InvalidArgument,
+        401 => Code::Unauthenticated,
+        403 => Code::PermissionDenied,
         404 => Code::NotFound,
+        409 => Code::FailedPrecondition,
         413 | 429 => Code::ResourceExhausted,
         503 => Code::Unavailable,
         504 => Code::DeadlineExceeded,

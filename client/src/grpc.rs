@@ -5,6 +5,7 @@
 use std::time::Duration;
 
 use maip_api::v1 as api;
+use maip_api::v1::map_admin_client::MapAdminClient;
 use maip_api::v1::predict_stream_response::Outcome;
 use maip_api::v1::predictor_client::PredictorClient;
 use tokio::sync::mpsc;
@@ -76,6 +77,32 @@ impl GrpcClient {
             .get_model_info(api::GetModelInfoRequest {})
             .await?
             .into_inner())
+    }
+
+    /// `MapAdmin/RegisterMap`, with the server's admin token.
+    pub async fn register_map(
+        &self,
+        req: &api::RegisterMapRequest,
+        token: &str,
+    ) -> Result<api::RegisterMapResponse, Error> {
+        let r = authorised(req.clone(), token)?;
+        Ok(self.admin().register_map(r).await?.into_inner())
+    }
+
+    /// `MapAdmin/DeleteMap`, with the server's admin token.
+    pub async fn delete_map(&self, id: &str, token: &str) -> Result<api::DeleteMapResponse, Error> {
+        let r = authorised(
+            api::DeleteMapRequest {
+                map_id: id.to_owned(),
+            },
+            token,
+        )?;
+        Ok(self.admin().delete_map(r).await?.into_inner())
+    }
+
+    fn admin(&self) -> MapAdminClient<Channel> {
+        // A registration carries a whole net.
+        MapAdminClient::new(self.channel.clone()).max_encoding_message_size(usize::MAX)
     }
 
     /// `grpc.health.v1.Health/Check` for `service` ("" is the whole server): true when
@@ -177,4 +204,14 @@ fn source_chain(e: &dyn std::error::Error) -> String {
         cur = c.source();
     }
     s
+}
+
+/// `msg` with `authorization: Bearer <token>`.
+fn authorised<T>(msg: T, token: &str) -> Result<tonic::Request<T>, Error> {
+    let mut r = tonic::Request::new(msg);
+    let value = format!("Bearer {token}")
+        .parse()
+        .map_err(|_| Error::Transport("the admin token is not a valid header value".into()))?;
+    r.metadata_mut().insert("authorization", value);
+    Ok(r)
 }

@@ -62,6 +62,43 @@ impl HttpClient {
         read(self.http.get(self.url("/v1/model")).send().await).await
     }
 
+    /// `GET /v1/maps/{id}`.
+    pub async fn map(&self, id: &str) -> Result<api::MapInfo, Error> {
+        read(self.http.get(self.map_url(id)).send().await).await
+    }
+
+    /// `PUT /v1/maps/{id}` (the registration as JSON), with the server's admin token.
+    pub async fn register_map(
+        &self,
+        req: &api::RegisterMapRequest,
+        token: &str,
+    ) -> Result<api::RegisterMapResponse, Error> {
+        let r = self
+            .http
+            .put(self.map_url(&req.map_id))
+            .bearer_auth(token)
+            .json(req);
+        read(r.send().await).await
+    }
+
+    /// `DELETE /v1/maps/{id}`, with the server's admin token.
+    pub async fn delete_map(&self, id: &str, token: &str) -> Result<api::DeleteMapResponse, Error> {
+        read(
+            self.http
+                .delete(self.map_url(id))
+                .bearer_auth(token)
+                .send()
+                .await,
+        )
+        .await
+    }
+
+    fn map_url(&self, id: &str) -> String {
+        // Map ids are [A-Za-z0-9._-]: nothing to escape in a path segment; the server refuses
+        // others by name.
+        self.url(&format!("/v1/maps/{id}"))
+    }
+
     /// `GET /v2/health/ready`: true once the model is loaded and every map cached, false
     /// while starting or draining.
     pub async fn ready(&self) -> Result<bool, Error> {

@@ -1,12 +1,14 @@
 //! Client for the MAIP prediction service: typed gRPC ([`GrpcClient`]) and HTTP/JSON
 //! ([`HttpClient`]) clients over the service's own API types, [`Client`] for code that takes
 //! either, scenes drawn from recorded episodes ([`scenes`]), and the `maip-load` harness
-//! ([`load`]). Binaries: `maip-client` (predict, replay, health) and `maip-load`.
+//! ([`load`]), map registrations from scenario directories or nets ([`maps`]). Binaries:
+//! `maip-client` (predict, replay, health, map register / delete / list) and `maip-load`.
 
 pub mod error;
 pub mod grpc;
 pub mod http;
 pub mod load;
+pub mod maps;
 pub mod replay;
 pub mod scenes;
 
@@ -68,6 +70,26 @@ impl Client {
         match self {
             Self::Grpc(c) => c.model_info().await,
             Self::Http(c) => c.model_info().await,
+        }
+    }
+
+    /// Registers or replaces a map (needs the server's admin token).
+    pub async fn register_map(
+        &self,
+        req: &api::RegisterMapRequest,
+        token: &str,
+    ) -> Result<api::RegisterMapResponse, Error> {
+        match self {
+            Self::Grpc(c) => c.register_map(req, token).await,
+            Self::Http(c) => c.register_map(req, token).await,
+        }
+    }
+
+    /// Deletes a registered map (needs the server's admin token).
+    pub async fn delete_map(&self, id: &str, token: &str) -> Result<api::DeleteMapResponse, Error> {
+        match self {
+            Self::Grpc(c) => c.delete_map(id, token).await,
+            Self::Http(c) => c.delete_map(id, token).await,
         }
     }
 

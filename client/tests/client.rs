@@ -367,3 +367,76 @@ async fn the_command_lines_work() {
     assert_eq!((code, out.trim()), (Some(1), "not ready"));
     let _ = Client::connect(&Target::Http(http)).await;
 }
+
+/// Map administration through the library, over both transports, and through the CLI.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn maps_are_registered_listed_and_deleted_over_both_transports() {
+    let store = tempfile::tempdir().unwrap();
+    let mut s = Settings::local(&root());
+    s.admin_token = Some("t0ken".into());
+    s.map_store = store.path().to_owned();
+    let running = server::start(&s).await.unwrap();
+    assert!(running.engine.wait_ready(Duration::from_secs(60)).await);
+    let (g, h) = clients(&running).await;
+    let tee = maip_client::maps::from_scenario(&root().join("scenarios/t-junction"), Some("tee"))
+        .unwrap();
+    let r = g.register_map(&tee, "t0ken").await.unwrap();
+    assert!(!r.replaced);
+    let net = root().join("scenarios/y-junction/y-junction.net.xml");
+    let why = maip_client::maps::from_net(&net, "why", "J", 0.0).unwrap();
+    let r = h.register_map(&why, "t0ken").await.unwrap();
+    assert_eq!(r.map.unwrap().source(), api::MapSource::Registered);
+    let e = h.register_map(&why, "wrong").await.unwrap_err();
+    assert_eq!(e.code(), Some(Code::PermissionDenied));
+    let ids: Vec<String> = g
+        .list_maps()
+        .await
+        .unwrap()
+        .maps
+        .into_iter()
+        .map(|m| m.id)
+        .collect();
+    assert_eq!(ids, ["intersection", "tee", "why"]);
+    assert_eq!(h.map("tee").await.unwrap().id, "tee");
+    h.delete_map("tee", "t0ken").await.unwrap();
+    let e = g.delete_map("tee", "t0ken").await.unwrap_err();
+    assert_eq!(e.code(), Some(Code::NotFound));
+
+    let cli = |args: &[&str]| {
+        let o = Command::new(env!("CARGO_BIN_EXE_maip-client"))
+            .args(args)
+            .env("MAIP_ADMIN_TOKEN", "t0ken")
+            .output()
+            .unwrap();
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stdout).into_owned(),
+        )
+    };
+    let grpc = running.grpc_addr.to_string();
+    let http = running.http_addr.to_string();
+    let dir = root().join("scenarios/five-arm");
+    let (code, out) = tokio::task::block_in_place(|| {
+        cli(&[
+            "--grpc",
+            &grpc,
+            "map",
+            "register",
+            "--scenario",
+            dir.to_str().unwrap(),
+        ])
+    });
+    assert_eq!(code, Some(0), "{out}");
+    let r: api::RegisterMapResponse = serde_json::from_str(&out).unwrap();
+    assert_eq!(r.map.unwrap().id, "five-arm");
+    let (code, out) = tokio::task::block_in_place(|| cli(&["--http", &http, "map", "list"]));
+    assert_eq!(code, Some(0));
+    assert!(out.contains("\"five-arm\""), "{out}");
+    let (code, _) =
+        tokio::task::block_in_place(|| cli(&["--http", &http, "map", "delete", "five-arm"]));
+    assert_eq!(code, Some(0));
+    let (code, _) =
+        tokio::task::block_in_place(|| cli(&["--http", &http, "map", "delete", "five-arm"]));
+    assert_eq!(code, Some(1));
+    running.shutdown().await;
+}

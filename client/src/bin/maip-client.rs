@@ -4,6 +4,7 @@
 //!     maip-client --http 127.0.0.1:8080 predict --scene s.json --format table
 //!     maip-client replay --episode data/default/test/seed-9001 --from 300 --frames 50 --out out/replay
 //!     maip-client health                                             # exit 0 when ready
+//!     MAIP_ADMIN_TOKEN=… maip-client map register --scenario scenarios/t-junction --id district-7
 // A command-line tool: its answers and reports go to stdout, its errors to stderr.
 #![allow(clippy::print_stdout, clippy::print_stderr)]
 
@@ -13,7 +14,7 @@ use std::time::Duration;
 
 use anyhow::Context;
 use clap::{Parser, Subcommand, ValueEnum};
-use maip_client::{Client, GrpcClient, Target, api, replay, scenes};
+use maip_client::{Client, GrpcClient, Target, api, maps, replay, scenes};
 
 #[derive(Debug, Parser)]
 #[command(
@@ -90,8 +91,51 @@ enum Command {
     },
     /// The maps the server serves.
     Maps,
+    /// Registers, deletes or lists maps on a running server.
+    Map {
+        #[command(subcommand)]
+        command: MapCommand,
+    },
     /// The served model.
     Model,
+}
+
+#[derive(Debug, Subcommand)]
+enum MapCommand {
+    /// Registers a map, or replaces the registered map of that id.
+    Register {
+        /// The map's id (1..64 of [A-Za-z0-9._-]); by default the scenario's.
+        #[arg(long)]
+        id: Option<String>,
+        /// A scenario directory: its net, junction, area and signal-group names.
+        #[arg(long, conflicts_with_all = ["net", "junction"], required_unless_present = "net")]
+        scenario: Option<PathBuf>,
+        /// A SUMO net (.net.xml, or gzipped), with --junction and --id.
+        #[arg(long, requires_all = ["junction", "id"])]
+        net: Option<PathBuf>,
+        #[arg(long)]
+        junction: Option<String>,
+        /// Half the area's side, m (0: the model's).
+        #[arg(long, default_value_t = 0.0)]
+        area_half_size_m: f64,
+        #[command(flatten)]
+        token: Token,
+    },
+    /// Deletes a registered map.
+    Delete {
+        id: String,
+        #[command(flatten)]
+        token: Token,
+    },
+    /// The served maps (as `maps`).
+    List,
+}
+
+#[derive(Debug, clap::Args)]
+struct Token {
+    /// The server's admin token (prefer the variable: a flag shows in the process list).
+    #[arg(long = "admin-token", env = "MAIP_ADMIN_TOKEN", hide_env_values = true)]
+    admin_token: String,
 }
 
 #[tokio::main]
@@ -212,6 +256,42 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Maps => {
             let m = Client::connect(&target).await?.list_maps().await?;
             println!("{}", serde_json::to_string_pretty(&m)?);
+        }
+        Command::Map { command } => {
+            let client = Client::connect(&target).await?;
+            match command {
+                MapCommand::Register {
+                    id,
+                    scenario,
+                    net,
+                    junction,
+                    area_half_size_m,
+                    token,
+                } => {
+                    let req = match (scenario, net) {
+                        (Some(dir), _) => maps::from_scenario(&dir, id.as_deref())?,
+                        (None, Some(net)) => maps::from_net(
+                            &net,
+                            id.as_deref().unwrap_or_default(),
+                            junction.as_deref().unwrap_or_default(),
+                            area_half_size_m,
+                        )?,
+                        (None, None) => anyhow::bail!("give --scenario, or --net with --junction"),
+                    };
+                    let r = client.register_map(&req, &token.admin_token).await?;
+                    println!("{}", serde_json::to_string_pretty(&r)?);
+                }
+                MapCommand::Delete { id, token } => {
+                    let r = client.delete_map(&id, &token.admin_token).await?;
+                    println!("{}", serde_json::to_string_pretty(&r)?);
+                }
+                MapCommand::List => {
+                    println!(
+                        "{}",
+                        serde_json::to_string_pretty(&client.list_maps().await?)?
+                    );
+                }
+            }
         }
         Command::Model => {
             let m = Client::connect(&target).await?.model_info().await?;
