@@ -29,7 +29,8 @@ RUN if [ "${FEATURES}" = "wgpu" ]; then \
         && apt-get install -y --no-install-recommends mesa-vulkan-drivers libvulkan1 \
         && rm -rf /var/lib/apt/lists/*; \
     fi \
-    && useradd --system --uid 10001 --no-create-home --home-dir /opt/maip maip
+    && useradd --system --uid 10001 --no-create-home --home-dir /opt/maip maip \
+    && mkdir -p /var/lib/maip/maps && chown 10001 /var/lib/maip/maps
 COPY --from=build /usr/local/bin/maip /usr/local/bin/maip-client /usr/local/bin/
 WORKDIR /opt/maip
 COPY models/maip-family models/maip-family
@@ -40,8 +41,11 @@ ENV MAIP_HOST=0.0.0.0 \
     MAIP_GRPC_PORT=50051 \
     MAIP_MODEL=/opt/maip/models/maip-family \
     MAIP_MAPS=/opt/maip/scenarios \
+    MAIP_MAP_STORE=/var/lib/maip/maps \
     MAIP_GRACE_PERIOD_S=10 \
     MAIP_LOG_JSON=true
+# Maps registered at run time (with MAIP_ADMIN_TOKEN set): mount a volume to keep them.
+VOLUME /var/lib/maip/maps
 EXPOSE 8080 50051
 # gRPC health (SERVING once the model is loaded and every map cached); no curl needed.
 HEALTHCHECK --interval=10s --timeout=3s --start-period=30s --retries=3 \

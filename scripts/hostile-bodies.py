@@ -1,6 +1,7 @@
 """Peak memory of `maip serve` under four concurrent hostile requests: 3 MB of empty vehicles
 over gRPC (1.5 million 2-byte messages), then 3.9 MB of empty JSON objects over HTTP (1.3
-million `{}`), each refused by its count before it is decoded. Prints the server's resident
+million `{}`), then four PredictStreams each sending three 4 MB frames of empty pedestrians
+(2 million each), each refused by its count before it is decoded. Prints the server's resident
 memory before, its peak (VmHWM) and after, per transport, from a fresh server each.
 
     cargo build --bin maip && .venv/bin/python scripts/hostile-bodies.py [target/debug/maip]
@@ -98,7 +99,22 @@ def http_case(http, addr):
     return len(body), four(call)
 
 
-for name, case in [("gRPC", grpc_case), ("HTTP/JSON", http_case)]:
+def stream_case(http, addr):
+    frame = b"\x1a\x00" * 2_000_000  # Frame.pedestrians: empty Pedestrian messages
+    msg = b"\x0a\x0cintersection" + b"\x12" + varint(len(frame)) + frame
+    channel = grpc.insecure_channel(addr, options=[("grpc.max_send_message_length", 8 << 20)])
+    stream = channel.stream_stream("/maip.v1.Predictor/PredictStream")
+
+    def call():
+        try:
+            answers = list(stream(iter([msg] * 3), timeout=60))
+            return f"OK ({len(answers)} answers)"
+        except grpc.RpcError as e:
+            return f"{e.code().name}: {e.details()[:70]}"
+    return len(msg), four(call)
+
+
+for name, case in [("gRPC", grpc_case), ("HTTP/JSON", http_case), ("PredictStream", stream_case)]:
     srv, http, addr = start()
     before = mib(srv.pid, "VmRSS:")
     size, answers = case(http, addr)

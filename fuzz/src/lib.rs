@@ -47,6 +47,9 @@ pub fn request(req: &pb::PredictRequest) {
     let Ok(scene) = validate::scene(req, &MapRules::of(&f.map), &f.limits) else {
         return;
     };
+    if scene.targets.is_empty() {
+        return; // every vehicle off the map: nothing is rasterised
+    }
     rasterise(&scene.frames, &scene.targets);
 }
 

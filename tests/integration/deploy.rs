@@ -160,6 +160,10 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
     env.insert("MAIP_HTTP_PORT".into(), "0".into());
     env.insert("MAIP_GRPC_PORT".into(), "0".into());
     env.insert("MAIP_HOST".into(), "127.0.0.1".into());
+    // The image's volume for registered maps.
+    let store = tempfile::tempdir().unwrap();
+    assert!(env.contains_key("MAIP_MAP_STORE"));
+    env.insert("MAIP_MAP_STORE".into(), store.path().display().to_string());
     let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
         .args(&img.entrypoint[1..])
         .env_clear()
