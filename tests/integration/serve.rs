@@ -777,7 +777,11 @@ async fn reflection_lists_the_services() {
         panic!("not a service list");
     };
     let names: Vec<String> = list.service.into_iter().map(|s| s.name).collect();
-    for want in ["maip.v1.Predictor", "maip.v1.MapAdmin", "grpc.health.v1.Health"] {
+    for want in [
+        "maip.v1.Predictor",
+        "maip.v1.MapAdmin",
+        "grpc.health.v1.Health",
+    ] {
         assert!(names.iter().any(|n| n == want), "{names:?}");
     }
     running.shutdown().await;
