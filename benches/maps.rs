@@ -17,20 +17,7 @@ use maip_api::v1 as pb;
 fn registration(name: &str) -> pb::RegisterMapRequest {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let s = maip::scenario::Scenario::load(&root.join("scenarios").join(name)).unwrap();
-    pb::RegisterMapRequest {
-        map_id: format!("bench-{name}"),
-        net: std::fs::read(&s.net).unwrap(),
-        junction: s.junction.clone(),
-        area_half_size_m: s.aoi_half_size_m,
-        signal_groups: s
-            .signal_groups
-            .iter()
-            .map(|(id, links)| pb::SignalGroupName {
-                id: id.clone(),
-                links: links.clone(),
-            })
-            .collect(),
-    }
+    s.registration(Some(&format!("bench-{name}"))).unwrap()
 }
 
 fn bench(c: &mut Criterion) {

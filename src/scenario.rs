@@ -112,6 +112,32 @@ pub struct Scenario {
 }
 
 impl Scenario {
+    /// This scenario's map as a server registers it at run time (`MapAdmin.RegisterMap`): its
+    /// net as the file holds it, junction, area and group names, under `id` (else its own).
+    pub fn registration(
+        &self,
+        id: Option<&str>,
+    ) -> Result<maip_api::v1::RegisterMapRequest, ScenarioError> {
+        let net = std::fs::read(&self.net).map_err(|source| ScenarioError::Io {
+            path: self.net.display().to_string(),
+            source,
+        })?;
+        Ok(maip_api::v1::RegisterMapRequest {
+            map_id: id.unwrap_or(&self.id).to_owned(),
+            net,
+            junction: self.junction.clone(),
+            area_half_size_m: self.aoi_half_size_m,
+            signal_groups: self
+                .signal_groups
+                .iter()
+                .map(|(id, links)| maip_api::v1::SignalGroupName {
+                    id: id.clone(),
+                    links: links.clone(),
+                })
+                .collect(),
+        })
+    }
+
     /// Reads `<dir>/scenario.toml`.
     pub fn load(dir: &Path) -> Result<Self, ScenarioError> {
         let path = dir.join("scenario.toml");

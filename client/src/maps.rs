@@ -29,21 +29,7 @@ pub fn from_scenario(
     dir: &Path,
     id: Option<&str>,
 ) -> Result<api::RegisterMapRequest, RegistrationError> {
-    let s = maip::scenario::Scenario::load(dir)?;
-    Ok(api::RegisterMapRequest {
-        map_id: id.unwrap_or(&s.id).to_owned(),
-        net: read(&s.net)?,
-        junction: s.junction.clone(),
-        area_half_size_m: s.aoi_half_size_m,
-        signal_groups: s
-            .signal_groups
-            .iter()
-            .map(|(id, links)| api::SignalGroupName {
-                id: id.clone(),
-                links: links.clone(),
-            })
-            .collect(),
-    })
+    Ok(maip::scenario::Scenario::load(dir)?.registration(id)?)
 }
 
 /// The net at `net` (`.net.xml`, or gzipped) around `junction`; an area of 0 is the model's.

@@ -22,21 +22,10 @@ fn root() -> &'static Path {
 /// The registration of shipped scenario `name` under `id`: its net, junction, area and group
 /// names, as `maip-client map register --scenario` sends them.
 fn registration(name: &str, id: &str) -> pb::RegisterMapRequest {
-    let s = maip::scenario::Scenario::load(&root().join("scenarios").join(name)).unwrap();
-    pb::RegisterMapRequest {
-        map_id: id.into(),
-        net: std::fs::read(&s.net).unwrap(),
-        junction: s.junction.clone(),
-        area_half_size_m: s.aoi_half_size_m,
-        signal_groups: s
-            .signal_groups
-            .iter()
-            .map(|(id, links)| pb::SignalGroupName {
-                id: id.clone(),
-                links: links.clone(),
-            })
-            .collect(),
-    }
+    maip::scenario::Scenario::load(&root().join("scenarios").join(name))
+        .unwrap()
+        .registration(Some(id))
+        .unwrap()
 }
 
 fn gzip(bytes: &[u8]) -> Vec<u8> {
