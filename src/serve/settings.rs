@@ -223,6 +223,11 @@ impl Settings {
         Ok(())
     }
 
+    /// The admin token; an empty one is none (administration off).
+    fn admin_token(&self) -> Option<String> {
+        self.admin_token.clone().filter(|t| !t.is_empty())
+    }
+
     pub fn grace_period(&self) -> Duration {
         Duration::from_secs_f64(self.grace_period_s)
     }
@@ -247,10 +252,10 @@ impl Settings {
             backend: self.backend.name().to_owned(),
             max_cached_maps: std::num::NonZeroUsize::new(self.max_cached_maps)
                 .unwrap_or(std::num::NonZeroUsize::MIN),
-            admin_token: self.admin_token.clone().filter(|t| !t.is_empty()),
+            admin_token: self.admin_token(),
             // A store is read where one exists, and made only where maps can be registered.
             map_store: (!self.map_store.as_os_str().is_empty()
-                && (self.map_store.exists() || self.admin_token.is_some()))
+                && (self.map_store.exists() || self.admin_token().is_some()))
             .then(|| self.map_store.clone()),
             max_net_bytes: self.max_net_bytes,
         }
