@@ -56,10 +56,6 @@ impl Admin {
         }
     }
 
-    pub fn enabled(&self) -> bool {
-        self.token.is_some()
-    }
-
     /// Checks an `authorization` header (or gRPC metadata) value: `Bearer <token>`.
     pub fn authorize(&self, authorization: Option<&[u8]>) -> Result<(), ServeError> {
         let Some(token) = &self.token else {

@@ -304,7 +304,7 @@ fn content_type(headers: &HeaderMap) -> String {
 fn registration(
     id: String,
     headers: &HeaderMap,
-    query: Option<RegisterQuery>,
+    query: RegisterQuery,
     body: Bytes,
 ) -> Result<pb::RegisterMapRequest, ServeError> {
     let ct = content_type(headers);
@@ -318,10 +318,7 @@ fn registration(
             | "application/octet-stream"
     );
     if json {
-        if query
-            .as_ref()
-            .is_some_and(|q| q.junction.is_some() || q.area_half_size_m.is_some())
-        {
+        if query.junction.is_some() || query.area_half_size_m.is_some() {
             return Err(ServeError::Malformed(
                 "with a JSON body, the registration's fields go in the body, not the query".into(),
             ));
@@ -342,15 +339,11 @@ fn registration(
         req.map_id = id;
         Ok(req)
     } else if raw {
-        let q = query.unwrap_or(RegisterQuery {
-            junction: None,
-            area_half_size_m: None,
-        });
         Ok(pb::RegisterMapRequest {
             map_id: id,
             net: body.to_vec(),
-            junction: q.junction.unwrap_or_default(),
-            area_half_size_m: q.area_half_size_m.unwrap_or(0.0),
+            junction: query.junction.unwrap_or_default(),
+            area_half_size_m: query.area_half_size_m.unwrap_or(0.0),
             signal_groups: Vec::new(),
         })
     } else {
@@ -396,7 +389,7 @@ async fn register_map(
         let body = axum::body::to_bytes(body, limit).await.map_err(|_| {
             ServeError::TooLarge(format!("the body is over the limit of {limit} bytes"))
         })?;
-        let req = registration(id, &headers, Some(query), body)?;
+        let req = registration(id, &headers, query, body)?;
         engine.register_map(req).await
     }
     .await;

@@ -231,14 +231,6 @@ impl MapRegistry {
         self.read().values().cloned().collect()
     }
 
-    pub fn len(&self) -> usize {
-        self.read().len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.read().is_empty()
-    }
-
     pub fn infos(&self) -> Vec<pb::MapInfo> {
         self.read().values().map(|m| m.info()).collect()
     }
