@@ -191,7 +191,7 @@ impl PendingJob {
             reply: self.reply,
         };
         match queue.try_send(job) {
-            Ok(()) => {}
+            Ok(()) => metrics::gauge!("maip_queue_depth").increment(1.0),
             Err(std::sync::mpsc::TrySendError::Full(job)) => {
                 metrics::counter!("maip_rejected_total", "reason" => "queue").increment(1);
                 let _ = job.reply.send(Err(ServeError::overloaded(

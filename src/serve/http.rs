@@ -1,6 +1,15 @@
 //! The HTTP/JSON transport (axum): `POST /v1/predict`, `GET /v1/maps`, `GET /v1/model`,
-//! map administration (`PUT`, `GET`, `DELETE /v1/maps/{id}`), health (`/health`, KServe's `/v2/health/live` and `/v2/health/ready`), `/metrics` and the
-//! OpenAPI document. Thin: each handler parses, calls the engine, and answers.
+//! map administration (`PUT`, `GET`, `DELETE /v1/maps/{id}`), health (`/health`), KServe's
+//! open inference protocol v2 (`/v2`, `/v2/health/{live,ready}`, `/v2/models/{name}[/ready]`),
+//! `/metrics` and the OpenAPI document. Thin: each handler parses, calls the engine, and
+//! answers.
+//!
+//! What every route gets, outermost first: a request id (`x-request-id`, made if absent) on
+//! the request, its span and its answer; CORS where origins are configured; gzip or zstd
+//! answers for a client that accepts them; a JSON error body on every error, the router's own
+//! 404 / 405 and the layers' 413 / 415 included; 413 from a declared length; gzip and zstd
+//! request bodies (the limits count the bytes after inflating); the API key check
+//! ([`super::access`]).
 
 use std::time::{Duration, Instant};
 
@@ -11,12 +20,16 @@ use axum::extract::{DefaultBodyLimit, Path, Query, State};
 use axum::http::{HeaderMap, HeaderName, HeaderValue, StatusCode};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post, put};
+use tower_http::compression::CompressionLayer;
+use tower_http::cors::{AllowOrigin, CorsLayer};
+use tower_http::decompression::RequestDecompressionLayer;
 use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
 use tower_http::trace::TraceLayer;
 use utoipa::OpenApi;
 
 use maip_api::v1 as pb;
 
+use super::access::{ApiKeys, Need};
 use super::engine::Engine;
 use super::error::ServeError;
 use super::telemetry;
@@ -30,7 +43,7 @@ impl IntoResponse for ServeError {
         if matches!(self, ServeError::Unauthenticated(_)) {
             response.headers_mut().insert(
                 axum::http::header::WWW_AUTHENTICATE,
-                HeaderValue::from_static("Bearer realm=\"maip-admin\""),
+                HeaderValue::from_static("Bearer realm=\"maip\""),
             );
         }
         if let Some(after) = self.retry_after() {
@@ -49,7 +62,8 @@ impl IntoResponse for ServeError {
         title = "maip",
         description = "Multi-agent interactive trajectory prediction (MAIP) at urban intersections: K sampled futures per vehicle."
     ),
-    paths(predict, maps, map, register_map, delete_map, model, health, live, ready),
+    paths(predict, maps, map, register_map, delete_map, model, health, live, ready,
+        server_metadata, model_metadata, model_ready),
     modifiers(&AdminToken)
 )]
 pub struct ApiDoc;
@@ -60,6 +74,21 @@ struct AdminToken;
 impl utoipa::Modify for AdminToken {
     fn modify(&self, openapi: &mut utoipa::openapi::OpenApi) {
         use utoipa::openapi::security::{HttpAuthScheme, HttpBuilder, SecurityScheme};
+        openapi
+            .components
+            .get_or_insert_with(Default::default)
+            .add_security_scheme(
+                "api_key",
+                SecurityScheme::Http(
+                    HttpBuilder::new()
+                        .scheme(HttpAuthScheme::Bearer)
+                        .description(Some(
+                            "One of the server's --api-key / MAIP_API_KEY (only where it has \
+                             any; the admin token is one too)",
+                        ))
+                        .build(),
+                ),
+            );
         openapi
             .components
             .get_or_insert_with(Default::default)
@@ -107,10 +136,20 @@ impl BodyLimits {
     }
 }
 
-/// Every route, with a request id (`x-request-id`, made if absent) on every request and span.
-pub fn router(engine: Engine, limits: BodyLimits) -> axum::Router {
+/// What the HTTP port is configured with beyond the engine.
+#[derive(Debug, Clone)]
+pub struct HttpOptions {
+    pub limits: BodyLimits,
+    pub keys: ApiKeys,
+    /// CORS origins (`*`: any); empty: no CORS.
+    pub cors_allow_origins: Vec<String>,
+}
+
+/// Every route, and the layers the module's doc lists.
+pub fn router(engine: Engine, options: HttpOptions) -> axum::Router {
     let x_request_id = HeaderName::from_static("x-request-id");
-    axum::Router::new()
+    let limits = options.limits;
+    let routes = axum::Router::new()
         .route("/v1/predict", post(predict))
         .route("/v1/maps", get(maps))
         .route(
@@ -122,12 +161,38 @@ pub fn router(engine: Engine, limits: BodyLimits) -> axum::Router {
         )
         .route("/v1/model", get(model))
         .route("/health", get(health))
+        .route("/v2", get(server_metadata))
         .route("/v2/health/live", get(live))
         .route("/v2/health/ready", get(ready))
+        .route("/v2/models/{name}", get(model_metadata))
+        .route("/v2/models/{name}/ready", get(model_ready))
+        .route(
+            "/v2/models/{name}/versions/{version}",
+            get(model_version_metadata),
+        )
+        .route(
+            "/v2/models/{name}/versions/{version}/ready",
+            get(model_version_ready),
+        )
         .route("/metrics", get(metrics))
         .route("/openapi.json", get(openapi))
+        .layer(axum::middleware::from_fn_with_state(
+            std::sync::Arc::new(options.keys),
+            require_key,
+        ))
         .layer(DefaultBodyLimit::max(limits.predict))
-        .layer(axum::middleware::from_fn_with_state(limits, declared_length))
+        .layer(RequestDecompressionLayer::new())
+        .layer(axum::middleware::from_fn_with_state(
+            limits,
+            declared_length,
+        ))
+        .layer(axum::middleware::from_fn(json_errors))
+        .layer(CompressionLayer::new());
+    let routes = match cors(&options.cors_allow_origins) {
+        Some(cors) => routes.layer(cors),
+        None => routes,
+    };
+    routes
         .layer(PropagateRequestIdLayer::new(x_request_id.clone()))
         .layer(TraceLayer::new_for_http().make_span_with(|req: &axum::http::Request<_>| {
             let id = req
@@ -139,6 +204,111 @@ pub fn router(engine: Engine, limits: BodyLimits) -> axum::Router {
         }))
         .layer(SetRequestIdLayer::new(x_request_id, MakeRequestUuid))
         .with_state(engine)
+}
+
+/// The CORS layer for `origins` (checked by [`super::Settings::check`]): the methods and
+/// headers the API uses, and the answer headers a page may read (request id, retry hint,
+/// timings). No credentials mode: keys travel in `authorization`, which is allowed.
+fn cors(origins: &[String]) -> Option<CorsLayer> {
+    use axum::http::{Method, header};
+    if origins.is_empty() {
+        return None;
+    }
+    let allow = if origins.iter().any(|o| o == "*") {
+        AllowOrigin::any()
+    } else {
+        AllowOrigin::list(origins.iter().filter_map(|o| HeaderValue::from_str(o).ok()))
+    };
+    Some(
+        CorsLayer::new()
+            .allow_origin(allow)
+            .allow_methods([Method::GET, Method::POST, Method::PUT, Method::DELETE])
+            .allow_headers([
+                header::CONTENT_TYPE,
+                header::CONTENT_ENCODING,
+                header::AUTHORIZATION,
+                HeaderName::from_static("x-request-id"),
+                HeaderName::from_static(TIMEOUT_HEADER),
+            ])
+            .expose_headers([
+                HeaderName::from_static("x-request-id"),
+                header::RETRY_AFTER,
+                HeaderName::from_static("x-queue-time"),
+                HeaderName::from_static("x-inference-time"),
+                HeaderName::from_static("x-features-time"),
+                HeaderName::from_static("x-total-time"),
+            ])
+            .max_age(Duration::from_secs(3600)),
+    )
+}
+
+/// The API key check, for the routes that need one ([`super::access::need`]).
+async fn require_key(
+    State(keys): State<std::sync::Arc<ApiKeys>>,
+    req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    if keys.required()
+        && super::access::need(req.method(), req.uri().path()) == Need::Key
+        && let Err(e) = keys.check(bearer(req.headers()))
+    {
+        return e.into_response();
+    }
+    next.run(req).await
+}
+
+/// Every error answer as JSON (`ErrorBody`): the handlers' already are; this gives the
+/// router's 404 and 405 (its `Allow` header kept), the decompression layer's 415 and the
+/// health probes' 503 the same shape, so a client reads one kind of error body.
+async fn json_errors(req: axum::extract::Request, next: axum::middleware::Next) -> Response {
+    let method = req.method().clone();
+    let path = req.uri().path().to_owned();
+    let response = next.run(req).await;
+    let status = response.status();
+    if !(status.is_client_error() || status.is_server_error()) {
+        return response;
+    }
+    let json = response
+        .headers()
+        .get(axum::http::header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|v| v.starts_with("application/json"));
+    if json {
+        return response;
+    }
+    let code = match status.as_u16() {
+        401 => "UNAUTHENTICATED",
+        403 => "PERMISSION_DENIED",
+        404 => "NOT_FOUND",
+        405 => "UNIMPLEMENTED",
+        408 | 504 => "DEADLINE_EXCEEDED",
+        413 | 429 => "RESOURCE_EXHAUSTED",
+        503 => "UNAVAILABLE",
+        400..=499 => "INVALID_ARGUMENT",
+        _ => "INTERNAL",
+    };
+    let reason = status.canonical_reason().unwrap_or("error");
+    let message = match status {
+        StatusCode::NOT_FOUND => format!("no route {}", super::error::quote(&path)),
+        StatusCode::METHOD_NOT_ALLOWED => {
+            format!("{method} is not a method of {}", super::error::quote(&path))
+        }
+        StatusCode::UNSUPPORTED_MEDIA_TYPE => {
+            "unsupported Content-Encoding (gzip, zstd or none)".to_owned()
+        }
+        _ => reason.to_owned(),
+    };
+    let (mut parts, _) = response.into_parts();
+    parts.headers.remove(axum::http::header::CONTENT_LENGTH);
+    parts.headers.remove(axum::http::header::CONTENT_TYPE);
+    (
+        parts,
+        Json(pb::ErrorBody {
+            code: code.into(),
+            message,
+        }),
+    )
+        .into_response()
 }
 
 /// 413 from the declared Content-Length, before any of the body is read. (axum's limit counts
@@ -217,11 +387,13 @@ fn parse(headers: &HeaderMap, body: &Bytes) -> Result<pb::PredictRequest, ServeE
 #[utoipa::path(
     post,
     path = "/v1/predict",
+    security((), ("api_key" = [])),
     request_body = pb::PredictRequest,
     params(("x-request-timeout-ms" = Option<u64>, Header, description = "Deadline in ms; past it the answer is 504")),
     responses(
         (status = 200, description = "K sampled trajectories per vehicle", body = pb::PredictResponse),
         (status = 400, description = "Malformed JSON", body = pb::ErrorBody),
+        (status = 401, description = "The server has API keys and the request none of them", body = pb::ErrorBody),
         (status = 404, description = "Unknown map", body = pb::ErrorBody),
         (status = 413, description = "Body over the limit", body = pb::ErrorBody),
         (status = 422, description = "A field breaks a rule; the message names it", body = pb::ErrorBody),
@@ -245,7 +417,7 @@ async fn predict(
         engine.predict(req, deadline(&headers, received)?).await
     }
     .await;
-    counted.answered(result.as_ref().err());
+    counted.predicted(result.as_ref());
     match result {
         Ok(r) => {
             let t = r.timings.unwrap_or_default();
@@ -267,13 +439,14 @@ async fn predict(
 }
 
 /// The maps this server serves.
-#[utoipa::path(get, path = "/v1/maps", responses((status = 200, description = "The served maps", body = pb::ListMapsResponse)))]
+#[utoipa::path(get, path = "/v1/maps", security((), ("api_key" = [])), responses((status = 200, description = "The served maps", body = pb::ListMapsResponse)))]
 async fn maps(State(engine): State<Engine>) -> Json<pb::ListMapsResponse> {
     Json(engine.maps())
 }
 
 /// One served map.
 #[utoipa::path(get, path = "/v1/maps/{id}", params(("id" = String, Path, description = "Map id")),
+    security((), ("api_key" = [])),
     responses((status = 200, description = "The map", body = pb::MapInfo), (status = 404, description = "Not served", body = pb::ErrorBody)))]
 async fn map(
     State((engine, _)): State<(Engine, usize)>,
@@ -452,7 +625,7 @@ fn bearer(headers: &HeaderMap) -> Option<&[u8]> {
 }
 
 /// The model this server runs.
-#[utoipa::path(get, path = "/v1/model", responses((status = 200, description = "The model", body = pb::GetModelInfoResponse)))]
+#[utoipa::path(get, path = "/v1/model", security((), ("api_key" = [])), responses((status = 200, description = "The model", body = pb::GetModelInfoResponse)))]
 async fn model(State(engine): State<Engine>) -> Json<pb::GetModelInfoResponse> {
     Json(engine.model_info())
 }
@@ -482,6 +655,127 @@ async fn live() -> StatusCode {
 #[utoipa::path(get, path = "/v2/health/ready", responses((status = 200, description = "Ready"), (status = 503, description = "Starting or shutting down")))]
 async fn ready(State(engine): State<Engine>) -> StatusCode {
     readiness(&engine)
+}
+
+/// KServe open inference protocol v2: the server's metadata.
+#[utoipa::path(get, path = "/v2", responses((status = 200, description = "Server metadata (OIP v2: name, version, extensions)")))]
+async fn server_metadata() -> Json<serde_json::Value> {
+    Json(serde_json::json!({
+        "name": "maip",
+        "version": env!("CARGO_PKG_VERSION"),
+        "extensions": [],
+    }))
+}
+
+/// OIP v2's error body.
+fn oip_error(status: StatusCode, message: String) -> Response {
+    (status, Json(serde_json::json!({ "error": message }))).into_response()
+}
+
+/// The served model by OIP name, optionally at a version: the name is the network's
+/// (`GET /v1/model`'s `name`), the version the artifact's.
+fn oip_model(
+    engine: &Engine,
+    name: &str,
+    version: Option<&str>,
+) -> Result<pb::GetModelInfoResponse, Response> {
+    let info = engine.model_info();
+    if name != info.name {
+        return Err(oip_error(
+            StatusCode::NOT_FOUND,
+            format!(
+                "no model {}: this server serves {:?}",
+                super::error::quote(name),
+                info.name
+            ),
+        ));
+    }
+    if let Some(v) = version
+        && v != info.version
+    {
+        return Err(oip_error(
+            StatusCode::NOT_FOUND,
+            format!(
+                "no version {} of {:?}: this server serves {:?}",
+                super::error::quote(v),
+                info.name,
+                info.version
+            ),
+        ));
+    }
+    Ok(info)
+}
+
+/// OIP's model metadata: the request and answer as tensors — a scene of T_h frames in, and per
+/// vehicle K sampled futures of T_p points (t, speed, yaw, x, y) out; -1 where a request
+/// decides the size. (The tensor `/infer` call is not served: `/v1/predict` is.)
+fn oip_metadata(engine: &Engine, info: &pb::GetModelInfoResponse) -> serde_json::Value {
+    serde_json::json!({
+        "name": info.name,
+        "versions": [info.version],
+        "platform": format!("burn_{}", info.backend),
+        "inputs": [
+            {"name": "frames", "datatype": "BYTES", "shape": [info.history_frames]},
+            {"name": "map_id", "datatype": "BYTES", "shape": [1]},
+        ],
+        "outputs": [
+            {"name": "trajectories", "datatype": "FP64",
+             "shape": [-1, -1, info.horizon_frames, 5]},
+        ],
+        "parameters": {
+            "maps": engine.maps().maps.into_iter().map(|m| m.id).collect::<Vec<_>>(),
+            "dt": info.dt,
+            "default_samples": info.default_samples,
+            "max_samples": info.max_samples,
+        },
+    })
+}
+
+/// OIP v2 model metadata.
+#[utoipa::path(get, path = "/v2/models/{name}", params(("name" = String, Path, description = "The model's name (GET /v1/model's name)")),
+    security((), ("api_key" = [])),
+    responses((status = 200, description = "Model metadata (OIP v2)"), (status = 404, description = "Another model (OIP error body)")))]
+async fn model_metadata(State(engine): State<Engine>, Path(name): Path<String>) -> Response {
+    match oip_model(&engine, &name, None) {
+        Ok(info) => Json(oip_metadata(&engine, &info)).into_response(),
+        Err(r) => r,
+    }
+}
+
+async fn model_version_metadata(
+    State(engine): State<Engine>,
+    Path((name, version)): Path<(String, String)>,
+) -> Response {
+    match oip_model(&engine, &name, Some(&version)) {
+        Ok(info) => Json(oip_metadata(&engine, &info)).into_response(),
+        Err(r) => r,
+    }
+}
+
+fn oip_ready(engine: &Engine, name: &str, version: Option<&str>) -> Response {
+    match oip_model(engine, name, version) {
+        Ok(_) if engine.is_ready() => StatusCode::OK.into_response(),
+        Ok(_) => oip_error(
+            StatusCode::SERVICE_UNAVAILABLE,
+            "the model is not ready (starting, or shutting down)".into(),
+        ),
+        Err(r) => r,
+    }
+}
+
+/// OIP v2 model readiness: 200 ready, 503 starting or shutting down, 404 another model.
+#[utoipa::path(get, path = "/v2/models/{name}/ready", params(("name" = String, Path, description = "The model's name")),
+    security((), ("api_key" = [])),
+    responses((status = 200, description = "Ready"), (status = 503, description = "Starting or shutting down"), (status = 404, description = "Another model")))]
+async fn model_ready(State(engine): State<Engine>, Path(name): Path<String>) -> Response {
+    oip_ready(&engine, &name, None)
+}
+
+async fn model_version_ready(
+    State(engine): State<Engine>,
+    Path((name, version)): Path<(String, String)>,
+) -> Response {
+    oip_ready(&engine, &name, Some(&version))
 }
 
 async fn metrics(State(engine): State<Engine>) -> impl IntoResponse {
@@ -534,12 +828,16 @@ mod tests {
             "/health",
             "/v2/health/live",
             "/v2/health/ready",
+            "/v2",
+            "/v2/models/{name}",
+            "/v2/models/{name}/ready",
         ] {
             assert!(doc["paths"][path].is_object(), "{path} missing");
         }
         assert!(doc["components"]["schemas"]["PredictRequest"].is_object());
         assert!(doc["components"]["schemas"]["RegisterMapRequest"].is_object());
         assert!(doc["components"]["securitySchemes"]["admin_token"].is_object());
+        assert!(doc["components"]["securitySchemes"]["api_key"].is_object());
         for method in ["put", "get", "delete"] {
             assert!(
                 doc["paths"]["/v1/maps/{id}"][method].is_object(),

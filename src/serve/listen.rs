@@ -16,6 +16,8 @@
 //!   (REFUSED_STREAM, or a 431-like stream reset) instead of the whole connection being torn
 //!   down; an HTTP/1 head must fit 64 KiB. The body and message size limits are the
 //!   transports' own (413 / OUT_OF_RANGE).
+//! - **TLS** where configured ([`super::tls`]): the handshake must finish within the same
+//!   header timeout; a failed one is counted (`maip_tls_handshake_failures_total`) and closed.
 //! - **Graceful shutdown**: on `stop` the listener closes, HTTP/1 connections finish their
 //!   request, HTTP/2 ones get GOAWAY and finish their streams.
 
@@ -32,6 +34,7 @@ use hyper_util::server::graceful::GracefulShutdown;
 use hyper_util::service::TowerToHyperService;
 use tokio::net::TcpListener;
 use tokio::sync::{Notify, Semaphore, watch};
+use tokio_rustls::TlsAcceptor;
 use tower::ServiceExt;
 
 /// HTTP/2 streams a connection may have open at once.
@@ -145,12 +148,13 @@ fn builder(header_timeout: Duration) -> Builder<TokioExecutor> {
 }
 
 /// Serves `router` on `listener` until `stop` turns true, then drains its connections.
-/// `port` names it in logs and metrics ("http", "grpc").
+/// `port` names it in logs and metrics ("http", "grpc"); with `tls`, every connection is TLS.
 pub async fn serve(
     port: &'static str,
     listener: TcpListener,
     router: axum::Router,
     connections: Connections,
+    tls: Option<TlsAcceptor>,
     mut stop: watch::Receiver<bool>,
 ) -> std::io::Result<()> {
     let builder = Arc::new(builder(connections.header_timeout));
@@ -194,6 +198,7 @@ pub async fn serve(
         let builder = builder.clone();
         let timeout = connections.header_timeout;
         let watcher = graceful.watcher();
+        let tls = tls.clone();
         metrics::gauge!("maip_connections_open", "port" => port).increment(1.0);
         tokio::spawn(async move {
             // Released, and counted out, however the connection ends.
@@ -217,25 +222,30 @@ pub async fn serve(
                     return;
                 }
             }
-            let conn = builder.serve_connection_with_upgrades(TokioIo::new(stream), service);
-            let conn = watcher.watch(conn.into_owned());
-            tokio::pin!(conn);
-            loop {
-                tokio::select! {
-                    ended = &mut conn => {
-                        if let Err(e) = ended {
-                            tracing::debug!(port, %peer, error = %e, "connection ended");
-                        }
-                        break;
-                    }
-                    // Told to go while no request of it has been served: dropping the
-                    // connection closes it.
-                    _ = standing.evict.notified(), if !standing.proven.load(Ordering::Acquire) => {
-                        if !standing.proven.load(Ordering::Acquire) {
-                            tracing::debug!(port, %peer, "no request yet at the connection cap: evicted");
-                            break;
-                        }
-                    }
+            let Some(tls) = tls else {
+                drive(port, peer, stream, service, &builder, watcher, &standing).await;
+                return;
+            };
+            let handshake = tokio::select! {
+                h = tokio::time::timeout(timeout, tls.accept(stream)) => h,
+                _ = standing.evict.notified() => {
+                    tracing::debug!(port, %peer, "in the TLS handshake at the connection cap: evicted");
+                    return;
+                }
+            };
+            match handshake {
+                Ok(Ok(stream)) => {
+                    drive(port, peer, stream, service, &builder, watcher, &standing).await
+                }
+                Ok(Err(e)) => {
+                    metrics::counter!("maip_tls_handshake_failures_total", "port" => port)
+                        .increment(1);
+                    tracing::debug!(port, %peer, error = %e, "TLS handshake failed");
+                }
+                Err(_) => {
+                    metrics::counter!("maip_tls_handshake_failures_total", "port" => port)
+                        .increment(1);
+                    tracing::debug!(port, %peer, "TLS handshake not finished in time: closed");
                 }
             }
         });
@@ -243,4 +253,46 @@ pub async fn serve(
     drop(listener);
     graceful.shutdown().await;
     Ok(())
+}
+
+/// Serves one connection (plain or TLS) until it ends, the server drains it, or — while none of
+/// its requests has been served — the accept loop evicts it.
+async fn drive<I, S>(
+    port: &'static str,
+    peer: std::net::SocketAddr,
+    io: I,
+    service: S,
+    builder: &Builder<TokioExecutor>,
+    watcher: hyper_util::server::graceful::Watcher,
+    standing: &Standing,
+) where
+    I: tokio::io::AsyncRead + tokio::io::AsyncWrite + Unpin + Send + 'static,
+    S: hyper::service::Service<Request<Incoming>, Response = axum::response::Response>
+        + Clone
+        + Send
+        + 'static,
+    S::Future: Send + 'static,
+    S::Error: Into<Box<dyn std::error::Error + Send + Sync>>,
+{
+    let conn = builder.serve_connection_with_upgrades(TokioIo::new(io), service);
+    let conn = watcher.watch(conn.into_owned());
+    tokio::pin!(conn);
+    loop {
+        tokio::select! {
+            ended = &mut conn => {
+                if let Err(e) = ended {
+                    tracing::debug!(port, %peer, error = %e, "connection ended");
+                }
+                break;
+            }
+            // Told to go while no request of it has been served: dropping the connection
+            // closes it.
+            _ = standing.evict.notified(), if !standing.proven.load(Ordering::Acquire) => {
+                if !standing.proven.load(Ordering::Acquire) {
+                    tracing::debug!(port, %peer, "no request yet at the connection cap: evicted");
+                    break;
+                }
+            }
+        }
+    }
 }

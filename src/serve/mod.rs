@@ -1,5 +1,6 @@
 //! The prediction service.
 
+pub mod access;
 pub mod admin;
 pub mod backlog;
 pub mod engine;
@@ -17,5 +18,6 @@ pub mod listen;
 pub mod server;
 pub mod settings;
 pub mod telemetry;
+pub mod tls;
 
 pub use settings::{Backend, Convolutions, Settings};

@@ -31,6 +31,8 @@ pub enum StartError {
         addr: SocketAddr,
         source: std::io::Error,
     },
+    #[error("TLS: {0}")]
+    Tls(#[from] super::tls::TlsError),
     #[error("the backend: {0}")]
     Backend(#[from] super::settings::BackendError),
     #[error("starting the model worker: {0}")]
@@ -99,15 +101,26 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
         settings.max_connections,
         Duration::from_millis(settings.header_timeout_ms),
     );
+    let tls = match (&settings.tls_cert, &settings.tls_key) {
+        (Some(cert), Some(key)) => Some(tokio_rustls::TlsAcceptor::from(
+            super::tls::server_config(cert, key)?,
+        )),
+        _ => None,
+    };
     let router = super::http::router(
         engine.clone(),
-        super::http::BodyLimits::new(settings.max_body_bytes, settings.max_net_bytes),
+        super::http::HttpOptions {
+            limits: super::http::BodyLimits::new(settings.max_body_bytes, settings.max_net_bytes),
+            keys: settings.api_keys(),
+            cors_allow_origins: settings.cors_allow_origins.clone(),
+        },
     );
     let http = tokio::spawn(listen::serve(
         "http",
         http_listener,
         router,
         connections.clone(),
+        tls.clone(),
         stopped.clone(),
     ));
     // gRPC on its own port, served by hyper through axum (HTTP/2 without TLS) rather than
@@ -116,6 +129,7 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
     // defines.
     let routes = super::grpc::routes(
         engine.clone(),
+        settings.api_keys(),
         settings.max_body_bytes,
         settings.max_net_bytes,
     )
@@ -123,8 +137,9 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
     let grpc = tokio::spawn(listen::serve(
         "grpc",
         grpc_listener,
-        routes.prepare().into_axum_router(),
+        super::grpc::router(routes),
         connections.clone(),
+        tls.clone(),
         stopped,
     ));
     if settings.map_store_rescan_s > 0.0 {
@@ -133,7 +148,13 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
             Duration::from_secs_f64(settings.map_store_rescan_s),
         ));
     }
-    tracing::info!(http = %http_addr, grpc = %grpc_addr, "listening");
+    tracing::info!(
+        http = %http_addr,
+        grpc = %grpc_addr,
+        tls = tls.is_some(),
+        api_keys = settings.api_keys().required(),
+        "listening"
+    );
     Ok(Running {
         http_addr,
         grpc_addr,

@@ -137,6 +137,30 @@ pub struct Settings {
     /// the variable to the flag: a flag shows in the process list.
     #[arg(long, env = "MAIP_ADMIN_TOKEN", hide_env_values = true)]
     pub admin_token: Option<String>,
+    /// API keys prediction and the reads need (`authorization: Bearer <key>` on both ports;
+    /// several: comma-separated in the variable, or the flag again); none: open. Health,
+    /// metrics and reflection stay open; the admin token is a key too.
+    #[arg(
+        long = "api-key",
+        env = "MAIP_API_KEY",
+        value_delimiter = ',',
+        hide_env_values = true
+    )]
+    pub api_keys: Vec<String>,
+    /// Origins a browser may call the HTTP port from (CORS), comma-separated; `*` for any.
+    /// None: no CORS headers, and a preflight is refused.
+    #[arg(
+        long = "cors-allow-origin",
+        env = "MAIP_CORS_ALLOW_ORIGIN",
+        value_delimiter = ','
+    )]
+    pub cors_allow_origins: Vec<String>,
+    /// PEM certificate chain (leaf first) both ports serve TLS with; needs --tls-key.
+    #[arg(long, env = "MAIP_TLS_CERT", requires = "tls_key")]
+    pub tls_cert: Option<PathBuf>,
+    /// PEM private key of --tls-cert.
+    #[arg(long, env = "MAIP_TLS_KEY", requires = "tls_cert")]
+    pub tls_key: Option<PathBuf>,
     /// Where registered maps are kept (one file each, written atomically) and read again at
     /// start-up; created when administration is on. Empty: registrations are not kept.
     #[arg(long, env = "MAIP_MAP_STORE", default_value = "map-store")]
@@ -212,6 +236,16 @@ impl Settings {
         if !(self.drain_delay_s.is_finite() && (0.0..=3600.0).contains(&self.drain_delay_s)) {
             return Err("--drain-delay-s must be a number of seconds in [0, 3600]".into());
         }
+        if self.tls_cert.is_some() != self.tls_key.is_some() {
+            return Err("--tls-cert and --tls-key go together".into());
+        }
+        for origin in &self.cors_allow_origins {
+            if origin != "*" && axum::http::HeaderValue::from_str(origin).is_err() {
+                return Err(format!(
+                    "--cors-allow-origin {origin:?} is not a header value"
+                ));
+            }
+        }
         if self.maps.is_empty() {
             return Err("give at least one --map".into());
         }
@@ -221,6 +255,12 @@ impl Settings {
             return Err("--map-store-rescan-s must be a number of seconds in [0, 86400]".into());
         }
         Ok(())
+    }
+
+    /// The keys prediction needs (with the admin token among them).
+    pub fn api_keys(&self) -> super::access::ApiKeys {
+        let admin = self.admin_token();
+        super::access::ApiKeys::new(self.api_keys.iter().map(String::as_str), admin.as_deref())
     }
 
     /// The admin token; an empty one is none (administration off).

@@ -212,6 +212,7 @@ fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfi
             vehicles += j.inputs.len();
             jobs.push(j);
         }
+        metrics::gauge!("maip_queue_depth").decrement(jobs.len() as f64);
         serve(net, cache, jobs);
     }
 }

@@ -7,6 +7,7 @@
 mod common;
 
 mod cli;
+mod conventions;
 mod corpus;
 mod dataset;
 mod deploy;

@@ -1118,7 +1118,7 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
 }
 
 /// Sends `body` as the Predict request message, unparsed.
-async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Status {
+pub(crate) async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Status {
     use tonic::codec::{Codec, EncodeBuf, Encoder};
 
     #[derive(Default)]

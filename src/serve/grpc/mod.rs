@@ -1,5 +1,7 @@
-//! The gRPC transport (tonic): `maip.v1.Predictor`, `grpc.health.v1` and reflection. Thin:
-//! each RPC converts its message and calls the engine.
+//! The gRPC transport (tonic): `maip.v1.Predictor`, `maip.v1.MapAdmin`, `grpc.health.v1` and
+//! reflection. Thin: each RPC converts its message and calls the engine. Messages may come
+//! gzip- or zstd-compressed (`grpc-encoding`), and answers go compressed to a client that
+//! accepts it (`grpc-accept-encoding`); the size limits count the inflated message.
 
 mod stream;
 
@@ -67,7 +69,7 @@ impl pb::predictor_server::Predictor for Predictor {
         let counted = telemetry::Counted::new("grpc", "Predict", received);
         let deadline = deadline(&req, received);
         let result = self.engine.predict(req.into_inner(), deadline).await;
-        counted.answered(result.as_ref().err());
+        counted.predicted(result.as_ref());
         Ok(Response::new(result?))
     }
 
@@ -129,9 +131,11 @@ impl pb::map_admin_server::MapAdmin for MapAdmin {
 /// a net), health (SERVING while the engine is ready) and reflection.
 pub async fn routes(
     engine: Engine,
+    keys: super::access::ApiKeys,
     max_message_bytes: usize,
     max_net_bytes: usize,
 ) -> tonic::service::Routes {
+    use tonic::codec::CompressionEncoding::{Gzip, Zstd};
     let (reporter, health) = tonic_health::server::health_reporter();
     let mut ready = engine.readiness();
     tokio::spawn(async move {
@@ -171,7 +175,11 @@ pub async fn routes(
         engine: engine.clone(),
     })
     // The net, and room for the rest of the message.
-    .max_decoding_message_size(max_net_bytes.saturating_add(64 << 10));
+    .max_decoding_message_size(max_net_bytes.saturating_add(64 << 10))
+    .accept_compressed(Gzip)
+    .accept_compressed(Zstd)
+    .send_compressed(Gzip)
+    .send_compressed(Zstd);
     let admin =
         tonic::service::interceptor::InterceptedService::new(admin, move |req: Request<()>| {
             let token = req.metadata().get("authorization").map(|v| v.as_bytes());
@@ -179,12 +187,50 @@ pub async fn routes(
             Ok(req)
         });
     let predictor = pb::predictor_server::PredictorServer::new(Predictor::new(engine))
-        .max_decoding_message_size(max_message_bytes);
+        .max_decoding_message_size(max_message_bytes)
+        .accept_compressed(Gzip)
+        .accept_compressed(Zstd)
+        .send_compressed(Gzip)
+        .send_compressed(Zstd);
+    // Every Predictor call needs a key where the server has any; checked on the metadata,
+    // before the message is decoded.
+    let predictor =
+        tonic::service::interceptor::InterceptedService::new(predictor, move |req: Request<()>| {
+            let given = req.metadata().get("authorization").map(|v| v.as_bytes());
+            keys.check(given).map_err(Status::from)?;
+            Ok(req)
+        });
     tonic::service::Routes::new(predictor)
         .add_service(admin)
         .add_service(health)
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
+}
+
+/// The gRPC port's router: `routes` with a request id on every call, as on HTTP — the
+/// client's `x-request-id` metadata or a new UUID, in the call's span (and so in its log line)
+/// and sent back in the answer's metadata.
+pub fn router(routes: tonic::service::Routes) -> axum::Router {
+    use axum::http::HeaderName;
+    use tower_http::request_id::{MakeRequestUuid, PropagateRequestIdLayer, SetRequestIdLayer};
+    let x_request_id = HeaderName::from_static("x-request-id");
+    routes
+        .prepare()
+        .into_axum_router()
+        .layer(PropagateRequestIdLayer::new(x_request_id.clone()))
+        .layer(
+            tower_http::trace::TraceLayer::new_for_grpc().make_span_with(
+                |req: &axum::http::Request<_>| {
+                    let id = req
+                        .headers()
+                        .get("x-request-id")
+                        .and_then(|v| v.to_str().ok())
+                        .unwrap_or("-");
+                    tracing::info_span!("grpc", path = %req.uri().path(), request_id = %id)
+                },
+            ),
+        )
+        .layer(SetRequestIdLayer::new(x_request_id, MakeRequestUuid))
 }
 
 #[cfg(test)]
