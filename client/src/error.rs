@@ -11,6 +11,8 @@ pub enum Error {
         code: Code,
         http_status: Option<u16>,
         message: String,
+        /// The server's retry hint with an overload: `Retry-After` or `grpc-retry-pushback-ms`.
+        retry_after: Option<std::time::Duration>,
     },
     /// No connection could be made.
     #[error("connecting to {addr}: {message}")]
@@ -57,10 +59,16 @@ impl From<tonic::Status> for Error {
     fn from(s: tonic::Status) -> Self {
         // tonic reports a broken connection as UNAVAILABLE or UNKNOWN with a transport source;
         // keep the server's own statuses as they are.
+        let retry_after = s
+            .metadata()
+            .get("grpc-retry-pushback-ms")
+            .and_then(|v| v.to_str().ok()?.parse().ok())
+            .map(std::time::Duration::from_millis);
         Self::Status {
             code: s.code(),
             http_status: None,
             message: s.message().to_owned(),
+            retry_after,
         }
     }
 }
@@ -147,6 +155,7 @@ mod tests {
             code: Code::NotFound,
             http_status: Some(404),
             message: "no map".into(),
+            retry_after: None,
         };
         assert_eq!(e.label(), "NOT_FOUND (HTTP 404)");
         assert_eq!(e.to_string(), "NOT_FOUND: no map");

@@ -8,12 +8,15 @@ use maip_api::v1 as api;
 use maip_api::v1::map_admin_client::MapAdminClient;
 use maip_api::v1::predict_stream_response::Outcome;
 use maip_api::v1::predictor_client::PredictorClient;
+use std::sync::Arc;
 use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
-use tonic::transport::{Channel, Endpoint};
+
+use tonic::transport::{Certificate, Channel, ClientTlsConfig, Endpoint};
 use tonic_health::pb::health_check_response::ServingStatus;
 use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
 
+use crate::Options;
 use crate::error::{Error, code_from_http};
 
 /// A connection to one server's gRPC port. Cheap to clone: clones share the HTTP/2
@@ -21,11 +24,19 @@ use crate::error::{Error, code_from_http};
 #[derive(Debug, Clone)]
 pub struct GrpcClient {
     channel: Channel,
+    options: Arc<Options>,
 }
 
 impl GrpcClient {
-    /// Connects to `addr` (`host:port` or `http://host:port`).
+    /// Connects to `addr` (`host:port`, `http://host:port`, or `https://host:port` for TLS),
+    /// with the default [`Options`].
     pub async fn connect(addr: &str) -> Result<Self, Error> {
+        Self::connect_with(addr, &Options::default()).await
+    }
+
+    /// Connects to `addr` with `options`: `https://` verifies the server against the system's
+    /// roots and `options.ca_pem`.
+    pub async fn connect_with(addr: &str, options: &Options) -> Result<Self, Error> {
         let uri = if addr.contains("://") {
             addr.to_owned()
         } else {
@@ -35,14 +46,45 @@ impl GrpcClient {
             addr: addr.to_owned(),
             message,
         };
-        let channel = Endpoint::from_shared(uri)
+        let tls = uri.starts_with("https://");
+        let mut endpoint = Endpoint::from_shared(uri)
             .map_err(|e| connect_err(e.to_string()))?
             .connect_timeout(Duration::from_secs(5))
-            .tcp_nodelay(true)
-            .connect()
-            .await
-            .map_err(|e| connect_err(source_chain(&e)))?;
-        Ok(Self { channel })
+            .tcp_nodelay(true);
+        if tls {
+            let mut config = ClientTlsConfig::new().with_native_roots();
+            if let Some(pem) = &options.ca_pem {
+                config = config.ca_certificate(Certificate::from_pem(pem));
+            }
+            endpoint = endpoint
+                .tls_config(config)
+                .map_err(|e| connect_err(source_chain(&e)))?;
+        }
+        let channel = options
+            .retry
+            .run(|| async {
+                endpoint
+                    .connect()
+                    .await
+                    .map_err(|e| connect_err(source_chain(&e)))
+            })
+            .await?;
+        Ok(Self {
+            channel,
+            options: Arc::new(options.clone()),
+        })
+    }
+
+    /// `msg` with the key and the deadline (`timeout`, else the options').
+    fn request<T>(&self, msg: T, timeout: Option<Duration>) -> Result<tonic::Request<T>, Error> {
+        let mut r = match &self.options.api_key {
+            Some(key) => authorised(msg, key)?,
+            None => tonic::Request::new(msg),
+        };
+        if let Some(t) = timeout.or(self.options.timeout) {
+            r.set_timeout(t);
+        }
+        Ok(r)
     }
 
     fn predictor(&self) -> PredictorClient<Channel> {
@@ -56,27 +98,33 @@ impl GrpcClient {
         req: &api::PredictRequest,
         timeout: Option<Duration>,
     ) -> Result<api::PredictResponse, Error> {
-        let mut r = tonic::Request::new(req.clone());
-        if let Some(t) = timeout {
-            r.set_timeout(t);
-        }
-        Ok(self.predictor().predict(r).await?.into_inner())
+        self.options
+            .retry
+            .run(|| async {
+                let r = self.request(req.clone(), timeout)?;
+                Ok(self.predictor().predict(r).await?.into_inner())
+            })
+            .await
     }
 
     pub async fn list_maps(&self) -> Result<api::ListMapsResponse, Error> {
-        Ok(self
-            .predictor()
-            .list_maps(api::ListMapsRequest {})
-            .await?
-            .into_inner())
+        self.options
+            .retry
+            .run(|| async {
+                let r = self.request(api::ListMapsRequest {}, None)?;
+                Ok(self.predictor().list_maps(r).await?.into_inner())
+            })
+            .await
     }
 
     pub async fn model_info(&self) -> Result<api::GetModelInfoResponse, Error> {
-        Ok(self
-            .predictor()
-            .get_model_info(api::GetModelInfoRequest {})
-            .await?
-            .into_inner())
+        self.options
+            .retry
+            .run(|| async {
+                let r = self.request(api::GetModelInfoRequest {}, None)?;
+                Ok(self.predictor().get_model_info(r).await?.into_inner())
+            })
+            .await
     }
 
     /// `MapAdmin/RegisterMap`, with the server's admin token.
@@ -85,19 +133,29 @@ impl GrpcClient {
         req: &api::RegisterMapRequest,
         token: &str,
     ) -> Result<api::RegisterMapResponse, Error> {
-        let r = authorised(req.clone(), token)?;
-        Ok(self.admin().register_map(r).await?.into_inner())
+        self.options
+            .retry
+            .run(|| async {
+                let r = authorised(req.clone(), token)?;
+                Ok(self.admin().register_map(r).await?.into_inner())
+            })
+            .await
     }
 
     /// `MapAdmin/DeleteMap`, with the server's admin token.
     pub async fn delete_map(&self, id: &str, token: &str) -> Result<api::DeleteMapResponse, Error> {
-        let r = authorised(
-            api::DeleteMapRequest {
-                map_id: id.to_owned(),
-            },
-            token,
-        )?;
-        Ok(self.admin().delete_map(r).await?.into_inner())
+        self.options
+            .retry
+            .run(|| async {
+                let r = authorised(
+                    api::DeleteMapRequest {
+                        map_id: id.to_owned(),
+                    },
+                    token,
+                )?;
+                Ok(self.admin().delete_map(r).await?.into_inner())
+            })
+            .await
     }
 
     fn admin(&self) -> MapAdminClient<Channel> {
@@ -127,7 +185,11 @@ impl GrpcClient {
         let (tx, rx) = mpsc::channel(16);
         let answers = self
             .predictor()
-            .predict_stream(ReceiverStream::new(rx))
+            // The key, and no deadline: a stream lasts as long as its frames come.
+            .predict_stream(match &self.options.api_key {
+                Some(key) => authorised(ReceiverStream::new(rx), key)?,
+                None => tonic::Request::new(ReceiverStream::new(rx)),
+            })
             .await?
             .into_inner();
         Ok((
@@ -182,6 +244,7 @@ impl PredictionReceiver {
                     code: code_from_http(Some(&e.code), 500),
                     http_status: None,
                     message: e.message,
+                    retry_after: None,
                 }),
                 None => Err(Error::Decode(format!(
                     "frame {}: the answer has neither a prediction nor an error",
@@ -206,12 +269,12 @@ fn source_chain(e: &dyn std::error::Error) -> String {
     s
 }
 
-/// `msg` with `authorization: Bearer <token>`.
+/// `msg` with `authorization: Bearer <token>` (an API key or the admin token).
 fn authorised<T>(msg: T, token: &str) -> Result<tonic::Request<T>, Error> {
     let mut r = tonic::Request::new(msg);
     let value = format!("Bearer {token}")
         .parse()
-        .map_err(|_| Error::Transport("the admin token is not a valid header value".into()))?;
+        .map_err(|_| Error::Transport("the key or token is not a valid header value".into()))?;
     r.metadata_mut().insert("authorization", value);
     Ok(r)
 }

@@ -6,6 +6,7 @@ use std::time::Duration;
 use maip_api::v1 as api;
 use serde::de::DeserializeOwned;
 
+use crate::Options;
 use crate::error::{Error, code_from_http};
 
 /// The header the server reads a deadline from, ms.
@@ -16,11 +17,28 @@ pub const TIMEOUT_HEADER: &str = "x-request-timeout-ms";
 pub struct HttpClient {
     base: String,
     http: reqwest::Client,
+    options: std::sync::Arc<Options>,
 }
 
 impl HttpClient {
-    /// For `base` (`host:port` or `http://host:port`); connects on first use.
+    /// For `base` (`host:port` or `http://host:port`) with the default [`Options`]; connects
+    /// on first use.
     pub fn new(base: &str) -> Result<Self, Error> {
+        Self::with_options(base, &Options::default())
+    }
+
+    /// For `base` with `options`. This transport has no TLS (reqwest's rustls wants a
+    /// process-wide crypto provider or AWS-LC): an `https://` base is refused, saying so —
+    /// call gRPC over `https://`, or go through a proxy that terminates TLS.
+    pub fn with_options(base: &str, options: &Options) -> Result<Self, Error> {
+        if base.starts_with("https://") {
+            return Err(Error::Connect {
+                addr: base.to_owned(),
+                message: "the HTTP client speaks no TLS: use the gRPC transport with \
+                          https://, or a TLS-terminating proxy"
+                    .into(),
+            });
+        }
         let base = if base.contains("://") {
             base.trim_end_matches('/').to_owned()
         } else {
@@ -34,7 +52,30 @@ impl HttpClient {
                 addr: base.clone(),
                 message: e.to_string(),
             })?;
-        Ok(Self { base, http })
+        Ok(Self {
+            base,
+            http,
+            options: std::sync::Arc::new(options.clone()),
+        })
+    }
+
+    /// `r` with the key and the deadline (`timeout`, else the options'): the header the server
+    /// reads, and the same limit on this side.
+    fn keyed(
+        &self,
+        mut r: reqwest::RequestBuilder,
+        timeout: Option<Duration>,
+    ) -> reqwest::RequestBuilder {
+        if let Some(key) = &self.options.api_key {
+            r = r.bearer_auth(key);
+        }
+        if let Some(t) = timeout.or(self.options.timeout) {
+            r = r
+                .header(TIMEOUT_HEADER, t.as_millis().max(1).to_string())
+                // The server answers 504 at the deadline; a little longer for that answer.
+                .timeout(t + Duration::from_millis(500));
+        }
+        r
     }
 
     pub fn base(&self) -> &str {
@@ -47,24 +88,34 @@ impl HttpClient {
         req: &api::PredictRequest,
         timeout: Option<Duration>,
     ) -> Result<api::PredictResponse, Error> {
-        let mut r = self.http.post(self.url("/v1/predict")).json(req);
-        if let Some(t) = timeout {
-            r = r.header(TIMEOUT_HEADER, t.as_millis().max(1).to_string());
-        }
-        read(r.send().await).await
+        self.options
+            .retry
+            .run(|| async {
+                let r = self.http.post(self.url("/v1/predict")).json(req);
+                read(self.keyed(r, timeout).send().await).await
+            })
+            .await
+    }
+
+    /// `GET path` with the key, retried.
+    async fn get<T: DeserializeOwned>(&self, url: String) -> Result<T, Error> {
+        self.options
+            .retry
+            .run(|| async { read(self.keyed(self.http.get(&url), None).send().await).await })
+            .await
     }
 
     pub async fn list_maps(&self) -> Result<api::ListMapsResponse, Error> {
-        read(self.http.get(self.url("/v1/maps")).send().await).await
+        self.get(self.url("/v1/maps")).await
     }
 
     pub async fn model_info(&self) -> Result<api::GetModelInfoResponse, Error> {
-        read(self.http.get(self.url("/v1/model")).send().await).await
+        self.get(self.url("/v1/model")).await
     }
 
     /// `GET /v1/maps/{id}`.
     pub async fn map(&self, id: &str) -> Result<api::MapInfo, Error> {
-        read(self.http.get(self.map_url(id)).send().await).await
+        self.get(self.map_url(id)).await
     }
 
     /// `PUT /v1/maps/{id}` (the registration as JSON), with the server's admin token.
@@ -73,24 +124,34 @@ impl HttpClient {
         req: &api::RegisterMapRequest,
         token: &str,
     ) -> Result<api::RegisterMapResponse, Error> {
-        let r = self
-            .http
-            .put(self.map_url(&req.map_id))
-            .bearer_auth(token)
-            .json(req);
-        read(r.send().await).await
+        self.options
+            .retry
+            .run(|| async {
+                let r = self
+                    .http
+                    .put(self.map_url(&req.map_id))
+                    .bearer_auth(token)
+                    .json(req);
+                read(r.send().await).await
+            })
+            .await
     }
 
     /// `DELETE /v1/maps/{id}`, with the server's admin token.
     pub async fn delete_map(&self, id: &str, token: &str) -> Result<api::DeleteMapResponse, Error> {
-        read(
-            self.http
-                .delete(self.map_url(id))
-                .bearer_auth(token)
-                .send()
-                .await,
-        )
-        .await
+        self.options
+            .retry
+            .run(|| async {
+                read(
+                    self.http
+                        .delete(self.map_url(id))
+                        .bearer_auth(token)
+                        .send()
+                        .await,
+                )
+                .await
+            })
+            .await
     }
 
     fn map_url(&self, id: &str) -> String {
@@ -141,6 +202,11 @@ async fn read<T: DeserializeOwned>(
 ) -> Result<T, Error> {
     let r = r.map_err(transport)?;
     let status = r.status();
+    let retry_after = r
+        .headers()
+        .get(reqwest::header::RETRY_AFTER)
+        .and_then(|v| v.to_str().ok()?.trim().parse::<u64>().ok())
+        .map(Duration::from_secs);
     let body = r.bytes().await.map_err(transport)?;
     if status.is_success() {
         return serde_json::from_slice(&body).map_err(|e| Error::Decode(e.to_string()));
@@ -154,5 +220,6 @@ async fn read<T: DeserializeOwned>(
             || String::from_utf8_lossy(&body).into_owned(),
             |b| b.message,
         ),
+        retry_after,
     })
 }

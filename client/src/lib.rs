@@ -10,6 +10,7 @@ pub mod http;
 pub mod load;
 pub mod maps;
 pub mod replay;
+pub mod retry;
 pub mod scenes;
 
 use std::time::Duration;
@@ -20,11 +21,26 @@ pub use http::HttpClient;
 pub use maip_api;
 /// The wire types, as both transports send and receive them.
 pub use maip_api::v1 as api;
+pub use retry::Retry;
 
 /// Default address of the gRPC endpoint.
 pub const DEFAULT_GRPC_ADDR: &str = "127.0.0.1:50051";
 /// Default address of the HTTP/JSON endpoint.
 pub const DEFAULT_HTTP_ADDR: &str = "127.0.0.1:8080";
+
+/// How a client calls, on either transport.
+#[derive(Debug, Clone, Default)]
+pub struct Options {
+    /// Sent as `authorization: Bearer <key>` with every prediction and read (the server's
+    /// `--api-key`); admin calls send the admin token instead.
+    pub api_key: Option<String>,
+    /// PEM of a CA to trust beside the system's roots, for `https://` targets (gRPC).
+    pub ca_pem: Option<String>,
+    /// The deadline of a call that gives none (it travels to the server, which drops the work).
+    pub timeout: Option<Duration>,
+    /// Retries of refusals for now (429 / RESOURCE_EXHAUSTED, UNAVAILABLE) and failed connects.
+    pub retry: Retry,
+}
 
 /// Which port and protocol to call.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -41,10 +57,15 @@ pub enum Client {
 }
 
 impl Client {
+    /// With the default [`Options`]: no key, three tries.
     pub async fn connect(target: &Target) -> Result<Self, Error> {
+        Self::connect_with(target, &Options::default()).await
+    }
+
+    pub async fn connect_with(target: &Target, options: &Options) -> Result<Self, Error> {
         Ok(match target {
-            Target::Grpc(a) => Self::Grpc(GrpcClient::connect(a).await?),
-            Target::Http(a) => Self::Http(HttpClient::new(a)?),
+            Target::Grpc(a) => Self::Grpc(GrpcClient::connect_with(a, options).await?),
+            Target::Http(a) => Self::Http(HttpClient::with_options(a, options)?),
         })
     }
 

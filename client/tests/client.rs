@@ -119,6 +119,7 @@ async fn errors_keep_the_servers_status_and_message() {
                 code: got,
                 http_status,
                 message,
+                ..
             } = &e
             else {
                 panic!("{transport}: {e:?}");
@@ -438,5 +439,100 @@ async fn maps_are_registered_listed_and_deleted_over_both_transports() {
     let (code, _) =
         tokio::task::block_in_place(|| cli(&["--http", &http, "map", "delete", "five-arm"]));
     assert_eq!(code, Some(1));
+    running.shutdown().await;
+}
+
+/// A CA and a certificate it signs for `localhost`, as files in `dir`; the CA's PEM.
+fn test_pki(dir: &Path) -> String {
+    use rcgen::{BasicConstraints, CertificateParams, IsCa, Issuer, KeyPair};
+    let ca_key = KeyPair::generate().unwrap();
+    let mut ca = CertificateParams::new(Vec::<String>::new()).unwrap();
+    ca.is_ca = IsCa::Ca(BasicConstraints::Unconstrained);
+    let ca_cert = ca.self_signed(&ca_key).unwrap();
+    let issuer = Issuer::new(ca, ca_key);
+    let key = KeyPair::generate().unwrap();
+    let leaf = CertificateParams::new(vec!["localhost".to_owned()])
+        .unwrap()
+        .signed_by(&key, &issuer)
+        .unwrap();
+    std::fs::write(dir.join("server.pem"), leaf.pem()).unwrap();
+    std::fs::write(dir.join("server.key"), key.serialize_pem()).unwrap();
+    ca_cert.pem()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn clients_send_their_key_and_speak_tls_to_a_server_that_wants_both() {
+    let dir = tempfile::tempdir().unwrap();
+    let ca = test_pki(dir.path());
+    let mut s = Settings::local(&root());
+    s.api_keys = vec!["client-key".into()];
+    s.tls_cert = Some(dir.path().join("server.pem"));
+    s.tls_key = Some(dir.path().join("server.key"));
+    let running = server::start(&s).await.unwrap();
+    assert!(running.engine.wait_ready(Duration::from_secs(60)).await);
+    let addr = format!("https://localhost:{}", running.grpc_addr.port());
+
+    let with_key = maip_client::Options {
+        api_key: Some("client-key".into()),
+        ca_pem: Some(ca.clone()),
+        ..Default::default()
+    };
+    let g = GrpcClient::connect_with(&addr, &with_key).await.unwrap();
+    let answer = g.predict(&scene(Some(3)), None).await.unwrap();
+    assert!(!answer.vehicles.is_empty());
+    assert!(g.list_maps().await.is_ok());
+
+    // No key: UNAUTHENTICATED, not retried into something else.
+    let no_key = maip_client::Options {
+        ca_pem: Some(ca),
+        ..Default::default()
+    };
+    let g = GrpcClient::connect_with(&addr, &no_key).await.unwrap();
+    let e = g.predict(&scene(Some(3)), None).await.unwrap_err();
+    assert_eq!(e.code(), Some(Code::Unauthenticated), "{e}");
+    // Without the CA the certificate is not trusted: no connection.
+    let e = GrpcClient::connect_with(&addr, &maip_client::Options::default())
+        .await
+        .unwrap_err();
+    assert!(matches!(e, maip_client::Error::Connect { .. }), "{e}");
+    // The HTTP transport says it has no TLS rather than failing obscurely.
+    let e = HttpClient::with_options(
+        &format!("https://localhost:{}", running.http_addr.port()),
+        &with_key,
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("no TLS"), "{e}");
+    running.shutdown().await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_http_client_sends_its_key() {
+    let mut s = Settings::local(&root());
+    s.api_keys = vec!["client-key".into()];
+    let running = server::start(&s).await.unwrap();
+    assert!(running.engine.wait_ready(Duration::from_secs(60)).await);
+    let addr = running.http_addr.to_string();
+    let keyed = HttpClient::with_options(
+        &addr,
+        &maip_client::Options {
+            api_key: Some("client-key".into()),
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        !keyed
+            .predict(&scene(Some(3)), None)
+            .await
+            .unwrap()
+            .vehicles
+            .is_empty()
+    );
+    let e = HttpClient::new(&addr)
+        .unwrap()
+        .model_info()
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), Some(Code::Unauthenticated), "{e}");
     running.shutdown().await;
 }

@@ -28,6 +28,16 @@ struct Cli {
     /// Use the HTTP/JSON port at this address instead.
     #[arg(long, env = "MAIP_CLIENT_HTTP")]
     http: Option<String>,
+    /// The server's API key (`authorization: Bearer`), where it has any.
+    #[arg(long, env = "MAIP_API_KEY", hide_env_values = true)]
+    api_key: Option<String>,
+    /// A CA certificate (PEM) to trust, beside the system's, for an `https://` gRPC address.
+    #[arg(long, env = "MAIP_CLIENT_CA_CERT")]
+    ca_cert: Option<std::path::PathBuf>,
+    /// Tries per call in all: refusals for now (429 / RESOURCE_EXHAUSTED, UNAVAILABLE) and
+    /// failed connects are retried with backoff, after the server's hint where it gives one.
+    #[arg(long, default_value_t = 3)]
+    tries: u32,
     #[command(subcommand)]
     command: Command,
 }
@@ -160,6 +170,21 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Some(h) => Target::Http(h.clone()),
         None => Target::Grpc(cli.grpc.clone()),
     };
+    let calls = maip_client::Options {
+        api_key: cli.api_key.clone(),
+        ca_pem: match &cli.ca_cert {
+            Some(p) => Some(
+                std::fs::read_to_string(p)
+                    .with_context(|| format!("reading the CA certificate {}", p.display()))?,
+            ),
+            None => None,
+        },
+        timeout: None,
+        retry: maip_client::Retry {
+            attempts: cli.tries.max(1),
+            ..Default::default()
+        },
+    };
     match cli.command {
         Command::Predict {
             scene,
@@ -176,7 +201,7 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if seed.is_some() {
                 options.seed = seed;
             }
-            let client = Client::connect(&target).await?;
+            let client = Client::connect_with(&target, &calls).await?;
             let answer = client
                 .predict(&req, Some(Duration::from_millis(timeout_ms)))
                 .await?;
@@ -199,7 +224,7 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             let Target::Grpc(addr) = &target else {
                 anyhow::bail!("replay streams over gRPC: drop --http");
             };
-            let client = GrpcClient::connect(addr).await?;
+            let client = GrpcClient::connect_with(addr, &calls).await?;
             let ep = scenes::episode(&episode)?;
             let map_id = ep.meta.scenario.clone();
             let maps = client.list_maps().await?;
@@ -238,7 +263,7 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
         Command::Health { wait_s } => {
             let until = std::time::Instant::now() + Duration::from_secs_f64(wait_s.max(0.0));
             loop {
-                let ready = match Client::connect(&target).await {
+                let ready = match Client::connect_with(&target, &calls).await {
                     Ok(c) => c.ready().await.unwrap_or(false),
                     Err(_) => false,
                 };
@@ -254,11 +279,14 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
         }
         Command::Maps => {
-            let m = Client::connect(&target).await?.list_maps().await?;
+            let m = Client::connect_with(&target, &calls)
+                .await?
+                .list_maps()
+                .await?;
             println!("{}", serde_json::to_string_pretty(&m)?);
         }
         Command::Map { command } => {
-            let client = Client::connect(&target).await?;
+            let client = Client::connect_with(&target, &calls).await?;
             match command {
                 MapCommand::Register {
                     id,
@@ -294,7 +322,10 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             }
         }
         Command::Model => {
-            let m = Client::connect(&target).await?.model_info().await?;
+            let m = Client::connect_with(&target, &calls)
+                .await?
+                .model_info()
+                .await?;
             println!("{}", serde_json::to_string_pretty(&m)?);
         }
     }

@@ -92,7 +92,12 @@ pub async fn run(cfg: &LoadConfig, w: &Workload) -> Result<Report, Error> {
         Transport::Http => Target::Http(cfg.addr.clone()),
         _ => Target::Grpc(cfg.addr.clone()),
     };
-    let client = Client::connect(&target).await?;
+    // No retries: the harness counts what the server refuses.
+    let options = crate::Options {
+        retry: crate::Retry::NONE,
+        ..Default::default()
+    };
+    let client = Client::connect_with(&target, &options).await?;
     // A first call outside the clock: connection set-up is not the server's latency.
     if let Some(s) = w.scenes.first() {
         let _ = client.predict(s, Some(cfg.timeout)).await;
