@@ -32,17 +32,39 @@ fn one_thread_per_matmul() {
 fn main() -> anyhow::Result<ExitCode> {
     one_thread_per_matmul();
     let args = cli::Cli::parse();
+    use tracing_subscriber::layer::SubscriberExt;
+    use tracing_subscriber::util::SubscriberInitExt;
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()
         .unwrap_or_else(|_| tracing_subscriber::EnvFilter::new("info"));
-    let logs = tracing_subscriber::fmt()
-        .with_env_filter(filter)
-        .with_writer(std::io::stderr);
-    if args.log_json() {
-        logs.json().with_current_span(true).init();
+    let (json, plain) = if args.log_json() {
+        let json = tracing_subscriber::fmt::layer()
+            .json()
+            .with_current_span(true)
+            .with_writer(std::io::stderr);
+        (Some(json), None)
     } else {
-        logs.init();
-    }
-    Ok(if cli::run(args)? {
+        (
+            None,
+            Some(tracing_subscriber::fmt::layer().with_writer(std::io::stderr)),
+        )
+    };
+    // Traces, where `serve` has a collector: kept until exit, when dropping it flushes them.
+    let (otel, tracer) = match args.otlp_endpoint() {
+        Some(endpoint) => {
+            let (otel, tracer) = maip::serve::otel::start(endpoint)?;
+            (Some(otel), Some(tracer))
+        }
+        None => (None, None),
+    };
+    tracing_subscriber::registry()
+        .with(filter)
+        .with(json)
+        .with(plain)
+        .with(tracer.map(|t| tracing_opentelemetry::layer().with_tracer(t)))
+        .init();
+    let ok = cli::run(args);
+    drop(otel);
+    Ok(if ok? {
         ExitCode::SUCCESS
     } else {
         ExitCode::FAILURE

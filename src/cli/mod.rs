@@ -74,6 +74,14 @@ impl Cli {
     pub fn log_json(&self) -> bool {
         matches!(&self.command, Command::Serve(s) if s.log_json)
     }
+
+    /// Where `serve` sends its traces, if anywhere.
+    pub fn otlp_endpoint(&self) -> Option<&str> {
+        match &self.command {
+            Command::Serve(s) => s.otlp_endpoint.as_deref().filter(|e| !e.is_empty()),
+            _ => None,
+        }
+    }
 }
 
 /// Runs the command; `false` when it ran but the answer is a failure (the exit status).

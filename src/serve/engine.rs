@@ -143,6 +143,8 @@ struct PendingJob {
     seed: u64,
     deadline: Option<Instant>,
     reply: oneshot::Sender<Result<worker::Output, ServeError>>,
+    /// The request's span, for the stages that run on other threads.
+    span: tracing::Span,
 }
 
 impl PendingJob {
@@ -165,6 +167,9 @@ impl PendingJob {
             return;
         }
         let started = Instant::now();
+        let features_span =
+            tracing::info_span!(parent: &self.span, "features", vehicles = self.targets.len())
+                .entered();
         let built = FeatureBuilder::new(&self.map.layout, history, norm).and_then(|fb| {
             let ids: Vec<&str> = self.targets.iter().map(String::as_str).collect();
             build_in_parallel(&fb, convolver, &self.frames, &ids, threads)
@@ -177,6 +182,7 @@ impl PendingJob {
             }
         };
         let features = started.elapsed();
+        drop(features_span);
         metrics::histogram!("maip_features_duration_seconds").record(features.as_secs_f64());
         backlog.rasterised(features, inputs.len());
         let retry_after = backlog.expected_wait();
@@ -189,6 +195,8 @@ impl PendingJob {
             features,
             enqueued: Instant::now(),
             reply: self.reply,
+            queued: tracing::info_span!(parent: &self.span, "queue"),
+            span: self.span,
         };
         match queue.try_send(job) {
             Ok(()) => metrics::gauge!("maip_queue_depth").increment(1.0),
@@ -419,7 +427,8 @@ impl Engine {
                 )
             })?;
         let map = self.inner.maps.get(&req.map_id)?;
-        let scene = validate::scene(&req, &MapRules::of(&map), &self.inner.limits)?;
+        let scene = tracing::info_span!("validate", map = %map.id)
+            .in_scope(|| validate::scene(&req, &MapRules::of(&map), &self.inner.limits))?;
         if !scene.outside.is_empty() {
             metrics::counter!("maip_vehicles_outside_map_total")
                 .increment(scene.outside.len() as u64);
@@ -482,6 +491,7 @@ impl Engine {
             seed,
             deadline,
             reply: tx,
+            span: tracing::Span::current(),
         };
         let (history, norm) = (self.inner.limits.history, self.inner.normalizer.clone());
         let convolver = self.inner.convolver.clone();
@@ -505,7 +515,10 @@ impl Engine {
         metrics::histogram!("maip_queue_duration_seconds").record(out.queue.as_secs_f64());
         backlog.inferred(out.inference, out.batch_vehicles);
         let history = self.inner.limits.history;
-        let vehicles = super::response::vehicles(&frames, &scene.targets, &out.prediction, history)
+        let vehicles = tracing::info_span!("answer", vehicles = scene.targets.len())
+            .in_scope(|| {
+                super::response::vehicles(&frames, &scene.targets, &out.prediction, history)
+            })
             .map_err(|e| ServeError::Internal(e.to_string()))?;
         drop(permit);
         Ok(pb::PredictResponse {

@@ -200,7 +200,9 @@ pub fn router(engine: Engine, options: HttpOptions) -> axum::Router {
                 .get("x-request-id")
                 .and_then(|v| v.to_str().ok())
                 .unwrap_or("-");
-            tracing::info_span!("http", method = %req.method(), path = %req.uri().path(), request_id = %id)
+            let span = tracing::info_span!("http", method = %req.method(), path = %req.uri().path(), request_id = %id);
+            super::otel::adopt_remote_parent(req.headers(), &span);
+            span
         }))
         .layer(SetRequestIdLayer::new(x_request_id, MakeRequestUuid))
         .with_state(engine)

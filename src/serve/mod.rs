@@ -15,6 +15,7 @@ pub use error::ServeError;
 pub mod grpc;
 pub mod http;
 pub mod listen;
+pub mod otel;
 pub mod server;
 pub mod settings;
 pub mod telemetry;

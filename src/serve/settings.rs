@@ -176,6 +176,10 @@ pub struct Settings {
     /// A registered net's size, uncompressed, bytes.
     #[arg(long, env = "MAIP_MAX_NET_BYTES", default_value_t = super::maps::register::DEFAULT_MAX_NET_BYTES)]
     pub max_net_bytes: usize,
+    /// An OTLP/gRPC collector to send traces to (`http://collector:4317`): a span per request
+    /// and per stage, the client's `traceparent` honoured. None: no traces.
+    #[arg(long, env = "MAIP_OTLP_ENDPOINT")]
+    pub otlp_endpoint: Option<String>,
     /// Logs as JSON lines (else human-readable).
     #[arg(long, env = "MAIP_LOG_JSON")]
     pub log_json: bool,

@@ -33,6 +33,10 @@ pub struct Job {
     pub features: Duration,
     pub enqueued: Instant,
     pub reply: oneshot::Sender<Result<Output, ServeError>>,
+    /// The request's span: the parent of its `forward` span.
+    pub span: tracing::Span,
+    /// Its `queue` span, open from the queue until the worker takes the job.
+    pub queued: tracing::Span,
 }
 
 /// What the worker answers a job with.
@@ -220,7 +224,9 @@ fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfi
 fn serve(net: &Forward, cache: &mut StaticCache, jobs: Vec<Job>) {
     let now = Instant::now();
     let mut live = Vec::with_capacity(jobs.len());
-    for j in jobs {
+    for mut j in jobs {
+        // Out of the queue: its span ends here.
+        drop(std::mem::replace(&mut j.queued, tracing::Span::none()));
         if j.reply.is_closed() {
             metrics::counter!("maip_skipped_total", "reason" => "caller_gone").increment(1);
         } else if j.deadline.is_some_and(|d| d <= now) {
@@ -251,6 +257,14 @@ fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
     let (map, k) = (group[0].map.clone(), group[0].samples);
     let sizes: Vec<usize> = group.iter().map(|j| j.inputs.len()).collect();
     let total: usize = sizes.iter().sum();
+    // One pass serves every request of the group: each gets a `forward` span for it, open
+    // for the pass's length (a span has one parent, and the pass has several requests).
+    let _forward: Vec<tracing::Span> = group
+        .iter()
+        .map(|j| {
+            tracing::info_span!(parent: &j.span, "forward", map = %map.id, batch_vehicles = total, samples = k)
+        })
+        .collect();
     let mut inputs = std::mem::take(&mut group[0].inputs);
     for j in &mut group[1..] {
         inputs.extend(std::mem::take(&mut j.inputs));

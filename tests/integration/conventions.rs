@@ -662,3 +662,150 @@ async fn metrics_have_help_build_info_and_zeros_and_count_what_the_decoder_refus
     assert_eq!(id.len(), 36, "a UUID: {id}");
     running.shutdown().await;
 }
+
+/// An OTLP collector stub: the spans every export brought.
+#[derive(Clone, Default)]
+struct Collector(Arc<std::sync::Mutex<Vec<opentelemetry_proto::tonic::trace::v1::Span>>>);
+
+#[tonic::async_trait]
+impl opentelemetry_proto::tonic::collector::trace::v1::trace_service_server::TraceService
+    for Collector
+{
+    async fn export(
+        &self,
+        req: tonic::Request<
+            opentelemetry_proto::tonic::collector::trace::v1::ExportTraceServiceRequest,
+        >,
+    ) -> Result<
+        tonic::Response<
+            opentelemetry_proto::tonic::collector::trace::v1::ExportTraceServiceResponse,
+        >,
+        tonic::Status,
+    > {
+        let mut spans = self.0.lock().unwrap();
+        for r in req.into_inner().resource_spans {
+            for s in r.scope_spans {
+                spans.extend(s.spans);
+            }
+        }
+        Ok(tonic::Response::new(Default::default()))
+    }
+}
+
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn traces_reach_an_otlp_collector_as_one_trace_under_the_clients_parent() {
+    use opentelemetry_proto::tonic::collector::trace::v1::trace_service_server::TraceServiceServer;
+    let collector = Collector::default();
+    let listener = tokio::net::TcpListener::bind("127.0.0.1:0").await.unwrap();
+    let otlp = listener.local_addr().unwrap();
+    let serving = collector.clone();
+    tokio::spawn(async move {
+        tonic::transport::Server::builder()
+            .add_service(TraceServiceServer::new(serving))
+            .serve_with_incoming(tokio_stream::wrappers::TcpListenerStream::new(listener))
+            .await
+    });
+
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let store = tempfile::tempdir().unwrap();
+    let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+        .arg("serve")
+        .env_clear()
+        .env("MAIP_HOST", "127.0.0.1")
+        .env("MAIP_HTTP_PORT", "0")
+        .env("MAIP_GRPC_PORT", "0")
+        .env("MAIP_MODEL", root.join("models/maip-family"))
+        .env("MAIP_MAPS", root.join("scenarios/intersection"))
+        .env("MAIP_MAP_STORE", store.path())
+        .env("MAIP_LOG_JSON", "true")
+        .env("MAIP_OTLP_ENDPOINT", format!("http://{otlp}"))
+        // The SDK's batch delay (5 s by default).
+        .env("OTEL_BSP_SCHEDULE_DELAY", "100")
+        .stderr(std::process::Stdio::piped())
+        .kill_on_drop(true)
+        .spawn()
+        .unwrap();
+    let mut log = crate::common::ServerLog::follow(&mut child);
+    let (http_addr, grpc_addr) = log.listening().await;
+    let http = reqwest::Client::new();
+    for _ in 0..240 {
+        let r = http.get(format!("http://{http_addr}/health")).send().await;
+        if r.is_ok_and(|r| r.status() == 200) {
+            break;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(250)).await;
+    }
+    // The client's trace: this span id is the parent of the server's transport span.
+    let (trace_id, parent_id) = ("4bf92f3577b34da6a3ce929d0e0e4736", "00f067aa0ba902b7");
+    let r = http
+        .post(format!("http://{http_addr}/v1/predict"))
+        .header("traceparent", format!("00-{trace_id}-{parent_id}-01"))
+        .json(&example())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    // gRPC too, in another trace.
+    let grpc_trace = "0af7651916cd43dd8448eb211c80319c";
+    let channel = tonic::transport::Endpoint::from_shared(format!("http://{grpc_addr}"))
+        .unwrap()
+        .connect()
+        .await
+        .unwrap();
+    let mut req = tonic::Request::new(example());
+    req.metadata_mut().insert(
+        "traceparent",
+        format!("00-{grpc_trace}-b7ad6b7169203331-01")
+            .parse()
+            .unwrap(),
+    );
+    PredictorClient::new(channel).predict(req).await.unwrap();
+
+    // Every stage arrives, in the client's trace, chained to the transport span.
+    let stages = ["validate", "features", "queue", "forward", "answer"];
+    let mut spans = Vec::new();
+    for _ in 0..100 {
+        spans = collector.0.lock().unwrap().clone();
+        let arrived = |t: &str| spans.iter().filter(|s| hex(&s.trace_id) == t).count();
+        if arrived(trace_id) > stages.len() && arrived(grpc_trace) > stages.len() {
+            break;
+        }
+        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+    }
+    for (trace, transport, remote) in [
+        (trace_id, "http", parent_id),
+        (grpc_trace, "grpc", "b7ad6b7169203331"),
+    ] {
+        let ours: Vec<_> = spans.iter().filter(|s| hex(&s.trace_id) == trace).collect();
+        let top = ours
+            .iter()
+            .find(|s| s.name == transport)
+            .unwrap_or_else(|| {
+                panic!(
+                    "no {transport} span in {:?}",
+                    ours.iter().map(|s| &s.name).collect::<Vec<_>>()
+                )
+            });
+        assert_eq!(
+            hex(&top.parent_span_id),
+            remote,
+            "{transport}: the client's span is the parent"
+        );
+        for stage in stages {
+            let s = ours
+                .iter()
+                .find(|s| s.name == stage)
+                .unwrap_or_else(|| panic!("{transport}: no {stage} span"));
+            assert_eq!(
+                s.parent_span_id, top.span_id,
+                "{transport}: {stage} under the request"
+            );
+            assert!(s.end_time_unix_nano >= s.start_time_unix_nano);
+        }
+    }
+    drop(child);
+}

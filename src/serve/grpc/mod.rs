@@ -226,7 +226,10 @@ pub fn router(routes: tonic::service::Routes) -> axum::Router {
                         .get("x-request-id")
                         .and_then(|v| v.to_str().ok())
                         .unwrap_or("-");
-                    tracing::info_span!("grpc", path = %req.uri().path(), request_id = %id)
+                    let span =
+                        tracing::info_span!("grpc", path = %req.uri().path(), request_id = %id);
+                    super::otel::adopt_remote_parent(req.headers(), &span);
+                    span
                 },
             ),
         )
