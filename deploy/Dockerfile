@@ -1,5 +1,6 @@
+# syntax=docker/dockerfile:1
 # The MAIP prediction service: a cargo build stage and a slim Debian runtime with the shipped
-# model and map. From the repository root:
+# model and maps. From the repository root (BuildKit, the default builder since Docker 23):
 #
 #     docker build -f deploy/Dockerfile -t maip .
 #     docker run --rm -p 8080:8080 -p 50051:50051 maip
@@ -9,33 +10,47 @@
 #
 #     docker build -f deploy/Dockerfile --build-arg FEATURES=wgpu -t maip:wgpu .
 #     docker run --rm --device /dev/dri -e MAIP_BACKEND=wgpu -p 8080:8080 -p 50051:50051 maip:wgpu
+#
+# Rebuilds: the crates.io registry and cargo's target directory are BuildKit cache mounts, so
+# a change in src/ recompiles the workspace's own crates only, never the ~500 dependencies.
+# Base images: pin them by digest for a reproducible build, e.g.
+#     --build-arg RUST_IMAGE=rust:1.90-slim-bookworm@sha256:<digest>
+#     --build-arg RUNTIME_IMAGE=debian:bookworm-slim@sha256:<digest>
+# (`docker buildx imagetools inspect rust:1.90-slim-bookworm` prints the digest; deploy/README.md
+# says why the defaults here are tags).
 
-ARG RUST_VERSION=1.90
-ARG DEBIAN=bookworm
+ARG RUST_IMAGE=rust:1.90-slim-bookworm
+ARG RUNTIME_IMAGE=debian:bookworm-slim
 
-FROM rust:${RUST_VERSION}-slim-${DEBIAN} AS build
+FROM ${RUST_IMAGE} AS build
 ARG FEATURES=""
 WORKDIR /src
 COPY . .
-# protoc comes from protoc-bin-vendored: nothing to install.
-RUN cargo build --release --locked -p maip -p maip-client --bins \
+# protoc comes from protoc-bin-vendored: nothing to install. The `dist` profile strips the
+# binaries (Cargo.toml); they are copied out of the cache mount in the same step.
+RUN --mount=type=cache,target=/usr/local/cargo/registry,sharing=locked \
+    --mount=type=cache,target=/src/target,sharing=locked \
+    cargo build --profile dist --locked -p maip -p maip-client --bin maip --bin maip-client \
         ${FEATURES:+--features maip/${FEATURES}} \
-    && cp target/release/maip target/release/maip-client /usr/local/bin/
+    && cp target/dist/maip target/dist/maip-client /usr/local/bin/
 
-FROM debian:${DEBIAN}-slim AS runtime
+FROM ${RUNTIME_IMAGE} AS runtime
 ARG FEATURES=""
 RUN if [ "${FEATURES}" = "wgpu" ]; then \
         apt-get update \
         && apt-get install -y --no-install-recommends mesa-vulkan-drivers libvulkan1 \
         && rm -rf /var/lib/apt/lists/*; \
     fi \
-    && useradd --system --uid 10001 --no-create-home --home-dir /opt/maip maip \
-    && mkdir -p /var/lib/maip/maps && chown 10001 /var/lib/maip/maps
+    && groupadd --system --gid 10001 maip \
+    && useradd --system --uid 10001 --gid 10001 --no-create-home --home-dir /opt/maip maip \
+    && mkdir -p /var/lib/maip/maps && chown 10001:10001 /var/lib/maip/maps
 COPY --from=build /usr/local/bin/maip /usr/local/bin/maip-client /usr/local/bin/
 WORKDIR /opt/maip
+# What the server reads: the model it serves by default (192 KB) and the shipped maps (944 KB,
+# their SUMO sources included).
 COPY models/maip-family models/maip-family
 COPY scenarios scenarios
-USER 10001
+USER 10001:10001
 ENV MAIP_HOST=0.0.0.0 \
     MAIP_HTTP_PORT=8080 \
     MAIP_GRPC_PORT=50051 \
@@ -44,7 +59,8 @@ ENV MAIP_HOST=0.0.0.0 \
     MAIP_MAP_STORE=/var/lib/maip/maps \
     MAIP_GRACE_PERIOD_S=10 \
     MAIP_LOG_JSON=true
-# Maps registered at run time (with MAIP_ADMIN_TOKEN set): mount a volume to keep them.
+# Maps registered at run time (with MAIP_ADMIN_TOKEN set): mount a volume to keep them. The
+# rest of the file system can be read-only.
 VOLUME /var/lib/maip/maps
 EXPOSE 8080 50051
 # gRPC health (SERVING once the model is loaded and every map cached); no curl needed.

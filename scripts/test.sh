@@ -42,7 +42,9 @@ fi
 SUMO_HOME="$(scripts/install-sumo.sh)"
 export SUMO_HOME
 # The Python example clients' packages (tests/integration/examples.rs runs them), into the same .venv/.
-.venv/bin/python -m pip install --quiet --disable-pip-version-check -r client/python/requirements.txt
+# And the Kubernetes schema validator the deploy tests run.
+.venv/bin/python -m pip install --quiet --disable-pip-version-check -r client/python/requirements.txt \
+    -r deploy/requirements-test.txt
 # With the wgpu backend, whose test runs on any Vulkan driver (CI: Mesa's lavapipe), and with
 # training (the `train` feature), whose tests train small models.
 cargo test --workspace --locked --features maip/wgpu,maip/train "$@"

@@ -23,9 +23,24 @@ spec:
       # preStop (5 s, so the endpoints controller stops routing here) + the drain
       # (MAIP_GRACE_PERIOD_S = 10 s) stay below this.
       terminationGracePeriodSeconds: 30
+      # The "restricted" pod security standard: non-root, no privilege escalation, every
+      # capability dropped, the runtime's seccomp profile; the root file system read-only
+      # with the map store its one writable volume. The server needs no API access.
+      automountServiceAccountToken: false
       securityContext:
         runAsNonRoot: true
         runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001
+        seccompProfile:
+          type: RuntimeDefault
+      volumes:
+        # Maps registered at run time (with MAIP_ADMIN_TOKEN set), per pod. Replicas that
+        # should share registrations mount one ReadWriteMany volume here instead (they
+        # rescan it every MAIP_MAP_STORE_RESCAN_S).
+        - name: map-store
+          emptyDir:
+            sizeLimit: 256Mi
       containers:
         - name: maip
           image: maip:latest
@@ -71,6 +86,14 @@ spec:
             limits:
               cpu: "2"
               memory: 1Gi
+          volumeMounts:
+            - name: map-store
+              mountPath: /var/lib/maip/maps
           securityContext:
             allowPrivilegeEscalation: false
             readOnlyRootFilesystem: true
+            runAsNonRoot: true
+            capabilities:
+              drop: ["ALL"]
+            seccompProfile:
+              type: RuntimeDefault

@@ -314,7 +314,9 @@ fn the_kubernetes_manifests_match_the_server() {
         .unwrap();
     let grace = pod["terminationGracePeriodSeconds"].as_f64().unwrap();
     assert!(drain + pre_stop < grace, "{drain} + {pre_stop} < {grace}");
-    assert_eq!(pod["securityContext"]["runAsUser"].to_string(), img.user);
+    let (uid, gid) = img.user.split_once(':').expect("USER uid:gid");
+    assert_eq!(pod["securityContext"]["runAsUser"].to_string(), uid);
+    assert_eq!(pod["securityContext"]["runAsGroup"].to_string(), gid);
 
     for s in yaml_docs("deploy/k8s/service.yaml") {
         assert_eq!(s["kind"], "Service");
@@ -372,4 +374,174 @@ fn compose_publishes_the_servers_ports_and_prometheus_scrapes_it() {
             .unwrap()
             .starts_with("./prometheus.yml:")
     );
+}
+
+/// The Kubernetes resources of the base (not kustomization.yaml, which is kustomize's).
+const RESOURCES: [&str; 4] = [
+    "deploy/k8s/deployment.yaml",
+    "deploy/k8s/service.yaml",
+    "deploy/k8s/hpa.yaml",
+    "deploy/k8s/pdb.yaml",
+];
+
+/// `kubernetes-validate --strict` (scripts/test.sh installs it into .venv/) on `files`.
+fn kubernetes_validate(files: &[PathBuf]) -> std::process::Output {
+    let bin = root().join(".venv/bin/kubernetes-validate");
+    assert!(
+        bin.exists(),
+        "{} is missing: scripts/test.sh installs deploy/requirements-test.txt",
+        bin.display()
+    );
+    Command::new(bin)
+        .args(["--strict", "--quiet"])
+        .args(files)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn the_manifests_pass_the_kubernetes_schemas_and_the_restricted_pod_security_standard() {
+    let files: Vec<PathBuf> = RESOURCES.iter().map(|f| root().join(f)).collect();
+    let out = kubernetes_validate(&files);
+    assert!(
+        out.status.success(),
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // The validator refuses what is not the schema (a misspelt field), so its pass means
+    // something.
+    let dir = tempfile::tempdir().unwrap();
+    let typo = dir.path().join("typo.yaml");
+    let text = std::fs::read_to_string(&files[0]).unwrap();
+    std::fs::write(
+        &typo,
+        text.replace("readOnlyRootFilesystem", "readOnlyRootFileSystem"),
+    )
+    .unwrap();
+    assert!(!kubernetes_validate(&[typo]).status.success());
+
+    // The "restricted" pod security standard (kubernetes.io/docs/concepts/security/
+    // pod-security-standards), every control of it on the pod and its containers.
+    let d = &yaml_docs("deploy/k8s/deployment.yaml")[0];
+    let pod = &d["spec"]["template"]["spec"];
+    for host in ["hostNetwork", "hostPID", "hostIPC"] {
+        assert_ne!(pod[host], true, "{host}");
+    }
+    let allowed_volumes = [
+        "configMap",
+        "csi",
+        "downwardAPI",
+        "emptyDir",
+        "ephemeral",
+        "persistentVolumeClaim",
+        "projected",
+        "secret",
+    ];
+    for v in pod["volumes"].as_array().into_iter().flatten() {
+        let kind = v
+            .as_object()
+            .unwrap()
+            .keys()
+            .find(|k| *k != "name")
+            .unwrap();
+        assert!(
+            allowed_volumes.contains(&kind.as_str()),
+            "volume type {kind}"
+        );
+    }
+    let seccomp_ok = |s: &Value| {
+        s["seccompProfile"]["type"] == "RuntimeDefault"
+            || s["seccompProfile"]["type"] == "Localhost"
+    };
+    let pod_sc = &pod["securityContext"];
+    assert_ne!(pod_sc["runAsUser"], 0);
+    let containers = pod["containers"].as_array().unwrap();
+    for c in containers
+        .iter()
+        .chain(pod["initContainers"].as_array().into_iter().flatten())
+    {
+        let sc = &c["securityContext"];
+        let name = &c["name"];
+        assert_ne!(sc["privileged"], true, "{name}: privileged");
+        assert_eq!(sc["allowPrivilegeEscalation"], false, "{name}");
+        assert!(
+            sc["runAsNonRoot"] == true
+                || (sc["runAsNonRoot"].is_null() && pod_sc["runAsNonRoot"] == true),
+            "{name}: runAsNonRoot"
+        );
+        assert_ne!(sc["runAsUser"], 0, "{name}");
+        assert!(seccomp_ok(sc) || seccomp_ok(pod_sc), "{name}: seccomp");
+        let drop: Vec<&str> = sc["capabilities"]["drop"]
+            .as_array()
+            .map(|a| a.iter().map(|v| v.as_str().unwrap()).collect())
+            .unwrap_or_default();
+        assert!(drop.contains(&"ALL"), "{name}: capabilities.drop ALL");
+        for add in sc["capabilities"]["add"].as_array().into_iter().flatten() {
+            assert_eq!(add, "NET_BIND_SERVICE", "{name}: capabilities.add");
+        }
+        for port in c["ports"].as_array().into_iter().flatten() {
+            assert!(port["hostPort"].is_null(), "{name}: hostPort");
+        }
+    }
+    // Beyond the standard: a read-only root, with the map store the one writable mount,
+    // where the image keeps it.
+    let c = &containers[0];
+    assert_eq!(c["securityContext"]["readOnlyRootFilesystem"], true);
+    let mounts = c["volumeMounts"].as_array().unwrap();
+    assert_eq!(mounts.len(), 1);
+    assert_eq!(
+        mounts[0]["mountPath"],
+        image().env["MAIP_MAP_STORE"].as_str()
+    );
+    assert_eq!(pod["automountServiceAccountToken"], false);
+}
+
+#[test]
+fn the_kustomize_base_lists_the_manifests_and_the_secure_overlay_fits_the_server() {
+    let base = &yaml_docs("deploy/k8s/kustomization.yaml")[0];
+    let listed: Vec<String> = base["resources"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| format!("deploy/k8s/{}", r.as_str().unwrap()))
+        .collect();
+    assert_eq!(listed, RESOURCES);
+    let overlay = &yaml_docs("deploy/k8s/overlays/secure/kustomization.yaml")[0];
+    assert_eq!(overlay["resources"][0], "../..");
+    let patch_path = overlay["patches"][0]["path"].as_str().unwrap();
+    let patch = &yaml_docs(&format!("deploy/k8s/overlays/secure/{patch_path}"))[0];
+    let d = &yaml_docs("deploy/k8s/deployment.yaml")[0];
+    assert_eq!(patch["kind"], d["kind"]);
+    assert_eq!(patch["metadata"]["name"], d["metadata"]["name"]);
+    let c = &patch["spec"]["template"]["spec"]["containers"][0];
+    assert_eq!(
+        c["name"], d["spec"]["template"]["spec"]["containers"][0]["name"],
+        "the patch merges into the server's container"
+    );
+    // Every variable it sets is a `maip serve` setting; the TLS files are where the secret
+    // is mounted; every probe speaks HTTPS.
+    let help = Command::new(env!("CARGO_BIN_EXE_maip"))
+        .args(["serve", "--help"])
+        .output()
+        .unwrap();
+    let help = String::from_utf8(help.stdout).unwrap();
+    let env = c["env"].as_array().unwrap();
+    for e in env {
+        let k = e["name"].as_str().unwrap();
+        assert!(
+            help.contains(&format!("{k}=")) || help.contains(&format!("env: {k}")),
+            "{k}"
+        );
+    }
+    let mount = c["volumeMounts"][0]["mountPath"].as_str().unwrap();
+    for k in ["MAIP_TLS_CERT", "MAIP_TLS_KEY"] {
+        let v = env.iter().find(|e| e["name"] == k).unwrap()["value"]
+            .as_str()
+            .unwrap();
+        assert!(v.starts_with(mount), "{k} = {v} under {mount}");
+    }
+    for probe in ["startupProbe", "readinessProbe", "livenessProbe"] {
+        assert_eq!(c[probe]["httpGet"]["scheme"], "HTTPS", "{probe}");
+    }
 }

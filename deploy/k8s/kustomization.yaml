@@ -1,0 +1,12 @@
+# The base: `kubectl apply -k deploy/k8s` (or `kustomize build deploy/k8s`). Overlays in
+# overlays/ change what a deployment needs without copying these files.
+apiVersion: kustomize.config.k8s.io/v1beta1
+kind: Kustomization
+resources:
+  - deployment.yaml
+  - service.yaml
+  - hpa.yaml
+  - pdb.yaml
+images:
+  - name: maip
+    newTag: latest
