@@ -42,9 +42,14 @@ fi
 SUMO_HOME="$(scripts/install-sumo.sh)"
 export SUMO_HOME
 # The Python example clients' packages (tests/integration/examples.rs runs them), into the same .venv/.
-# And the Kubernetes schema validator the deploy tests run.
+# And the Kubernetes schema validator the deploy tests run, and the Python client package
+# (client/python: its stubs generated from api/proto as it builds, with the grpcio-tools just
+# installed).
 .venv/bin/python -m pip install --quiet --disable-pip-version-check -r client/python/requirements.txt \
     -r deploy/requirements-test.txt
+.venv/bin/python -m pip install --quiet --disable-pip-version-check --no-build-isolation \
+    --force-reinstall --no-deps client/python
+rm -rf client/python/build client/python/src/maip_client.egg-info
 # With the wgpu backend, whose test runs on any Vulkan driver (CI: Mesa's lavapipe), and with
 # training (the `train` feature), whose tests train small models.
 cargo test --workspace --locked --features maip/wgpu,maip/train "$@"

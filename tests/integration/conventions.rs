@@ -488,7 +488,7 @@ fn ring() -> rustls::crypto::CryptoProvider {
 
 /// A CA, and a certificate it signs for `localhost` and 127.0.0.1, as PEM files in `dir`;
 /// the CA's PEM.
-fn test_pki(dir: &Path) -> String {
+pub(crate) fn test_pki(dir: &Path) -> String {
     use rcgen::{BasicConstraints, CertificateParams, IsCa, KeyPair, SanType};
     let ca_key = KeyPair::generate().unwrap();
     let mut ca = CertificateParams::new(Vec::<String>::new()).unwrap();

@@ -162,3 +162,61 @@ async fn the_reflection_client_lists_and_calls_without_the_proto() {
     );
     running.shutdown().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_python_package_calls_a_server_with_tls_and_a_key_and_retries() {
+    // The package's own unit tests (its retries, without a server).
+    let out = tokio::task::block_in_place(|| {
+        Command::new(python())
+            .args(["-m", "unittest", "discover", "-s"])
+            .arg(root().join("client/python/tests"))
+            .output()
+            .unwrap()
+    });
+    assert!(
+        out.status.success(),
+        "the package's unit tests: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Installed by scripts/test.sh (`pip install client/python`), stubs generated at build.
+    let dir = tempfile::tempdir().unwrap();
+    let ca = crate::conventions::test_pki(dir.path());
+    std::fs::write(dir.path().join("ca.pem"), &ca).unwrap();
+    let mut s = crate::serve::settings();
+    s.api_keys = vec!["py-key".into()];
+    s.tls_cert = Some(dir.path().join("server.pem"));
+    s.tls_key = Some(dir.path().join("server.key"));
+    let running = crate::serve::start(&s).await;
+    let out = tokio::task::block_in_place(|| {
+        Command::new(python())
+            .arg(root().join("client/python/tests/live.py"))
+            .args(["--addr", &format!("localhost:{}", running.grpc_addr.port())])
+            .args(["--api-key", "py-key", "--ca-cert"])
+            .arg(dir.path().join("ca.pem"))
+            .arg("--scene")
+            .arg(root().join("docs/examples/scene.json"))
+            .output()
+            .unwrap()
+    });
+    let got: Value = serde_json::from_str(&ok(out, "live.py")).unwrap();
+    let want = reference(&running).await;
+    assert_eq!(got["without_key"], "UNAUTHENTICATED");
+    assert_eq!(got["horizon_frames"], 15);
+    assert_eq!(got["maps"], serde_json::json!(["intersection"]));
+    let ids: Vec<&str> = want
+        .vehicles
+        .iter()
+        .map(|v| v.vehicle_id.as_str())
+        .collect();
+    assert_eq!(got["vehicles"], serde_json::json!(ids));
+    assert!(got["samples"].as_array().unwrap().iter().all(|k| k == 5));
+    assert_eq!(got["points"], 15);
+    // Ten frames in: an answer for each, the broken third refused alone.
+    let stream = got["stream"].as_array().unwrap();
+    assert_eq!(stream.len(), 10, "{stream:?}");
+    assert_eq!(stream[2], serde_json::json!([2, "INVALID_ARGUMENT"]));
+    assert!(stream[9][1].as_u64().unwrap() > 0, "{stream:?}");
+    assert_eq!(got["unknown_map"], "NOT_FOUND");
+    assert_eq!(got["plaintext_to_tls"], "UNAVAILABLE");
+    running.shutdown().await;
+}

@@ -1,0 +1,204 @@
+"""A typed client for the MAIP prediction service over gRPC.
+
+The messages are the generated `maip.v1.predictor_pb2` types (built from the service's proto
+with this package); a scene may also be given as the HTTP API's JSON (the proto's canonical
+JSON mapping) as a dict.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+from typing import Any, Iterable, Iterator, Mapping, Optional, Tuple, Union
+
+import grpc
+from google.protobuf import json_format
+
+from maip.v1 import predictor_pb2 as pb
+from maip.v1 import predictor_pb2_grpc as pb_grpc
+
+__all__ = ["Client", "MaipError", "pb"]
+
+#: Codes a call is tried again after: the server refused it for now.
+RETRYABLE = (grpc.StatusCode.RESOURCE_EXHAUSTED, grpc.StatusCode.UNAVAILABLE)
+
+Scene = Union[pb.PredictRequest, Mapping[str, Any]]
+FrameLike = Union[pb.Frame, Mapping[str, Any]]
+
+
+class MaipError(Exception):
+    """The server's answer to a call that failed: its gRPC code and message."""
+
+    def __init__(self, code: grpc.StatusCode, message: str, retry_after: Optional[float] = None):
+        super().__init__(f"{code.name}: {message}")
+        self.code = code
+        self.message = message
+        #: The server's retry hint, s (grpc-retry-pushback-ms), with an overload.
+        self.retry_after = retry_after
+
+
+def _error(e: grpc.RpcError) -> MaipError:
+    hint = None
+    for key, value in (e.trailing_metadata() or ()):
+        if key == "grpc-retry-pushback-ms":
+            try:
+                hint = int(value) / 1000.0
+            except ValueError:
+                pass
+    return MaipError(e.code(), e.details() or "", hint)
+
+
+class Client:
+    """A channel to one server's gRPC port.
+
+    - `api_key`: sent as `authorization: Bearer <key>` (the server's `--api-key`).
+    - `tls`: speak TLS, trusting the system's roots, or `ca_cert` (a PEM file) when given
+      (which implies TLS).
+    - `timeout`: the deadline of every call, s (it travels to the server, which drops the work
+      past it).
+    - `retries`: tries after the first for RESOURCE_EXHAUSTED / UNAVAILABLE; the wait is the
+      server's hint, else `backoff · 2ⁿ` with full jitter, at most `max_backoff`.
+    """
+
+    def __init__(
+        self,
+        target: str = "127.0.0.1:50051",
+        *,
+        api_key: Optional[str] = None,
+        tls: bool = False,
+        ca_cert: Optional[str] = None,
+        timeout: Optional[float] = 5.0,
+        retries: int = 3,
+        backoff: float = 0.05,
+        max_backoff: float = 2.0,
+    ) -> None:
+        if tls or ca_cert:
+            root = None
+            if ca_cert:
+                with open(ca_cert, "rb") as f:
+                    root = f.read()
+            self._channel = grpc.secure_channel(target, grpc.ssl_channel_credentials(root))
+        else:
+            self._channel = grpc.insecure_channel(target)
+        self._stub = pb_grpc.PredictorStub(self._channel)
+        self._metadata = (("authorization", f"Bearer {api_key}"),) if api_key else ()
+        self.timeout = timeout
+        self.retries = max(0, retries)
+        self.backoff = backoff
+        self.max_backoff = max_backoff
+
+    def __enter__(self) -> "Client":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        self._channel.close()
+
+    def _call(self, method: Any, request: Any, timeout: Optional[float]) -> Any:
+        deadline = self.timeout if timeout is None else timeout
+        for attempt in range(self.retries + 1):
+            try:
+                return method(request, timeout=deadline, metadata=self._metadata)
+            except grpc.RpcError as e:
+                err = _error(e)
+                if err.code not in RETRYABLE or attempt == self.retries:
+                    raise err from None
+                wait = err.retry_after
+                if wait is None:
+                    wait = random.uniform(0, min(self.max_backoff, self.backoff * 2**attempt))
+                time.sleep(wait)
+        raise AssertionError("unreachable")
+
+    def predict(
+        self,
+        scene: Scene,
+        *,
+        samples: Optional[int] = None,
+        seed: Optional[int] = None,
+        timeout: Optional[float] = None,
+    ) -> pb.PredictResponse:
+        """K sampled futures for every vehicle of `scene` (its options overridden by
+        `samples` and `seed` where given)."""
+        request = _request(scene)
+        if samples is not None:
+            request.options.samples = samples
+        if seed is not None:
+            request.options.seed = seed
+        return self._call(self._stub.Predict, request, timeout)
+
+    def stream(
+        self,
+        map_id: str,
+        frames: Iterable[FrameLike],
+        *,
+        samples: Optional[int] = None,
+        seed: Optional[int] = None,
+    ) -> Iterator[Tuple[int, Union[pb.PredictResponse, MaipError]]]:
+        """One `PredictStream`: yields (frame index, prediction) per frame, or (index,
+        MaipError) for a frame the server refused (the stream goes on after it). Not retried,
+        and without a deadline: a stream lasts as long as its frames."""
+        options = pb.PredictOptions(samples=samples or 0)
+        if seed is not None:
+            options.seed = seed
+
+        # A frame that does not parse here ends the stream after the frames before it, and
+        # is raised then (grpc would report it only as UNKNOWN).
+        unparsed: list = []
+
+        def messages() -> Iterator[pb.PredictStreamRequest]:
+            for i, f in enumerate(frames):
+                try:
+                    frame = f if isinstance(f, pb.Frame) else json_format.ParseDict(f, pb.Frame())
+                except json_format.ParseError as e:
+                    unparsed.append(ValueError(f"frame {i}: {e}"))
+                    return
+                if i == 0:
+                    yield pb.PredictStreamRequest(map_id=map_id, frame=frame, options=options)
+                else:
+                    yield pb.PredictStreamRequest(frame=frame)
+
+        try:
+            for answer in self._stub.PredictStream(messages(), metadata=self._metadata):
+                if answer.HasField("prediction"):
+                    yield answer.frame_index, answer.prediction
+                else:
+                    yield answer.frame_index, MaipError(
+                        _code(answer.error.code), answer.error.message
+                    )
+        except grpc.RpcError as e:
+            raise _error(e) from None
+        if unparsed:
+            raise unparsed[0]
+
+    def maps(self) -> list:
+        """The maps the server serves (`MapInfo`: id, version, signal groups, …)."""
+        return list(self._call(self._stub.ListMaps, pb.ListMapsRequest(), None).maps)
+
+    def model(self) -> pb.GetModelInfoResponse:
+        """The model: network, version, T_h, T_p, Δt, K limits, backend."""
+        return self._call(self._stub.GetModelInfo, pb.GetModelInfoRequest(), None)
+
+    def ready(self, timeout: float = 1.0) -> bool:
+        """Whether the channel connects within `timeout`, s."""
+        try:
+            grpc.channel_ready_future(self._channel).result(timeout=timeout)
+            return True
+        except grpc.FutureTimeoutError:
+            return False
+
+
+def _request(scene: Scene) -> pb.PredictRequest:
+    if isinstance(scene, pb.PredictRequest):
+        request = pb.PredictRequest()
+        request.CopyFrom(scene)
+        return request
+    return json_format.ParseDict(scene, pb.PredictRequest())
+
+
+def _code(name: str) -> grpc.StatusCode:
+    for c in grpc.StatusCode:
+        if c.name == name:
+            return c
+    return grpc.StatusCode.UNKNOWN

@@ -1,0 +1,65 @@
+"""The installed package against a live server (tests/integration/examples.rs runs it).
+
+    python client/python/tests/live.py --addr localhost:PORT --api-key KEY --ca-cert ca.pem \
+        --scene docs/examples/scene.json
+
+Prints one JSON object: what each call gave.
+"""
+
+import argparse
+import json
+
+import grpc
+
+from maip_client import Client, MaipError
+
+
+def main() -> None:
+    p = argparse.ArgumentParser()
+    p.add_argument("--addr", required=True)
+    p.add_argument("--api-key", required=True)
+    p.add_argument("--ca-cert", required=True)
+    p.add_argument("--scene", required=True)
+    a = p.parse_args()
+    with open(a.scene, encoding="utf-8") as f:
+        scene = json.load(f)
+    out = {}
+    with Client(a.addr, ca_cert=a.ca_cert, retries=0) as anonymous:
+        try:
+            anonymous.model()
+            out["without_key"] = "OK"
+        except MaipError as e:
+            out["without_key"] = e.code.name
+    with Client(a.addr, api_key=a.api_key, ca_cert=a.ca_cert) as maip:
+        model = maip.model()
+        out["horizon_frames"] = model.horizon_frames
+        out["maps"] = [m.id for m in maip.maps()]
+        answer = maip.predict(scene, samples=5, seed=11)
+        out["vehicles"] = [v.vehicle_id for v in answer.vehicles]
+        out["samples"] = [len(v.samples) for v in answer.vehicles]
+        out["points"] = len(answer.vehicles[0].samples[0].points)
+        # A stream of the scene's frames, the third one broken (NaN, as proto JSON writes
+        # it): refused alone by the server.
+        frames = scene["frames"]
+        broken = json.loads(json.dumps(frames[2]))
+        broken["vehicles"][0]["x"] = "NaN"
+        sent = frames[:2] + [broken] + frames[3:]
+        answers = list(maip.stream(scene["mapId"], sent, samples=3))
+        out["stream"] = [
+            [i, a.code.name if isinstance(a, MaipError) else len(a.vehicles)] for i, a in answers
+        ]
+        try:
+            maip.predict({**scene, "mapId": "nowhere"})
+        except MaipError as e:
+            out["unknown_map"] = e.code.name
+    with Client(a.addr, api_key=a.api_key, retries=0) as plain:
+        try:
+            plain.model()
+            out["plaintext_to_tls"] = "OK"
+        except MaipError as e:
+            out["plaintext_to_tls"] = e.code.name
+    print(json.dumps(out))
+
+
+if __name__ == "__main__":
+    main()
