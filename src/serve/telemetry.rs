@@ -98,6 +98,10 @@ fn describe() {
         "Admitted requests not yet answered (read at each scrape)"
     );
     describe_gauge!("maip_queue_depth", "Jobs waiting for the model worker");
+    describe_counter!(
+        "maip_tls_reloads_total",
+        "Times the TLS certificate was read again after its files changed"
+    );
     describe_gauge!(
         "maip_backlog_vehicles",
         "Vehicles admitted ahead of a new request (read at each scrape)"
@@ -197,6 +201,7 @@ fn describe() {
     for name in [
         "maip_unauthenticated_total",
         "maip_admin_denied_total",
+        "maip_tls_reloads_total",
         "maip_map_deletions_total",
         "maip_static_cache_evictions_total",
         "maip_vehicles_outside_map_total",
@@ -275,6 +280,11 @@ pub fn record(
         .record(took.as_secs_f64());
 }
 
+/// Milliseconds to the microsecond, as a log line shows them.
+fn round3(ms: f64) -> f64 {
+    (ms * 1e3).round() / 1e3
+}
+
 /// The request's one log line: INFO whatever its outcome (ERROR for an internal error), in
 /// the transport's span (the request id).
 fn log(
@@ -285,7 +295,7 @@ fn log(
     answer: Option<&pb::PredictResponse>,
 ) {
     let code = error.map_or("OK", ServeError::code_name);
-    let ms = took.as_secs_f64() * 1e3;
+    let ms = round3(took.as_secs_f64() * 1e3);
     match (error, answer) {
         (Some(e @ ServeError::Internal(_)), _) => {
             tracing::error!(transport, rpc, code, ms, error = %e, "request failed")
@@ -300,9 +310,9 @@ fn log(
                 ms,
                 map = %a.map_id,
                 vehicles = a.vehicles.len(),
-                features_ms = t.features_ms,
-                queue_ms = t.queue_ms,
-                inference_ms = t.inference_ms,
+                features_ms = round3(t.features_ms),
+                queue_ms = round3(t.queue_ms),
+                inference_ms = round3(t.inference_ms),
                 "request answered"
             )
         }

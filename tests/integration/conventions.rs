@@ -563,6 +563,38 @@ async fn tls_on_both_ports_with_certificates_from_files() {
         .unwrap()
         .into_inner();
     assert_eq!(r.vehicles.len(), answer.vehicles.len());
+
+    // Rotation: new files under the same names (another CA) serve the next handshakes after
+    // the recheck interval; clients of the old CA then fail, of the new one succeed. A broken
+    // pair written over them is refused and the last good one kept.
+    let renewed = tempfile::tempdir().unwrap();
+    let ca2 = test_pki(renewed.path());
+    for f in ["server.pem", "server.key"] {
+        std::fs::copy(renewed.path().join(f), dir.path().join(f)).unwrap();
+    }
+    tokio::time::sleep(maip::serve::tls::RECHECK + std::time::Duration::from_millis(200)).await;
+    let trusting = |pem: &str| {
+        let mut roots = rustls::RootCertStore::empty();
+        roots
+            .add(rustls::pki_types::CertificateDer::from_pem_slice(pem.as_bytes()).unwrap())
+            .unwrap();
+        roots
+    };
+    let (status, _) = https_post(&running, trusting(&ca2), "/v1/predict", &json)
+        .await
+        .unwrap();
+    assert_eq!(status, 200, "the renewed certificate is served");
+    assert!(
+        https_post(&running, trusting(&ca), "/v1/predict", &json)
+            .await
+            .is_err()
+    );
+    std::fs::write(dir.path().join("server.key"), "not a key").unwrap();
+    tokio::time::sleep(maip::serve::tls::RECHECK + std::time::Duration::from_millis(200)).await;
+    let (status, _) = https_post(&running, trusting(&ca2), "/v1/predict", &json)
+        .await
+        .unwrap();
+    assert_eq!(status, 200, "a broken pair keeps the last good one");
     running.shutdown().await;
 
     // A key that is not the certificate's, or a missing file: the server does not start.
