@@ -678,6 +678,11 @@ async fn metrics_have_help_build_info_and_zeros_and_count_what_the_decoder_refus
     assert_eq!(status.code(), Code::InvalidArgument);
     let after = sample(&scrape().await, key).unwrap();
     assert!(after > before, "{before} → {after}");
+    // The same to grpc.health.v1 (tonic-health's prost codec would say INTERNAL).
+    let status =
+        crate::serve::raw_grpc_at(&running, "/grpc.health.v1.Health/Check", vec![0xff; 16]).await;
+    assert_eq!(status.code(), Code::InvalidArgument, "{}", status.message());
+    assert!(sample(&scrape().await, key).unwrap() > after);
 
     // gRPC calls carry a request id: the client's, or one made for them.
     let mut client = grpc(&running).await;

@@ -1119,6 +1119,15 @@ async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
 
 /// Sends `body` as the Predict request message, unparsed.
 pub(crate) async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Status {
+    raw_grpc_at(r, "/maip.v1.Predictor/Predict", body).await
+}
+
+/// Sends `body` as the request message of the unary method at `path`, unparsed.
+pub(crate) async fn raw_grpc_at(
+    r: &server::Running,
+    path: &'static str,
+    body: Vec<u8>,
+) -> tonic::Status {
     use tonic::codec::{Codec, EncodeBuf, Encoder};
 
     #[derive(Default)]
@@ -1147,7 +1156,7 @@ pub(crate) async fn raw_grpc(r: &server::Running, body: Vec<u8>) -> tonic::Statu
     }
     let mut grpc = tonic::client::Grpc::new(channel(r).await);
     grpc.ready().await.unwrap();
-    let path = tonic::codegen::http::uri::PathAndQuery::from_static("/maip.v1.Predictor/Predict");
+    let path = tonic::codegen::http::uri::PathAndQuery::from_static(path);
     grpc.unary(tonic::Request::new(body), path, Raw)
         .await
         .unwrap_err()

@@ -202,9 +202,58 @@ pub async fn routes(
         });
     tonic::service::Routes::new(predictor)
         .add_service(admin)
-        .add_service(health)
+        .add_service(ClientFault(health))
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
+}
+
+/// A service generated with prost's codec (tonic-health's), with the status it gives a message
+/// that does not decode made the client's fault: prost's codec says INTERNAL ("failed to
+/// decode Protobuf message"), which blames the server and tells clients nothing; it is
+/// INVALID_ARGUMENT, as on every other service of this port (maip-api's codec). Such an answer
+/// is trailers-only, so the status is in the head (its message percent-encoded).
+#[derive(Clone)]
+struct ClientFault<S>(S);
+
+impl<S: tonic::server::NamedService> tonic::server::NamedService for ClientFault<S> {
+    const NAME: &'static str = S::NAME;
+}
+
+impl<S, B> tower::Service<axum::http::Request<B>> for ClientFault<S>
+where
+    S: tower::Service<axum::http::Request<B>, Response = axum::http::Response<tonic::body::Body>>,
+    S::Future: Send + 'static,
+{
+    type Response = S::Response;
+    type Error = S::Error;
+    type Future = Pin<Box<dyn std::future::Future<Output = Result<S::Response, S::Error>> + Send>>;
+
+    fn poll_ready(
+        &mut self,
+        cx: &mut std::task::Context<'_>,
+    ) -> std::task::Poll<Result<(), Self::Error>> {
+        self.0.poll_ready(cx)
+    }
+
+    fn call(&mut self, req: axum::http::Request<B>) -> Self::Future {
+        let answer = self.0.call(req);
+        Box::pin(async move {
+            let mut response = answer.await?;
+            let h = response.headers_mut();
+            let undecodable = h.get("grpc-status").is_some_and(|v| v == "13")
+                // Percent-encoded, as gRPC sends its messages.
+                && h.get("grpc-message").is_some_and(|m| {
+                    m.as_bytes()
+                        .starts_with(b"failed%20to%20decode%20Protobuf%20message")
+                });
+            if undecodable {
+                h.insert("grpc-status", axum::http::HeaderValue::from_static("3"));
+                metrics::counter!("maip_grpc_decode_rejected_total", "reason" => "malformed")
+                    .increment(1);
+            }
+            Ok(response)
+        })
+    }
 }
 
 /// The gRPC port's router: `routes` with a request id on every call, as on HTTP — the
