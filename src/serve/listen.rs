@@ -12,9 +12,10 @@
 //! - **HTTP/1: the request head within the same timeout**, for every request of a keep-alive
 //!   connection — which is also its idle timeout.
 //! - **HTTP/2: keep-alive pings** (every 20 s, 10 s to answer) close dead peers; at most 256
-//!   concurrent streams and 16 KiB of headers per request, past which a client is refused
-//!   (REFUSED_STREAM, or a 431-like stream reset) instead of the whole connection being torn
-//!   down; an HTTP/1 head must fit 64 KiB. The body and message size limits are the
+//!   concurrent streams and 32 KiB of headers per request, past which that call alone is
+//!   refused (a 431-like stream reset) and the connection goes on — up to h2's abuse limit,
+//!   4 × the list size (128 KiB), over which h2 ends the connection (GOAWAY
+//!   ENHANCE_YOUR_CALM: it will not decode more); an HTTP/1 head must fit 64 KiB. The body and message size limits are the
 //!   transports' own (413 / OUT_OF_RANGE).
 //! - **TLS** where configured ([`super::tls`]): the handshake must finish within the same
 //!   header timeout; a failed one is counted (`maip_tls_handshake_failures_total`) and closed.
@@ -39,8 +40,10 @@ use tower::ServiceExt;
 
 /// HTTP/2 streams a connection may have open at once.
 pub const MAX_CONCURRENT_STREAMS: u32 = 256;
-/// HTTP/2's header list per request, bytes.
-pub const MAX_HEADER_BYTES: usize = 16 << 10;
+/// HTTP/2's header list per request, bytes. Not smaller: h2 refuses a call over it but closes
+/// the connection over 4 × it, and 16 KiB put 100 KB of gRPC metadata (a client's bug, or a
+/// large trace context) over that line, taking the connection's other calls down with it.
+pub const MAX_HEADER_BYTES: usize = 32 << 10;
 /// HTTP/1's read buffer, which bounds a request head (and is what a body is read through: not
 /// so small that a 4 MB body takes thousands of reads), bytes.
 const HTTP1_BUFFER_BYTES: usize = 64 << 10;

@@ -846,3 +846,57 @@ async fn traces_reach_an_otlp_collector_as_one_trace_under_the_clients_parent() 
     }
     drop(child);
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn oversized_grpc_metadata_refuses_that_call_and_not_the_connection() {
+    use http_body_util::BodyExt;
+    let running = start(&settings()).await;
+    // One HTTP/2 connection, driven by hand: tonic's channel would reconnect unseen.
+    let tcp = tokio::net::TcpStream::connect(running.grpc_addr)
+        .await
+        .unwrap();
+    let (mut send, conn) = hyper::client::conn::http2::handshake(
+        hyper_util::rt::TokioExecutor::new(),
+        hyper_util::rt::TokioIo::new(tcp),
+    )
+    .await
+    .unwrap();
+    let driven = tokio::spawn(conn);
+    let call = |padding: Option<String>| {
+        let mut b = hyper::Request::post(format!(
+            "http://{}/maip.v1.Predictor/GetModelInfo",
+            running.grpc_addr
+        ))
+        .header("content-type", "application/grpc")
+        .header("te", "trailers");
+        if let Some(p) = padding {
+            b = b.header("x-padding", p);
+        }
+        // An empty message: no compression flag, length 0.
+        b.body(http_body_util::Full::new(bytes::Bytes::from_static(
+            &[0u8; 5],
+        )))
+        .unwrap()
+    };
+    // 100 KB of metadata: over the header limit, that call alone is refused.
+    let refused = send.send_request(call(Some("a".repeat(100_000)))).await;
+    if let Ok(r) = &refused {
+        assert_ne!(r.status(), 200, "an oversized call is not served");
+    }
+    // The same connection goes on serving.
+    for _ in 0..3 {
+        let r = send
+            .send_request(call(None))
+            .await
+            .unwrap_or_else(|e| panic!("the connection was torn down: {e:?}"));
+        assert_eq!(r.status(), 200);
+        let trailers = r.into_body().collect().await.unwrap();
+        let status = trailers
+            .trailers()
+            .and_then(|t| t.get("grpc-status"))
+            .cloned();
+        assert_eq!(status.as_ref().map(|v| v.to_str().unwrap()), Some("0"));
+    }
+    assert!(!driven.is_finished(), "the connection is open");
+    running.shutdown().await;
+}
