@@ -13,7 +13,8 @@ use pb::predictor_client::PredictorClient;
 use tonic::Code;
 use tonic::codec::CompressionEncoding;
 
-use crate::serve::{settings, start};
+use crate::maps::authorised as keyed;
+use crate::serve::{grpc, http_url as url, settings, start};
 
 fn example() -> pb::PredictRequest {
     let text = std::fs::read_to_string(
@@ -21,27 +22,6 @@ fn example() -> pb::PredictRequest {
     )
     .unwrap();
     serde_json::from_str(&text).unwrap()
-}
-
-fn url(r: &server::Running, path: &str) -> String {
-    format!("http://{}{path}", r.http_addr)
-}
-
-async fn grpc(r: &server::Running) -> PredictorClient<tonic::transport::Channel> {
-    let channel = tonic::transport::Endpoint::from_shared(format!("http://{}", r.grpc_addr))
-        .unwrap()
-        .connect()
-        .await
-        .unwrap();
-    PredictorClient::new(channel)
-}
-
-/// A request with `authorization: Bearer <key>`.
-fn keyed<T>(msg: T, key: &str) -> tonic::Request<T> {
-    let mut r = tonic::Request::new(msg);
-    r.metadata_mut()
-        .insert("authorization", format!("Bearer {key}").parse().unwrap());
-    r
 }
 
 async fn error_body(r: reqwest::Response) -> pb::ErrorBody {

@@ -51,7 +51,8 @@ async fn admin(r: &server::Running) -> MapAdminClient<tonic::transport::Channel>
     MapAdminClient::new(channel)
 }
 
-fn authorised<T>(msg: T, token: &str) -> tonic::Request<T> {
+/// `msg` with `authorization: Bearer <token>` (an admin token or an API key).
+pub(crate) fn authorised<T>(msg: T, token: &str) -> tonic::Request<T> {
     let mut req = tonic::Request::new(msg);
     req.metadata_mut()
         .insert("authorization", format!("Bearer {token}").parse().unwrap());
