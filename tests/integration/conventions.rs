@@ -14,7 +14,7 @@ use tonic::Code;
 use tonic::codec::CompressionEncoding;
 
 use crate::maps::authorised as keyed;
-use crate::serve::{grpc, http_url as url, settings, start};
+use crate::serve::{grpc, http_url as url, metrics_text, settings, start};
 
 fn example() -> pb::PredictRequest {
     let text = std::fs::read_to_string(
@@ -35,13 +35,9 @@ async fn error_body(r: reqwest::Response) -> pb::ErrorBody {
 
 /// `maip_unauthenticated_total` as the server's `/metrics` says it (0 before the first).
 async fn unauthenticated(r: &server::Running) -> f64 {
-    let text = reqwest::get(url(r, "/metrics"))
+    metrics_text(r)
         .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
-    text.lines()
+        .lines()
         .find_map(|l| l.strip_prefix("maip_unauthenticated_total "))
         .map_or(0.0, |v| v.trim().parse().unwrap())
 }
@@ -599,14 +595,7 @@ fn sample(text: &str, series: &str) -> Option<f64> {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn metrics_have_help_build_info_and_zeros_and_count_what_the_decoder_refuses() {
     let running = start(&settings()).await;
-    let scrape = || async {
-        reqwest::get(url(&running, "/metrics"))
-            .await
-            .unwrap()
-            .text()
-            .await
-            .unwrap()
-    };
+    let scrape = || metrics_text(&running);
     let text = scrape().await;
     // Every series has its HELP and TYPE.
     let names: std::collections::BTreeSet<&str> = text

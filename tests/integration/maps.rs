@@ -663,14 +663,7 @@ async fn the_static_cache_holds_its_bound_and_rebuilds_what_it_evicted() {
             .filter_map(|l| l.rsplit(' ').next()?.parse::<f64>().ok())
             .sum()
     };
-    let scrape = || async {
-        reqwest::get(http_url(&running, "/metrics"))
-            .await
-            .unwrap()
-            .text()
-            .await
-            .unwrap()
-    };
+    let scrape = || crate::serve::metrics_text(&running);
     let before = scrape().await;
     // Round-robin over four maps with room for two: every request is a miss and evicts one.
     for round in 0..3 {

@@ -61,6 +61,16 @@ pub(crate) fn scene(t: usize, seed: Option<u64>) -> pb::PredictRequest {
     }
 }
 
+/// The server's `/metrics` page.
+pub(crate) async fn metrics_text(r: &server::Running) -> String {
+    reqwest::get(http_url(r, "/metrics"))
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap()
+}
+
 pub(crate) fn http_url(r: &server::Running, path: &str) -> String {
     format!("http://{}{path}", r.http_addr)
 }
@@ -1253,14 +1263,7 @@ async fn an_expected_wait_over_the_budget_is_refused_with_a_retry_hint() {
     }
     // Every place in the backlog given back, refused and admitted alike.
     assert_eq!(running.engine.backlog().vehicles(), 0);
-    let metrics = http
-        .get(http_url(&running, "/metrics"))
-        .send()
-        .await
-        .unwrap()
-        .text()
-        .await
-        .unwrap();
+    let metrics = metrics_text(&running).await;
     assert!(metrics.contains("maip_expected_wait_seconds"), "{metrics}");
     // gRPC: the same refusal with its pushback.
     let results = dense_grpc_burst(&running, 16).await;
@@ -1326,12 +1329,7 @@ async fn a_request_the_client_cancels_is_counted() {
     s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
     let cancelled = || async {
-        let m = reqwest::get(http_url(&running, "/metrics"))
-            .await
-            .unwrap()
-            .text()
-            .await
-            .unwrap();
+        let m = metrics_text(&running).await;
         m.lines()
             .find_map(|l| {
                 l.strip_prefix(
