@@ -225,12 +225,8 @@ async fn http_takes_and_gives_gzip_and_zstd_bodies_and_counts_the_limit_after_in
     let running = start(&settings()).await;
     let http = reqwest::Client::new();
     let json = serde_json::to_vec(&example()).unwrap();
-    let plain: pb::PredictResponse = http
-        .post(url(&running, "/v1/predict"))
-        .json(&example())
-        .send()
+    let plain: pb::PredictResponse = crate::serve::post(&running, &example())
         .await
-        .unwrap()
         .json()
         .await
         .unwrap();

@@ -87,7 +87,7 @@ pub(crate) async fn grpc(r: &server::Running) -> PredictorClient<tonic::transpor
     PredictorClient::new(channel(r).await)
 }
 
-async fn post(r: &server::Running, body: &pb::PredictRequest) -> reqwest::Response {
+pub(crate) async fn post(r: &server::Running, body: &pb::PredictRequest) -> reqwest::Response {
     reqwest::Client::new()
         .post(http_url(r, "/v1/predict"))
         .json(body)
