@@ -149,6 +149,12 @@ impl Prescan for v1::PredictResponse {}
 impl Prescan for v1::PredictStreamResponse {}
 impl Prescan for v1::ListMapsResponse {}
 impl Prescan for v1::GetModelInfoResponse {}
+impl Prescan for v1::GetMapGeometryRequest {}
+impl Prescan for v1::MapGeometry {}
+impl Prescan for v1::ListExamplesRequest {}
+impl Prescan for v1::ListExamplesResponse {}
+impl Prescan for v1::GetExampleRequest {}
+impl Prescan for v1::Example {}
 // A registration's size is bounded by the transport's message limit and checked again, after
 // decompression, where the net is read.
 impl Prescan for v1::RegisterMapRequest {}

@@ -46,6 +46,9 @@ pub struct Lane {
     pub role: Role,
     /// Stop-line cells (incoming lanes; empty for the others).
     pub stop_line: Vec<usize>,
+    /// The stop line drawn: across the lane 0.5 m before its end, right end then left end, m
+    /// (incoming lanes).
+    pub stop_bar: Option<[[f64; 2]; 2]>,
     /// The signal heads at its end, left to right (indices into the map's heads).
     pub heads: Vec<usize>,
     /// The links that start from it, by link index (indices into the map's links).
@@ -86,6 +89,8 @@ pub struct SignalHead {
     /// The lane it stands at the end of (an index into the map's lanes).
     pub lane: usize,
     pub group: GroupId,
+    /// Its centre, 1.5 m past the lane's end, m (where its cells are).
+    pub at: [f64; 2],
     pub cells: Vec<usize>,
 }
 

@@ -356,6 +356,20 @@ impl Engine {
         }
     }
 
+    /// The geometry of the served map `id`.
+    pub fn map_geometry(&self, id: &str) -> Result<pb::MapGeometry, ServeError> {
+        let map = self.inner.maps.get(id)?;
+        Ok(super::maps::geometry::of(&map.layout, map.info()))
+    }
+
+    pub fn examples(&self) -> pb::ListExamplesResponse {
+        self.inner.maps.examples()
+    }
+
+    pub fn example(&self, id: &str) -> Result<Arc<pb::Example>, ServeError> {
+        self.inner.maps.example(id)
+    }
+
     /// The served map `id`, or NOT_FOUND naming the served ones.
     pub fn map(&self, id: &str) -> Result<Arc<MapEntry>, ServeError> {
         self.inner.maps.get(id)

@@ -62,7 +62,8 @@ impl IntoResponse for ServeError {
         title = "maip",
         description = "Multi-agent interactive trajectory prediction (MAIP) at urban intersections: K sampled futures per vehicle."
     ),
-    paths(predict, maps, map, register_map, delete_map, model, health, live, ready,
+    paths(predict, maps, map, map_geometry, examples, example, register_map, delete_map, model,
+        health, live, ready,
         server_metadata, model_metadata, model_ready),
     modifiers(&AdminToken)
 )]
@@ -159,6 +160,9 @@ pub fn router(engine: Engine, options: HttpOptions) -> axum::Router {
                 .delete(delete_map)
                 .with_state((engine.clone(), limits.register)),
         )
+        .route("/v1/maps/{id}/geometry", get(map_geometry))
+        .route("/v1/examples", get(examples))
+        .route("/v1/examples/{id}", get(example))
         .route("/v1/model", get(model))
         .route("/health", get(health))
         .route("/v2", get(server_metadata))
@@ -176,6 +180,7 @@ pub fn router(engine: Engine, options: HttpOptions) -> axum::Router {
         )
         .route("/metrics", get(metrics))
         .route("/openapi.json", get(openapi))
+        .merge(super::viewer::routes())
         .layer(axum::middleware::from_fn_with_state(
             std::sync::Arc::new(options.keys),
             require_key,
@@ -455,6 +460,39 @@ async fn map(
     Path(id): Path<String>,
 ) -> Result<Json<pb::MapInfo>, ServeError> {
     Ok(Json(engine.map(&id)?.info()))
+}
+
+/// A served map's geometry, to draw it: its lanes (centre lines, widths, roles, the movements
+/// they allow, stop lines), crosswalks, signal heads with their groups, sidewalks, walking
+/// areas and junction outlines, in the map's frame.
+#[utoipa::path(get, path = "/v1/maps/{id}/geometry", params(("id" = String, Path, description = "Map id")),
+    security((), ("api_key" = [])),
+    responses((status = 200, description = "The map's geometry", body = pb::MapGeometry), (status = 404, description = "Not served", body = pb::ErrorBody)))]
+async fn map_geometry(
+    State(engine): State<Engine>,
+    Path(id): Path<String>,
+) -> Result<Json<pb::MapGeometry>, ServeError> {
+    Ok(Json(engine.map_geometry(&id)?))
+}
+
+/// The example scenes the server ships: recorded episodes at its maps.
+#[utoipa::path(get, path = "/v1/examples", security((), ("api_key" = [])),
+    responses((status = 200, description = "The examples", body = pb::ListExamplesResponse)))]
+async fn examples(State(engine): State<Engine>) -> Json<pb::ListExamplesResponse> {
+    Json(engine.examples())
+}
+
+/// One example scene, every frame as clients send them (any T_h consecutive frames make a
+/// prediction request; the frames after them are what happened).
+#[utoipa::path(get, path = "/v1/examples/{id}", params(("id" = String, Path, description = "Example id")),
+    security((), ("api_key" = [])),
+    responses((status = 200, description = "The example", body = pb::Example), (status = 404, description = "No such example", body = pb::ErrorBody)))]
+async fn example(
+    State(engine): State<Engine>,
+    Path(id): Path<String>,
+) -> Result<Json<pb::Example>, ServeError> {
+    let example = engine.example(&id)?;
+    Ok(Json(pb::Example::clone(&example)))
 }
 
 /// A raw net's registration, in the query (the JSON body carries the same fields).

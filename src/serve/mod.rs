@@ -20,5 +20,6 @@ pub mod server;
 pub mod settings;
 pub mod telemetry;
 pub mod tls;
+pub mod viewer;
 
 pub use settings::{Backend, Convolutions, Settings};

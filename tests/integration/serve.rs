@@ -1561,3 +1561,130 @@ async fn cpu_and_wgpu_backends_agree() {
     cpu.shutdown().await;
     gpu.shutdown().await;
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn map_geometry_and_examples_over_both_transports() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut s = settings();
+    s.maps = vec![root.join("scenarios")];
+    let running = start(&s).await;
+    let mut g = grpc(&running).await;
+
+    // The geometry: the same over both transports, and what the map's rasters are drawn from.
+    let geometry = g
+        .get_map_geometry(pb::GetMapGeometryRequest {
+            map_id: "far-origin".into(),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    let over_http: pb::MapGeometry =
+        reqwest::get(http_url(&running, "/v1/maps/far-origin/geometry"))
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap();
+    assert_eq!(geometry, over_http);
+    let info = geometry.map.as_ref().unwrap();
+    assert_eq!(info.id, "far-origin");
+    let size = info.resolution_m * f64::from(info.cells);
+    let inside = |p: &pb::Point| {
+        (info.origin_x - size..info.origin_x + 2.0 * size).contains(&p.x)
+            && (info.origin_y - size..info.origin_y + 2.0 * size).contains(&p.y)
+    };
+    assert!(!geometry.lanes.is_empty() && !geometry.signal_heads.is_empty());
+    for lane in &geometry.lanes {
+        let strip = lane.strip.as_ref().unwrap();
+        assert!(strip.width > 0.0 && strip.centre.len() >= 2, "{}", lane.id);
+        // In the map's own frame: 5 km from the origin, around its raster square.
+        assert!(strip.centre.iter().all(inside), "{}", lane.id);
+    }
+    for h in &geometry.signal_heads {
+        assert!(info.signal_groups.contains(&h.group), "{}", h.group);
+    }
+    let missing = g
+        .get_map_geometry(pb::GetMapGeometryRequest {
+            map_id: "nowhere".into(),
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(missing.code(), Code::NotFound);
+    let res = reqwest::get(http_url(&running, "/v1/maps/nowhere/geometry"))
+        .await
+        .unwrap();
+    assert_eq!(res.status(), 404);
+
+    // The examples: one per map that ships one, flagged by whether the model saw its map.
+    let examples = g
+        .list_examples(pb::ListExamplesRequest {})
+        .await
+        .unwrap()
+        .into_inner()
+        .examples;
+    let ids: Vec<(&str, bool)> = examples
+        .iter()
+        .map(|e| (e.id.as_str(), e.trained_map))
+        .collect();
+    assert_eq!(
+        ids,
+        [
+            ("far-origin-seed-7001", false),
+            ("five-arm-seed-7001", true),
+            ("intersection-seed-7001", true),
+            ("y-junction-seed-7001", false),
+        ]
+    );
+    let example = g
+        .get_example(pb::GetExampleRequest {
+            example_id: "far-origin-seed-7001".into(),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(example.frames.len(), 300);
+    assert_eq!(example.info.as_ref().unwrap().frames, 300);
+    let over_http: pb::Example =
+        reqwest::get(http_url(&running, "/v1/examples/far-origin-seed-7001"))
+            .await
+            .unwrap()
+            .json()
+            .await
+            .unwrap();
+    assert_eq!(example, over_http);
+    // Any T_h consecutive frames of it are a request the server answers.
+    let t = (9..example.frames.len())
+        .max_by_key(|&t| example.frames[t].vehicles.len())
+        .unwrap();
+    let p = g
+        .predict(pb::PredictRequest {
+            map_id: "far-origin".into(),
+            frames: example.frames[t - 9..=t].to_vec(),
+            options: Some(pb::PredictOptions {
+                samples: 2,
+                vehicle_ids: Vec::new(),
+                seed: Some(1),
+            }),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(
+        p.vehicles.len() + p.vehicles_outside_map.len(),
+        example.frames[t].vehicles.len()
+    );
+    assert!(!p.vehicles.is_empty());
+    let missing = g
+        .get_example(pb::GetExampleRequest {
+            example_id: "nowhere".into(),
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(missing.code(), Code::NotFound);
+    assert!(
+        missing.message().contains("five-arm-seed-7001"),
+        "{}",
+        missing.message()
+    );
+    running.shutdown().await;
+}

@@ -41,8 +41,12 @@ struct DraftLink {
 struct DraftHead {
     lane: String,
     group: String,
+    at: [f64; 2],
     cells: Vec<usize>,
 }
+
+/// An incoming lane's stop-line cells and its bar across the lane (right end, left end), m.
+type StopLine = (Vec<usize>, [[f64; 2]; 2]);
 
 impl Layout {
     /// Lays out junction `junction` of `net` on a grid of `size` m × `size` m at `resolution`.
@@ -257,7 +261,7 @@ fn stop_lines_and_heads(
     grid: &Grid,
     lanes: &Lanes,
     links: &BTreeMap<usize, DraftLink>,
-) -> (BTreeMap<String, Vec<usize>>, Vec<DraftHead>) {
+) -> (BTreeMap<String, StopLine>, Vec<DraftHead>) {
     let mut heads = Vec::new();
     let mut stop_lines = BTreeMap::new();
     for (id, role) in &lanes.roles {
@@ -269,7 +273,16 @@ fn stop_lines_and_heads(
         let h = heading_at(&s.line, s.length);
         let at = |back: f64| [end[0] - back * h.cos(), end[1] - back * h.sin()];
         let [x, y] = at(0.5);
-        stop_lines.insert(id.clone(), grid.oriented_box_cells(x, y, h, 1.0, s.width));
+        // Across the lane, from its right edge to its left (the right normal is (sin, −cos)).
+        let half = s.width / 2.0;
+        let bar = [
+            [x + half * h.sin(), y - half * h.cos()],
+            [x - half * h.sin(), y + half * h.cos()],
+        ];
+        stop_lines.insert(
+            id.clone(),
+            (grid.oriented_box_cells(x, y, h, 1.0, s.width), bar),
+        );
         let mut lane_links: Vec<&DraftLink> =
             links.values().filter(|l| &l.from_lane == id).collect();
         lane_links.sort_by_key(|l| match l.movement {
@@ -293,6 +306,7 @@ fn stop_lines_and_heads(
             heads.push(DraftHead {
                 lane: id.clone(),
                 group,
+                at: [x, y],
                 cells: grid.oriented_box_cells(x, y, h, 2.0, width),
             });
         }
@@ -400,7 +414,7 @@ fn index(
     lanes: Lanes,
     links: BTreeMap<usize, DraftLink>,
     crosswalks: BTreeMap<String, (Vec<String>, Strip)>,
-    mut stop_lines: BTreeMap<String, Vec<usize>>,
+    mut stop_lines: BTreeMap<String, StopLine>,
     heads: Vec<DraftHead>,
 ) -> Layout {
     let group_ids: Vec<String> = groups.ids().map(str::to_owned).collect();
@@ -440,8 +454,13 @@ fn index(
                     .collect(),
                 _ => Vec::new(),
             };
+            let (stop_line, stop_bar) = match stop_lines.remove(&id) {
+                Some((cells, bar)) => (cells, Some(bar)),
+                None => (Vec::new(), None),
+            };
             Lane {
-                stop_line: stop_lines.remove(&id).unwrap_or_default(),
+                stop_line,
+                stop_bar,
                 id,
                 strip,
                 role,
@@ -475,6 +494,7 @@ fn index(
         .map(|h| SignalHead {
             lane: lane_at[&h.lane],
             group: group(&h.group),
+            at: h.at,
             cells: h.cells,
         })
         .collect();

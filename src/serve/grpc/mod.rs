@@ -96,6 +96,30 @@ impl pb::predictor_server::Predictor for Predictor {
     ) -> Result<Response<pb::GetModelInfoResponse>, Status> {
         Ok(Response::new(self.engine.model_info()))
     }
+
+    async fn get_map_geometry(
+        &self,
+        req: Request<pb::GetMapGeometryRequest>,
+    ) -> Result<Response<pb::MapGeometry>, Status> {
+        Ok(Response::new(
+            self.engine.map_geometry(&req.into_inner().map_id)?,
+        ))
+    }
+
+    async fn list_examples(
+        &self,
+        _: Request<pb::ListExamplesRequest>,
+    ) -> Result<Response<pb::ListExamplesResponse>, Status> {
+        Ok(Response::new(self.engine.examples()))
+    }
+
+    async fn get_example(
+        &self,
+        req: Request<pb::GetExampleRequest>,
+    ) -> Result<Response<pb::Example>, Status> {
+        let example = self.engine.example(&req.into_inner().example_id)?;
+        Ok(Response::new(pb::Example::clone(&example)))
+    }
 }
 
 /// `maip.v1.MapAdmin`. Its calls are authorised before their message is decoded (the

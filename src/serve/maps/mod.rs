@@ -3,6 +3,8 @@
 //! [`store`]). Requests take an `Arc` of their map's entry: a map replaced or deleted while a
 //! request is in flight stays alive for it.
 
+pub mod examples;
+pub mod geometry;
 pub mod register;
 pub mod store;
 
@@ -146,6 +148,8 @@ fn scenario_dirs(dirs: &[impl AsRef<Path>]) -> Result<Vec<std::path::PathBuf>, M
 #[derive(Debug, Default)]
 pub struct MapRegistry {
     maps: RwLock<BTreeMap<String, Arc<MapEntry>>>,
+    /// The shipped maps' example scenes ([`examples`]), by id.
+    examples: BTreeMap<String, Arc<pb::Example>>,
 }
 
 impl MapRegistry {
@@ -154,6 +158,7 @@ impl MapRegistry {
     /// served with a warning, since the network has not seen it.
     pub fn load(dirs: &[impl AsRef<Path>], meta: &ArtifactMeta) -> Result<Self, MapLoadError> {
         let mut maps = BTreeMap::new();
+        let mut examples = BTreeMap::new();
         for dir in scenario_dirs(dirs)? {
             let dir = dir.as_path();
             let err = |e: Box<dyn std::error::Error + Send + Sync>| MapLoadError::Scenario {
@@ -180,6 +185,11 @@ impl MapRegistry {
             }
             let groups = groups.ids().map(str::to_owned).collect();
             let entry = MapEntry::new(&scenario.id, layout, groups, meta, Source::Shipped);
+            for mut example in examples::load(dir, &scenario.id).map_err(|e| err(Box::new(e)))? {
+                let info = example.info.as_mut().expect("examples carry their info");
+                info.trained_map = entry.trained;
+                examples.insert(info.id.clone(), Arc::new(example));
+            }
             if maps.insert(scenario.id.clone(), Arc::new(entry)).is_some() {
                 return Err(MapLoadError::Duplicate(scenario.id));
             }
@@ -189,6 +199,36 @@ impl MapRegistry {
         }
         Ok(Self {
             maps: RwLock::new(maps),
+            examples,
+        })
+    }
+
+    /// The examples of the served maps, in id order.
+    pub fn examples(&self) -> pb::ListExamplesResponse {
+        let maps = self.read();
+        pb::ListExamplesResponse {
+            examples: self
+                .examples
+                .values()
+                .filter_map(|e| e.info.clone())
+                .filter(|i| maps.contains_key(&i.map_id))
+                .collect(),
+        }
+    }
+
+    /// The example `id`, or NOT_FOUND naming the examples there are.
+    pub fn example(&self, id: &str) -> Result<Arc<pb::Example>, ServeError> {
+        self.examples.get(id).cloned().ok_or_else(|| {
+            let ids: Vec<&str> = self.examples.keys().map(String::as_str).collect();
+            let ids = if ids.is_empty() {
+                "none".to_owned()
+            } else {
+                ids.join(", ")
+            };
+            ServeError::NotFound(format!(
+                "example {} is not served here; examples: {ids}",
+                quote(id)
+            ))
         })
     }
 
