@@ -9,7 +9,8 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # What the tests need from Debian, installed when missing (as root, or through sudo): the
 # libraries SUMO's binaries link (sumo: X11 and GL; netconvert: libatomic; with their
 # recommended packages, as scripts/install-sumo.sh --with-system-libs installs them), Mesa's
-# software Vulkan driver for the wgpu test, and curl for the curl example.
+# software Vulkan driver for the wgpu test, curl for the curl example, and Chromium with its
+# WebDriver (and a font) for the viewer's browser test.
 missing() {
     local pkg
     for pkg in "$@"; do
@@ -34,7 +35,8 @@ if command -v dpkg-query >/dev/null; then
     # shellcheck disable=SC2046 # one package name per word
     install -- $(missing libx11-6 libxext6 libxrender1 libgl1 libatomic1)
     # shellcheck disable=SC2046
-    install --no-install-recommends -- $(missing mesa-vulkan-drivers libvulkan1 curl)
+    install --no-install-recommends -- $(missing mesa-vulkan-drivers libvulkan1 curl \
+        chromium chromium-driver fonts-dejavu-core)
 else
     echo "not Debian: install SUMO's X11/GL libraries, a Vulkan driver and curl yourself" >&2
 fi

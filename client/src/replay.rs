@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 use maip::map::Layout;
-use maip::render::{Rgb, scene::scene_view};
+use maip::render::scene::{Futures, predictions_view};
 use maip::scene::Episode;
 use tokio::time::{Instant, sleep_until};
 
@@ -105,25 +105,24 @@ pub fn draw(
     p: &api::PredictResponse,
     path: &Path,
 ) -> Result<(), String> {
-    let frame = &ep.frames[t];
-    let mut canvas = scene_view(layout, frame, None).map_err(|e| e.to_string())?;
-    for v in &p.vehicles {
-        let Some(now) = frame.vehicle(&v.vehicle_id) else {
-            continue;
-        };
-        for s in &v.samples {
-            let mut line = vec![[now.x, now.y]];
-            line.extend(s.points.iter().map(|q| [q.x, q.y]));
-            canvas.line(&line, 0.25, Rgb(230, 40, 40), 160);
-        }
-        let steps = v.samples.first().map_or(0, |s| s.points.len());
-        let mut truth = vec![[now.x, now.y]];
-        truth.extend(
-            (1..=steps)
-                .filter_map(|k| ep.frames.get(t + k)?.vehicle(&v.vehicle_id))
-                .map(|w| [w.x, w.y]),
-        );
-        canvas.line(&truth, 0.25, Rgb(255, 255, 255), 220);
-    }
+    let futures: Vec<Futures> = p
+        .vehicles
+        .iter()
+        .map(|v| {
+            let lines = v
+                .samples
+                .iter()
+                .map(|s| s.points.iter().map(|q| [q.x, q.y]).collect())
+                .collect();
+            (v.vehicle_id.clone(), lines)
+        })
+        .collect();
+    let steps = p
+        .vehicles
+        .first()
+        .and_then(|v| v.samples.first())
+        .map_or(0, |s| s.points.len());
+    let canvas =
+        predictions_view(layout, &ep.frames, t, &futures, steps).map_err(|e| e.to_string())?;
     canvas.save(path).map_err(|e| e.to_string())
 }

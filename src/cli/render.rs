@@ -138,7 +138,7 @@ fn predictions(
             .filter(|v| !v.flagged)
             .map(|v| v.id.as_str())
             .collect();
-        let mut canvas = scene::scene_view(&layout, frame, None)?;
+        let mut futures = Vec::new();
         if !ids.is_empty() {
             let p = Sampler::new(&art, Convolver::Device).sample(
                 &st,
@@ -149,24 +149,18 @@ fn predictions(
             );
             for (b, id) in ids.iter().enumerate() {
                 let v = frame.vehicle(id).expect("listed from this frame");
-                for j in 0..p.samples {
-                    let mut line = vec![[v.x, v.y]];
-                    line.extend(
+                let lines = (0..p.samples)
+                    .map(|j| {
                         maip::infer::trajectory::integrate(v.x, v.y, p.speed(b, j), p.yaw(b, j))
                             .into_iter()
-                            .map(|(x, y)| [x, y]),
-                    );
-                    canvas.line(&line, 0.25, maip::render::Rgb(230, 40, 40), 160);
-                }
-                let mut truth = vec![[v.x, v.y]];
-                truth.extend(
-                    (1..=horizon)
-                        .filter_map(|k| frames.get(t + k)?.vehicle(id))
-                        .map(|w| [w.x, w.y]),
-                );
-                canvas.line(&truth, 0.25, maip::render::Rgb(255, 255, 255), 220);
+                            .map(|(x, y)| [x, y])
+                            .collect()
+                    })
+                    .collect();
+                futures.push((id.to_string(), lines));
             }
         }
+        let canvas = scene::predictions_view(&layout, frames, t, &futures, horizon)?;
         let name = format!("predictions-{t}.png");
         canvas.save(&a.out.join(&name))?;
         tracing::info!(file = %name, vehicles = ids.len(), "wrote");

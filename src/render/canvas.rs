@@ -1,8 +1,7 @@
-//! A thin layer over tiny-skia: world-coordinate drawing and 8×8 bitmap text.
+//! A thin layer over tiny-skia: world-coordinate drawing (text is in [`super::text`]).
 
 use std::path::Path;
 
-use font8x8::{BASIC_FONTS, UnicodeFonts};
 use tiny_skia::{FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
 
 use super::RenderError;
@@ -158,21 +157,53 @@ impl Canvas {
         }
     }
 
-    /// Text in the 8×8 bitmap font, `scale` pixels per font pixel, top-left at world point `at`.
-    pub fn text(&mut self, at: [f64; 2], text: &str, scale: f32, c: Rgb) {
-        let (x0, y0) = self.to_px(at);
-        for (i, ch) in text.chars().enumerate() {
-            let Some(glyph) = BASIC_FONTS.get(ch) else {
-                continue;
-            };
-            for (row, bits) in glyph.iter().enumerate() {
-                for col in 0..8 {
-                    if bits & (1 << col) != 0 {
-                        let x = x0 + (i as f32 * 8.0 + col as f32) * scale;
-                        self.rect_px(x, y0 + row as f32 * scale, scale, scale, c);
-                    }
-                }
+    /// Blends `c` at `coverage` (0..1) over pixel (x, y); outside the picture, nothing.
+    pub(super) fn blend(&mut self, x: i64, y: i64, c: Rgb, coverage: f32) {
+        let (w, h) = (
+            i64::from(self.pixmap.width()),
+            i64::from(self.pixmap.height()),
+        );
+        if !(0..w).contains(&x) || !(0..h).contains(&y) || coverage <= 0.0 {
+            return;
+        }
+        let a = coverage.min(1.0);
+        let i = (y * w + x) as usize;
+        let px = &mut self.pixmap.pixels_mut()[i];
+        // The canvas is opaque (its background fills it), so premultiplied is plain colour.
+        let mix =
+            |dst: u8, src: u8| (f32::from(src) * a + f32::from(dst) * (1.0 - a)).round() as u8;
+        if let Some(p) = tiny_skia::PremultipliedColorU8::from_rgba(
+            mix(px.red(), c.0),
+            mix(px.green(), c.1),
+            mix(px.blue(), c.2),
+            255,
+        ) {
+            *px = p;
+        }
+    }
+
+    /// A polyline in pixel coordinates, `width` px wide.
+    pub fn line_px(&mut self, points: &[(f32, f32)], width: f32, c: Rgb, alpha: u8) {
+        let mut pb = PathBuilder::new();
+        for (i, &(x, y)) in points.iter().enumerate() {
+            if i == 0 {
+                pb.move_to(x, y)
+            } else {
+                pb.line_to(x, y)
             }
+        }
+        if let Some(path) = pb.finish() {
+            let stroke = Stroke {
+                width,
+                ..Stroke::default()
+            };
+            self.pixmap.stroke_path(
+                &path,
+                &Self::paint(c, alpha),
+                &stroke,
+                Transform::identity(),
+                None,
+            );
         }
     }
 
@@ -185,6 +216,15 @@ impl Canvas {
 
     pub fn width(&self) -> u32 {
         self.pixmap.width()
+    }
+
+    pub fn height(&self) -> u32 {
+        self.pixmap.height()
+    }
+
+    /// Metres to pixels.
+    pub fn px_per_m(&self) -> f64 {
+        self.px
     }
 
     /// RGBA bytes, row-major (for tests).

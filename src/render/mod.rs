@@ -5,8 +5,10 @@
 mod canvas;
 pub mod grid;
 pub mod scene;
+pub mod text;
 
 pub use canvas::{Canvas, Rgb};
+pub use text::PxRect;
 
 #[derive(Debug, thiserror::Error)]
 pub enum RenderError {

@@ -3,11 +3,15 @@
 
 use super::RenderError;
 use super::canvas::{Canvas, Rgb};
+use super::text::PxRect;
 use crate::map::layout::{Layout, Role};
 use crate::scene::{Frame, SignalColour};
 
-/// Pixels per metre of the scene view (100 m → 800 px).
-pub const SCENE_PX_PER_M: f64 = 8.0;
+/// Pixels per metre of the scene view (100 m → 1000 px).
+pub const SCENE_PX_PER_M: f64 = 10.0;
+
+/// The labels' size, px.
+const LABEL_PX: f32 = 14.0;
 
 pub fn light_rgb(c: SignalColour) -> Rgb {
     match c {
@@ -18,8 +22,20 @@ pub fn light_rgb(c: SignalColour) -> Rgb {
     }
 }
 
-/// Draws the scene; `highlight` (a vehicle id) is drawn in orange.
+/// Draws the scene with its labels; `highlight` (a vehicle id) is drawn in orange.
 pub fn scene_view(
+    layout: &Layout,
+    frame: &Frame,
+    highlight: Option<&str>,
+) -> Result<Canvas, RenderError> {
+    let mut c = scene_base(layout, frame, highlight)?;
+    label(&mut c, frame);
+    Ok(c)
+}
+
+/// The scene without its labels, for pictures that draw futures over it before
+/// [`label`] puts the labels on top.
+pub fn scene_base(
     layout: &Layout,
     frame: &Frame,
     highlight: Option<&str>,
@@ -62,9 +78,8 @@ pub fn scene_view(
             .get(layout.group_name(h.group))
             .copied()
             .unwrap_or(SignalColour::Off);
-        let lane = &layout.lanes[h.lane].strip;
-        let [x, y] = *lane.line.last().expect("lanes have two points");
-        c.circle(x, y, 0.9, light_rgb(colour));
+        c.circle(h.at[0], h.at[1], 0.8, Rgb(20, 20, 20));
+        c.circle(h.at[0], h.at[1], 0.65, light_rgb(colour));
     }
     for p in &frame.pedestrians {
         c.circle(p.x, p.y, 0.45, Rgb(255, 220, 0));
@@ -77,13 +92,98 @@ pub fn scene_view(
         };
         c.oriented_box([v.x, v.y], v.yaw, [v.length, v.width], Rgb(20, 20, 20));
         c.oriented_box([v.x, v.y], v.yaw, [v.length - 0.3, v.width - 0.3], colour);
-        c.text([v.x + 1.5, v.y + 1.5], &v.id, 1.0, Rgb(255, 255, 255));
     }
-    c.text(
-        [g.x0 + 1.0, g.y0 + size - 1.0],
+    Ok(c)
+}
+
+/// Vehicle ids beside their boxes, none over another or over a vehicle, and the frame's time.
+pub fn label(c: &mut Canvas, frame: &Frame) {
+    let items: Vec<(PxRect, String)> = frame
+        .vehicles
+        .iter()
+        .map(|v| {
+            // The box's pixel bounds: its corners, in pixels.
+            let (co, si) = (v.yaw.cos(), v.yaw.sin());
+            let (hl, hw) = (0.5 * v.length, 0.5 * v.width);
+            let corners = [(hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw)]
+                .map(|(a, b)| c.to_px([v.x + a * co - b * si, v.y + a * si + b * co]));
+            let r = corners.iter().fold(
+                PxRect {
+                    x0: f32::INFINITY,
+                    y0: f32::INFINITY,
+                    x1: f32::NEG_INFINITY,
+                    y1: f32::NEG_INFINITY,
+                },
+                |r, &(x, y)| PxRect {
+                    x0: r.x0.min(x),
+                    y0: r.y0.min(y),
+                    x1: r.x1.max(x),
+                    y1: r.y1.max(y),
+                },
+            );
+            (r, v.id.clone())
+        })
+        .collect();
+    c.labels(&items, LABEL_PX, Rgb(255, 255, 255));
+    c.text_px(
+        8.0,
+        6.0,
         &format!("t = {:.1} s", frame.time),
-        2.0,
+        20.0,
         Rgb(255, 255, 255),
+        Some(Rgb(20, 20, 20)),
+    );
+}
+
+/// One vehicle's sampled futures: its id and K lines of future positions (m, from the first
+/// step on; the vehicle's position now is prepended).
+pub type Futures = (String, Vec<Vec<[f64; 2]>>);
+
+/// The scene at `frames[t]` with each vehicle's sampled futures (red, over the vehicles) and
+/// its recorded future over the same `horizon` frames (white, where the frames have it), the
+/// labels on top and a key: the paper's Fig. 6, and what `maip-client replay` draws.
+pub fn predictions_view(
+    layout: &Layout,
+    frames: &[Frame],
+    t: usize,
+    futures: &[Futures],
+    horizon: usize,
+) -> Result<Canvas, RenderError> {
+    let frame = &frames[t];
+    let mut c = scene_base(layout, frame, None)?;
+    for (id, samples) in futures {
+        let Some(now) = frame.vehicle(id) else {
+            continue;
+        };
+        let mut truth = vec![[now.x, now.y]];
+        truth.extend(
+            (1..=horizon)
+                .map_while(|k| frames.get(t + k)?.vehicle(id))
+                .map(|w| [w.x, w.y]),
+        );
+        for s in samples {
+            let mut line = vec![[now.x, now.y]];
+            line.extend(s);
+            c.line(&line, 0.35, Rgb(235, 35, 45), 140);
+        }
+        // Over the samples, thin and outlined: visible where they cover it.
+        c.line(&truth, 0.32, Rgb(20, 20, 20), 220);
+        c.line(&truth, 0.16, Rgb(255, 255, 255), 255);
+    }
+    label(&mut c, frame);
+    let k = futures.first().map_or(0, |f| f.1.len());
+    let key = format!(
+        "red: K = {k} sampled futures · white: recorded future ({:.1} s)",
+        horizon as f64 * crate::scene::DT
+    );
+    let y = c.height() as f32 - 24.0;
+    c.text_px(
+        8.0,
+        y,
+        &key,
+        15.0,
+        Rgb(255, 255, 255),
+        Some(Rgb(20, 20, 20)),
     );
     Ok(c)
 }

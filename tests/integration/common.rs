@@ -36,13 +36,15 @@ pub fn sumo() -> Sumo {
     }
 }
 
-/// A copy of the shipped scenario in a temporary directory, with `edit` applied to its
-/// scenario.toml (shorter episodes, fewer seeds).
+/// A copy of the shipped scenario's files (not its `examples/`) in a temporary directory,
+/// with `edit` applied to its scenario.toml (shorter episodes, fewer seeds).
 pub fn scenario_copy(edit: impl Fn(String) -> String) -> (tempfile::TempDir, Scenario) {
     let dir = tempfile::tempdir().unwrap();
     for entry in std::fs::read_dir(scenario_dir()).unwrap() {
         let entry = entry.unwrap();
-        std::fs::copy(entry.path(), dir.path().join(entry.file_name())).unwrap();
+        if entry.file_type().unwrap().is_file() {
+            std::fs::copy(entry.path(), dir.path().join(entry.file_name())).unwrap();
+        }
     }
     let toml = dir.path().join("scenario.toml");
     let text = std::fs::read_to_string(&toml).unwrap();

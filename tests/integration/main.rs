@@ -21,3 +21,4 @@ mod serve;
 mod simulate;
 #[cfg(feature = "train")]
 mod train;
+mod viewer;
