@@ -89,6 +89,33 @@ run "${on[@]}" --transport grpc --concurrency 8 --vehicles 29 --episode "$dense"
 run "${off[@]}" --transport grpc --concurrency 8 --vehicles 29 --episode "$dense" "${common[@]}"
 section
 
+# The charts: latency against the offered rate per transport (open loop, rising rates), and
+# batching on against off (closed loop, rising concurrency), from the runs' JSON reports.
+curve() { # <label> <flag: --rate|--concurrency> <values, comma-separated> <maip-load args…>
+    local label="$1" flag="$2" values="$3" files=() v
+    shift 3
+    for v in ${values//,/ }; do
+        "$bin/maip-load" "$@" "$flag" "$v" --vehicles 6 --episode "$default" \
+            --duration-s 5 --warmup-s 1 --out "$out/curve-$label-$v" >/dev/null
+        files+=("$out/curve-$label-$v.json")
+    done
+    local IFS=,
+    echo "$label=${files[*]}"
+}
+rates=50,100,200,400,600,800,1000
+"$bin/maip-load" chart --load rate \
+    --series "$(curve grpc --rate "$rates" "${on[@]}" --transport grpc)" \
+    --series "$(curve http --rate "$rates" "${on_http[@]}" --transport http)" \
+    --series "$(curve grpc-stream --rate "$rates" "${on[@]}" --transport grpc-stream)" \
+    --title "Latency against offered rate (open loop, ~6 vehicles a scene, K = 20)" \
+    --out docs/img/latency-rate.svg
+concurrency=1,2,4,8,16,32
+"$bin/maip-load" chart --load concurrency \
+    --series "$(curve batching-on --concurrency "$concurrency" "${on[@]}" --transport grpc | sed 's/^batching-on=/batching on=/')" \
+    --series "$(curve batching-off --concurrency "$concurrency" "${off[@]}" --transport grpc | sed 's/^batching-off=/batching off=/')" \
+    --title "Batching on and off (gRPC, closed loop, ~6 vehicles a scene, K = 20)" \
+    --out docs/img/batching.svg
+
 "$bin/maip-load" "${on[@]}" --transport grpc --vehicles 6 --episode "$default" \
     --sweep-p99-ms 25 --sweep-start 20 --duration-s 6 --warmup-s 1 --out "$out/sweep" >/dev/null
 sweep="$(sed '1,2d' "$out/sweep.md")"
@@ -103,6 +130,17 @@ sweep="$(sed '1,2d' "$out/sweep.md")"
     echo "of T_h = 10 frames from \`$default\` (about 6 vehicles) and \`$dense\` (29, the dense"
     echo "preset). Client latency percentiles come from an HDR histogram; *server* is the"
     echo "server's own \`totalMs\` (validation to answer, without the transport)."
+    echo
+    echo "## Latency against the offered rate, and batching"
+    echo
+    echo "Open loop at rising rates over each transport (5 s each after 1 s of warm-up), and"
+    echo "closed loop at rising concurrency against the server with batching on and the one with"
+    echo "it off; drawn from the runs' reports by \`maip-load chart\` (the runs' tables are in"
+    echo "\`$out/curve-*.md\`)."
+    echo
+    echo "![latency against offered rate](img/latency-rate.svg)"
+    echo
+    echo "![batching on and off](img/batching.svg)"
     echo
     echo "$body"
     echo "## The highest rate with p99 ≤ 25 ms (6 vehicles, gRPC)"

@@ -32,4 +32,8 @@ done
     --model models/table/cnn-cvae \
     "${members[@]}" \
     --model models/maip \
-    --k 20 --out docs/results.md --json docs/results.json "${figures[@]}"
+    --k 20 --out docs/results.md --json docs/results.json --chart docs/img/table1-horizon.svg \
+    "${figures[@]}"
+# The shipped models' training and validation loss per epoch.
+"$bin" chart training --model models/maip --model models/maip-family \
+    --title "Training and validation loss per epoch (the shipped models)" --out docs/img/training.svg

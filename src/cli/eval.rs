@@ -53,9 +53,10 @@ pub struct Args {
     /// Pictures the document links to (paths relative to it), e.g. `maip render --model` output.
     #[arg(long = "figure")]
     figures: Vec<PathBuf>,
-    /// With `--data` a family: also draw each map group's error against the horizon as SVG,
-    /// at this path with the group's name before the extension (`docs/img/family-horizon.svg`
-    /// → `family-horizon-test.svg`, `family-horizon-train.svg`); `--out`'s document links them.
+    /// Also draw every method's error against the horizon as SVG here (`--out`'s document
+    /// links it). With `--data` a family: one per map group, with the group's name before the
+    /// extension (`docs/img/family-horizon.svg` → `family-horizon-test.svg`,
+    /// `family-horizon-train.svg`), and the per-map chart as `family-horizon-maps.svg`.
     #[arg(long)]
     chart: Option<PathBuf>,
 }
@@ -174,8 +175,28 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         .and_then(|r| r.groups.get(&Group::All))
         .map_or(0, |s| s.windows);
     let h = a.horizon as f64 * maip::scene::DT;
+    let chart = match &a.chart {
+        None => String::new(),
+        Some(path) => {
+            let svg = maip::eval::chart::horizon_svg(
+                &results,
+                Group::All,
+                a.k,
+                &format!(
+                    "{} ({} split): error against horizon",
+                    scenario.id,
+                    a.split.name()
+                ),
+            )?;
+            std::fs::write(path, svg).with_context(|| format!("writing {}", path.display()))?;
+            format!(
+                "![error against horizon]({})\n\n",
+                relative_to_out(path, &a)
+            )
+        }
+    };
     let tables = format!(
-        "## Table I: RMSE on the {} split\n\n{}\n## Displacement on integrated x/y (K = {})\n\n{}\n\
+        "## Table I: RMSE on the {} split\n\n{chart}{}\n## Displacement on integrated x/y (K = {})\n\n{}\n\
          ## What sampling adds (at {h:.1} s)\n\n{}\n\
          ## By situation (at {h:.1} s)\n\n{}\n## Multimodality at straight-or-turn lanes\n\n{}\n\
          ## The bar (issue 5)\n\n{}",
@@ -307,9 +328,27 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
             report::by_groups(results, &MOTION_GROUPS),
         );
     }
+    let per_map = match &a.chart {
+        None => String::new(),
+        Some(path) => {
+            let path = group_path(path, "maps");
+            let rows: Vec<(String, &str, &[MethodScores])> = scores
+                .maps
+                .iter()
+                .map(|m| (m.map.clone(), m.group.name(), m.results.as_slice()))
+                .collect();
+            let svg = maip::eval::chart::per_map_svg(
+                &rows,
+                a.k,
+                &format!("displacement at {horizon_s:.1} s, per map"),
+            )?;
+            std::fs::write(&path, svg).with_context(|| format!("writing {}", path.display()))?;
+            format!("![per map]({})\n\n", relative_to_out(&path, a))
+        }
+    };
     let _ = writeln!(
         doc,
-        "## Per map (at {:.1} s)\n\n| map | group | windows | method | minADE (m) | minFDE (m) | miss rate | FDE of the mean (m) |\n|---|---|---:|---|---:|---:|---:|---:|",
+        "## Per map (at {:.1} s)\n\n{per_map}| map | group | windows | method | minADE (m) | minFDE (m) | miss rate | FDE of the mean (m) |\n|---|---|---:|---|---:|---:|---:|---:|",
         a.horizon as f64 * maip::scene::DT
     );
     for m in &scores.maps {

@@ -1,5 +1,6 @@
 //! Subcommands: each parses its own settings and calls into the library.
 
+mod chart;
 mod dataset;
 mod eval;
 mod health;
@@ -44,6 +45,9 @@ enum Command {
     Train(train::Args),
     /// Score constant velocity, IDM and trained models on the test split (Table I + ADE/FDE).
     Eval(eval::Args),
+    /// Draw charts (SVG) from what training and evaluation wrote.
+    #[command(subcommand)]
+    Chart(chart::Command),
     /// Run the prediction service: HTTP/JSON and gRPC over the shipped model and map.
     Serve(maip::serve::Settings),
     /// Ask a running server whether it is ready (gRPC health); exit status 0 when SERVING.
@@ -93,6 +97,7 @@ pub fn run(cli: Cli) -> anyhow::Result<bool> {
         Command::Render(a) => render::run(a).map(|()| true),
         Command::Train(a) => train::run(a).map(|()| true),
         Command::Eval(a) => eval::run(a).map(|()| true),
+        Command::Chart(c) => chart::run(c).map(|()| true),
         Command::Serve(s) => serve::run(s).map(|()| true),
         Command::Health(a) => health::run(a),
     }

@@ -55,8 +55,8 @@ fn seconds(step: usize) -> f64 {
 /// The lines of both panels for `results` in `group`: displacement (a sampler's minFDE_K and
 /// the FDE of its K-sample mean; a deterministic method's FDE) and speed RMSE (a sampler's
 /// K-sample mean; a deterministic method's only sample), each at every horizon step.
-fn lines(results: &[MethodScores], group: Group, k: usize) -> (Vec<Line>, Vec<Line>) {
-    let (mut disp, mut speed) = (Vec::new(), Vec::new());
+fn lines(results: &[MethodScores], group: Group, k: usize) -> [Vec<Line>; 3] {
+    let (mut disp, mut yaw, mut speed) = (Vec::new(), Vec::new(), Vec::new());
     let (mut base, mut learned) = (0, 0);
     for r in results {
         let Some(s) = r.groups.get(&group) else {
@@ -89,6 +89,12 @@ fn lines(results: &[MethodScores], group: Group, k: usize) -> (Vec<Line>, Vec<Li
                 dashed: true,
                 points: at(&s.mean_fde_at),
             });
+            yaw.push(Line {
+                label: format!("{}: K-sample mean", r.method),
+                colour: c,
+                dashed: false,
+                points: at(&s.mean_yaw_rmse_deg),
+            });
             speed.push(Line {
                 label: format!("{}: K-sample mean", r.method),
                 colour: c,
@@ -102,6 +108,13 @@ fn lines(results: &[MethodScores], group: Group, k: usize) -> (Vec<Line>, Vec<Li
                 dashed: false,
                 points: at(&s.mean_fde_at),
             });
+            let v: Vec<f64> = s.yaw_rmse_deg.iter().map(|m| m.mean).collect();
+            yaw.push(Line {
+                label: r.method.clone(),
+                colour: c,
+                dashed: false,
+                points: at(&v),
+            });
             let v: Vec<f64> = s.speed_rmse.iter().map(|m| m.mean).collect();
             speed.push(Line {
                 label: r.method.clone(),
@@ -111,7 +124,7 @@ fn lines(results: &[MethodScores], group: Group, k: usize) -> (Vec<Line>, Vec<Li
             });
         }
     }
-    (disp, speed)
+    [disp, yaw, speed]
 }
 
 fn panel<DB: DrawingBackend>(
@@ -176,8 +189,8 @@ where
     Ok(())
 }
 
-/// An SVG of `results`' error in `group` against the horizon: displacement on the left, speed
-/// RMSE on the right; `k` is the samples a sampler drew. Lines start at (0, 0): the current
+/// An SVG of `results`' error in `group` against the horizon: displacement, yaw RMSE and speed
+/// RMSE side by side; `k` is the samples a sampler drew. Lines start at (0, 0): the current
 /// frame is known.
 pub fn horizon_svg(
     results: &[MethodScores],
@@ -185,18 +198,209 @@ pub fn horizon_svg(
     k: usize,
     title: &str,
 ) -> Result<String, ChartError> {
-    let (disp, speed) = lines(results, group, k);
+    let [disp, yaw, speed] = lines(results, group, k);
     if disp.is_empty() {
         return Err(ChartError::Empty);
     }
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1000, 420)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (1500, 440)).into_drawing_area();
         root.fill(&WHITE).map_err(draw)?;
         let root = root.titled(title, ("sans-serif", 20)).map_err(draw)?;
-        let (left, right) = root.split_horizontally(500);
-        panel(&left, "displacement", "m", &disp)?;
-        panel(&right, "speed RMSE", "m/s", &speed)?;
+        let areas = root.split_evenly((1, 3));
+        panel(&areas[0], "displacement", "m", &disp)?;
+        panel(&areas[1], "yaw RMSE", "degrees", &yaw)?;
+        panel(&areas[2], "speed RMSE", "m/s", &speed)?;
+        root.present().map_err(draw)?;
+    }
+    Ok(svg)
+}
+
+/// An SVG of each map's displacement at the horizon, one row per map (the group after its
+/// name) and a marker per method: a sampler's minFDE_K, a deterministic method's FDE.
+pub fn per_map_svg(
+    maps: &[(String, &str, &[MethodScores])],
+    k: usize,
+    title: &str,
+) -> Result<String, ChartError> {
+    // Per method, in the order of the first map: its label, colour and (row, value) points.
+    let mut methods: Vec<(String, RGBColor, Vec<(usize, f64)>)> = Vec::new();
+    for (row, (_, _, results)) in maps.iter().enumerate() {
+        let (mut base, mut learned) = (0, 0);
+        for r in results.iter() {
+            let Some(s) = r.groups.get(&Group::All) else {
+                continue;
+            };
+            let c = if r.kind.is_some() {
+                learned += 1;
+                colour(learned - 1, true)
+            } else {
+                base += 1;
+                colour(base - 1, false)
+            };
+            let (label, v) = if s.samples > 1 {
+                (format!("{}: minFDE, K = {k}", r.method), s.min_fde)
+            } else {
+                (format!("{}: FDE", r.method), s.mean_fde)
+            };
+            match methods.iter_mut().find(|m| m.0 == label) {
+                Some(m) => m.2.push((row, v)),
+                None => methods.push((label, c, vec![(row, v)])),
+            }
+        }
+    }
+    if methods.is_empty() {
+        return Err(ChartError::Empty);
+    }
+    let x_max = methods
+        .iter()
+        .flat_map(|m| m.2.iter().map(|p| p.1))
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let names: Vec<String> = maps.iter().map(|(m, g, _)| format!("{m} ({g})")).collect();
+    let mut svg = String::new();
+    {
+        let height = 120 + 34 * maps.len() as u32;
+        let root = SVGBackend::with_string(&mut svg, (900, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 18))
+            .margin(14)
+            .x_label_area_size(40)
+            .y_label_area_size(190)
+            .build_cartesian_2d(0.0..x_max * 1.08, (0..maps.len()).into_segmented())
+            .map_err(draw)?;
+        chart
+            .configure_mesh()
+            .x_desc("displacement at the horizon (m)")
+            .y_labels(maps.len())
+            .y_label_formatter(&|v| match v {
+                SegmentValue::CenterOf(i) => names.get(*i).cloned().unwrap_or_default(),
+                _ => String::new(),
+            })
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(draw)?;
+        for (label, c, points) in &methods {
+            let c = *c;
+            chart
+                .draw_series(
+                    points.iter().map(|&(row, v)| {
+                        Circle::new((v, SegmentValue::CenterOf(row)), 5, c.filled())
+                    }),
+                )
+                .map_err(draw)?
+                .label(label.as_str())
+                .legend(move |(x, y)| Circle::new((x + 10, y), 5, c.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::LowerRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(draw)?;
+        root.present().map_err(draw)?;
+    }
+    Ok(svg)
+}
+
+/// An SVG of training runs: each run's mean training loss (solid) and validation loss
+/// (dashed) per epoch, the epoch it kept marked.
+pub fn training_svg(
+    runs: &[(String, &crate::model::TrainingSummary)],
+    title: &str,
+) -> Result<String, ChartError> {
+    let mut lines = Vec::new();
+    let mut best = Vec::new();
+    for (i, (label, t)) in runs.iter().enumerate() {
+        let c = colour(i, true);
+        let at = |f: fn(&crate::model::artifact::EpochSummary) -> f64| {
+            t.history.iter().map(|e| (e.epoch as f64, f(e))).collect()
+        };
+        lines.push(Line {
+            label: format!("{label}: training"),
+            colour: c,
+            dashed: false,
+            points: at(|e| e.train_loss),
+        });
+        lines.push(Line {
+            label: format!("{label}: validation (dashed)"),
+            colour: c,
+            dashed: true,
+            points: at(|e| e.val_loss),
+        });
+        if let Some(e) = t.history.iter().find(|e| e.epoch == t.best_epoch) {
+            best.push((e.epoch as f64, e.val_loss, c));
+        }
+    }
+    if lines.iter().all(|l| l.points.is_empty()) {
+        return Err(ChartError::Empty);
+    }
+    let x_max = lines
+        .iter()
+        .flat_map(|l| l.points.iter().map(|p| p.0))
+        .fold(1.0, f64::max);
+    let y_max = lines
+        .iter()
+        .flat_map(|l| l.points.iter().map(|p| p.1))
+        .filter(|y| y.is_finite())
+        .fold(0.0, f64::max);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (760, 440)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 18))
+            .margin(14)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(0.5..x_max + 0.5, 0.0..y_max * 1.08)
+            .map_err(draw)?;
+        chart
+            .configure_mesh()
+            .x_desc("epoch")
+            .y_desc("loss (eq. 5: reconstruction + KL)")
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(draw)?;
+        for l in &lines {
+            let style = l.colour.stroke_width(2);
+            let c = l.colour;
+            let pts = l.points.iter().copied();
+            let anno = if l.dashed {
+                chart
+                    .draw_series(DashedLineSeries::new(pts, 6, 4, style))
+                    .map_err(draw)?
+            } else {
+                chart
+                    .draw_series(LineSeries::new(pts, style))
+                    .map_err(draw)?
+            };
+            anno.label(l.label.as_str()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
+            });
+            chart
+                .draw_series(l.points.iter().map(|&p| Circle::new(p, 3, c.filled())))
+                .map_err(draw)?;
+        }
+        chart
+            .draw_series(
+                best.iter()
+                    .map(|&(x, y, c)| Circle::new((x, y), 7, c.stroke_width(2))),
+            )
+            .map_err(draw)?
+            .label("the epoch kept (lowest validation loss)")
+            .legend(|(x, y)| Circle::new((x + 10, y), 6, BLACK.stroke_width(2)));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(draw)?;
         root.present().map_err(draw)?;
     }
     Ok(svg)
@@ -265,15 +469,92 @@ mod tests {
             assert!(svg.contains(label), "{label} missing");
         }
         // A solid series is one polyline and its legend key another: CTRA (the first
-        // baseline's grey) has two, its FDE and its speed; MAIP's dashed FDE of the mean is
-        // drawn as segments, so its red has more than its two solid lines and three keys.
+        // baseline's grey) has three, its FDE, yaw and speed; MAIP's dashed FDE of the mean is
+        // drawn as segments, so its red has more than its three solid lines and four keys.
         let stroke = |c: &str| svg.matches(&format!("stroke=\"{c}\"")).count();
-        assert_eq!(stroke("#787878"), 4);
+        assert_eq!(stroke("#787878"), 6);
         assert!(stroke("#D62728") > 5 + 5, "{}", stroke("#D62728"));
         // A group no method was scored in draws nothing.
         assert!(matches!(
             horizon_svg(&results, Group::Stopped, 20, "x"),
             Err(ChartError::Empty)
         ));
+    }
+
+    #[test]
+    fn a_training_chart_has_both_losses_per_run_and_marks_the_kept_epoch() {
+        use crate::model::artifact::{EpochSummary, TrainingSummary};
+        let epoch = |epoch, train_loss, val_loss| EpochSummary {
+            epoch,
+            train_loss,
+            val_loss,
+            val_recon: val_loss / 2.0,
+            val_kl: val_loss / 2.0,
+            wall_s: 1.0,
+        };
+        let t = TrainingSummary {
+            command: String::new(),
+            preset: "full".into(),
+            seed: 1,
+            dataset: String::new(),
+            train_windows: 1,
+            validation_windows: 1,
+            batch_size: 1,
+            learning_rate: 1e-3,
+            epochs_run: 3,
+            best_epoch: 2,
+            history: vec![epoch(1, 4.0, 3.0), epoch(2, 2.5, 2.7), epoch(3, 2.2, 2.9)],
+            wall_s: 3.0,
+            samples_per_s: 1.0,
+            backend: String::new(),
+            stopped: String::new(),
+        };
+        let svg = training_svg(&[("maip-family".into(), &t)], "training").unwrap();
+        for label in [
+            "maip-family: training",
+            "maip-family: validation (dashed)",
+            "the epoch kept",
+            "epoch",
+        ] {
+            assert!(svg.contains(label), "{label} missing");
+        }
+        // Three epochs' dots per line, and the ring around the kept epoch (r = 7).
+        assert_eq!(svg.matches("r=\"7\"").count(), 1);
+        let empty = TrainingSummary {
+            history: Vec::new(),
+            ..t
+        };
+        assert!(matches!(
+            training_svg(&[("x".into(), &empty)], "x"),
+            Err(ChartError::Empty)
+        ));
+    }
+
+    #[test]
+    fn a_per_map_chart_has_a_row_per_map_and_a_marker_per_method() {
+        let a = [
+            method("CTRA", None, 1, [0.2, 0.9, 2.6]),
+            method("MAIP", Some(ModelKind::Maip), 20, [0.1, 0.3, 0.7]),
+        ];
+        let b = [
+            method("CTRA", None, 1, [0.3, 1.0, 3.1]),
+            method("MAIP", Some(ModelKind::Maip), 20, [0.2, 0.5, 1.1]),
+        ];
+        let maps = [
+            ("y-junction".to_owned(), "test", &a[..]),
+            ("intersection".to_owned(), "train", &b[..]),
+        ];
+        let svg = per_map_svg(&maps, 20, "per map").unwrap();
+        for label in [
+            "y-junction (test)",
+            "intersection (train)",
+            "CTRA: FDE",
+            "MAIP: minFDE, K = 20",
+        ] {
+            assert!(svg.contains(label), "{label} missing");
+        }
+        // Two maps' markers and one legend key per method.
+        assert_eq!(svg.matches("fill=\"#787878\"").count(), 3);
+        assert_eq!(svg.matches("fill=\"#D62728\"").count(), 3);
     }
 }

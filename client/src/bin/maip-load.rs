@@ -6,6 +6,8 @@
 //!     maip-load --transport http --concurrency 8 --vehicles 29 --episode data/dense/seed-9101
 //!     # the highest rate with p99 ≤ 25 ms
 //!     maip-load --transport grpc --sweep-p99-ms 25 --episode data/default/test/seed-9001
+//!     # a chart of runs' JSON reports: latency and throughput against the offered rate
+//!     maip-load chart --load rate --series grpc=a.json,b.json --series http=c.json --out x.svg
 //!
 //! It targets only `--addr`, runs for `--duration-s` (at most an hour) and writes a Markdown
 //! and a JSON report with `--out`.
@@ -21,8 +23,15 @@ use maip_client::load::{self, LoadConfig, Mode, Transport, Workload};
 use maip_client::{Client, Target, api, scenes};
 
 #[derive(Debug, Parser)]
-#[command(version, about = "Load-test a MAIP prediction server")]
+#[command(
+    version,
+    about = "Load-test a MAIP prediction server",
+    args_conflicts_with_subcommands = true,
+    subcommand_negates_reqs = true
+)]
 struct Args {
+    #[command(subcommand)]
+    command: Option<Command>,
     /// Server address, `host:port` (default: 127.0.0.1:50051 for gRPC, :8080 for HTTP).
     #[arg(long)]
     addr: Option<String>,
@@ -79,6 +88,53 @@ struct Args {
     out: Option<PathBuf>,
 }
 
+#[derive(Debug, clap::Subcommand)]
+enum Command {
+    /// Draws runs' JSON reports (`--out`'s .json) as an SVG chart: client latency p50 and
+    /// p99 and vehicles per second against the offered load, a line per series.
+    Chart {
+        /// `label=report.json,report.json,…`; repeat for each line.
+        #[arg(long = "series", required = true)]
+        series: Vec<String>,
+        /// The x axis: open-loop runs' rate or closed-loop runs' requests in flight.
+        #[arg(long, value_enum)]
+        load: load::chart::Load,
+        #[arg(long, default_value = "")]
+        title: String,
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+fn chart(
+    series: &[String],
+    load: load::chart::Load,
+    title: &str,
+    out: &PathBuf,
+) -> anyhow::Result<()> {
+    let mut lines = Vec::new();
+    for s in series {
+        let (label, files) = s
+            .split_once('=')
+            .with_context(|| format!("--series {s:?}: give label=file.json,file.json"))?;
+        let runs = files
+            .split(',')
+            .map(|f| -> anyhow::Result<load::Report> {
+                let text = std::fs::read_to_string(f).with_context(|| format!("reading {f}"))?;
+                serde_json::from_str(&text).with_context(|| format!("{f}: not a maip-load report"))
+            })
+            .collect::<anyhow::Result<_>>()?;
+        lines.push(load::chart::Series {
+            label: label.to_owned(),
+            runs,
+        });
+    }
+    let svg = load::chart::latency_svg(&lines, load, title)?;
+    std::fs::write(out, svg).with_context(|| format!("writing {}", out.display()))?;
+    tracing::info!(out = %out.display(), "wrote the chart");
+    Ok(())
+}
+
 #[tokio::main]
 async fn main() -> anyhow::Result<()> {
     tracing_subscriber::fmt()
@@ -88,6 +144,15 @@ async fn main() -> anyhow::Result<()> {
         .with_writer(std::io::stderr)
         .init();
     let a = Args::parse();
+    if let Some(Command::Chart {
+        series,
+        load,
+        title,
+        out,
+    }) = &a.command
+    {
+        return chart(series, *load, title, out);
+    }
     let duration_ok = a.duration_s > 0.0 && a.duration_s <= 3600.0;
     if !duration_ok || !(0.0..=600.0).contains(&a.warmup_s) {
         bail!("--duration-s must be in (0, 3600] and --warmup-s in [0, 600]");

@@ -8,6 +8,7 @@
 //! stream sends an episode's consecutive frames, like a vehicle at 5 Hz), and HTTP/JSON.
 //! Every run is bounded by a duration and optionally a request count.
 
+pub mod chart;
 mod report;
 mod run;
 mod stats;
@@ -22,7 +23,9 @@ use std::time::Duration;
 
 use maip_api::v1 as api;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize)]
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum, serde::Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "kebab-case")]
 pub enum Transport {
     /// gRPC `Predict`, one call per scene.
@@ -43,7 +46,7 @@ impl Transport {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case", tag = "mode")]
 pub enum Mode {
     /// Requests (or frames) per second, spread evenly.

@@ -4,13 +4,13 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::stats::{Percentiles, Stats};
 use super::{LoadConfig, Mode, Transport, Workload};
 
 /// What was run, as the report states it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunConfig {
     pub addr: String,
     pub transport: Transport,
@@ -54,7 +54,7 @@ impl RunConfig {
     }
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Report {
     pub config: RunConfig,
     /// From the start of measuring to the last measured answer, s.

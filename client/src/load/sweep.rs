@@ -1,13 +1,13 @@
 //! The highest open-loop rate at which p99 stays under a bound with no errors: double the
 //! rate until a step fails, then bisect between the last pass and the first failure.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::report::Report;
 use super::{LoadConfig, Mode, Workload};
 use crate::Error;
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SweepResult {
     pub p99_bound_ms: f64,
     /// The highest rate that passed, req/s (None: even the first failed).

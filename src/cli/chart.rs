@@ -1,0 +1,72 @@
+use std::path::PathBuf;
+
+use anyhow::Context;
+use maip::eval::{Group, MethodScores, chart};
+use maip::model::ArtifactMeta;
+
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// Each model's training and validation loss per epoch, from its `model.json`.
+    Training {
+        /// Trained model directories (their model.json).
+        #[arg(long = "model", required = true)]
+        models: Vec<PathBuf>,
+        #[arg(long, default_value = "training and validation loss")]
+        title: String,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Every method's error against the horizon (displacement, yaw and speed RMSE) from the
+    /// scores `maip eval --json` wrote: the chart `maip eval --chart` draws, without
+    /// evaluating again.
+    Scores {
+        #[arg(long)]
+        json: PathBuf,
+        /// The K the samplers drew (`maip eval --k`).
+        #[arg(long, default_value_t = 20)]
+        k: usize,
+        #[arg(long, default_value = "error against horizon")]
+        title: String,
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+fn read(path: &std::path::Path) -> anyhow::Result<String> {
+    std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))
+}
+
+pub fn run(c: Command) -> anyhow::Result<()> {
+    let (svg, out) = match c {
+        Command::Training { models, title, out } => {
+            let mut metas = Vec::new();
+            for m in &models {
+                let path = m.join("model.json");
+                let meta: ArtifactMeta = serde_json::from_str(&read(&path)?)
+                    .with_context(|| format!("{}: not a model.json", path.display()))?;
+                let label = m
+                    .file_name()
+                    .map_or_else(|| m.display().to_string(), |n| n.to_string_lossy().into());
+                let training = meta
+                    .training
+                    .with_context(|| format!("{}: no training record", path.display()))?;
+                metas.push((label, training));
+            }
+            let runs: Vec<_> = metas.iter().map(|(l, t)| (l.clone(), t)).collect();
+            (chart::training_svg(&runs, &title)?, out)
+        }
+        Command::Scores {
+            json,
+            k,
+            title,
+            out,
+        } => {
+            let scores: Vec<MethodScores> = serde_json::from_str(&read(&json)?)
+                .with_context(|| format!("{}: not maip eval's scores", json.display()))?;
+            (chart::horizon_svg(&scores, Group::All, k, &title)?, out)
+        }
+    };
+    std::fs::write(&out, svg).with_context(|| format!("writing {}", out.display()))?;
+    tracing::info!(out = %out.display(), "wrote the chart");
+    Ok(())
+}
