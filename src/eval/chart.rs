@@ -361,6 +361,8 @@ pub fn training_svg(
         chart
             .configure_mesh()
             .x_desc("epoch")
+            .x_labels(x_max as usize)
+            .x_label_formatter(&|x| format!("{x:.0}"))
             .y_desc("loss (eq. 5: reconstruction + KL)")
             .light_line_style(WHITE.mix(0.0))
             .draw()
