@@ -224,7 +224,8 @@ pub fn per_map_svg(
     title: &str,
 ) -> Result<String, ChartError> {
     // Per method, in the order of the first map: its label, colour and (row, value) points.
-    let mut methods: Vec<(String, RGBColor, Vec<(usize, f64)>)> = Vec::new();
+    type Markers = (String, RGBColor, Vec<(usize, f64)>);
+    let mut methods: Vec<Markers> = Vec::new();
     for (row, (_, _, results)) in maps.iter().enumerate() {
         let (mut base, mut learned) = (0, 0);
         for r in results.iter() {

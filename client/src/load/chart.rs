@@ -61,7 +61,8 @@ const COLOURS: [RGBColor; 4] = [
 /// The two panels (latency, throughput) of `series` against `load`, as an SVG document.
 pub fn latency_svg(series: &[Series], load: Load, title: &str) -> Result<String, ChartError> {
     // Per series: (load, p50, p99, vehicles/s), by load.
-    let mut points: Vec<(&str, Vec<(f64, f64, f64, f64)>)> = Vec::new();
+    type Points<'a> = (&'a str, Vec<(f64, f64, f64, f64)>);
+    let mut points: Vec<Points<'_>> = Vec::new();
     for s in series {
         let mut p: Vec<_> = s
             .runs
