@@ -110,20 +110,8 @@ impl Canvas {
         if length * self.px < 1.0 {
             return;
         }
-        let pb = self.trace(points);
-        if let Some(path) = pb.finish() {
-            let stroke = Stroke {
-                width: (width_m * self.px) as f32,
-                ..Stroke::default()
-            };
-            self.pixmap.stroke_path(
-                &path,
-                &Self::paint(c, alpha),
-                &stroke,
-                Transform::identity(),
-                None,
-            );
-        }
+        let px: Vec<(f32, f32)> = points.iter().map(|&p| self.to_px(p)).collect();
+        self.line_px(&px, (width_m * self.px) as f32, c, alpha);
     }
 
     /// A rectangle of `[length, width]` m centred at `[x, y]`, heading `yaw`, opaque.
