@@ -268,6 +268,28 @@ async fn the_viewer_draws_every_vehicles_futures_and_shows_bad_files() {
     )
     .await;
 
+    // Ids are labelled without overlapping one another, the selected vehicle's first.
+    let labels = eval(&c, "return window.maip.drawn.labels").await;
+    let labels = labels.as_array().unwrap();
+    let vehicles = eval(&c, "return window.maip.drawn.vehicles").await;
+    assert!(!labels.is_empty(), "no ids drawn");
+    let rect = |l: &Value| -> [f64; 4] {
+        let r = l["rect"].as_array().unwrap();
+        std::array::from_fn(|i| r[i].as_f64().unwrap())
+    };
+    for (i, a) in labels.iter().enumerate() {
+        assert!(vehicles.as_array().unwrap().contains(&a["id"]), "{a}");
+        for b in &labels[i + 1..] {
+            let (p, q) = (rect(a), rect(b));
+            let apart = p[2] <= q[0] || q[2] <= p[0] || p[3] <= q[1] || q[3] <= p[1];
+            assert!(apart, "labels overlap: {a} and {b}");
+        }
+    }
+    assert_eq!(
+        labels[0]["id"], target["id"],
+        "the selected vehicle's id comes first"
+    );
+
     let png = c.screenshot().await.unwrap();
     assert!(png.starts_with(b"\x89PNG"), "a PNG");
     let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join("viewer.png");

@@ -8,7 +8,8 @@
 // the wire's JSON mapping (lowerCamelCase; zero values may be absent).
 //
 // For tests and scripts, `window.maip` exposes the state and `drawn`: what the last drawing
-// put on the canvas (the vehicles of the frame and how many futures were stroked for each).
+// put on the canvas (the vehicles of the frame, how many futures were stroked for each, and
+// where each id label went, in CSS pixels).
 
 const $ = (id) => document.getElementById(id);
 const DT = 0.2;
@@ -29,7 +30,7 @@ const state = {
   view: { scale: 6, cx: 0, cy: 0 }, // px per m, and the world point at the canvas centre
   played: 0, // frames predicted and drawn since play was last pressed
 };
-const drawn = { frame: -1, vehicles: [], futures: {}, outside: [], history: [] };
+const drawn = { frame: -1, vehicles: [], futures: {}, outside: [], labels: [], history: [] };
 window.maip = { state, drawn };
 
 // ---------------------------------------------------------------- the server's API
@@ -322,11 +323,11 @@ function draw() {
   if (state.geometry) drawMap(ctx, px);
   const frame = state.scene && state.scene.frames[state.index];
   const entry = state.predictions.get(state.index);
-  const record = { frame: state.index, vehicles: [], futures: {}, outside: [] };
+  const record = { frame: state.index, vehicles: [], futures: {}, outside: [], labels: [] };
   if (frame) {
     drawSignals(ctx, frame);
     if (entry) drawPredictions(ctx, entry.response, frame, px, record);
-    drawActors(ctx, frame, px);
+    drawActors(ctx, frame, record);
     record.vehicles = (frame.vehicles || []).map((x) => x.id);
     record.outside = entry ? entry.response.vehiclesOutsideMap || [] : [];
   }
@@ -489,7 +490,7 @@ function drawPredictions(ctx, response, frame, px, record) {
   }
 }
 
-function drawActors(ctx, frame, px) {
+function drawActors(ctx, frame, record) {
   for (const p of frame.pedestrians || []) {
     ctx.beginPath();
     ctx.arc(num(p.x), num(p.y), 0.45, 0, 2 * Math.PI);
@@ -499,7 +500,6 @@ function drawActors(ctx, frame, px) {
     ctx.strokeStyle = "#222";
     ctx.stroke();
   }
-  const labels = state.view.scale >= 3;
   for (const v of frame.vehicles || []) {
     const length = v.length ?? 5.0;
     const width = v.width ?? 1.8;
@@ -515,19 +515,66 @@ function drawActors(ctx, frame, px) {
     ctx.fillStyle = "#333";
     ctx.fillRect(length / 2 - 0.6, -width / 2, 0.6, width);
     ctx.restore();
-    if (labels) {
-      ctx.save();
-      ctx.translate(num(v.x) + 1.2, num(v.y) + width);
-      ctx.scale(px, -px);
-      ctx.font = "12px system-ui, sans-serif";
-      ctx.fillStyle = "#ffffff";
-      ctx.strokeStyle = "rgba(0,0,0,0.7)";
-      ctx.lineWidth = 3;
-      ctx.strokeText(v.id, 0, 0);
-      ctx.fillText(v.id, 0, 0);
-      ctx.restore();
-    }
   }
+  if (state.view.scale >= 3) drawLabels(ctx, frame, record);
+}
+
+// Vehicle ids, placed in screen space (CSS pixels) so that none covers another id or a
+// vehicle: each tries eight spots around its box — the selected vehicle first — and is left
+// out where all are taken (zooming in makes room). `record.labels` keeps what was placed.
+function drawLabels(ctx, frame, record) {
+  const vehicles = frame.vehicles || [];
+  const dpr = window.devicePixelRatio || 1;
+  const m = ctx.getTransform(); // world metres → device pixels
+  const screen = (x, y) => [(m.a * x + m.c * y + m.e) / dpr, (m.b * x + m.d * y + m.f) / dpr];
+  const scale = state.view.scale;
+  const taken = []; // [x0, y0, x1, y1]
+  const free = (r) => taken.every((t) => r[2] <= t[0] || r[0] >= t[2] || r[3] <= t[1] || r[1] >= t[3]);
+  const centre = new Map();
+  for (const v of vehicles) {
+    const [cx, cy] = screen(num(v.x), num(v.y));
+    const half = 0.5 * Math.hypot(v.length ?? 5.0, v.width ?? 1.8) * scale;
+    centre.set(v.id, [cx, cy, half]);
+    // The box's own bounds, a little inside its circle: a label may touch a corner's circle,
+    // never the body.
+    const c = Math.cos(num(v.yaw));
+    const s = Math.sin(num(v.yaw));
+    const hx = 0.5 * (Math.abs(c) * (v.length ?? 5.0) + Math.abs(s) * (v.width ?? 1.8)) * scale;
+    const hy = 0.5 * (Math.abs(s) * (v.length ?? 5.0) + Math.abs(c) * (v.width ?? 1.8)) * scale;
+    taken.push([cx - hx, cy - hy, cx + hx, cy + hy]);
+  }
+  ctx.save();
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.font = "12px system-ui, sans-serif";
+  ctx.textBaseline = "middle";
+  ctx.lineWidth = 3;
+  ctx.lineJoin = "round";
+  const order = [...vehicles].sort((a, b) => (b.id === state.selected) - (a.id === state.selected));
+  for (const v of order) {
+    const [cx, cy, r] = centre.get(v.id);
+    const w = ctx.measureText(v.id).width + 4;
+    const h = 14;
+    const d = r * 0.75;
+    const spots = [
+      [cx + d, cy - d - h],
+      [cx + d, cy + d],
+      [cx - d - w, cy - d - h],
+      [cx - d - w, cy + d],
+      [cx - w / 2, cy - r - h],
+      [cx - w / 2, cy + r],
+      [cx + r, cy - h / 2],
+      [cx - r - w, cy - h / 2],
+    ];
+    const spot = spots.map(([x, y]) => [x, y, x + w, y + h]).find(free);
+    if (!spot) continue;
+    taken.push(spot);
+    record.labels.push({ id: v.id, rect: spot });
+    ctx.fillStyle = v.id === state.selected ? "#ff9f1c" : "#ffffff";
+    ctx.strokeStyle = "rgba(0,0,0,0.7)";
+    ctx.strokeText(v.id, spot[0] + 2, spot[1] + h / 2);
+    ctx.fillText(v.id, spot[0] + 2, spot[1] + h / 2);
+  }
+  ctx.restore();
 }
 
 // ---------------------------------------------------------------- panels
