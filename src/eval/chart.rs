@@ -28,10 +28,15 @@ fn colour(i: usize, learned: bool) -> RGBColor {
         RGBColor(31, 119, 180),
         RGBColor(44, 160, 44),
     ];
-    const LEARNED: [RGBColor; 3] = [
+    // Distinct for up to seven learned methods (Table I has five).
+    const LEARNED: [RGBColor; 7] = [
         RGBColor(214, 39, 40),
         RGBColor(148, 103, 189),
         RGBColor(255, 127, 14),
+        RGBColor(140, 86, 75),
+        RGBColor(227, 119, 194),
+        RGBColor(188, 189, 34),
+        RGBColor(23, 190, 207),
     ];
     if learned {
         LEARNED[i % LEARNED.len()]
@@ -55,8 +60,9 @@ fn seconds(step: usize) -> f64 {
 /// The lines of both panels for `results` in `group`: displacement (a sampler's minFDE_K and
 /// the FDE of its K-sample mean; a deterministic method's FDE) and speed RMSE (a sampler's
 /// K-sample mean; a deterministic method's only sample), each at every horizon step.
-fn lines(results: &[MethodScores], group: Group, k: usize) -> [Vec<Line>; 3] {
+fn lines(results: &[MethodScores], group: Group, k: usize) -> ([Vec<Line>; 3], Vec<Key>) {
     let (mut disp, mut yaw, mut speed) = (Vec::new(), Vec::new(), Vec::new());
+    let mut keys = Vec::new();
     let (mut base, mut learned) = (0, 0);
     for r in results {
         let Some(s) = r.groups.get(&group) else {
@@ -70,6 +76,7 @@ fn lines(results: &[MethodScores], group: Group, k: usize) -> [Vec<Line>; 3] {
             base += 1;
             colour(base - 1, false)
         };
+        keys.push((r.method.clone(), c));
         let at = |v: &[f64]| -> Vec<(f64, f64)> {
             v.iter()
                 .enumerate()
@@ -124,7 +131,58 @@ fn lines(results: &[MethodScores], group: Group, k: usize) -> [Vec<Line>; 3] {
             });
         }
     }
-    [disp, yaw, speed]
+    ([disp, yaw, speed], keys)
+}
+
+/// A method's name and colour in a chart's shared legend.
+type Key = (String, RGBColor);
+
+/// The shared legend under a chart's panels: a key per method, flowed into rows of `width`
+/// pixels, then `note` (what solid and dashed mean). Returns the height it needs when `area`
+/// is `None`, so the caller can size the picture first.
+fn legend<DB: DrawingBackend>(
+    area: Option<&DrawingArea<DB, plotters::coord::Shift>>,
+    width: i32,
+    keys: &[Key],
+    note: &str,
+) -> Result<i32, ChartError>
+where
+    DB::ErrorType: 'static,
+{
+    const ROW: i32 = 22;
+    let font = ("sans-serif", 14);
+    let (mut x, mut y) = (20, 14);
+    for (name, c) in keys {
+        // DejaVu Sans at 14 px is ~7.5 px per character on average.
+        let w = 34 + (7.5 * name.chars().count() as f64) as i32 + 18;
+        if x + w > width - 20 && x > 20 {
+            (x, y) = (20, y + ROW);
+        }
+        if let Some(area) = area {
+            area.draw(&PathElement::new(
+                vec![(x, y), (x + 24, y)],
+                c.stroke_width(3),
+            ))
+            .map_err(draw)?;
+            area.draw(&Text::new(
+                name.as_str(),
+                (x + 32, y - 8),
+                font.into_font().color(&BLACK),
+            ))
+            .map_err(draw)?;
+        }
+        x += w;
+    }
+    y += ROW;
+    if let Some(area) = area {
+        area.draw(&Text::new(
+            note,
+            (20, y - 8),
+            ("sans-serif", 13).into_font().color(&BLACK.mix(0.75)),
+        ))
+        .map_err(draw)?;
+    }
+    Ok(y + 14)
 }
 
 fn panel<DB: DrawingBackend>(
@@ -165,27 +223,16 @@ where
     for l in lines {
         let style = l.colour.stroke_width(2);
         let pts = std::iter::once((0.0, 0.0)).chain(l.points.iter().copied());
-        let c = l.colour;
-        let anno = if l.dashed {
+        if l.dashed {
             chart
                 .draw_series(DashedLineSeries::new(pts, 6, 4, style))
-                .map_err(draw)?
+                .map_err(draw)?;
         } else {
             chart
                 .draw_series(LineSeries::new(pts, style))
-                .map_err(draw)?
-        };
-        anno.label(l.label.as_str())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+                .map_err(draw)?;
+        }
     }
-    chart
-        .configure_series_labels()
-        .position(SeriesLabelPosition::UpperLeft)
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK.mix(0.3))
-        .label_font(("sans-serif", 13))
-        .draw()
-        .map_err(draw)?;
     Ok(())
 }
 
@@ -198,15 +245,26 @@ pub fn horizon_svg(
     k: usize,
     title: &str,
 ) -> Result<String, ChartError> {
-    let [disp, yaw, speed] = lines(results, group, k);
+    let ([disp, yaw, speed], keys) = lines(results, group, k);
     if disp.is_empty() {
         return Err(ChartError::Empty);
     }
+    // One legend under the three panels: seven methods' keys inside each panel would cover
+    // their lines.
+    let note = format!(
+        "displacement: solid = minFDE over K = {k} samples (a one-sample method's FDE), \
+         dashed = FDE of the K-sample mean; yaw and speed: RMSE of the K-sample mean"
+    );
+    let (width, plots) = (1500, 440);
+    let below = legend::<SVGBackend>(None, width, &keys, &note)?;
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1500, 440)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (width as u32, (plots + below) as u32))
+            .into_drawing_area();
         root.fill(&WHITE).map_err(draw)?;
-        let root = root.titled(title, ("sans-serif", 20)).map_err(draw)?;
+        let (top, bottom) = root.split_vertically(plots);
+        legend(Some(&bottom), width, &keys, &note)?;
+        let root = top.titled(title, ("sans-serif", 20)).map_err(draw)?;
         let areas = root.split_evenly((1, 3));
         panel(&areas[0], "displacement", "m", &disp)?;
         panel(&areas[1], "yaw RMSE", "degrees", &yaw)?;
@@ -461,22 +519,18 @@ mod tests {
         ];
         let svg = horizon_svg(&results, Group::All, 20, "held-out maps").unwrap();
         assert!(svg.starts_with("<svg"), "{}", &svg[..60.min(svg.len())]);
-        for label in [
-            "held-out maps",
-            "CTRA: FDE",
-            "MAIP: minFDE, K = 20",
-            "MAIP: FDE of the K-sample mean (dashed)",
-            "MAIP: K-sample mean",
-            "horizon (s)",
-        ] {
-            assert!(svg.contains(label), "{label} missing");
+        // Each text element's content is a line of its own.
+        let texts: Vec<&str> = svg.lines().map(str::trim).collect();
+        for label in ["held-out maps", "CTRA", "MAIP", "horizon (s)"] {
+            assert!(texts.contains(&label), "{label} missing");
         }
-        // A solid series is one polyline and its legend key another: CTRA (the first
-        // baseline's grey) has three, its FDE, yaw and speed; MAIP's dashed FDE of the mean is
-        // drawn as segments, so its red has more than its three solid lines and four keys.
+        assert!(svg.contains("solid = minFDE over K = 20 samples"));
+        // A solid series is one polyline: CTRA (the first baseline's grey) has three, its FDE,
+        // yaw and speed, and one key in the shared legend; MAIP's dashed FDE of the mean is
+        // drawn as segments, so its red has more than its three solid lines and one key.
         let stroke = |c: &str| svg.matches(&format!("stroke=\"{c}\"")).count();
-        assert_eq!(stroke("#787878"), 6);
-        assert!(stroke("#D62728") > 5 + 5, "{}", stroke("#D62728"));
+        assert_eq!(stroke("#787878"), 4);
+        assert!(stroke("#D62728") > 4 + 3, "{}", stroke("#D62728"));
         // A group no method was scored in draws nothing.
         assert!(matches!(
             horizon_svg(&results, Group::Stopped, 20, "x"),

@@ -80,7 +80,10 @@ pub fn latency_svg(series: &[Series], load: Load, title: &str) -> Result<String,
     }
     let all = || points.iter().flat_map(|(_, p)| p.iter());
     let x_max = all().map(|p| p.0).fold(0.0, f64::max) * 1.05;
-    let latency_max = all().map(|p| p.2).fold(0.0, f64::max) * 1.1;
+    // Latency on a log axis: a saturated transport's seconds would flatten the others'
+    // milliseconds on a linear one.
+    let latency_min = all().map(|p| p.1).fold(f64::INFINITY, f64::min).max(1e-3) * 0.8;
+    let latency_max = (all().map(|p| p.2).fold(0.0, f64::max) * 1.25).max(latency_min * 10.0);
     let throughput_max = all().map(|p| p.3).fold(0.0, f64::max) * 1.1;
     let mut svg = String::new();
     {
@@ -88,73 +91,108 @@ pub fn latency_svg(series: &[Series], load: Load, title: &str) -> Result<String,
         root.fill(&WHITE).map_err(draw)?;
         let root = root.titled(title, ("sans-serif", 20)).map_err(draw)?;
         let (left, right) = root.split_horizontally(500);
-        let panels: [(&DrawingArea<_, _>, &str, &str, f64); 2] = [
-            (&left, "latency (p50 dashed, p99 solid)", "ms", latency_max),
-            (&right, "throughput", "vehicles/s", throughput_max),
-        ];
-        for (i, (area, caption, unit, y_max)) in panels.into_iter().enumerate() {
-            let mut chart = ChartBuilder::on(area)
-                .caption(caption, ("sans-serif", 16))
-                .margin(12)
-                .x_label_area_size(40)
-                .y_label_area_size(56)
-                .build_cartesian_2d(0.0..x_max, 0.0..y_max.max(1e-9))
-                .map_err(draw)?;
+
+        let mut chart = ChartBuilder::on(&left)
+            .caption(
+                "latency (p50 dashed, p99 solid; log axis)",
+                ("sans-serif", 16),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(56)
+            .build_cartesian_2d(0.0..x_max, (latency_min..latency_max).log_scale())
+            .map_err(draw)?;
+        chart
+            .configure_mesh()
+            .x_desc(load.label())
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_desc("ms")
+            .y_label_formatter(&|y| format!("{y}"))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(draw)?;
+        for (k, (label, p)) in points.iter().enumerate() {
+            let c = COLOURS[k % COLOURS.len()];
+            let p50 = p.iter().map(|q| (q.0, q.1));
             chart
-                .configure_mesh()
-                .x_desc(load.label())
-                .y_desc(unit)
-                .light_line_style(WHITE.mix(0.0))
-                .draw()
+                .draw_series(DashedLineSeries::new(p50.clone(), 6, 4, c.stroke_width(2)))
                 .map_err(draw)?;
-            for (k, (label, p)) in points.iter().enumerate() {
-                let c = COLOURS[k % COLOURS.len()];
-                let style = c.stroke_width(2);
-                let marks = |y: fn(&(f64, f64, f64, f64)) -> f64| {
-                    p.iter()
-                        .map(move |q| Circle::new((q.0, y(q)), 3, c.filled()))
-                };
-                if i == 0 {
-                    chart
-                        .draw_series(DashedLineSeries::new(
-                            p.iter().map(|q| (q.0, q.1)),
-                            6,
-                            4,
-                            style,
-                        ))
-                        .map_err(draw)?;
-                    chart.draw_series(marks(|q| q.1)).map_err(draw)?;
-                    chart
-                        .draw_series(LineSeries::new(p.iter().map(|q| (q.0, q.2)), style))
-                        .map_err(draw)?
-                        .label(label.to_string())
-                        .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                        });
-                    chart.draw_series(marks(|q| q.2)).map_err(draw)?;
-                } else {
-                    chart
-                        .draw_series(LineSeries::new(p.iter().map(|q| (q.0, q.3)), style))
-                        .map_err(draw)?
-                        .label(label.to_string())
-                        .legend(move |(x, y)| {
-                            PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2))
-                        });
-                    chart.draw_series(marks(|q| q.3)).map_err(draw)?;
-                }
-            }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.3))
-                .label_font(("sans-serif", 13))
-                .draw()
-                .map_err(draw)?;
+            chart.draw_series(marks(p50, c)).map_err(draw)?;
+            let p99 = p.iter().map(|q| (q.0, q.2));
+            line(
+                chart.draw_series(LineSeries::new(p99.clone(), c.stroke_width(2))),
+                label,
+                c,
+            )?;
+            chart.draw_series(marks(p99, c)).map_err(draw)?;
         }
+        legend(&mut chart)?;
+
+        let mut chart = ChartBuilder::on(&right)
+            .caption("throughput", ("sans-serif", 16))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(56)
+            .build_cartesian_2d(0.0..x_max, 0.0..throughput_max.max(1e-9))
+            .map_err(draw)?;
+        chart
+            .configure_mesh()
+            .x_desc(load.label())
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_desc("vehicles/s")
+            .y_label_formatter(&|y| format!("{y:.0}"))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(draw)?;
+        for (k, (label, p)) in points.iter().enumerate() {
+            let c = COLOURS[k % COLOURS.len()];
+            let vehicles = p.iter().map(|q| (q.0, q.3));
+            line(
+                chart.draw_series(LineSeries::new(vehicles.clone(), c.stroke_width(2))),
+                label,
+                c,
+            )?;
+            chart.draw_series(marks(vehicles, c)).map_err(draw)?;
+        }
+        legend(&mut chart)?;
         root.present().map_err(draw)?;
     }
     Ok(svg)
+}
+
+/// A dot at each measured point.
+fn marks<I: Iterator<Item = (f64, f64)>>(
+    points: I,
+    c: RGBColor,
+) -> impl Iterator<Item = Circle<(f64, f64), i32>> {
+    points.map(move |q| Circle::new(q, 3, c.filled()))
+}
+
+/// Names a series drawn as a line, with a key of its colour.
+fn line<'a, DB: DrawingBackend + 'a, E: std::error::Error + Send + Sync>(
+    drawn: Result<&mut plotters::chart::SeriesAnno<'a, DB>, DrawingAreaErrorKind<E>>,
+    label: &str,
+    c: RGBColor,
+) -> Result<(), ChartError> {
+    drawn
+        .map_err(draw)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
+    Ok(())
+}
+
+/// The series' names in the upper left of a panel.
+fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+) -> Result<(), ChartError> {
+    chart
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.3))
+        .label_font(("sans-serif", 13))
+        .draw()
+        .map_err(draw)
 }
 
 #[cfg(test)]
