@@ -517,7 +517,9 @@ async fn idle_and_excess_connections_are_closed_and_good_ones_served() {
     }
     tokio::time::sleep(Duration::from_millis(100)).await;
     // A good request on a fifth connection is served at once, in the slot of the oldest idle
-    // connection (the silent HTTP one), which is closed.
+    // connection, which is closed. Which one is oldest is the server's accept order across
+    // its two listeners — under load not always the order they were opened here — so any of
+    // the four may be the one.
     let started = std::time::Instant::now();
     let live = reqwest::get(http_url(&running, "/v2/health/live"))
         .await
@@ -529,15 +531,27 @@ async fn idle_and_excess_connections_are_closed_and_good_ones_served() {
         started.elapsed()
     );
     let req = scene(busiest(), Some(1));
-    let (_, closed) = read_until_closed(&mut silent_http, Duration::from_millis(300)).await;
-    assert!(closed, "the oldest idle connection made room");
-    // The idle ones are closed once the header timeout passes (0.5 s), not held.
+    let soon = Duration::from_millis(300);
+    let [a, b] = &mut half[..] else {
+        unreachable!()
+    };
+    let closed = tokio::join!(
+        read_until_closed(&mut silent_http, soon),
+        read_until_closed(&mut silent_grpc, soon),
+        read_until_closed(a, soon),
+        read_until_closed(b, soon),
+    );
+    let evicted = [closed.0.1, closed.1.1, closed.2.1, closed.3.1];
+    assert!(
+        evicted.iter().any(|&c| c),
+        "an idle connection made room: {evicted:?}"
+    );
+    // The others are closed once the header timeout passes (0.5 s), not held.
     for (what, c) in [
         ("silent HTTP", &mut silent_http),
         ("silent gRPC", &mut silent_grpc),
     ]
     .into_iter()
-    .skip(1)
     .chain(half.iter_mut().map(|c| ("half a head", c)))
     {
         let (_, closed) = read_until_closed(c, Duration::from_secs(3)).await;
