@@ -2,8 +2,10 @@
 # Regenerates docs/results.md (Table I, the displacement metrics, the per-situation breakdown,
 # multimodality and the bar's verdict) and its Fig. 6 pictures from the artifacts in models/:
 # the shipped MAIP (full preset) and every Table I model of scripts/train-table.sh (table
-# preset). Builds the data set first if data/default is missing (needs SUMO_HOME, see
-# scripts/install-sumo.sh). About 10 min on two cores.
+# preset); then docs/family-results.md (models/maip-family, 3 s, on the family's training and
+# held-out maps), each with its charts in docs/img/. Builds the data sets first where
+# data/default or data/family is missing (needs SUMO_HOME, see scripts/install-sumo.sh).
+# About 25 min on two cores, the data sets included.
 #
 #     scripts/results.sh
 set -euo pipefail
@@ -37,3 +39,10 @@ done
 # The shipped models' training and validation loss per epoch.
 "$bin" chart training --model models/maip --model models/maip-family \
     --title "Training and validation loss per epoch (the shipped models)" --out docs/img/training.svg
+# The family of intersections: the shipped 3 s model on the training maps' test seeds and the
+# held-out maps, with the error-against-horizon and per-map charts.
+if [[ ! -f data/family/family.json ]]; then
+    "$bin" dataset build --family scenarios/family.toml --out data/family --future 15
+fi
+"$bin" eval --data data/family --horizon 15 --frame-stride 5 --model models/maip-family \
+    --out docs/family-results.md --chart docs/img/family-horizon.svg
