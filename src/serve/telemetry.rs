@@ -49,6 +49,10 @@ const RPCS: [(&str, &[&str]); 2] = [
 fn describe() {
     use metrics::{Unit, describe_counter, describe_gauge, describe_histogram};
     describe_counter!(
+        "maip_grpc_answers_total",
+        "Every answer of the gRPC port by status, those tonic gives before a handler included"
+    );
+    describe_counter!(
         "maip_requests_total",
         "Answered requests by transport, RPC and status code (CANCELLED: the client went first)"
     );
@@ -186,6 +190,7 @@ fn describe() {
     for reason in ["caller_gone", "deadline"] {
         metrics::counter!("maip_skipped_total", "reason" => reason).absolute(0);
     }
+    metrics::counter!("maip_grpc_answers_total", "code" => "OK").absolute(0);
     for reason in ["counts", "malformed"] {
         metrics::counter!("maip_grpc_decode_rejected_total", "reason" => reason).absolute(0);
     }

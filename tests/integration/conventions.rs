@@ -590,7 +590,9 @@ fn sample(text: &str, series: &str) -> Option<f64> {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn metrics_have_help_build_info_and_zeros_and_count_what_the_decoder_refuses() {
-    let running = start(&settings()).await;
+    let mut s = settings();
+    s.max_body_bytes = 64 * 1024;
+    let running = start(&s).await;
     let scrape = || metrics_text(&running);
     let text = scrape().await;
     // Every series has its HELP and TYPE.
@@ -627,6 +629,7 @@ async fn metrics_have_help_build_info_and_zeros_and_count_what_the_decoder_refus
         "maip_rejected_total{reason=\"queue_time\"}",
         "maip_skipped_total{reason=\"deadline\"}",
         "maip_grpc_decode_rejected_total{reason=\"malformed\"}",
+        "maip_grpc_answers_total{code=\"OK\"}",
         "maip_tls_handshake_failures_total{port=\"grpc\"}",
         "maip_map_registrations_total{outcome=\"refused\"}",
         "maip_unauthenticated_total",
@@ -648,6 +651,22 @@ async fn metrics_have_help_build_info_and_zeros_and_count_what_the_decoder_refus
         crate::serve::raw_grpc_at(&running, "/grpc.health.v1.Health/Check", vec![0xff; 16]).await;
     assert_eq!(status.code(), Code::InvalidArgument, "{}", status.message());
     assert!(sample(&scrape().await, key).unwrap() > after);
+    // A message over the size limit is refused by tonic itself, before our decoder and any
+    // handler: the port's answers are counted by status all the same.
+    let over = "maip_grpc_answers_total{code=\"OUT_OF_RANGE\"}";
+    let before = sample(&scrape().await, over).unwrap_or(0.0);
+    let status = crate::serve::raw_grpc(&running, vec![0; s.max_body_bytes + 1]).await;
+    assert_eq!(status.code(), Code::OutOfRange, "{}", status.message());
+    assert!(sample(&scrape().await, over).unwrap_or(0.0) > before);
+    // Answers whose status comes in their trailers (every OK one) are counted as they pass.
+    let ok = "maip_grpc_answers_total{code=\"OK\"}";
+    let before = sample(&scrape().await, ok).unwrap();
+    grpc(&running)
+        .await
+        .get_model_info(pb::GetModelInfoRequest {})
+        .await
+        .unwrap();
+    assert!(sample(&scrape().await, ok).unwrap() > before);
 
     // gRPC calls carry a request id: the client's, or one made for them.
     let mut client = grpc(&running).await;

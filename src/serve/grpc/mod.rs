@@ -307,6 +307,59 @@ pub fn router(routes: tonic::service::Routes) -> axum::Router {
             ),
         )
         .layer(SetRequestIdLayer::new(x_request_id, MakeRequestUuid))
+        .layer(axum::middleware::map_response(count_answer))
+}
+
+/// Every answer of the gRPC port in `maip_grpc_answers_total{code}` — those tonic gives before
+/// any handler runs too (a message over the size limit, an unknown compression, an unknown
+/// method), which `maip_requests_total` cannot see. A trailers-only answer carries its status
+/// in its headers; any other in its trailers, read as they pass (a call the client cancels
+/// mid-answer has none and is not counted here).
+async fn count_answer(response: axum::response::Response) -> axum::response::Response {
+    use http_body_util::BodyExt;
+    fn count(status: Option<&axum::http::HeaderValue>) {
+        let code = status
+            .and_then(|v| v.to_str().ok())
+            .and_then(|v| v.parse::<i32>().ok())
+            .map_or("UNKNOWN", |c| code_name(tonic::Code::from_i32(c)));
+        metrics::counter!("maip_grpc_answers_total", "code" => code).increment(1);
+    }
+    if let Some(status) = response.headers().get("grpc-status") {
+        count(Some(status));
+        return response;
+    }
+    response.map(|body| {
+        axum::body::Body::new(body.map_frame(|frame| {
+            if let Some(trailers) = frame.trailers_ref() {
+                count(trailers.get("grpc-status"));
+            }
+            frame
+        }))
+    })
+}
+
+/// A status code's name as the gRPC specification spells it (the metrics' label).
+pub fn code_name(code: tonic::Code) -> &'static str {
+    use tonic::Code::*;
+    match code {
+        Ok => "OK",
+        Cancelled => "CANCELLED",
+        Unknown => "UNKNOWN",
+        InvalidArgument => "INVALID_ARGUMENT",
+        DeadlineExceeded => "DEADLINE_EXCEEDED",
+        NotFound => "NOT_FOUND",
+        AlreadyExists => "ALREADY_EXISTS",
+        PermissionDenied => "PERMISSION_DENIED",
+        ResourceExhausted => "RESOURCE_EXHAUSTED",
+        FailedPrecondition => "FAILED_PRECONDITION",
+        Aborted => "ABORTED",
+        OutOfRange => "OUT_OF_RANGE",
+        Unimplemented => "UNIMPLEMENTED",
+        Internal => "INTERNAL",
+        Unavailable => "UNAVAILABLE",
+        DataLoss => "DATA_LOSS",
+        Unauthenticated => "UNAUTHENTICATED",
+    }
 }
 
 #[cfg(test)]
