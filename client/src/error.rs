@@ -133,6 +133,19 @@ pub(crate) fn code_from_http(name: Option<&str>, status: u16) -> Code {
     }
 }
 
+/// An error with its causes, `: `-joined (tonic's and reqwest's transport errors say
+/// little at the top: "error sending request").
+pub(crate) fn source_chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut cur = e.source();
+    while let Some(c) = cur {
+        s.push_str(": ");
+        s.push_str(&c.to_string());
+        cur = c.source();
+    }
+    s
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

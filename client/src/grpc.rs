@@ -17,7 +17,7 @@ use tonic_health::pb::health_check_response::ServingStatus;
 use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
 
 use crate::Options;
-use crate::error::{Error, code_from_http};
+use crate::error::{Error, code_from_http, source_chain};
 
 /// A connection to one server's gRPC port. Cheap to clone: clones share the HTTP/2
 /// connection, and concurrent calls are multiplexed on it.
@@ -255,18 +255,6 @@ impl PredictionReceiver {
             Err(s) => Some(Err(s.into())),
         }
     }
-}
-
-/// An error with its causes, `: `-joined (tonic's transport errors say little at the top).
-fn source_chain(e: &dyn std::error::Error) -> String {
-    let mut s = e.to_string();
-    let mut cur = e.source();
-    while let Some(c) = cur {
-        s.push_str(": ");
-        s.push_str(&c.to_string());
-        cur = c.source();
-    }
-    s
 }
 
 /// `msg` with `authorization: Bearer <token>` (an API key or the admin token).

@@ -7,7 +7,7 @@ use maip_api::v1 as api;
 use serde::de::DeserializeOwned;
 
 use crate::Options;
-use crate::error::{Error, code_from_http};
+use crate::error::{Error, code_from_http, source_chain};
 
 /// The header the server reads a deadline from, ms.
 pub const TIMEOUT_HEADER: &str = "x-request-timeout-ms";
@@ -27,31 +27,31 @@ impl HttpClient {
         Self::with_options(base, &Options::default())
     }
 
-    /// For `base` with `options`. This transport has no TLS (reqwest's rustls wants a
-    /// process-wide crypto provider or AWS-LC): an `https://` base is refused, saying so —
-    /// call gRPC over `https://`, or go through a proxy that terminates TLS.
+    /// For `base` with `options`: `https://host:port` verifies the server against the
+    /// system's roots and `options.ca_pem`; `host:port` and `http://` are plain.
     pub fn with_options(base: &str, options: &Options) -> Result<Self, Error> {
-        if base.starts_with("https://") {
-            return Err(Error::Connect {
-                addr: base.to_owned(),
-                message: "the HTTP client speaks no TLS: use the gRPC transport with \
-                          https://, or a TLS-terminating proxy"
-                    .into(),
-            });
-        }
         let base = if base.contains("://") {
             base.trim_end_matches('/').to_owned()
         } else {
             format!("http://{base}")
         };
+        let connect_err = |message: String| Error::Connect {
+            addr: base.clone(),
+            message,
+        };
+        let https = base.starts_with("https://");
+        if !https && !base.starts_with("http://") {
+            return Err(connect_err(
+                "the base is host:port, http:// or https://".into(),
+            ));
+        }
+        let tls = tls_config(https, options.ca_pem.as_deref()).map_err(connect_err)?;
         let http = reqwest::Client::builder()
             .tcp_nodelay(true)
             .connect_timeout(Duration::from_secs(5))
+            .tls_backend_preconfigured(tls)
             .build()
-            .map_err(|e| Error::Connect {
-                addr: base.clone(),
-                message: e.to_string(),
-            })?;
+            .map_err(|e| connect_err(source_chain(&e)))?;
         Ok(Self {
             base,
             http,
@@ -186,14 +186,63 @@ impl HttpClient {
     }
 }
 
+/// rustls's configuration for this transport's connections: ring as its crypto, trusting the
+/// system's roots and `ca_pem` where the base is `https://`, nothing where it is plain.
+///
+/// Ours, not reqwest's: reqwest's own rustls setup takes the process's default crypto provider,
+/// and builds a TLS configuration for every client, plain or not; without its AWS-LC provider
+/// (a C build) it panics where the process installed none. Handing it this configuration needs
+/// no process-wide state, so an application that embeds this client keeps its own choice.
+fn tls_config(https: bool, ca_pem: Option<&str>) -> Result<rustls::ClientConfig, String> {
+    use rustls::pki_types::CertificateDer;
+    use rustls::pki_types::pem::PemObject;
+
+    let mut roots = rustls::RootCertStore::empty();
+    if https {
+        // Unreadable system certificates are skipped, not fatal: the options' CA may be all a
+        // private deployment needs.
+        roots.add_parsable_certificates(rustls_native_certs::load_native_certs().certs);
+        if let Some(pem) = ca_pem {
+            let certs = CertificateDer::pem_slice_iter(pem.as_bytes())
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| format!("the CA certificate: {e}"))?;
+            if certs.is_empty() {
+                return Err("the CA certificate: no CERTIFICATE block in its PEM".into());
+            }
+            for cert in certs {
+                roots
+                    .add(cert)
+                    .map_err(|e| format!("the CA certificate: {e}"))?;
+            }
+        }
+    }
+    let mut config = rustls::ClientConfig::builder_with_provider(std::sync::Arc::new(ring()))
+        .with_safe_default_protocol_versions()
+        .map_err(|e| e.to_string())?
+        .with_root_certificates(roots)
+        .with_no_client_auth();
+    // This client speaks HTTP/1.1 only (no reqwest `http2`); say so in the handshake.
+    config.alpn_protocols = vec![b"http/1.1".to_vec()];
+    Ok(config)
+}
+
+/// ring, as the server and the gRPC client use it (no C build). rustls 0.23.48 deprecates its
+/// provider for lacking post-quantum key exchange: these connections get X25519 / P-256.
+#[allow(deprecated)]
+fn ring() -> rustls::crypto::CryptoProvider {
+    rustls::crypto::ring::default_provider()
+}
+
 fn transport(e: reqwest::Error) -> Error {
+    // The causes say what went wrong ("invalid peer certificate: UnknownIssuer"); reqwest's
+    // own message only "error sending request for url".
     if e.is_connect() {
         Error::Connect {
             addr: e.url().map(|u| u.to_string()).unwrap_or_default(),
-            message: e.to_string(),
+            message: source_chain(&e),
         }
     } else {
-        Error::Transport(e.to_string())
+        Error::Transport(source_chain(&e))
     }
 }
 

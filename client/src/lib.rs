@@ -34,7 +34,7 @@ pub struct Options {
     /// Sent as `authorization: Bearer <key>` with every prediction and read (the server's
     /// `--api-key`); admin calls send the admin token instead.
     pub api_key: Option<String>,
-    /// PEM of a CA to trust beside the system's roots, for `https://` targets (gRPC).
+    /// PEM of a CA to trust beside the system's roots, for `https://` targets (both transports).
     pub ca_pem: Option<String>,
     /// The deadline of a call that gives none (it travels to the server, which drops the work).
     pub timeout: Option<Duration>,

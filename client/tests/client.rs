@@ -495,13 +495,47 @@ async fn clients_send_their_key_and_speak_tls_to_a_server_that_wants_both() {
         .await
         .unwrap_err();
     assert!(matches!(e, maip_client::Error::Connect { .. }), "{e}");
-    // The HTTP transport says it has no TLS rather than failing obscurely.
-    let e = HttpClient::with_options(
-        &format!("https://localhost:{}", running.http_addr.port()),
-        &with_key,
-    )
-    .unwrap_err();
-    assert!(e.to_string().contains("no TLS"), "{e}");
+
+    // The same over HTTPS: the key's prediction, no key UNAUTHENTICATED (401), no CA no
+    // connection (the reason from rustls, not just "error sending request"), a CA file that
+    // holds no certificate refused before any connection.
+    let https = format!("https://localhost:{}", running.http_addr.port());
+    let h = HttpClient::with_options(&https, &with_key).unwrap();
+    let answer = h.predict(&scene(Some(3)), None).await.unwrap();
+    assert!(!answer.vehicles.is_empty());
+    assert!(h.ready().await.unwrap());
+    let no_key = maip_client::Options {
+        api_key: None,
+        ..with_key.clone()
+    };
+    let e = HttpClient::with_options(&https, &no_key)
+        .unwrap()
+        .model_info()
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), Some(Code::Unauthenticated), "{e}");
+    let e = HttpClient::with_options(&https, &maip_client::Options::default())
+        .unwrap()
+        .model_info()
+        .await
+        .unwrap_err();
+    assert!(
+        matches!(e, maip_client::Error::Connect { .. }) && e.to_string().contains("certificate"),
+        "{e}"
+    );
+    let bad_ca = maip_client::Options {
+        ca_pem: Some("not a PEM".into()),
+        ..with_key.clone()
+    };
+    let e = HttpClient::with_options(&https, &bad_ca).unwrap_err();
+    assert!(e.to_string().contains("CA certificate"), "{e}");
+    // Plain HTTP to the TLS port is no answer, not a hang.
+    let e = HttpClient::new(&format!("localhost:{}", running.http_addr.port()))
+        .unwrap()
+        .model_info()
+        .await
+        .unwrap_err();
+    assert!(e.code().is_none(), "{e}");
     running.shutdown().await;
 }
 

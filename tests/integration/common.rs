@@ -102,3 +102,18 @@ impl ServerLog {
         self.all.await.unwrap()
     }
 }
+
+/// An HTTP client for the tests. The workspace build compiles reqwest with rustls and without
+/// a crypto provider (maip-client's choice, unified across the workspace), and such a reqwest
+/// panics building a client while the process has no default provider: ring is installed as
+/// this test process's, once.
+pub fn http() -> reqwest::Client {
+    static PROVIDER: std::sync::Once = std::sync::Once::new();
+    PROVIDER.call_once(|| {
+        // Err only where one is installed already, which is as good. (ring is deprecated for
+        // lacking post-quantum key exchange; `src/serve/tls.rs` says why it is kept.)
+        #[allow(deprecated)]
+        let _ = rustls::crypto::ring::default_provider().install_default();
+    });
+    reqwest::Client::new()
+}

@@ -13,6 +13,7 @@ use pb::predictor_client::PredictorClient;
 use tonic::Code;
 use tonic::codec::CompressionEncoding;
 
+use crate::common;
 use crate::maps::authorised as keyed;
 use crate::serve::{grpc, http_url as url, metrics_text, settings, start};
 
@@ -48,7 +49,7 @@ async fn api_keys_guard_prediction_on_both_ports_and_leave_health_and_metrics_op
     s.api_keys = vec!["key-one".into(), "key-two".into()];
     s.admin_token = Some("the-admin".into());
     let running = start(&s).await;
-    let http = reqwest::Client::new();
+    let http = common::http();
     let before = unauthenticated(&running).await;
 
     // HTTP: no key, a wrong key, another scheme → 401 with a challenge; a key → 200.
@@ -146,7 +147,7 @@ async fn cors_answers_preflights_for_configured_origins_only() {
     let mut s = settings();
     s.cors_allow_origins = vec!["https://viewer.example".into()];
     let running = start(&s).await;
-    let http = reqwest::Client::new();
+    let http = common::http();
     let preflight = |origin: &'static str| {
         http.request(reqwest::Method::OPTIONS, url(&running, "/v1/predict"))
             .header("origin", origin)
@@ -200,7 +201,7 @@ async fn cors_answers_preflights_for_configured_origins_only() {
 
     // Without origins configured: no CORS headers, and a preflight is a JSON 405.
     let running = start(&settings()).await;
-    let r = reqwest::Client::new()
+    let r = common::http()
         .request(reqwest::Method::OPTIONS, url(&running, "/v1/predict"))
         .header("origin", "https://viewer.example")
         .header("access-control-request-method", "POST")
@@ -223,7 +224,7 @@ fn gzip(bytes: &[u8]) -> Vec<u8> {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn http_takes_and_gives_gzip_and_zstd_bodies_and_counts_the_limit_after_inflating() {
     let running = start(&settings()).await;
-    let http = reqwest::Client::new();
+    let http = common::http();
     let json = serde_json::to_vec(&example()).unwrap();
     let plain: pb::PredictResponse = crate::serve::post(&running, &example())
         .await
@@ -331,7 +332,7 @@ async fn grpc_takes_and_gives_compressed_messages() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn unknown_routes_and_methods_answer_json_and_kserve_v2_describes_the_model() {
     let running = start(&settings()).await;
-    let http = reqwest::Client::new();
+    let http = common::http();
     let r = http.get(url(&running, "/v1/nothing")).send().await.unwrap();
     assert_eq!(r.status(), 404);
     let e = error_body(r).await;
@@ -512,7 +513,13 @@ async fn tls_on_both_ports_with_certificates_from_files() {
     .await
     .unwrap_err();
     assert!(e.contains("certificate"), "{e}");
-    assert!(reqwest::get(url(&running, "/health")).await.is_err());
+    assert!(
+        common::http()
+            .get(url(&running, "/health"))
+            .send()
+            .await
+            .is_err()
+    );
 
     // gRPC over TLS (h2 by ALPN), tonic's client with the CA.
     let channel = tonic::transport::Endpoint::from_shared(format!(
@@ -752,7 +759,7 @@ async fn traces_reach_an_otlp_collector_as_one_trace_under_the_clients_parent() 
         .unwrap();
     let mut log = crate::common::ServerLog::follow(&mut child);
     let (http_addr, grpc_addr) = log.listening().await;
-    let http = reqwest::Client::new();
+    let http = common::http();
     for _ in 0..240 {
         let r = http.get(format!("http://{http_addr}/health")).send().await;
         if r.is_ok_and(|r| r.status() == 200) {

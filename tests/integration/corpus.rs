@@ -13,6 +13,7 @@ use maip_api::v1 as pb;
 use pb::predict_stream_response::Outcome;
 use tonic::Code;
 
+use crate::common;
 use crate::serve::{busiest, grpc, http_url, scene, settings, start};
 
 /// A mutation of a valid scene, the field path its error must name, and whether it concerns
@@ -287,7 +288,7 @@ async fn a_thousand_bad_inputs_get_their_status_over_http_grpc_and_the_stream() 
     let valid = scene(t, Some(1));
     let cases = cases(&valid);
     assert!(cases.len() >= 1000, "{} cases", cases.len());
-    let http = reqwest::Client::new();
+    let http = common::http();
     let mut client = grpc(&running).await;
     let mut stream_messages = Vec::new();
     for (n, case) in cases.iter().enumerate() {

@@ -11,6 +11,7 @@ use maip_api::v1 as pb;
 use pb::map_admin_client::MapAdminClient;
 use tonic::Code;
 
+use crate::common;
 use crate::serve::{grpc, http_url, scene, settings, start};
 
 const TOKEN: &str = "s3cret-admin-token";
@@ -60,7 +61,7 @@ pub(crate) fn authorised<T>(msg: T, token: &str) -> tonic::Request<T> {
 }
 
 fn put(r: &server::Running, id: &str) -> reqwest::RequestBuilder {
-    reqwest::Client::new()
+    common::http()
         .put(http_url(r, &format!("/v1/maps/{id}")))
         .bearer_auth(TOKEN)
 }
@@ -119,7 +120,7 @@ async fn a_registered_map_predicts_as_shipped_survives_a_restart_and_is_deleted(
 
     // Over HTTP, the net itself gzipped, the rest in the query (groups named by their links).
     let t = registration("t-junction", "tee");
-    let res = reqwest::Client::new()
+    let res = common::http()
         .put(http_url(
             &running,
             &format!("/v1/maps/tee?junction={}&areaHalfSizeM=50", t.junction),
@@ -178,7 +179,7 @@ async fn a_registered_map_predicts_as_shipped_survives_a_restart_and_is_deleted(
     assert_eq!(info_again.version, info.version);
 
     // Deleted: 404 over HTTP, NOT_FOUND over gRPC, and gone from the store.
-    let res = reqwest::Client::new()
+    let res = common::http()
         .delete(http_url(&running, "/v1/maps/district-7"))
         .bearer_auth(TOKEN)
         .send()
@@ -187,7 +188,7 @@ async fn a_registered_map_predicts_as_shipped_survives_a_restart_and_is_deleted(
     assert_eq!(res.status(), 200);
     let deleted: pb::DeleteMapResponse = res.json().await.unwrap();
     assert_eq!(deleted.map.unwrap().version, info.version);
-    let res = reqwest::Client::new()
+    let res = common::http()
         .post(http_url(&running, "/v1/predict"))
         .json(&scene_on("district-7", 5))
         .send()
@@ -243,7 +244,7 @@ async fn administration_needs_the_token_and_leaves_shipped_maps_alone() {
     let store = tempfile::tempdir().unwrap();
     let running = start(&admin_settings(store.path())).await;
     let url = http_url(&running, "/v1/maps/x");
-    let http = reqwest::Client::new();
+    let http = common::http();
     // No token: 401 with a challenge; another: 403. Checked before the body is read.
     let res = http
         .put(&url)
@@ -307,7 +308,14 @@ async fn administration_needs_the_token_and_leaves_shipped_maps_alone() {
     assert_eq!(second.status(), 200);
     let second: pb::RegisterMapResponse = second.json().await.unwrap();
     assert!(second.replaced);
-    let got: pb::MapInfo = reqwest::get(&url).await.unwrap().json().await.unwrap();
+    let got: pb::MapInfo = common::http()
+        .get(&url)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
     assert_eq!(got.version, second.map.unwrap().version);
     running.shutdown().await;
 }
@@ -568,7 +576,7 @@ async fn bad_nets_are_refused_with_reasons_while_predictions_go_on() {
         // A good request after each bad one, on the transport the bad one took.
         let good = scene_on("intersection", i as u64);
         if i % 2 == 0 && *field != "mapId" {
-            let res = reqwest::Client::new()
+            let res = common::http()
                 .post(http_url(&running, "/v1/predict"))
                 .json(&good)
                 .send()
@@ -719,7 +727,7 @@ async fn vehicles_off_the_map_are_named_not_predicted_on_both_transports() {
             width: None,
         });
     }
-    let http: pb::PredictResponse = reqwest::Client::new()
+    let http: pb::PredictResponse = common::http()
         .post(http_url(&running, "/v1/predict"))
         .json(&req)
         .send()
@@ -741,7 +749,7 @@ async fn vehicles_off_the_map_are_named_not_predicted_on_both_transports() {
     }
     // Asked for by id: refused, naming it.
     req.options.as_mut().unwrap().vehicle_ids = vec!["far".into()];
-    let res = reqwest::Client::new()
+    let res = common::http()
         .post(http_url(&running, "/v1/predict"))
         .json(&req)
         .send()

@@ -63,7 +63,9 @@ pub(crate) fn scene(t: usize, seed: Option<u64>) -> pb::PredictRequest {
 
 /// The server's `/metrics` page.
 pub(crate) async fn metrics_text(r: &server::Running) -> String {
-    reqwest::get(http_url(r, "/metrics"))
+    common::http()
+        .get(http_url(r, "/metrics"))
+        .send()
         .await
         .unwrap()
         .text()
@@ -88,7 +90,7 @@ pub(crate) async fn grpc(r: &server::Running) -> PredictorClient<tonic::transpor
 }
 
 pub(crate) async fn post(r: &server::Running, body: &pb::PredictRequest) -> reqwest::Response {
-    reqwest::Client::new()
+    common::http()
         .post(http_url(r, "/v1/predict"))
         .json(body)
         .send()
@@ -521,7 +523,9 @@ async fn idle_and_excess_connections_are_closed_and_good_ones_served() {
     // its two listeners — under load not always the order they were opened here — so any of
     // the four may be the one.
     let started = std::time::Instant::now();
-    let live = reqwest::get(http_url(&running, "/v2/health/live"))
+    let live = common::http()
+        .get(http_url(&running, "/v2/health/live"))
+        .send()
         .await
         .unwrap();
     assert_eq!(live.status(), 200);
@@ -621,8 +625,11 @@ async fn the_drain_delay_keeps_answering_with_readiness_false() {
     let started = std::time::Instant::now();
     let shutdown = tokio::spawn(running.shutdown());
     tokio::time::sleep(Duration::from_millis(200)).await;
-    let http = reqwest::Client::new();
-    assert_eq!(reqwest::get(&ready).await.unwrap().status(), 503);
+    let http = common::http();
+    assert_eq!(
+        common::http().get(&ready).send().await.unwrap().status(),
+        503
+    );
     let answer = http.post(&predict).json(&req).send().await.unwrap();
     assert_eq!(
         answer.status(),
@@ -632,7 +639,7 @@ async fn the_drain_delay_keeps_answering_with_readiness_false() {
     shutdown.await.unwrap();
     assert!(started.elapsed() >= Duration::from_millis(1500));
     assert!(
-        reqwest::Client::new()
+        common::http()
             .post(&predict)
             .json(&req)
             .send()
@@ -652,7 +659,9 @@ async fn every_shipped_map_is_served_and_says_whether_the_model_saw_it() {
     let mut s = settings();
     s.maps = vec![root.join("scenarios")];
     let running = start(&s).await;
-    let maps: pb::ListMapsResponse = reqwest::get(http_url(&running, "/v1/maps"))
+    let maps: pb::ListMapsResponse = common::http()
+        .get(http_url(&running, "/v1/maps"))
+        .send()
         .await
         .unwrap()
         .json()
@@ -729,7 +738,7 @@ async fn health_and_readiness_through_start_and_shutdown() {
     use tonic_health::pb::{HealthCheckRequest, health_client::HealthClient};
 
     let running = start(&settings()).await;
-    let http = reqwest::Client::new();
+    let http = common::http();
     let status = |path: &'static str| {
         let (http, url) = (http.clone(), http_url(&running, path));
         async move { http.get(url).send().await.unwrap().status().as_u16() }
@@ -1024,7 +1033,7 @@ fn json(r: &pb::PredictRequest) -> String {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn bad_input_gets_its_status_over_both_transports_and_harms_nothing() {
     let running = start(&settings()).await;
-    let http = reqwest::Client::new();
+    let http = common::http();
     let mut client = grpc(&running).await;
     for case in bad_cases() {
         let res = http
@@ -1197,7 +1206,7 @@ struct Answer {
 /// `n` POSTs of the busiest recorded scene at once over HTTP.
 async fn dense_http_burst(running: &server::Running, n: usize) -> Vec<Answer> {
     let dense = scene(busiest(), None);
-    let http = reqwest::Client::new();
+    let http = common::http();
     let url = http_url(running, "/v1/predict");
     futures_join((0..n).map(|_| {
         let (http, url, body) = (http.clone(), url.clone(), dense.clone());
@@ -1261,7 +1270,7 @@ async fn an_expected_wait_over_the_budget_is_refused_with_a_retry_hint() {
     s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
     let dense = scene(busiest(), None);
-    let http = reqwest::Client::new();
+    let http = common::http();
     let url = http_url(&running, "/v1/predict");
     // One alone: the drain rate is measured on it (nothing is refused before a measurement).
     let first = http.post(&url).json(&dense).send().await.unwrap();
@@ -1380,7 +1389,7 @@ async fn a_deadline_is_honoured() {
     let running = start(&s).await;
     let mut dense = scene(busiest(), None);
     dense.options.get_or_insert_default().samples = 100;
-    let res = reqwest::Client::new()
+    let res = common::http()
         .post(http_url(&running, "/v1/predict"))
         .header("x-request-timeout-ms", "1")
         .json(&dense)
@@ -1463,7 +1472,7 @@ async fn sigterm_drains_in_flight_requests() {
     let mut log = common::ServerLog::follow(&mut child);
     let (http_addr, _) = log.listening().await;
     let base = format!("http://{http_addr}");
-    let http = reqwest::Client::new();
+    let http = common::http();
     let mut ready = false;
     for _ in 0..600 {
         if let Ok(r) = http.get(format!("{base}/v2/health/ready")).send().await
@@ -1592,13 +1601,14 @@ async fn map_geometry_and_examples_over_both_transports() {
         .await
         .unwrap()
         .into_inner();
-    let over_http: pb::MapGeometry =
-        reqwest::get(http_url(&running, "/v1/maps/far-origin/geometry"))
-            .await
-            .unwrap()
-            .json()
-            .await
-            .unwrap();
+    let over_http: pb::MapGeometry = common::http()
+        .get(http_url(&running, "/v1/maps/far-origin/geometry"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
     assert_eq!(geometry, over_http);
     let info = geometry.map.as_ref().unwrap();
     assert_eq!(info.id, "far-origin");
@@ -1624,7 +1634,9 @@ async fn map_geometry_and_examples_over_both_transports() {
         .await
         .unwrap_err();
     assert_eq!(missing.code(), Code::NotFound);
-    let res = reqwest::get(http_url(&running, "/v1/maps/nowhere/geometry"))
+    let res = common::http()
+        .get(http_url(&running, "/v1/maps/nowhere/geometry"))
+        .send()
         .await
         .unwrap();
     assert_eq!(res.status(), 404);
@@ -1658,13 +1670,14 @@ async fn map_geometry_and_examples_over_both_transports() {
         .into_inner();
     assert_eq!(example.frames.len(), 300);
     assert_eq!(example.info.as_ref().unwrap().frames, 300);
-    let over_http: pb::Example =
-        reqwest::get(http_url(&running, "/v1/examples/far-origin-seed-7001"))
-            .await
-            .unwrap()
-            .json()
-            .await
-            .unwrap();
+    let over_http: pb::Example = common::http()
+        .get(http_url(&running, "/v1/examples/far-origin-seed-7001"))
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
     assert_eq!(example, over_http);
     // Any T_h consecutive frames of it are a request the server answers.
     let t = (9..example.frames.len())

@@ -31,7 +31,7 @@ struct Cli {
     /// The server's API key (`authorization: Bearer`), where it has any.
     #[arg(long, env = "MAIP_API_KEY", hide_env_values = true)]
     api_key: Option<String>,
-    /// A CA certificate (PEM) to trust, beside the system's, for an `https://` gRPC address.
+    /// A CA certificate (PEM) to trust, beside the system's, for an `https://` address (either port).
     #[arg(long, env = "MAIP_CLIENT_CA_CERT")]
     ca_cert: Option<std::path::PathBuf>,
     /// Tries per call in all: refusals for now (429 / RESOURCE_EXHAUSTED, UNAVAILABLE) and
