@@ -41,6 +41,11 @@ else
     echo "not Debian: install SUMO's X11/GL libraries, a Vulkan driver and curl yourself" >&2
 fi
 
+# kubectl renders deploy/k8s's kustomizations for the deploy tests (`kubectl kustomize`, which
+# needs 1.21 or later: Debian's kubernetes-client is 1.20). This project's machines carry it.
+command -v kubectl >/dev/null ||
+    { echo "the tests need kubectl 1.21 or later (for kubectl kustomize)" >&2; exit 1; }
+
 SUMO_HOME="$(scripts/install-sumo.sh)"
 export SUMO_HOME
 # The Python example clients' packages (tests/integration/examples.rs runs them), into the same .venv/.

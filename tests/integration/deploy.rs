@@ -197,9 +197,9 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
     }
     assert!(passed, "the HEALTHCHECK passed within 30 s");
 
-    let deployment = &yaml_docs("deploy/k8s/deployment.yaml")[0];
+    let deployment = &yaml_docs("deploy/k8s/base/deployment.yaml")[0];
     let container = &deployment["spec"]["template"]["spec"]["containers"][0];
-    let http = reqwest::Client::new();
+    let http = crate::common::http();
     for probe in ["startupProbe", "readinessProbe", "livenessProbe"] {
         let path = container[probe]["httpGet"]["path"].as_str().unwrap();
         assert_eq!(container[probe]["httpGet"]["port"], "http", "{probe}");
@@ -263,7 +263,7 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
 #[test]
 fn the_kubernetes_manifests_match_the_server() {
     let img = image();
-    let d = &yaml_docs("deploy/k8s/deployment.yaml")[0];
+    let d = &yaml_docs("deploy/k8s/base/deployment.yaml")[0];
     assert_eq!(d["kind"], "Deployment");
     let labels = &d["spec"]["template"]["metadata"]["labels"];
     assert_eq!(&d["spec"]["selector"]["matchLabels"], labels);
@@ -318,7 +318,7 @@ fn the_kubernetes_manifests_match_the_server() {
     assert_eq!(pod["securityContext"]["runAsUser"].to_string(), uid);
     assert_eq!(pod["securityContext"]["runAsGroup"].to_string(), gid);
 
-    for s in yaml_docs("deploy/k8s/service.yaml") {
+    for s in yaml_docs("deploy/k8s/base/service.yaml") {
         assert_eq!(s["kind"], "Service");
         assert_eq!(&s["spec"]["selector"], labels);
         for p in s["spec"]["ports"].as_array().unwrap() {
@@ -327,11 +327,11 @@ fn the_kubernetes_manifests_match_the_server() {
             assert_eq!(p["port"].as_u64().unwrap(), ports[target]);
         }
     }
-    let hpa = &yaml_docs("deploy/k8s/hpa.yaml")[0];
+    let hpa = &yaml_docs("deploy/k8s/base/hpa.yaml")[0];
     assert_eq!(hpa["spec"]["scaleTargetRef"]["kind"], "Deployment");
     assert_eq!(hpa["spec"]["scaleTargetRef"]["name"], d["metadata"]["name"]);
     assert!(hpa["spec"]["minReplicas"].as_u64().unwrap() >= 2);
-    let pdb = &yaml_docs("deploy/k8s/pdb.yaml")[0];
+    let pdb = &yaml_docs("deploy/k8s/base/pdb.yaml")[0];
     assert_eq!(&pdb["spec"]["selector"]["matchLabels"], labels);
     assert!(
         pdb["spec"]["minAvailable"].as_u64().unwrap()
@@ -378,11 +378,14 @@ fn compose_publishes_the_servers_ports_and_prometheus_scrapes_it() {
 
 /// The Kubernetes resources of the base (not kustomization.yaml, which is kustomize's).
 const RESOURCES: [&str; 4] = [
-    "deploy/k8s/deployment.yaml",
-    "deploy/k8s/service.yaml",
-    "deploy/k8s/hpa.yaml",
-    "deploy/k8s/pdb.yaml",
+    "deploy/k8s/base/deployment.yaml",
+    "deploy/k8s/base/service.yaml",
+    "deploy/k8s/base/hpa.yaml",
+    "deploy/k8s/base/pdb.yaml",
 ];
+
+/// The kustomizations users apply (`kubectl apply -k`).
+const KUSTOMIZATIONS: [&str; 2] = ["deploy/k8s/base", "deploy/k8s/overlays/secure"];
 
 /// `kubernetes-validate --strict` (scripts/test.sh installs it into .venv/) on `files`.
 fn kubernetes_validate(files: &[PathBuf]) -> std::process::Output {
@@ -399,34 +402,68 @@ fn kubernetes_validate(files: &[PathBuf]) -> std::process::Output {
         .unwrap()
 }
 
-#[test]
-fn the_manifests_pass_the_kubernetes_schemas_and_the_restricted_pod_security_standard() {
-    let files: Vec<PathBuf> = RESOURCES.iter().map(|f| root().join(f)).collect();
-    let out = kubernetes_validate(&files);
+/// `kubectl kustomize dir`: the documents `kubectl apply -k dir` would send, and their text.
+/// kubectl carries kustomize (overlays' `patches:` since 1.21); it renders offline.
+fn kustomize(dir: &str) -> (String, Vec<Value>) {
+    let out = Command::new("kubectl")
+        .arg("kustomize")
+        .arg(root().join(dir))
+        .output()
+        .unwrap_or_else(|e| panic!("kubectl (1.21 or later) renders deploy/k8s: {e}"));
     assert!(
         out.status.success(),
-        "{}{}",
-        String::from_utf8_lossy(&out.stdout),
+        "kubectl kustomize {dir}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let docs = text
+        .split("\n---\n")
+        .map(|d| serde_yaml_ng::from_str::<Value>(d).unwrap_or_else(|e| panic!("{dir}: {e}")))
+        .collect();
+    (text, docs)
+}
+
+fn the_deployment(docs: &[Value]) -> &Value {
+    docs.iter().find(|d| d["kind"] == "Deployment").unwrap()
+}
+
+#[test]
+fn the_manifests_pass_the_kubernetes_schemas_and_the_restricted_pod_security_standard() {
+    // What is applied is kustomize's rendering, so that is what is checked: the base and the
+    // overlay, each as one file.
+    let dir = tempfile::tempdir().unwrap();
+    for k in KUSTOMIZATIONS {
+        let (text, docs) = kustomize(k);
+        let file = dir.path().join(format!("{}.yaml", k.replace('/', "-")));
+        std::fs::write(&file, text).unwrap();
+        let out = kubernetes_validate(&[file]);
+        assert!(
+            out.status.success(),
+            "{k}: {}{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        restricted(k, the_deployment(&docs));
+    }
     // The validator refuses what is not the schema (a misspelt field), so its pass means
     // something.
-    let dir = tempfile::tempdir().unwrap();
     let typo = dir.path().join("typo.yaml");
-    let text = std::fs::read_to_string(&files[0]).unwrap();
+    let text = std::fs::read_to_string(root().join(RESOURCES[0])).unwrap();
     std::fs::write(
         &typo,
         text.replace("readOnlyRootFilesystem", "readOnlyRootFileSystem"),
     )
     .unwrap();
     assert!(!kubernetes_validate(&[typo]).status.success());
+}
 
-    // The "restricted" pod security standard (kubernetes.io/docs/concepts/security/
-    // pod-security-standards), every control of it on the pod and its containers.
-    let d = &yaml_docs("deploy/k8s/deployment.yaml")[0];
+/// The "restricted" pod security standard (kubernetes.io/docs/concepts/security/
+/// pod-security-standards), every control of it on `d`'s pod and its containers, and a
+/// read-only root whose one writable mount is the map store.
+fn restricted(what: &str, d: &Value) {
     let pod = &d["spec"]["template"]["spec"];
     for host in ["hostNetwork", "hostPID", "hostIPC"] {
-        assert_ne!(pod[host], true, "{host}");
+        assert_ne!(pod[host], true, "{what}: {host}");
     }
     let allowed_volumes = [
         "configMap",
@@ -447,7 +484,7 @@ fn the_manifests_pass_the_kubernetes_schemas_and_the_restricted_pod_security_sta
             .unwrap();
         assert!(
             allowed_volumes.contains(&kind.as_str()),
-            "volume type {kind}"
+            "{what}: volume type {kind}"
         );
     }
     let seccomp_ok = |s: &Value| {
@@ -455,14 +492,14 @@ fn the_manifests_pass_the_kubernetes_schemas_and_the_restricted_pod_security_sta
             || s["seccompProfile"]["type"] == "Localhost"
     };
     let pod_sc = &pod["securityContext"];
-    assert_ne!(pod_sc["runAsUser"], 0);
+    assert_ne!(pod_sc["runAsUser"], 0, "{what}");
     let containers = pod["containers"].as_array().unwrap();
     for c in containers
         .iter()
         .chain(pod["initContainers"].as_array().into_iter().flatten())
     {
         let sc = &c["securityContext"];
-        let name = &c["name"];
+        let name = format!("{what}: {}", c["name"]);
         assert_ne!(sc["privileged"], true, "{name}: privileged");
         assert_eq!(sc["allowPrivilegeEscalation"], false, "{name}");
         assert!(
@@ -484,43 +521,56 @@ fn the_manifests_pass_the_kubernetes_schemas_and_the_restricted_pod_security_sta
             assert!(port["hostPort"].is_null(), "{name}: hostPort");
         }
     }
-    // Beyond the standard: a read-only root, with the map store the one writable mount,
-    // where the image keeps it.
     let c = &containers[0];
-    assert_eq!(c["securityContext"]["readOnlyRootFilesystem"], true);
-    let mounts = c["volumeMounts"].as_array().unwrap();
-    assert_eq!(mounts.len(), 1);
     assert_eq!(
-        mounts[0]["mountPath"],
-        image().env["MAIP_MAP_STORE"].as_str()
+        c["securityContext"]["readOnlyRootFilesystem"], true,
+        "{what}"
     );
-    assert_eq!(pod["automountServiceAccountToken"], false);
-}
-
-#[test]
-fn the_kustomize_base_lists_the_manifests_and_the_secure_overlay_fits_the_server() {
-    let base = &yaml_docs("deploy/k8s/kustomization.yaml")[0];
-    let listed: Vec<String> = base["resources"]
+    let writable: Vec<&Value> = c["volumeMounts"]
         .as_array()
         .unwrap()
         .iter()
-        .map(|r| format!("deploy/k8s/{}", r.as_str().unwrap()))
+        .filter(|m| m["readOnly"] != true)
         .collect();
-    assert_eq!(listed, RESOURCES);
-    let overlay = &yaml_docs("deploy/k8s/overlays/secure/kustomization.yaml")[0];
-    assert_eq!(overlay["resources"][0], "../..");
-    let patch_path = overlay["patches"][0]["path"].as_str().unwrap();
-    let patch = &yaml_docs(&format!("deploy/k8s/overlays/secure/{patch_path}"))[0];
-    let d = &yaml_docs("deploy/k8s/deployment.yaml")[0];
-    assert_eq!(patch["kind"], d["kind"]);
-    assert_eq!(patch["metadata"]["name"], d["metadata"]["name"]);
-    let c = &patch["spec"]["template"]["spec"]["containers"][0];
+    assert_eq!(writable.len(), 1, "{what}: writable mounts {writable:?}");
     assert_eq!(
-        c["name"], d["spec"]["template"]["spec"]["containers"][0]["name"],
-        "the patch merges into the server's container"
+        writable[0]["mountPath"],
+        image().env["MAIP_MAP_STORE"].as_str(),
+        "{what}"
     );
-    // Every variable it sets is a `maip serve` setting; the TLS files are where the secret
-    // is mounted; every probe speaks HTTPS.
+    assert_eq!(pod["automountServiceAccountToken"], false, "{what}");
+}
+
+#[test]
+fn kustomize_renders_the_base_and_the_secure_overlay_fits_the_server() {
+    let key = |d: &Value| format!("{}/{}", d["kind"], d["metadata"]["name"]);
+    let (_, base) = kustomize("deploy/k8s/base");
+    let mut rendered: Vec<String> = base.iter().map(key).collect();
+    let mut files: Vec<String> = RESOURCES
+        .iter()
+        .flat_map(|f| yaml_docs(f))
+        .map(|d| key(&d))
+        .collect();
+    rendered.sort();
+    files.sort();
+    assert_eq!(rendered, files, "the base renders the four manifests");
+
+    let (_, secure) = kustomize("deploy/k8s/overlays/secure");
+    // The overlay changes the Deployment only.
+    let others = |docs: &[Value]| -> Vec<Value> {
+        let mut v: Vec<Value> = docs
+            .iter()
+            .filter(|d| d["kind"] != "Deployment")
+            .cloned()
+            .collect();
+        v.sort_by_key(key);
+        v
+    };
+    assert_eq!(others(&secure), others(&base));
+    let pod = &the_deployment(&secure)["spec"]["template"]["spec"];
+    let c = &pod["containers"][0];
+    // Every variable it sets is a `maip serve` setting; the TLS files are in the secret's
+    // mount; every probe speaks HTTPS.
     let help = Command::new(env!("CARGO_BIN_EXE_maip"))
         .args(["serve", "--help"])
         .output()
@@ -534,12 +584,27 @@ fn the_kustomize_base_lists_the_manifests_and_the_secure_overlay_fits_the_server
             "{k}"
         );
     }
-    let mount = c["volumeMounts"][0]["mountPath"].as_str().unwrap();
+    let secret_volumes: Vec<&str> = pod["volumes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|v| v["secret"]["secretName"].is_string())
+        .map(|v| v["name"].as_str().unwrap())
+        .collect();
     for k in ["MAIP_TLS_CERT", "MAIP_TLS_KEY"] {
         let v = env.iter().find(|e| e["name"] == k).unwrap()["value"]
             .as_str()
             .unwrap();
-        assert!(v.starts_with(mount), "{k} = {v} under {mount}");
+        let mount = c["volumeMounts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|m| v.starts_with(m["mountPath"].as_str().unwrap()))
+            .unwrap_or_else(|| panic!("{k} = {v} is in no mount"));
+        assert!(
+            secret_volumes.contains(&mount["name"].as_str().unwrap()),
+            "{k} = {v}: its mount is a secret's"
+        );
     }
     for probe in ["startupProbe", "readinessProbe", "livenessProbe"] {
         assert_eq!(c[probe]["httpGet"]["scheme"], "HTTPS", "{probe}");

@@ -11,6 +11,6 @@
 apiVersion: kustomize.config.k8s.io/v1beta1
 kind: Kustomization
 resources:
-  - ../..
+  - ../../base
 patches:
   - path: tls-and-keys.yaml

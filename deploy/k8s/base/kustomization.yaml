@@ -1,5 +1,5 @@
-# The base: `kubectl apply -k deploy/k8s` (or `kustomize build deploy/k8s`). Overlays in
-# overlays/ change what a deployment needs without copying these files.
+# The base: `kubectl apply -k deploy/k8s/base` (or `kustomize build deploy/k8s/base`). The
+# overlays in ../overlays change what a deployment needs without copying these files.
 apiVersion: kustomize.config.k8s.io/v1beta1
 kind: Kustomization
 resources:
