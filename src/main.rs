@@ -29,8 +29,33 @@ fn one_thread_per_matmul() {
     }
 }
 
+/// mimalloc as a server wants it: freed memory back to the OS at once, arenas committed as
+/// they are used. With mimalloc's defaults (a purge 1 s after a free, and only at some later
+/// allocation; arenas committed up front on Linux) four refused 4 MB PredictStream frames left
+/// the server at 66 MiB resident, from 38 MiB before them, for good; with these, 22 → 31 →
+/// 24 MiB, and no measurable cost in speed (docs/service.md, "Memory goes back"). Where either
+/// option is not at its default — set by `MIMALLOC_PURGE_DELAY` / `MIMALLOC_ARENA_EAGER_COMMIT`,
+/// or a mimalloc whose options are numbered otherwise — both are left as they are.
+fn allocator_returns_memory() {
+    // mimalloc.h's `mi_option_e` (v3.3, which libmimalloc-sys 0.1.49 builds): not exported
+    // by libmimalloc-sys, for stability, so checked against their defaults before use.
+    const ARENA_EAGER_COMMIT: libmimalloc_sys::mi_option_t = 4;
+    const PURGE_DELAY: libmimalloc_sys::mi_option_t = 15;
+    // SAFETY: mimalloc's option getters and setters take any option number and are safe to
+    // call at any time; this runs before any other thread exists.
+    #[allow(unsafe_code)]
+    unsafe {
+        use libmimalloc_sys::{mi_option_get, mi_option_set};
+        if mi_option_get(ARENA_EAGER_COMMIT) == 2 && mi_option_get(PURGE_DELAY) == 1000 {
+            mi_option_set(ARENA_EAGER_COMMIT, 0);
+            mi_option_set(PURGE_DELAY, 0);
+        }
+    }
+}
+
 fn main() -> anyhow::Result<ExitCode> {
     one_thread_per_matmul();
+    allocator_returns_memory();
     let args = cli::Cli::parse();
     use tracing_subscriber::layer::SubscriberExt;
     use tracing_subscriber::util::SubscriberInitExt;
