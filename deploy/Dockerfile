@@ -13,14 +13,14 @@
 #
 # Rebuilds: the crates.io registry and cargo's target directory are BuildKit cache mounts, so
 # a change in src/ recompiles the workspace's own crates only, never the ~500 dependencies.
-# Base images: pin them by digest for a reproducible build, e.g.
-#     --build-arg RUST_IMAGE=rust:1.90-slim-bookworm@sha256:<digest>
+# Base images are pinned by digest (the index's, so every platform): the Rust toolchain this
+# repository is built and tested with, 1.95.0, on Debian 12, and Debian 12's slim image of
+# 2026-11-23. The digests are as docker-library's repo-info records them (deploy/README.md);
+# to move on, `docker buildx imagetools inspect <tag>` prints a tag's digest now, e.g.
 #     --build-arg RUNTIME_IMAGE=debian:bookworm-slim@sha256:<digest>
-# (`docker buildx imagetools inspect rust:1.90-slim-bookworm` prints the digest; deploy/README.md
-# says why the defaults here are tags).
 
-ARG RUST_IMAGE=rust:1.90-slim-bookworm
-ARG RUNTIME_IMAGE=debian:bookworm-slim
+ARG RUST_IMAGE=rust:1.95.0-slim-bookworm@sha256:b8ecdb97c5b9c1ae058249f72710dbe33d4da19f7b8d911bd3c72e5f048af251
+ARG RUNTIME_IMAGE=debian:bookworm-20261123-slim@sha256:e67eeead736ff7bbe258ef088bff683635c561b1fcfefad0806c1df4ab49ce0e
 
 FROM ${RUST_IMAGE} AS build
 ARG FEATURES=""

@@ -111,6 +111,53 @@ fn yaml_docs(path: &str) -> Vec<Value> {
 }
 
 #[test]
+fn every_stage_of_the_image_starts_from_a_base_pinned_by_digest() {
+    let text = std::fs::read_to_string(root().join("deploy/Dockerfile")).unwrap();
+    let lines = instructions(&text);
+    // The build arguments' defaults, for `FROM ${ARG}`.
+    let args: BTreeMap<&str, &str> = lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("ARG ")?.split_once('='))
+        .collect();
+    let bases: Vec<&str> = lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("FROM ")?.split_whitespace().next())
+        .map(
+            |b| match b.strip_prefix("${").and_then(|b| b.strip_suffix('}')) {
+                Some(arg) => args[arg],
+                None => b,
+            },
+        )
+        .collect();
+    assert_eq!(bases.len(), 2, "{bases:?}");
+    for base in &bases {
+        let (tag, digest) = base
+            .split_once("@sha256:")
+            .unwrap_or_else(|| panic!("{base} is not pinned by digest"));
+        assert!(
+            tag.contains(':'),
+            "{base}: a tag beside the digest says what it is"
+        );
+        assert!(
+            digest.len() == 64 && digest.bytes().all(|b| b.is_ascii_hexdigit()),
+            "{base}"
+        );
+    }
+    // The build stage's Rust is at least the workspace's rust-version.
+    let version = |v: &str| -> Vec<u32> { v.split('.').map(|n| n.parse().unwrap()).collect() };
+    let rust = bases[0]
+        .strip_prefix("rust:")
+        .and_then(|t| t.split('-').next())
+        .unwrap();
+    let manifest: toml::Value =
+        toml::from_str(&std::fs::read_to_string(root().join("Cargo.toml")).unwrap()).unwrap();
+    let needed = manifest["workspace"]["package"]["rust-version"]
+        .as_str()
+        .unwrap();
+    assert!(version(rust) >= version(needed), "{rust} < {needed}");
+}
+
+#[test]
 fn the_image_is_non_root_and_serves_the_shipped_defaults() {
     let img = image();
     assert_eq!(img.entrypoint, ["maip", "serve"]);
