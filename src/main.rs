@@ -32,17 +32,25 @@ fn one_thread_per_matmul() {
 /// mimalloc as a server wants it: freed memory back to the OS at once, arenas committed as
 /// they are used. With mimalloc's defaults (a purge 1 s after a free, and only at some later
 /// allocation; arenas committed up front on Linux) four refused 4 MB PredictStream frames left
-/// the server at 66 MiB resident, from 38 MiB before them, for good; with these, 22 → 31 →
-/// 24 MiB, and no measurable cost in speed (docs/service.md, "Memory goes back"). Where either
-/// option is not at its default — set by `MIMALLOC_PURGE_DELAY` / `MIMALLOC_ARENA_EAGER_COMMIT`,
-/// or a mimalloc whose options are numbered otherwise — both are left as they are.
-fn allocator_returns_memory() {
+/// the server at 64 MiB resident, from 37 MiB before them, for good; with these, 21 → 31 →
+/// 23 MiB, and no measurable cost in speed (docs/service.md, "Memory goes back"). Where either
+/// option is not at its default — the environment sets it (`MIMALLOC_PURGE_DELAY`,
+/// `MIMALLOC_ARENA_EAGER_COMMIT`) to something else, or a mimalloc numbers its options
+/// otherwise — both are left as they are.
+///
+/// It must run before the first allocation: that one reserves mimalloc's first arena, and
+/// an arena committed up front stays resident however it is purged (set from `main`, after
+/// std's start-up has allocated, the server started at 34 MiB instead of 21 and kept 41–48
+/// after the same requests). So on Linux it is a constructor, run from `.init_array` before
+/// std's start-up; it allocates nothing.
+extern "C" fn allocator_returns_memory() {
     // mimalloc.h's `mi_option_e` (v3.3, which libmimalloc-sys 0.1.49 builds): not exported
     // by libmimalloc-sys, for stability, so checked against their defaults before use.
     const ARENA_EAGER_COMMIT: libmimalloc_sys::mi_option_t = 4;
     const PURGE_DELAY: libmimalloc_sys::mi_option_t = 15;
-    // SAFETY: mimalloc's option getters and setters take any option number and are safe to
-    // call at any time; this runs before any other thread exists.
+    // SAFETY: mimalloc's option getters and setters take any option number, are safe to call
+    // at any time (before its own initialisation too: a getter reads the environment itself)
+    // and allocate nothing; this runs before any other thread exists.
     #[allow(unsafe_code)]
     unsafe {
         use libmimalloc_sys::{mi_option_get, mi_option_set};
@@ -53,8 +61,17 @@ fn allocator_returns_memory() {
     }
 }
 
+// SAFETY: a function in `.init_array` runs before `main` with the process single-threaded;
+// this one touches only mimalloc's options (above).
+#[cfg(target_os = "linux")]
+#[allow(unsafe_code)]
+#[used]
+#[unsafe(link_section = ".init_array")]
+static ALLOCATOR_OPTIONS: extern "C" fn() = allocator_returns_memory;
+
 fn main() -> anyhow::Result<ExitCode> {
     one_thread_per_matmul();
+    #[cfg(not(target_os = "linux"))]
     allocator_returns_memory();
     let args = cli::Cli::parse();
     use tracing_subscriber::layer::SubscriberExt;

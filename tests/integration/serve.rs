@@ -1545,6 +1545,107 @@ async fn sigterm_drains_in_flight_requests() {
     assert!(said("drained").is_some(), "{lines:?}");
 }
 
+/// A process's resident memory and its peak, MiB (Linux's /proc).
+fn resident_and_peak_mib(pid: u32) -> (u64, u64) {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap();
+    let kib = |key: &str| {
+        status
+            .lines()
+            .find_map(|l| l.strip_prefix(key))
+            .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+            .unwrap_or_else(|| panic!("{key} in {status}"))
+    };
+    (kib("VmRSS:") / 1024, kib("VmHWM:") / 1024)
+}
+
+/// The real binary, whose allocator is set up in its `main.rs`: after four 3.9 MB bodies of
+/// 1.3 million empty vehicles at once, each refused by its count (422), the server's resident
+/// memory grew by less than 100 MB and comes back to within 20 % of where it was (issue 23's
+/// bar). With mimalloc's defaults it stayed at its peak (+46 % in the test profile).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn refused_large_bodies_give_their_memory_back() {
+    let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["serve", "--host", "127.0.0.1", "--log-json"])
+        .args(["--map", "scenarios/intersection"])
+        .env("MAIP_HTTP_PORT", "0")
+        .env("MAIP_GRPC_PORT", "0")
+        .env_remove("MIMALLOC_PURGE_DELAY")
+        .env_remove("MIMALLOC_ARENA_EAGER_COMMIT")
+        .stderr(std::process::Stdio::piped())
+        .kill_on_drop(true)
+        .spawn()
+        .unwrap();
+    let pid = child.id().unwrap();
+    let mut log = common::ServerLog::follow(&mut child);
+    let (http_addr, _) = log.listening().await;
+    let base = format!("http://{http_addr}");
+    let http = common::http();
+    // Ready, and one good prediction served: the baseline is a server at work, its
+    // connection and answer paths used once.
+    let mut ready = false;
+    for _ in 0..600 {
+        if let Ok(r) = http.get(format!("{base}/v2/health/ready")).send().await
+            && r.status() == 200
+        {
+            ready = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+    }
+    assert!(ready, "the server became ready");
+    let good = http
+        .post(format!("{base}/v1/predict"))
+        .json(&scene(busiest(), Some(1)))
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(good.status(), 200);
+    tokio::time::sleep(Duration::from_secs(1)).await;
+    let (before, _) = resident_and_peak_mib(pid);
+
+    let body = bytes::Bytes::from(
+        [
+            &br#"{"mapId":"intersection","frames":[{"vehicles":["#[..],
+            &vec!["{}"; 1_300_000].join(",").into_bytes(),
+            b"]}]}",
+        ]
+        .concat(),
+    );
+    let refused: Vec<_> = (0..4)
+        .map(|_| {
+            let (http, url, body) = (http.clone(), format!("{base}/v1/predict"), body.clone());
+            tokio::spawn(async move {
+                http.post(url)
+                    .header("content-type", "application/json")
+                    .body(body)
+                    .send()
+                    .await
+                    .map(|r| r.status().as_u16())
+            })
+        })
+        .collect();
+    for r in refused {
+        assert_eq!(r.await.unwrap().unwrap(), 422);
+    }
+    // Back within 5 s (it usually is by the time the last answer is read).
+    let bound = before as f64 * 1.2;
+    let mut after_and_peak = resident_and_peak_mib(pid);
+    for _ in 0..20 {
+        if after_and_peak.0 as f64 <= bound {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(250)).await;
+        after_and_peak = resident_and_peak_mib(pid);
+    }
+    let (after, peak) = after_and_peak;
+    assert!(peak < before + 100, "{before} MiB before, peak {peak} MiB");
+    assert!(
+        after as f64 <= bound,
+        "{before} MiB before, peak {peak} MiB, {after} MiB 5 s after"
+    );
+}
+
 /// The wgpu backend (on CI: Mesa's software Vulkan, WGSL shaders) answers a seeded scene as
 /// the CPU backend does, up to float rounding: the noise is drawn on the host from the
 /// request's seed, so only the arithmetic differs.
