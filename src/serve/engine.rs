@@ -35,6 +35,8 @@ pub struct EngineConfig {
     /// A request whose expected wait (the vehicles admitted ahead of it at the measured drain
     /// rate) exceeds this is refused at once with RESOURCE_EXHAUSTED / 429; `None`: no budget.
     pub max_queue: Option<Duration>,
+    /// Niceness added to the rasterising and model threads (`super::priority`).
+    pub compute_nice: u8,
     pub batch: BatchConfig,
     pub convolutions: Convolutions,
     /// Name of the backend, for `GetModelInfo`.
@@ -276,6 +278,7 @@ impl Engine {
         let rasterisers = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .thread_name(|i| format!("maip-features-{i}"))
+            .start_handler(move |_| super::priority::lower_this_thread(config.compute_nice))
             // A panic answers its request with an error (its reply is dropped) and leaves
             // the pool running.
             .panic_handler(|_| tracing::error!("rasterising panicked"))
@@ -289,6 +292,7 @@ impl Engine {
             convolver.clone(),
             config.queue_capacity,
             config.max_cached_maps,
+            config.compute_nice,
             on_ready,
         )?;
         let start = std::time::SystemTime::now()

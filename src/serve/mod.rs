@@ -6,6 +6,7 @@ pub mod backlog;
 pub mod engine;
 pub mod error;
 pub mod maps;
+pub mod priority;
 pub mod response;
 pub mod validate;
 pub mod worker;

@@ -105,6 +105,12 @@ pub struct Settings {
     /// budget (deadlines still hold).
     #[arg(long, env = "MAIP_MAX_QUEUE_MS", default_value_t = 50)]
     pub max_queue_ms: u64,
+    /// Niceness added to the threads that rasterise and run the model (Linux), so that under
+    /// overload the transports' threads — decoding, refusing, answering — run ahead of them.
+    /// 0: the same priority as the rest.
+    #[arg(long, env = "MAIP_COMPUTE_NICE", default_value_t = 10,
+        value_parser = clap::value_parser!(u8).range(0..=19))]
+    pub compute_nice: u8,
     /// K when a request gives none.
     #[arg(long, env = "MAIP_DEFAULT_SAMPLES", default_value_t = 20)]
     pub default_samples: u32,
@@ -288,6 +294,7 @@ impl Settings {
             max_concurrent_requests: self.max_concurrent_requests,
             queue_capacity: self.queue_capacity,
             max_queue: (self.max_queue_ms > 0).then(|| Duration::from_millis(self.max_queue_ms)),
+            compute_nice: self.compute_nice,
             batch: BatchConfig {
                 max_batch_vehicles: self.max_batch_vehicles,
                 max_queue_delay: Duration::from_millis(self.max_queue_delay_ms),

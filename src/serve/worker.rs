@@ -132,7 +132,7 @@ pub fn static_features(artifact: &Artifact, map: &MapEntry, device: &Device) -> 
 
 /// Starts the worker thread. It caches the static features of `maps` first (as many as the
 /// cache holds), then calls `on_ready`; it ends when every sender is gone. Jobs come prepared
-/// by `convolver`.
+/// by `convolver`. The thread runs `nice` below the others (`super::priority`).
 #[allow(clippy::too_many_arguments)]
 pub fn spawn(
     artifact: Artifact,
@@ -142,12 +142,15 @@ pub fn spawn(
     convolver: Convolver,
     queue_capacity: usize,
     cached_maps: std::num::NonZeroUsize,
+    nice: u8,
     on_ready: impl FnOnce() + Send + 'static,
 ) -> std::io::Result<(SyncSender<Job>, std::thread::JoinHandle<()>)> {
     let (tx, rx) = std::sync::mpsc::sync_channel::<Job>(queue_capacity);
     let handle = std::thread::Builder::new()
         .name("maip-model".into())
         .spawn(move || {
+            // Before any thread of its own (the ops pool, burn's): they inherit it.
+            super::priority::lower_this_thread(nice);
             let mut cache = StaticCache::new(cached_maps);
             for m in maps.iter().take(cached_maps.get()) {
                 cache.build(&artifact, m, &device);

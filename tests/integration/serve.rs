@@ -1545,6 +1545,52 @@ async fn sigterm_drains_in_flight_requests() {
     assert!(said("drained").is_some(), "{lines:?}");
 }
 
+/// Each thread of this process by name, with its niceness (Linux's /proc).
+fn threads_and_niceness() -> Vec<(String, i32)> {
+    let mut out = Vec::new();
+    for task in std::fs::read_dir("/proc/self/task").unwrap().flatten() {
+        let read = |f: &str| std::fs::read_to_string(task.path().join(f)).ok();
+        let (Some(comm), Some(stat)) = (read("comm"), read("stat")) else {
+            continue; // the thread ended meanwhile
+        };
+        // stat's fields after the name in parentheses: state is the 3rd, nice the 19th.
+        let after = &stat[stat.rfind(')').unwrap() + 2..];
+        let nice = after.split(' ').nth(16).unwrap().parse().unwrap();
+        out.push((comm.trim().to_owned(), nice));
+    }
+    out
+}
+
+/// The rasterising and model threads run niced (`--compute-nice`, 10 by default), the
+/// transports' threads not: under overload a refusal is answered ahead of admitted work
+/// (scripts/overload.sh measures it).
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn compute_threads_run_below_the_transports() {
+    let running = start(&settings()).await;
+    let _ = grpc_client_predict(&running, scene(busiest(), Some(1))).await;
+    let threads = threads_and_niceness();
+    let compute: Vec<_> = threads
+        .iter()
+        .filter(|(name, _)| name.starts_with("maip-features") || name.starts_with("maip-model"))
+        .collect();
+    assert!(
+        compute.iter().any(|(n, _)| n.starts_with("maip-features"))
+            && compute.iter().any(|(n, _)| n == "maip-model"),
+        "{threads:?}"
+    );
+    assert!(compute.iter().all(|(_, nice)| *nice == 10), "{compute:?}");
+    // This test's runtime threads, on which the server's transports run here.
+    let me = std::fs::read_to_string("/proc/thread-self/stat").unwrap();
+    let me: i32 = me[me.rfind(')').unwrap() + 2..]
+        .split(' ')
+        .nth(16)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(me, 0);
+    running.shutdown().await;
+}
+
 /// A process's resident memory and its peak, MiB (Linux's /proc).
 fn resident_and_peak_mib(pid: u32) -> (u64, u64) {
     let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap();
