@@ -10,6 +10,10 @@
 # refusals came.
 #
 #     scripts/overload.sh [bin dir (default target/release, built here)]
+#
+# With SERVER_CPUS and LOAD_CPUS (taskset lists, e.g. 0 and 1) the servers and the load
+# generator run on cores of their own: the nearest this one machine comes to a generator on
+# another.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 SUMO_HOME="$(scripts/install-sumo.sh)"
@@ -27,19 +31,28 @@ episode="$out/dense-9102"
 
 pids=()
 trap 'kill "${pids[@]}" 2>/dev/null || true' EXIT
+# taskset execs the command: the background job's pid is the server's, for the trap.
+server_cpus=() load_cpus=()
+[[ -n "${SERVER_CPUS:-}" ]] && server_cpus=(taskset -c "$SERVER_CPUS")
+[[ -n "${LOAD_CPUS:-}" ]] && load_cpus=(taskset -c "$LOAD_CPUS")
 serve() { # <http port> <grpc port> [serve flags…]
-    "$bin/maip" serve --host 127.0.0.1 --http-port "$1" --grpc-port "$2" "${@:3}" \
+    "${server_cpus[@]}" "$bin/maip" serve --host 127.0.0.1 --http-port "$1" --grpc-port "$2" "${@:3}" \
         >"$out/serve-$1.log" 2>&1 &
     pids+=($!)
     for _ in $(seq 200); do
-        "$bin/maip" health --addr "127.0.0.1:$2" --timeout-s 1 >/dev/null 2>&1 && return
+        if "$bin/maip" health --addr "127.0.0.1:$2" --timeout-s 1 >/dev/null 2>&1; then
+            # Ours, not a leftover on the same port.
+            kill -0 "${pids[-1]}" 2>/dev/null && return
+            echo "server on $2 exited (its port taken?): $out/serve-$1.log" >&2
+            exit 1
+        fi
         sleep 0.3
     done
     echo "server on $2 did not become ready" >&2
     exit 1
 }
 load() { # <name> <grpc port> [maip-load flags…]
-    "$bin/maip-load" --addr "127.0.0.1:$2" --transport grpc --vehicles 29 \
+    "${load_cpus[@]}" "$bin/maip-load" --addr "127.0.0.1:$2" --transport grpc --vehicles 29 \
         --episode "$episode" --warmup-s 2 --out "$out/$1" "${@:3}" >/dev/null 2>"$out/$1.log"
 }
 json() { python3 -c "import json,sys; r=json.load(open('$out/$1.json')); print($2)"; }
