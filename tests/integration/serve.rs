@@ -1568,17 +1568,28 @@ fn threads_and_niceness() -> Vec<(String, i32)> {
 async fn compute_threads_run_below_the_transports() {
     let running = start(&settings()).await;
     let _ = grpc_client_predict(&running, scene(busiest(), Some(1))).await;
-    let threads = threads_and_niceness();
-    let compute: Vec<_> = threads
-        .iter()
-        .filter(|(name, _)| name.starts_with("maip-features") || name.starts_with("maip-model"))
-        .collect();
+    let compute = || {
+        threads_and_niceness()
+            .into_iter()
+            .filter(|(name, _)| name.starts_with("maip-features") || name.starts_with("maip-model"))
+            .collect::<Vec<_>>()
+    };
+    // Other tests' servers start beside this one, and a thread just spawned has not lowered
+    // its priority yet: read again until every compute thread has (within 2 s).
+    let mut threads = compute();
+    for _ in 0..20 {
+        if threads.iter().all(|(_, nice)| *nice == 10) {
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(100)).await;
+        threads = compute();
+    }
     assert!(
-        compute.iter().any(|(n, _)| n.starts_with("maip-features"))
-            && compute.iter().any(|(n, _)| n == "maip-model"),
+        threads.iter().any(|(n, _)| n.starts_with("maip-features"))
+            && threads.iter().any(|(n, _)| n == "maip-model"),
         "{threads:?}"
     );
-    assert!(compute.iter().all(|(_, nice)| *nice == 10), "{compute:?}");
+    assert!(threads.iter().all(|(_, nice)| *nice == 10), "{threads:?}");
     // This test's runtime threads, on which the server's transports run here.
     let me = std::fs::read_to_string("/proc/thread-self/stat").unwrap();
     let me: i32 = me[me.rfind(')').unwrap() + 2..]
