@@ -1442,33 +1442,25 @@ async fn a_deadline_is_honoured() {
     running.shutdown().await;
 }
 
-/// The real binary, as a container runs it: SIGTERM while four requests are in flight — the
-/// server's own gauge says all four were admitted before the signal is sent, and its
-/// "shutting down" line counts them — every one is answered, and the process exits 0, logging
-/// JSON lines. The ports are the ones the server bound (port 0), read from its log.
-#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn sigterm_drains_in_flight_requests() {
-    let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        // Dense convolutions and K = 100: the four requests take long enough to be seen in
-        // flight.
-        .args([
-            "serve",
-            "--host",
-            "127.0.0.1",
-            "--log-json",
-            "--convolutions",
-            "dense",
-            // A drain test: every request admitted, whatever the expected wait.
-            "--max-queue-ms",
-            "0",
-        ])
+/// `maip serve` as a process, on ports it picks (read from its log), with `args` after the
+/// local ones and `env_remove` unset; returned once its readiness probe says 200, with its
+/// HTTP base URL.
+async fn ready_binary(
+    args: &[&str],
+    env_remove: &[&str],
+) -> (tokio::process::Child, common::ServerLog, String) {
+    let mut cmd = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"));
+    cmd.current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["serve", "--host", "127.0.0.1", "--log-json"])
+        .args(args)
         .env("MAIP_HTTP_PORT", "0")
         .env("MAIP_GRPC_PORT", "0")
         .stderr(std::process::Stdio::piped())
-        .kill_on_drop(true)
-        .spawn()
-        .unwrap();
+        .kill_on_drop(true);
+    for v in env_remove {
+        cmd.env_remove(v);
+    }
+    let mut child = cmd.spawn().unwrap();
     let mut log = common::ServerLog::follow(&mut child);
     let (http_addr, _) = log.listening().await;
     let base = format!("http://{http_addr}");
@@ -1484,6 +1476,20 @@ async fn sigterm_drains_in_flight_requests() {
         tokio::time::sleep(Duration::from_millis(100)).await;
     }
     assert!(ready, "the server became ready");
+    (child, log, base)
+}
+
+/// The real binary, as a container runs it: SIGTERM while four requests are in flight — the
+/// server's own gauge says all four were admitted before the signal is sent, and its
+/// "shutting down" line counts them — every one is answered, and the process exits 0, logging
+/// JSON lines. The ports are the ones the server bound (port 0), read from its log.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sigterm_drains_in_flight_requests() {
+    // Dense convolutions and K = 100: the four requests take long enough to be seen in
+    // flight; and every request admitted, whatever the expected wait (a drain test).
+    let args = ["--convolutions", "dense", "--max-queue-ms", "0"];
+    let (mut child, log, base) = ready_binary(&args, &[]).await;
+    let http = common::http();
 
     let mut dense = scene(busiest(), None);
     dense.options.get_or_insert_default().samples = 100;
@@ -1621,36 +1627,15 @@ fn resident_and_peak_mib(pid: u32) -> (u64, u64) {
 /// bar). With mimalloc's defaults it stayed at its peak (+46 % in the test profile).
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn refused_large_bodies_give_their_memory_back() {
-    let mut child = tokio::process::Command::new(env!("CARGO_BIN_EXE_maip"))
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .args(["serve", "--host", "127.0.0.1", "--log-json"])
-        .args(["--map", "scenarios/intersection"])
-        .env("MAIP_HTTP_PORT", "0")
-        .env("MAIP_GRPC_PORT", "0")
-        .env_remove("MIMALLOC_PURGE_DELAY")
-        .env_remove("MIMALLOC_ARENA_EAGER_COMMIT")
-        .stderr(std::process::Stdio::piped())
-        .kill_on_drop(true)
-        .spawn()
-        .unwrap();
+    let (child, _log, base) = ready_binary(
+        &["--map", "scenarios/intersection"],
+        &["MIMALLOC_PURGE_DELAY", "MIMALLOC_ARENA_EAGER_COMMIT"],
+    )
+    .await;
     let pid = child.id().unwrap();
-    let mut log = common::ServerLog::follow(&mut child);
-    let (http_addr, _) = log.listening().await;
-    let base = format!("http://{http_addr}");
     let http = common::http();
-    // Ready, and one good prediction served: the baseline is a server at work, its
-    // connection and answer paths used once.
-    let mut ready = false;
-    for _ in 0..600 {
-        if let Ok(r) = http.get(format!("{base}/v2/health/ready")).send().await
-            && r.status() == 200
-        {
-            ready = true;
-            break;
-        }
-        tokio::time::sleep(Duration::from_millis(100)).await;
-    }
-    assert!(ready, "the server became ready");
+    // One good prediction served: the baseline is a server at work, its connection and
+    // answer paths used once.
     let good = http
         .post(format!("{base}/v1/predict"))
         .json(&scene(busiest(), Some(1)))
