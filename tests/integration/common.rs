@@ -103,6 +103,11 @@ impl ServerLog {
     }
 }
 
+/// GET `url` and parse its JSON body as `T` (any failure fails the test).
+pub async fn get_json<T: serde::de::DeserializeOwned>(url: impl reqwest::IntoUrl) -> T {
+    http().get(url).send().await.unwrap().json().await.unwrap()
+}
+
 /// An HTTP client for the tests. The workspace build compiles reqwest with rustls and without
 /// a crypto provider (maip-client's choice, unified across the workspace), and such a reqwest
 /// panics building a client while the process has no default provider: ring is installed as

@@ -308,14 +308,7 @@ async fn administration_needs_the_token_and_leaves_shipped_maps_alone() {
     assert_eq!(second.status(), 200);
     let second: pb::RegisterMapResponse = second.json().await.unwrap();
     assert!(second.replaced);
-    let got: pb::MapInfo = common::http()
-        .get(&url)
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let got: pb::MapInfo = common::get_json(&url).await;
     assert_eq!(got.version, second.map.unwrap().version);
     running.shutdown().await;
 }

@@ -659,14 +659,7 @@ async fn every_shipped_map_is_served_and_says_whether_the_model_saw_it() {
     let mut s = settings();
     s.maps = vec![root.join("scenarios")];
     let running = start(&s).await;
-    let maps: pb::ListMapsResponse = common::http()
-        .get(http_url(&running, "/v1/maps"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let maps: pb::ListMapsResponse = common::get_json(http_url(&running, "/v1/maps")).await;
     let family =
         maip::dataset::family::FamilySpec::load(&root.join("scenarios/family.toml")).unwrap();
     let ids: Vec<&str> = maps.maps.iter().map(|m| m.id.as_str()).collect();
@@ -1744,14 +1737,8 @@ async fn map_geometry_and_examples_over_both_transports() {
         .await
         .unwrap()
         .into_inner();
-    let over_http: pb::MapGeometry = common::http()
-        .get(http_url(&running, "/v1/maps/far-origin/geometry"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let over_http: pb::MapGeometry =
+        common::get_json(http_url(&running, "/v1/maps/far-origin/geometry")).await;
     assert_eq!(geometry, over_http);
     let info = geometry.map.as_ref().unwrap();
     assert_eq!(info.id, "far-origin");
@@ -1813,14 +1800,8 @@ async fn map_geometry_and_examples_over_both_transports() {
         .into_inner();
     assert_eq!(example.frames.len(), 300);
     assert_eq!(example.info.as_ref().unwrap().frames, 300);
-    let over_http: pb::Example = common::http()
-        .get(http_url(&running, "/v1/examples/far-origin-seed-7001"))
-        .send()
-        .await
-        .unwrap()
-        .json()
-        .await
-        .unwrap();
+    let over_http: pb::Example =
+        common::get_json(http_url(&running, "/v1/examples/far-origin-seed-7001")).await;
     assert_eq!(example, over_http);
     // Any T_h consecutive frames of it are a request the server answers.
     let t = (9..example.frames.len())
