@@ -32,8 +32,8 @@ fn one_thread_per_matmul() {
 /// mimalloc as a server wants it: freed memory back to the OS at once, arenas committed as
 /// they are used. With mimalloc's defaults (a purge 1 s after a free, and only at some later
 /// allocation; arenas committed up front on Linux) four refused 4 MB PredictStream frames left
-/// the server at 64 MiB resident, from 37 MiB before them, for good; with these, 21 → 31 →
-/// 23 MiB, and no measurable cost in speed (docs/service.md, "Memory goes back"). Where either
+/// the server at 64–66 MiB resident, from 37–38 MiB before them, for good; with these,
+/// 22 → 31–34 → 23–24 MiB, and no measurable cost in speed (docs/service.md, "Memory goes back"). Where either
 /// option is not at its default — the environment sets it (`MIMALLOC_PURGE_DELAY`,
 /// `MIMALLOC_ARENA_EAGER_COMMIT`) to something else, or a mimalloc numbers its options
 /// otherwise — both are left as they are.

@@ -1,8 +1,9 @@
 //! The compute threads' scheduling priority. Rasterising and the forward pass are CPU-bound
 //! and batchable; decoding a request, refusing it and writing an answer are short and
 //! latency-bound. At equal priority, under overload the kernel shares the cores evenly
-//! among all runnable threads, so a refusal waits behind seconds of admitted work (on two
-//! cores, 3× overload: refusals answered at a p50 of 1.4 s). With the compute threads niced
+//! among all runnable threads, so a refusal waits behind seconds of admitted work (3×
+//! overload, the server on one core: refusals answered at a p50 of 2.7–4.0 s, against
+//! 1.8–1.9 ms niced). With the compute threads niced
 //! the transport's threads run first whenever they have work, and the compute threads take
 //! every cycle left (docs/service.md, "Overload").
 
