@@ -29,6 +29,11 @@ fn one_thread_per_matmul() {
     }
 }
 
+// mimalloc.h's `mi_option_e` (v3.3, which libmimalloc-sys 0.1.49 builds): not exported by
+// libmimalloc-sys, for stability, so checked against their defaults before use.
+const ARENA_EAGER_COMMIT: libmimalloc_sys::mi_option_t = 4;
+const PURGE_DELAY: libmimalloc_sys::mi_option_t = 15;
+
 /// mimalloc as a server wants it: freed memory back to the OS at once, arenas committed as
 /// they are used. With mimalloc's defaults (a purge 1 s after a free, and only at some later
 /// allocation; arenas committed up front on Linux) four refused 4 MB PredictStream frames left
@@ -44,10 +49,6 @@ fn one_thread_per_matmul() {
 /// after the same requests). So on Linux it is a constructor, run from `.init_array` before
 /// std's start-up; it allocates nothing.
 extern "C" fn allocator_returns_memory() {
-    // mimalloc.h's `mi_option_e` (v3.3, which libmimalloc-sys 0.1.49 builds): not exported
-    // by libmimalloc-sys, for stability, so checked against their defaults before use.
-    const ARENA_EAGER_COMMIT: libmimalloc_sys::mi_option_t = 4;
-    const PURGE_DELAY: libmimalloc_sys::mi_option_t = 15;
     // SAFETY: mimalloc's option getters and setters take any option number, are safe to call
     // at any time (before its own initialisation too: a getter reads the environment itself)
     // and allocate nothing; this runs before any other thread exists.
@@ -57,6 +58,29 @@ extern "C" fn allocator_returns_memory() {
         if mi_option_get(ARENA_EAGER_COMMIT) == 2 && mi_option_get(PURGE_DELAY) == 1000 {
             mi_option_set(ARENA_EAGER_COMMIT, 0);
             mi_option_set(PURGE_DELAY, 0);
+            OPTIONS_SET.store(true, std::sync::atomic::Ordering::Relaxed);
+        }
+    }
+}
+
+/// Whether [`allocator_returns_memory`] set mimalloc's options.
+static OPTIONS_SET: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// mimalloc's defaults back, for every command but `serve`: training and evaluation allocate
+/// and free tensors of megabytes many times a second, and handing each back to the OS at
+/// once made the kernel's page faults half of a training run's time (`perf`: 53 % of it in the
+/// kernel; the family's training 86–93 samples/s, and 234 with `MIMALLOC_PURGE_DELAY=1001`,
+/// which leaves mimalloc's defaults, the same losses batch for batch). Both options are read when they
+/// apply (a purge's delay when it is scheduled, eager commit when an arena is reserved), so
+/// setting them back here takes effect from now on.
+fn allocator_keeps_memory() {
+    if OPTIONS_SET.load(std::sync::atomic::Ordering::Relaxed) {
+        // SAFETY: as in `allocator_returns_memory`; mimalloc's options are atomics, so
+        // setting one while other threads allocate is sound.
+        #[allow(unsafe_code)]
+        unsafe {
+            libmimalloc_sys::mi_option_set(ARENA_EAGER_COMMIT, 2);
+            libmimalloc_sys::mi_option_set(PURGE_DELAY, 1000);
         }
     }
 }
@@ -74,6 +98,9 @@ fn main() -> anyhow::Result<ExitCode> {
     #[cfg(not(target_os = "linux"))]
     allocator_returns_memory();
     let args = cli::Cli::parse();
+    if !args.serves() {
+        allocator_keeps_memory();
+    }
     use tracing_subscriber::layer::SubscriberExt;
     use tracing_subscriber::util::SubscriberInitExt;
     let filter = tracing_subscriber::EnvFilter::try_from_default_env()

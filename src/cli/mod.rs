@@ -79,6 +79,11 @@ impl Cli {
         matches!(&self.command, Command::Serve(s) if s.log_json)
     }
 
+    /// Whether the command is `serve` (which wants freed memory back at once).
+    pub fn serves(&self) -> bool {
+        matches!(self.command, Command::Serve(_))
+    }
+
     /// Where `serve` sends its traces, if anywhere.
     pub fn otlp_endpoint(&self) -> Option<&str> {
         match &self.command {
