@@ -30,7 +30,9 @@ fn inputs(c: &mut Criterion) {
         });
         let batch = builder.build(&frames, &ids).unwrap();
         c.bench_function(&format!("features/{n} vehicles, host convolutions"), |b| {
-            b.iter(|| black_box(branches.convolve(&batch.x2, &batch.x3, batch.len())))
+            b.iter(|| {
+                black_box(branches.convolve(batch.x1.as_ref(), &batch.x2, &batch.x3, batch.len()))
+            })
         });
         c.bench_function(&format!("features/{n} vehicles into tensors"), |b| {
             b.iter_batched(

@@ -44,6 +44,7 @@ fn inference(c: &mut Criterion) {
                 scale: TargetScale::IDENTITY,
                 horizon: config.horizon,
                 convolver: Convolver::Device,
+                model_frame: config.frame(),
             };
             let st = model.static_features(builder.x1_tensor(&device));
             for n in [6, 29] {
@@ -116,13 +117,14 @@ fn worker_pass(c: &mut Criterion) {
     #[allow(deprecated)]
     let device = Device::ndarray();
     let model = config.init(&device);
-    let branches = model.sparse_branches(config.grid_cells).unwrap();
+    let branches = model.sparse_branches(config.grid_cells, false).unwrap();
     let sampler = Sampler {
         model: &model,
         normalizer: &norm,
         scale: TargetScale::IDENTITY,
         horizon: config.horizon,
         convolver: Convolver::Host(std::sync::Arc::new(branches)),
+        model_frame: config.frame(),
     };
     let st = model.static_features(builder.x1_tensor(&device));
     let pool = rayon::ThreadPoolBuilder::new()

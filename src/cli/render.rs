@@ -126,7 +126,7 @@ fn predictions(
     let device = burn::tensor::Device::ndarray();
     let art = maip::model::Artifact::load(dir, &device)?;
     let (_, _, layout) = maip::map::load(scenario, art.meta.model.resolution_m)?;
-    let fb = FeatureBuilder::new(&layout, art.meta.model.history, art.meta.normalizer.clone())?;
+    let fb = art.feature_builder(&layout)?;
     let st = art.model.static_features(fb.x1_tensor(&device));
     let mut rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(1);
     let horizon = art.meta.model.horizon;

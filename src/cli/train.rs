@@ -2,6 +2,7 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use anyhow::Context;
+use maip::features::InputFrame;
 use maip::model::ModelKind;
 use maip::scenario::Scenario;
 use maip::train::{TrainConfig, TrainJob, train};
@@ -51,6 +52,10 @@ pub struct Args {
     /// Frames to predict, T_p (5 Hz; the data set's windows must reach that far).
     #[arg(long)]
     horizon: Option<usize>,
+    /// The frame of the inputs: the map's (allocentric, the paper's) or the predicted
+    /// vehicle's (egocentric: rasters centred on it, its heading up; X4 relative to its pose).
+    #[arg(long, default_value = "allocentric")]
+    input: InputFrame,
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
@@ -77,6 +82,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if let Some(h) = a.horizon {
         config.model.horizon = h;
     }
+    // Allocentric stays `None`, as models and checkpoints written before the option have it.
+    config.model.input_frame = (a.input == InputFrame::Egocentric).then_some(a.input);
     let out = a
         .out
         .unwrap_or_else(|| PathBuf::from("models").join(a.model.name()));

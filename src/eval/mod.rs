@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::baselines::{Future, constant_velocity, ctra, idm};
 use crate::dataset::situations::{Classifier, Situation};
-use crate::features::{FeatureBuilder, FeatureError};
+use crate::features::FeatureError;
 use crate::infer::trajectory::integrate;
 use crate::infer::{Convolver, Sampler};
 use crate::map::Layout;
@@ -41,9 +41,14 @@ impl Method {
     /// with (so a table can hold the same network at two budgets).
     pub fn name(&self) -> String {
         fn trained(a: &Artifact) -> String {
+            let frame = match a.meta.model.frame() {
+                crate::features::InputFrame::Egocentric => ", egocentric",
+                crate::features::InputFrame::Allocentric => "",
+            };
             match &a.meta.training {
-                Some(t) => format!("{} ({})", a.meta.model.kind.label(), t.preset),
-                None => a.meta.model.kind.label().to_owned(),
+                Some(t) => format!("{} ({}{frame})", a.meta.model.kind.label(), t.preset),
+                None if frame.is_empty() => a.meta.model.kind.label().to_owned(),
+                None => format!("{} (egocentric)", a.meta.model.kind.label()),
             }
         }
         match self {
@@ -269,7 +274,7 @@ fn predict(
     let names: Vec<&str> = ids.iter().map(|v| v.id.as_str()).collect();
     let model =
         |a: &Artifact, k: usize, rng: &mut StdRng| -> Result<Vec<Vec<Sampled>>, FeatureError> {
-            let fb = FeatureBuilder::new(layout, a.meta.model.history, a.meta.normalizer.clone())?;
+            let fb = a.feature_builder(layout)?;
             let batch = fb.build(&frames[..=t], &names)?;
             let st = a.model.static_features(fb.x1_tensor(device));
             let p = Sampler::new(a, Convolver::host(a)).sample(&st, batch, k, rng, device);

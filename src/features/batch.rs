@@ -4,6 +4,7 @@ use burn::tensor::{Device, Tensor, TensorData};
 
 use super::FeatureError;
 use super::dynamic::{FrameRaster, VEHICLE};
+use super::ego::{InputFrame, Pose, Window};
 use super::mask::{MaskBuffer, mask_into};
 use super::raster::SparseRasters;
 use super::state::{Normalizer, STATE_FEATURES, state_row};
@@ -16,6 +17,7 @@ pub struct FeatureBuilder<'a> {
     layout: &'a Layout,
     history: usize,
     norm: Normalizer,
+    frame: InputFrame,
 }
 
 /// A batch's inputs (B vehicles, T = T_h frames, H = W grid cells): the rasters as their
@@ -32,11 +34,19 @@ pub struct Batch {
     pub x3: SparseRasters,
     /// X4, normalised: `[B, T, F]`.
     pub x4: Vec<f32>,
+    /// Egocentric input only: each vehicle's window of X1, `[B, 1, H, W]` (allocentric input
+    /// has one X1 per map, cached).
+    pub x1: Option<SparseRasters>,
+    /// Each vehicle's current yaw, rad: what its predicted yaw changes are added to (X4's
+    /// yaw is relative to it in egocentric input).
+    pub headings: Vec<f32>,
 }
 
 /// A batch on a device.
 #[derive(Debug, Clone)]
 pub struct BatchTensors {
+    /// Egocentric input: `[B, 1, H, W]`.
+    pub x1: Option<Tensor<4>>,
     /// `[B, T, H, W]`
     pub x2: Tensor<4>,
     /// `[B, T, H, W]`
@@ -61,7 +71,16 @@ impl Batch {
             (other.history, other.cells),
             "batches of one builder"
         );
+        assert_eq!(
+            self.x1.is_some(),
+            other.x1.is_some(),
+            "batches of one input frame"
+        );
         self.ids.extend(other.ids);
+        if let (Some(a), Some(b)) = (&mut self.x1, &other.x1) {
+            a.extend(b);
+        }
+        self.headings.extend(other.headings);
         self.x2.extend(&other.x2);
         self.x3.extend(&other.x3);
         self.x4.extend(other.x4);
@@ -71,6 +90,7 @@ impl Batch {
     pub fn into_tensors(self, device: &Device) -> BatchTensors {
         let (b, t, n) = (self.len(), self.history, self.cells);
         BatchTensors {
+            x1: self.x1.map(|x1| x1.to_tensor([b, 1, n, n], device)),
             x2: self.x2.to_tensor([b, t, n, n], device),
             x3: self.x3.to_tensor([b, t, n, n], device),
             x4: Tensor::<3>::from_data(TensorData::new(self.x4, [b, t, STATE_FEATURES]), device),
@@ -85,6 +105,25 @@ impl<'a> FeatureBuilder<'a> {
             layout,
             history: history.max(1),
             norm,
+            frame: InputFrame::Allocentric,
+        })
+    }
+
+    /// The builder for inputs in `frame` (a model's `input_frame`).
+    pub fn with_frame(mut self, frame: InputFrame) -> Self {
+        self.frame = frame;
+        self
+    }
+
+    pub fn frame(&self) -> InputFrame {
+        self.frame
+    }
+
+    /// The window of egocentric input for a vehicle whose current state is `now`.
+    fn window_of(&self, now: &crate::scene::Vehicle) -> Option<(Pose, Window)> {
+        (self.frame == InputFrame::Egocentric).then(|| {
+            let pose = Pose::of(now);
+            (pose, Window::new(self.layout.grid, pose))
         })
     }
 
@@ -128,15 +167,21 @@ impl<'a> FeatureBuilder<'a> {
     ) -> Result<Vec<[f32; STATE_FEATURES]>, FeatureError> {
         let window = self.window(frames)?;
         let seen = presence(window, id);
-        Ok(self
-            .sources(id, &seen)?
+        let sources = self.sources(id, &seen)?;
+        let last = window.len() - 1;
+        let ego = self.window_of(&window[last].vehicles[seen[last].expect("sources checked it")]);
+        Ok(sources
             .into_iter()
             .map(|s| {
                 let v = &window[s].vehicles[seen[s].expect("sources point at frames with it")];
                 let previous = previous_yaw(window, &seen, s);
                 let pos = self.layout.locate(v.x, v.y, v.yaw);
                 let colours = self.layout.colours(&window[s].signals);
-                state_row(self.layout, v, pos, previous, &colours).to_array()
+                let row = state_row(self.layout, v, pos, previous, &colours);
+                match &ego {
+                    Some((pose, _)) => pose.row(v, row).to_array(),
+                    None => row.to_array(),
+                }
             })
             .collect())
     }
@@ -196,8 +241,17 @@ impl<'a> FeatureBuilder<'a> {
         let mut x2 = SparseRasters::new(plane);
         let mut x3 = SparseRasters::new(plane);
         let mut x4 = vec![0.0f32; b * t * STATE_FEATURES];
+        let mut x1 = (self.frame == InputFrame::Egocentric).then(|| SparseRasters::new(plane));
+        let mut headings = Vec::with_capacity(b);
         let mut buffer = MaskBuffer::new(plane);
+        let last = window.len() - 1;
         for (bi, (src, seen)) in sources.iter().zip(&seen).enumerate() {
+            let now = &window[last].vehicles[seen[last].expect("sources checked it")];
+            headings.push(now.yaw as f32);
+            let ego = self.window_of(now);
+            if let (Some(x1), Some((_, w))) = (&mut x1, &ego) {
+                x1.push_plane(w.sample(&self.layout.x1));
+            }
             for (k, &s) in src.iter().enumerate() {
                 let f = &window[s];
                 let index = seen[s].expect("sources point at frames with it");
@@ -207,10 +261,23 @@ impl<'a> FeatureBuilder<'a> {
                 let drawn = x2_frames[s].as_ref().expect("drawn above");
                 let m = mask_into(self.layout, v, pos, &drawn.colours, &mut buffer);
                 // X̂2 = M ⊙ X2 (eq. 6) on X2's non-zero cells.
-                x2.push_plane(drawn.x2.iter().filter(|&&(c, _)| m.attended(c)).copied());
-                x3.push_plane(drawn.footprint(index).iter().map(|&c| (c, VEHICLE)));
+                let masked = drawn.x2.iter().filter(|&&(c, _)| m.attended(c)).copied();
+                let footprint = drawn.footprint(index).iter().map(|&c| (c, VEHICLE));
                 let previous = previous_yaw(window, seen, s);
-                let mut row = state_row(self.layout, v, pos, previous, &drawn.colours).to_array();
+                let row = state_row(self.layout, v, pos, previous, &drawn.colours);
+                let row = match &ego {
+                    Some((pose, w)) => {
+                        x2.push_plane(w.carry(masked));
+                        x3.push_plane(w.carry(footprint));
+                        pose.row(v, row)
+                    }
+                    None => {
+                        x2.push_plane(masked);
+                        x3.push_plane(footprint);
+                        row
+                    }
+                };
+                let mut row = row.to_array();
                 self.norm.apply(&mut row);
                 let at = (bi * t + k) * STATE_FEATURES;
                 x4[at..at + STATE_FEATURES].copy_from_slice(&row);
@@ -223,6 +290,8 @@ impl<'a> FeatureBuilder<'a> {
             x2,
             x3,
             x4,
+            x1,
+            headings,
         })
     }
 }

@@ -1,6 +1,7 @@
 //! Tests that the features, and so the predictions, do not depend on the map's frame: the same
 //! junction and scene in a city's coordinates (moved by hundreds of metres or kilometres) give
-//! the same inputs and, through the shipped model, the same futures.
+//! the same inputs and, through the shipped model, the same futures; and that egocentric input
+//! hardly changes when map and scene are also rotated, where allocentric input changes.
 
 #[cfg(test)]
 mod tests {
@@ -109,6 +110,159 @@ mod tests {
             }
         }
         f
+    }
+
+    /// The share of two planes' non-zero cells they have in common (|A ∩ B| / |A ∪ B|).
+    fn overlap(a: &crate::features::SparseRasters, b: &crate::features::SparseRasters) -> f64 {
+        let (mut common, mut union) = (0usize, 0usize);
+        for p in 0..a.planes() {
+            let x: std::collections::HashSet<u32> = a.plane(p).0.iter().copied().collect();
+            let y: std::collections::HashSet<u32> = b.plane(p).0.iter().copied().collect();
+            common += x.intersection(&y).count();
+            union += x.union(&y).count();
+        }
+        common as f64 / union.max(1) as f64
+    }
+
+    /// A map and its scene rotated about the junction (and moved): egocentric X4 is the same
+    /// to float rounding, and its rasters share almost all their cells — what differs is the
+    /// map grid's quantisation and the corners of the axis-aligned area of interest, which a
+    /// rotation moves in and out; allocentric rasters share far fewer.
+    #[test]
+    fn egocentric_input_hardly_changes_when_the_map_is_rotated() {
+        use crate::features::InputFrame;
+        use crate::map::Motion;
+        for (name, deg) in [
+            ("intersection", 37.0),
+            ("skewed", -110.0),
+            ("five-arm", 90.0),
+        ] {
+            let (a, groups) = layout(name, [0.0, 0.0]);
+            let motion = Motion {
+                angle: f64::to_radians(deg),
+                centre: a.centre(),
+                shift: [500.0, -250.0],
+            };
+            let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("scenarios")
+                .join(name);
+            let s = crate::scenario::Scenario::load(&dir).unwrap();
+            let (_, _, b) = crate::map::load_moved(&s, 1.0, Some(motion)).unwrap();
+            let (frames, ids) = scene(&a, &groups);
+            let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
+            let mut turned = frames.clone();
+            motion.frames(&mut turned);
+            let norm = crate::features::Normalizer::identity();
+            let build = |l, frames: &[Frame], frame| {
+                FeatureBuilder::new(l, 10, norm.clone())
+                    .unwrap()
+                    .with_frame(frame)
+                    .build(frames, &ids)
+                    .unwrap()
+            };
+            let (ea, eb) = (
+                build(&a, &frames, InputFrame::Egocentric),
+                build(&b, &turned, InputFrame::Egocentric),
+            );
+            for (p, q) in ea.x4.iter().zip(&eb.x4) {
+                assert!((p - q).abs() < 1e-3, "{name}: egocentric X4 {p} vs {q}");
+            }
+            let (x1, x2, x3) = (
+                overlap(ea.x1.as_ref().unwrap(), eb.x1.as_ref().unwrap()),
+                overlap(&ea.x2, &eb.x2),
+                overlap(&ea.x3, &eb.x3),
+            );
+            let (aa, ab) = (
+                build(&a, &frames, InputFrame::Allocentric),
+                build(&b, &turned, InputFrame::Allocentric),
+            );
+            let (a2, a3) = (overlap(&aa.x2, &ab.x2), overlap(&aa.x3, &ab.x3));
+            tracing::info!(name, deg, x1, x2, x3, a2, a3, "cells in common");
+            assert!(
+                x1 > 0.8 && x2 > 0.5 && x3 > 0.5,
+                "{name} turned {deg}°: egocentric cells in common X1 {x1:.3}, X̂2 {x2:.3}, X3 {x3:.3}"
+            );
+            assert!(
+                a2 < 0.5 * x2 && a3 < 0.5 * x3,
+                "{name} turned {deg}°: allocentric X̂2 {a2:.3}, X3 {a3:.3} against egocentric {x2:.3}, {x3:.3}"
+            );
+        }
+    }
+
+    /// Turned a quarter about the junction (the grid's centre, so map cells go to map cells)
+    /// and moved, a map and its scene give a model of egocentric input the same speeds and
+    /// the same yaws turned a quarter; a model of allocentric input, the same weights
+    /// otherwise, gives others. Untrained weights (seeded): the property is the input's.
+    #[test]
+    fn egocentric_predictions_turn_with_the_map() {
+        use crate::features::{InputFrame, Normalizer, TargetScale};
+        use crate::infer::{Convolver, FromRng, Sampler};
+        use crate::map::Motion;
+        use crate::model::ModelConfig;
+        #[allow(deprecated)]
+        let device = burn::tensor::Device::ndarray();
+        let (a, groups) = layout("intersection", [0.0, 0.0]);
+        let motion = Motion {
+            angle: std::f64::consts::FRAC_PI_2,
+            centre: a.centre(),
+            shift: [300.0, 200.0],
+        };
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
+        let s = crate::scenario::Scenario::load(&dir).unwrap();
+        let (_, _, b) = crate::map::load_moved(&s, 1.0, Some(motion)).unwrap();
+        let (frames, ids) = scene(&a, &groups);
+        let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
+        let mut turned = frames.clone();
+        motion.frames(&mut turned);
+        let norm = Normalizer::identity();
+        let mut worst = [0f32; 2];
+        for (frame, seed) in [(InputFrame::Egocentric, 3), (InputFrame::Allocentric, 3)] {
+            let config = ModelConfig::new()
+                .with_horizon(15)
+                .with_input_frame(Some(frame));
+            let model = config.init_seeded(&device, seed);
+            let branches = std::sync::Arc::new(
+                model
+                    .sparse_branches(100, frame == InputFrame::Egocentric)
+                    .unwrap(),
+            );
+            let sampler = Sampler {
+                model: &model,
+                normalizer: &norm,
+                scale: TargetScale::IDENTITY,
+                horizon: 15,
+                convolver: Convolver::Host(branches),
+                model_frame: frame,
+            };
+            let predict = |l, frames: &[Frame]| {
+                let fb = FeatureBuilder::new(l, 10, norm.clone())
+                    .unwrap()
+                    .with_frame(frame);
+                let st = model.static_features(fb.x1_tensor(&device));
+                let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+                let batch = fb.build(frames, &ids).unwrap();
+                sampler.sample_with(&st, batch, 3, &mut FromRng(&mut rng), &device)
+            };
+            let (p, q) = (predict(&a, &frames), predict(&b, &turned));
+            let i = usize::from(frame == InputFrame::Allocentric);
+            for (u, v) in p.speed.iter().zip(&q.speed) {
+                worst[i] = worst[i].max((u - v).abs());
+            }
+            for (u, v) in p.yaw.iter().zip(&q.yaw) {
+                let d = crate::scene::wrap_angle(f64::from(v - u) - motion.angle) as f32;
+                worst[i] = worst[i].max(d.abs());
+            }
+        }
+        assert!(
+            worst[0] < 1e-3,
+            "egocentric: futures differ by up to {}",
+            worst[0]
+        );
+        assert!(
+            worst[1] > 1e-2,
+            "allocentric: futures differ by only {}",
+            worst[1]
+        );
     }
 
     #[test]

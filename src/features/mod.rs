@@ -22,6 +22,8 @@
 mod batch;
 pub mod dynamic;
 #[cfg(feature = "engine")]
+pub mod ego;
+#[cfg(feature = "engine")]
 mod frame;
 pub mod mask;
 #[cfg(feature = "engine")]
@@ -31,6 +33,8 @@ pub mod target;
 
 #[cfg(feature = "engine")]
 pub use batch::{Batch, BatchTensors, FeatureBuilder};
+#[cfg(feature = "engine")]
+pub use ego::InputFrame;
 #[cfg(feature = "engine")]
 pub use raster::SparseRasters;
 pub use state::{Normalizer, STATE_FEATURES, X4Row};

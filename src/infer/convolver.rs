@@ -70,13 +70,18 @@ impl Convolver {
             x2,
             x3,
             x4,
+            x1,
+            headings,
         } = batch;
         let vehicles = ids.len();
         let maps = match self {
-            Self::Host(branches) => MapInputs::Convolved(branches.convolve(&x2, &x3, vehicles)),
+            Self::Host(branches) => {
+                MapInputs::Convolved(branches.convolve(x1.as_ref(), &x2, &x3, vehicles))
+            }
             Self::Device => MapInputs::Rasters {
                 vehicles,
                 cells,
+                x1,
                 x2,
                 x3,
             },
@@ -85,6 +90,7 @@ impl Convolver {
             vehicles,
             history,
             x4,
+            headings,
             runs: vec![maps],
         }
     }
@@ -99,6 +105,8 @@ pub struct Prepared {
     history: usize,
     /// X4, normalised: `[B, T_h, F]`, row-major.
     x4: Vec<f32>,
+    /// Each vehicle's current yaw, rad.
+    headings: Vec<f32>,
     /// What the map branches take, in runs of consecutive vehicles prepared alike. A batch
     /// joined from parts prepared by different convolvers is two runs, each computed its own
     /// way: there is no mix to refuse. One convolver (the service's case) gives one run.
@@ -107,10 +115,12 @@ pub struct Prepared {
 
 #[derive(Debug, Clone, PartialEq)]
 enum MapInputs {
-    /// X̂2 and X3, `[b, T_h, H, W]` each as non-zero cells, for the device's convolutions.
+    /// X̂2 and X3, `[b, T_h, H, W]` each as non-zero cells, for the device's convolutions
+    /// (and each vehicle's X1 window `[b, 1, H, W]`, for egocentric input).
     Rasters {
         vehicles: usize,
         cells: usize,
+        x1: Option<SparseRasters>,
         x2: SparseRasters,
         x3: SparseRasters,
     },
@@ -126,23 +136,29 @@ impl MapInputs {
                 MapInputs::Rasters {
                     vehicles,
                     cells,
+                    x1,
                     x2,
                     x3,
                 },
                 MapInputs::Rasters {
                     vehicles: v,
                     cells: c,
+                    x1: one,
                     x2: a,
                     x3: b,
                 },
-            ) if *cells == c => {
+            ) if *cells == c && x1.is_some() == one.is_some() => {
+                if let (Some(x1), Some(one)) = (x1.as_mut(), &one) {
+                    x1.extend(one);
+                }
                 *vehicles += v;
                 x2.extend(&a);
                 x3.extend(&b);
                 None
             }
             (MapInputs::Convolved(a), MapInputs::Convolved(b))
-                if (a.cnn2_shape, a.cnn3_shape) == (b.cnn2_shape, b.cnn3_shape) =>
+                if (a.cnn2_shape, a.cnn3_shape) == (b.cnn2_shape, b.cnn3_shape)
+                    && a.cnn1.as_ref().map(|c| c.1) == b.cnn1.as_ref().map(|c| c.1) =>
             {
                 a.extend(b);
                 None
@@ -184,6 +200,7 @@ impl Prepared {
         assert_eq!(self.history, other.history, "batches of one model's T_h");
         self.vehicles += other.vehicles;
         self.x4.extend(other.x4);
+        self.headings.extend(other.headings);
         for run in other.runs {
             let left = match self.runs.last_mut() {
                 Some(last) => last.absorb(run),
@@ -191,6 +208,11 @@ impl Prepared {
             };
             self.runs.extend(left);
         }
+    }
+
+    /// Each vehicle's current yaw, rad.
+    pub fn headings(&self) -> &[f32] {
+        &self.headings
     }
 
     /// X4 on `device`: `[B, T_h, F]`.
@@ -221,11 +243,17 @@ impl Prepared {
                 MapInputs::Rasters {
                     vehicles,
                     cells,
+                    x1,
                     x2,
                     x3,
                 } => {
                     let shape = [vehicles, history, cells, cells];
-                    model.map_features(st, x2.to_tensor(shape, device), x3.to_tensor(shape, device))
+                    // Egocentric input: CNN1 over each vehicle's window instead of the map's.
+                    let own = x1.map(|x1| {
+                        model.static_features(x1.to_tensor([vehicles, 1, cells, cells], device))
+                    });
+                    let x2 = x2.to_tensor(shape, device);
+                    model.map_features(own.as_ref().unwrap_or(st), x2, x3.to_tensor(shape, device))
                 }
                 MapInputs::Convolved(c) => model.map_features_convolved(st, c, device),
             })
@@ -318,5 +346,58 @@ mod tests {
         let mut alike = host.prepare(fb.build(&frames, &["v0"]).unwrap());
         alike.extend(host.prepare(fb.build(&frames, &["v1", "v2"]).unwrap()));
         assert_eq!(alike.runs.len(), 1);
+    }
+
+    /// Egocentric input: CNN1 runs per vehicle on its X1 window, on the host as on the
+    /// device, and the futures agree; the cached per-map row is not what they depend on.
+    #[test]
+    fn egocentric_windows_give_the_same_futures_on_the_host_and_the_device() {
+        use crate::features::{InputFrame, Normalizer, TargetScale};
+        use crate::model::ModelConfig;
+        #[allow(deprecated)]
+        let device = Device::ndarray();
+        let frame = InputFrame::Egocentric;
+        let config = ModelConfig::new().with_input_frame(Some(frame));
+        let model = config.init_seeded(&device, 9);
+        let layout = crate::map::layout::tests::shipped(1.0);
+        let norm = Normalizer::identity();
+        let fb = FeatureBuilder::new(&layout, 10, norm.clone())
+            .unwrap()
+            .with_frame(frame);
+        let batch = fb.build(&frames(), &["v0", "v1", "v2"]).unwrap();
+        assert_eq!(
+            batch.x1.as_ref().map(|x| x.planes()),
+            Some(3),
+            "a window each"
+        );
+        let host = Convolver::Host(Arc::new(model.sparse_branches(100, true).unwrap()));
+        let map_row = model.static_features(fb.x1_tensor(&device));
+        let zero = crate::model::StaticFeatures(map_row.0.zeros_like());
+        let sample = |convolver: &Convolver, st: &crate::model::StaticFeatures| {
+            let sampler = Sampler {
+                model: &model,
+                normalizer: &norm,
+                scale: TargetScale::IDENTITY,
+                horizon: config.horizon,
+                convolver: convolver.clone(),
+                model_frame: frame,
+            };
+            let mut rng = rand::rngs::StdRng::seed_from_u64(3);
+            sampler.sample_with(st, batch.clone(), 4, &mut FromRng(&mut rng), &device)
+        };
+        let (a, b) = (sample(&host, &map_row), sample(&Convolver::Device, &zero));
+        for (p, q) in a
+            .speed
+            .iter()
+            .chain(&a.yaw)
+            .zip(b.speed.iter().chain(&b.yaw))
+        {
+            assert!((p - q).abs() < 1e-4, "{p} vs {q}");
+        }
+        // Futures decode from each car's own heading (south), not from X4's relative yaw 0.
+        let south = -std::f32::consts::FRAC_PI_2;
+        let off = a.yaw.iter().map(|y| (y - south).abs()).fold(0f32, f32::max);
+        let unturned = a.yaw.iter().map(|y| y.abs()).fold(f32::INFINITY, f32::min);
+        assert!(off < unturned, "yaws {:?}", &a.yaw[..4]);
     }
 }

@@ -9,7 +9,7 @@ use super::noise::{FromRng, Noise};
 use super::trajectory::integrate;
 use crate::features::state::{X4Row, yaw_rate};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, decode};
-use crate::features::{Batch, Normalizer, STATE_FEATURES};
+use crate::features::{Batch, InputFrame, Normalizer, STATE_FEATURES};
 use crate::model::{Artifact, Maip, StaticFeatures};
 use crate::scene::DT;
 
@@ -88,6 +88,8 @@ pub struct Sampler<'a> {
     /// T_p: frames to predict.
     pub horizon: usize,
     pub convolver: Convolver,
+    /// The frame the model's inputs are in.
+    pub model_frame: InputFrame,
 }
 
 /// `[B, C]` → `[B·K, C]`, each row repeated K times in place (row b·K + j is sample j of b).
@@ -113,6 +115,7 @@ impl<'a> Sampler<'a> {
             scale: artifact.meta.target_scale,
             horizon: artifact.meta.model.horizon,
             convolver,
+            model_frame: artifact.meta.model.frame(),
         }
     }
 
@@ -163,15 +166,27 @@ impl<'a> Sampler<'a> {
             return pred;
         }
         // Each vehicle's current (last) X4 row, not normalised: what its future decodes from.
+        // Egocentric X4 holds the yaw relative to the current one (0 there): its futures
+        // decode from the vehicle's own heading.
+        let egocentric = self.model_frame == InputFrame::Egocentric;
         let currents: Vec<X4Row> = prepared
             .x4()
             .chunks(t * STATE_FEATURES)
-            .map(|seq| {
+            .zip(prepared.headings())
+            .map(|(seq, &heading)| {
                 let mut row: [f32; STATE_FEATURES] = seq[(t - 1) * STATE_FEATURES..]
                     .try_into()
                     .expect("X4 rows have STATE_FEATURES columns");
                 self.normalizer.invert(&mut row);
-                X4Row::from_array(row)
+                let row = X4Row::from_array(row);
+                match egocentric {
+                    true => X4Row {
+                        cos_yaw: heading.cos(),
+                        sin_yaw: heading.sin(),
+                        ..row
+                    },
+                    false => row,
+                }
             })
             .collect();
         let recursive = self.model.steps() < self.horizon;

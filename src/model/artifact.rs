@@ -222,16 +222,28 @@ impl Artifact {
         })
     }
 
-    /// CNN2's and CNN3's convolutions on the host (built once), for preparing batches away
+    /// CNN2's and CNN3's convolutions (and CNN1's, for egocentric input) on the host (built once), for preparing batches away
     /// ([`crate::infer::Convolver`]). `None` for a model without them.
     pub fn sparse_branches(&self) -> Option<Arc<SparseBranches>> {
         self.sparse
             .get_or_init(|| {
+                let ego = self.meta.model.frame() == crate::features::InputFrame::Egocentric;
                 self.model
-                    .sparse_branches(self.meta.model.grid_cells)
+                    .sparse_branches(self.meta.model.grid_cells, ego)
                     .map(Arc::new)
             })
             .clone()
+    }
+
+    /// The feature builder for this model's inputs on `layout`: its T_h, X4's normaliser and
+    /// its input frame.
+    pub fn feature_builder<'l>(
+        &self,
+        layout: &'l crate::map::Layout,
+    ) -> Result<crate::features::FeatureBuilder<'l>, crate::features::FeatureError> {
+        let m = &self.meta.model;
+        crate::features::FeatureBuilder::new(layout, m.history, self.meta.normalizer.clone())
+            .map(|fb| fb.with_frame(m.frame()))
     }
 
     pub fn map(&self, id: &str) -> Option<&MapInfo> {

@@ -4,6 +4,8 @@
 use burn::config::Config;
 use serde::{Deserialize, Serialize};
 
+use crate::features::InputFrame;
+
 /// The paper's method and its comparison variants (§IV-C1), all built from the same blocks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -126,12 +128,21 @@ pub struct ModelConfig {
     /// β of eq. 5, the weight of the KL term.
     #[config(default = 1.0)]
     pub beta: f64,
+    /// The frame of the inputs: the map's (the paper's; also what models saved before the
+    /// field have, so `None` means it) or the predicted vehicle's ([`crate::features::ego`]).
+    /// Read it with [`Self::frame`].
+    pub input_frame: Option<InputFrame>,
 }
 
 impl ModelConfig {
     /// The configuration of `kind` with every other size at its default.
     pub fn of(kind: ModelKind) -> Self {
         Self::new().with_kind(kind)
+    }
+
+    /// The frame of the inputs.
+    pub fn frame(&self) -> InputFrame {
+        self.input_frame.unwrap_or_default()
     }
 
     /// Frames the network itself outputs per pass.
@@ -182,6 +193,10 @@ impl ModelConfig {
                 "beta must be finite and non-negative, got {}",
                 self.beta
             ));
+        }
+        if self.kind.recursive() && self.frame() == InputFrame::Egocentric {
+            // Its rollout feeds predictions back into X4 in the map's frame.
+            return Err(format!("{} takes allocentric input only", self.kind));
         }
         if !(self.resolution_m.is_finite() && self.resolution_m > 0.0) {
             return Err(format!(

@@ -256,7 +256,9 @@ impl Maip {
         self.steps
     }
 
-    /// CNN1 → FC1 over the map's X1 `[1, 1, H, W]`, computed once per map.
+    /// CNN1 → FC1 over the map's X1 `[1, 1, H, W]`, computed once per map — or, for
+    /// egocentric input, over each vehicle's window `[B, 1, H, W]` (then `[B, units]`, which
+    /// [`Self::map_features`] takes as it is).
     pub fn static_features(&self, x1: Tensor<4>) -> StaticFeatures {
         StaticFeatures(self.cnn1.forward(x1))
     }
@@ -271,15 +273,22 @@ impl Maip {
 
     /// The dynamic branches' convolutions over `cells × cells` rasters, for
     /// [`Self::map_features_convolved`].
-    pub fn sparse_branches(&self, cells: usize) -> Option<SparseBranches> {
+    /// `egocentric`: CNN1 too, which then runs per vehicle.
+    pub fn sparse_branches(&self, cells: usize, egocentric: bool) -> Option<SparseBranches> {
+        let cnn1 = match egocentric {
+            true => Some(self.cnn1.sparse_stack(cells)?),
+            false => None,
+        };
         Some(SparseBranches {
+            cnn1,
             cnn2: self.cnn2.sparse_stack(cells)?,
             cnn3: self.cnn3.sparse_stack(cells)?,
         })
     }
 
     /// [`Self::map_features`] with CNN2's and CNN3's convolutions already computed on the
-    /// host ([`SparseBranches::convolve`]): the branches' FC layers over their outputs.
+    /// host ([`SparseBranches::convolve`]): the branches' FC layers over their outputs. With
+    /// egocentric input CNN1's per-vehicle output came too, and `st` is not read.
     pub fn map_features_convolved(
         &self,
         st: &StaticFeatures,
@@ -291,7 +300,10 @@ impl Maip {
             let y = Tensor::<4>::from_data(burn::tensor::TensorData::new(y, [b, c, m, n]), device);
             cnn.forward_after_convs(y)
         };
-        let s1 = st.0.clone().expand([b as i64, -1]);
+        let s1 = match conv.cnn1 {
+            Some((y, shape)) => branch(y, shape, &self.cnn1),
+            None => st.0.clone().expand([b as i64, -1]),
+        };
         s1 + branch(conv.cnn2, conv.cnn2_shape, &self.cnn2)
             + branch(conv.cnn3, conv.cnn3_shape, &self.cnn3)
     }

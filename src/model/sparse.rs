@@ -412,18 +412,33 @@ fn deviate(l: &StackLayer, acc: &mut [f32], active: &[usize]) {
     }
 }
 
-/// The convolution stacks of the two dynamic branches, taken from a model once.
+/// The convolution stacks of the per-vehicle branches, taken from a model once: the two
+/// dynamic ones, and CNN1 for a model of egocentric input (whose X1 is per vehicle).
 #[derive(Debug, Clone)]
 pub struct SparseBranches {
+    pub cnn1: Option<SparseStack>,
     pub cnn2: SparseStack,
     pub cnn3: SparseStack,
 }
 
 impl SparseBranches {
-    /// CNN2 over X̂2 and CNN3 over X3 for `b` vehicles (`[b, T, n, n]` as non-zero cells).
-    pub fn convolve(&self, x2: &SparseRasters, x3: &SparseRasters, b: usize) -> Convolved {
+    /// CNN2 over X̂2 and CNN3 over X3 for `b` vehicles (`[b, T, n, n]` as non-zero cells),
+    /// and CNN1 over their X1 windows (`[b, 1, n, n]`) where the model takes them.
+    pub fn convolve(
+        &self,
+        x1: Option<&SparseRasters>,
+        x2: &SparseRasters,
+        x3: &SparseRasters,
+        b: usize,
+    ) -> Convolved {
+        let cnn1 = match (&self.cnn1, x1) {
+            (Some(stack), Some(x1)) => Some((stack.forward(x1, b), stack.out_shape())),
+            (None, None) => None,
+            _ => panic!("X1 windows are given exactly for a model of egocentric input"),
+        };
         Convolved {
             vehicles: b,
+            cnn1,
             cnn2: self.cnn2.forward(x2, b),
             cnn2_shape: self.cnn2.out_shape(),
             cnn3: self.cnn3.forward(x3, b),
@@ -438,6 +453,8 @@ impl SparseBranches {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Convolved {
     pub vehicles: usize,
+    /// Egocentric input: CNN1's output and its `[C, m, m]` per vehicle.
+    pub cnn1: Option<(Vec<f32>, [usize; 3])>,
     pub cnn2: Vec<f32>,
     /// `[C, m, m]` per vehicle.
     pub cnn2_shape: [usize; 3],
@@ -454,6 +471,11 @@ impl Convolved {
             "outputs of one model's convolutions"
         );
         self.vehicles += other.vehicles;
+        match (&mut self.cnn1, other.cnn1) {
+            (Some((a, _)), Some((b, _))) => a.extend(b),
+            (None, None) => {}
+            _ => panic!("outputs of one model's convolutions"),
+        }
         self.cnn2.extend(other.cnn2);
         self.cnn3.extend(other.cnn3);
     }

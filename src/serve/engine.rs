@@ -19,7 +19,7 @@ use super::maps::store::MapStore;
 use super::maps::{MapEntry, MapRegistry};
 use super::validate::{self, Limits, MapRules};
 use super::worker::{self, BatchConfig, Job};
-use crate::features::{FeatureBuilder, FeatureError, Normalizer};
+use crate::features::{FeatureBuilder, FeatureError, InputFrame, Normalizer};
 use crate::infer::{Convolutions, Convolver, Prepared};
 use crate::model::Artifact;
 
@@ -57,6 +57,8 @@ struct Inner {
     info: pb::GetModelInfoResponse,
     limits: Limits,
     normalizer: Normalizer,
+    /// The frame the model's inputs are in.
+    input_frame: InputFrame,
     /// Where requests are rasterised: one thread per core, so requests beyond that wait their
     /// turn instead of time-slicing with each other and with the model worker.
     rasterisers: rayon::ThreadPool,
@@ -149,13 +151,28 @@ struct PendingJob {
     span: tracing::Span,
 }
 
+/// What a request's feature builder takes from the model: T_h, X4's normaliser, the frame.
+struct InputSettings {
+    history: usize,
+    norm: Normalizer,
+    frame: InputFrame,
+}
+
+impl InputSettings {
+    fn builder<'l>(
+        self,
+        layout: &'l crate::map::Layout,
+    ) -> Result<FeatureBuilder<'l>, FeatureError> {
+        Ok(FeatureBuilder::new(layout, self.history, self.norm)?.with_frame(self.frame))
+    }
+}
+
 impl PendingJob {
     /// Runs on the rasterising pool: builds the request's inputs and queues them for the
     /// worker, or answers why not.
     fn rasterise_and_queue(
         self,
-        history: usize,
-        norm: Normalizer,
+        inputs: InputSettings,
         convolver: &Convolver,
         threads: usize,
         queue: &std::sync::mpsc::SyncSender<Job>,
@@ -172,7 +189,7 @@ impl PendingJob {
         let features_span =
             tracing::info_span!(parent: &self.span, "features", vehicles = self.targets.len())
                 .entered();
-        let built = FeatureBuilder::new(&self.map.layout, history, norm).and_then(|fb| {
+        let built = inputs.builder(&self.map.layout).and_then(|fb| {
             let ids: Vec<&str> = self.targets.iter().map(String::as_str).collect();
             build_in_parallel(&fb, convolver, &self.frames, &ids, threads)
         });
@@ -260,6 +277,7 @@ impl Engine {
             backend: config.backend.clone(),
         };
         let normalizer = meta.normalizer.clone();
+        let input_frame = meta.model.frame();
         let limits = Limits {
             history: meta.model.history,
             ..config.limits
@@ -305,6 +323,7 @@ impl Engine {
                 info,
                 limits,
                 normalizer,
+                input_frame,
                 rasterisers,
                 convolver,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
@@ -511,13 +530,17 @@ impl Engine {
             reply: tx,
             span: tracing::Span::current(),
         };
-        let (history, norm) = (self.inner.limits.history, self.inner.normalizer.clone());
+        let inputs = InputSettings {
+            history: self.inner.limits.history,
+            norm: self.inner.normalizer.clone(),
+            frame: self.inner.input_frame,
+        };
         let convolver = self.inner.convolver.clone();
         let threads = self.inner.rasterisers.current_num_threads();
         let queue = self.inner.queue.clone();
         let pool_backlog = self.inner.backlog.clone();
         self.inner.rasterisers.spawn(move || {
-            job.rasterise_and_queue(history, norm, &convolver, threads, &queue, &pool_backlog)
+            job.rasterise_and_queue(inputs, &convolver, threads, &queue, &pool_backlog)
         });
         // Requests beyond the pool's threads wait for one: the deadline holds there too (and
         // a request given up on is skipped when its turn comes).

@@ -202,15 +202,20 @@ impl Run<'_> {
     }
 
     /// The static branch for a batch's vehicles `[B, units]`: CNN1 → FC1 over every map's X1
-    /// once (`[M, units]`), each vehicle taking its map's row.
+    /// once (`[M, units]`), each vehicle taking its map's row (`maps`) — or, for egocentric
+    /// input, over each vehicle's own window `own` `[B, 1, H, W]`.
     fn static_features(
         model: &Maip,
         x1s: &Tensor<4>,
-        b: &LabelledBatch,
+        own: Option<Tensor<4>>,
+        maps: &[usize],
         device: &Device,
     ) -> StaticFeatures {
+        if let Some(own) = own {
+            return model.static_features(own);
+        }
         let all = model.static_features(x1s.clone()).0;
-        let idx: Vec<i64> = b.maps.iter().map(|&m| m as i64).collect();
+        let idx: Vec<i64> = maps.iter().map(|&m| m as i64).collect();
         let n = idx.len();
         let idx = Tensor::<1, Int>::from_data(TensorData::new(idx, [n]), device);
         StaticFeatures(all.select(0, idx))
@@ -267,8 +272,8 @@ impl Run<'_> {
                 let b = b?;
                 let n = b.inputs.len();
                 let y = labels_tensor(&b, steps, device);
-                let st = Run::static_features(&model, x1s, &b, device);
                 let t = b.inputs.into_tensors(device);
+                let st = Run::static_features(&model, x1s, t.x1, &b.maps, device);
                 let x_out = model.encode(&st, t.x2, t.x3, t.x4);
                 let eps = normal(&mut noise, n, model.latent().max(1), device);
                 let l = loss(&model, x_out, y, eps, config.model.beta);
@@ -307,8 +312,8 @@ impl Run<'_> {
         for chunk in idx.chunks(256) {
             let b = set.batch(&self.builders, self.scale, self.steps, chunk)?;
             let y = labels_tensor(&b, self.steps, device);
-            let st = Self::static_features(model, &x1s, &b, device);
             let t = b.inputs.into_tensors(device);
+            let st = Self::static_features(model, &x1s, t.x1, &b.maps, device);
             let x_out = model.encode(&st, t.x2, t.x3, t.x4);
             let eps = normal(&mut rng, chunk.len(), model.latent().max(1), device);
             let l = loss(model, x_out, y, eps, self.config.model.beta);
@@ -339,7 +344,10 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     let builders = |norm: &Normalizer| {
         layouts
             .iter()
-            .map(|l| FeatureBuilder::new(l, config.model.history, norm.clone()))
+            .map(|l| {
+                FeatureBuilder::new(l, config.model.history, norm.clone())
+                    .map(|b| b.with_frame(config.model.frame()))
+            })
             .collect::<Result<Vec<_>, _>>()
     };
     let normalizer = train_set.fit_normalizer(&builders(&Normalizer::identity())?, 10)?;
