@@ -8,7 +8,6 @@ use std::sync::OnceLock;
 
 use burn::tensor::Device;
 use maip::dataset::{Manifest, WindowSpec, build, windows};
-use maip::features::FeatureBuilder;
 use maip::infer::{Convolver, Sampler};
 use maip::model::{Artifact, ModelKind};
 use maip::scenario::{Scenario, Split};
@@ -75,7 +74,7 @@ fn predict(artifact: &Artifact, device: &Device) -> maip::infer::Prediction {
     let w = &windows(frames, WindowSpec::DEFAULT)[40];
     let (_, _, layout) = maip::map::load(scenario, artifact.meta.model.resolution_m).unwrap();
     artifact.meta.maps[0].check(&layout).unwrap();
-    let fb = FeatureBuilder::new(&layout, 10, artifact.meta.normalizer.clone()).unwrap();
+    let fb = artifact.feature_builder(&layout).unwrap();
     let ids: Vec<&str> = frames[w.current]
         .vehicles
         .iter()
@@ -87,24 +86,60 @@ fn predict(artifact: &Artifact, device: &Device) -> maip::infer::Prediction {
     Sampler::new(artifact, Convolver::Device).sample(&st, batch, 20, &mut rng, device)
 }
 
+/// The current yaw of each vehicle [`predict`] predicts, in its order.
+fn headings() -> Vec<f32> {
+    let (root, _) = dataset();
+    let test = Manifest::read(root)
+        .unwrap()
+        .load_split(root, Split::Test)
+        .unwrap();
+    let frames = &test[0].frames;
+    let w = &windows(frames, WindowSpec::DEFAULT)[40];
+    frames[w.current]
+        .vehicles
+        .iter()
+        .map(|v| v.yaw as f32)
+        .collect()
+}
+
 #[test]
 fn smoke_preset_trains_saves_and_reloads_on_both_cpu_backends() {
-    for kind in [ModelKind::Maip, ModelKind::MaipRecursive] {
+    use maip::features::InputFrame::{Allocentric, Egocentric};
+    for (kind, frame) in [
+        (ModelKind::Maip, Allocentric),
+        (ModelKind::MaipRecursive, Allocentric),
+        (ModelKind::Maip, Egocentric),
+    ] {
         let dir = tempfile::tempdir().unwrap();
         let (out, ckpt) = (dir.path().join("model"), dir.path().join("ckpt"));
-        let summary = train(&job(smoke(kind), &out, &ckpt, false)).unwrap();
+        let mut config = smoke(kind);
+        config.model.input_frame = Some(frame);
+        let summary = train(&job(config, &out, &ckpt, false)).unwrap();
         assert_eq!(summary.epochs_run, 2);
         assert!(summary.history.iter().all(|e| e.val_loss.is_finite()));
         assert!(summary.samples_per_s > 0.0);
 
         let a = Artifact::load(&out, &ndarray()).unwrap();
         assert_eq!(a.meta.name, kind.name());
+        assert_eq!(a.meta.model.frame(), frame);
         assert_eq!(a.meta.training.as_ref().unwrap(), &summary);
         let p = predict(&a, &ndarray());
         assert_eq!((p.samples, p.steps), (20, 5));
         assert!(p.vehicles > 0);
         assert!(p.speed.iter().all(|v| v.is_finite() && *v >= 0.0));
         assert!(p.yaw.iter().all(|y| y.abs() <= std::f32::consts::PI + 1e-6));
+        // 0.2 s ahead every sample's yaw is near the vehicle's own heading, in either frame
+        // (an egocentric model's X4 yaw is 0 now: the future must decode from the heading).
+        for (b, h) in headings().into_iter().enumerate() {
+            for k in 0..p.samples {
+                let d = maip::scene::wrap_angle(f64::from(p.yaw(b, k)[0] - h));
+                assert!(
+                    d.abs() < 0.5,
+                    "{kind} {frame}: vehicle {b} heading {h}, yaw {}",
+                    p.yaw(b, k)[0]
+                );
+            }
+        }
         // z ~ N(0, I) makes the samples differ.
         assert_ne!(p.speed(0, 0), p.speed(0, 1));
 
@@ -117,7 +152,10 @@ fn smoke_preset_trains_saves_and_reloads_on_both_cpu_backends() {
             .chain(p.yaw.iter().zip(&q.yaw))
             .map(|(a, b)| (a - b).abs())
             .fold(0.0f32, f32::max);
-        assert!(worst < 1e-4, "{kind}: NdArray and flex differ by {worst}");
+        assert!(
+            worst < 1e-4,
+            "{kind} {frame}: NdArray and flex differ by {worst}"
+        );
     }
 }
 
