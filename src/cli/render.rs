@@ -2,7 +2,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use maip::dataset::format;
-use maip::features::{FeatureBuilder, Normalizer, mask::mask};
+use maip::features::{FeatureBuilder, InputFrame, Normalizer, mask::mask};
 use maip::infer::{Convolver, Sampler};
 use maip::render::{grid, scene};
 use maip::scenario::Scenario;
@@ -80,6 +80,18 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let current = a.history - 1;
     let x2 = maip::features::dynamic::draw_x2(&layout, frame);
     let m = attended(&layout, vehicle, &frame.signals);
+    // The same inputs in the vehicle's own frame (`maip train --input egocentric`): its
+    // windows, centred on it with its heading up, X̂2 over the window's X1.
+    let ego = builder
+        .clone()
+        .with_frame(InputFrame::Egocentric)
+        .build(&episode.frames[..=a.frame], &[vehicle.id.as_str()])?;
+    let ego_x1 = ego
+        .x1
+        .as_ref()
+        .expect("egocentric batches carry X1")
+        .dense_plane(0);
+    let everywhere = vec![1.0; layout.grid.len()];
 
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let g = &layout.grid;
@@ -98,6 +110,15 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             "scene.png",
             scene::scene_view(&layout, frame, Some(&vehicle.id))?,
         ),
+        ("ego-x1.png", grid::static_map(g, &ego_x1)?),
+        (
+            "ego-x2_masked.png",
+            grid::masked_map(g, &ego_x1, &ego.x2.dense_plane(current), &everywhere)?,
+        ),
+        (
+            "ego-x3.png",
+            grid::dynamic_map(g, &ego.x3.dense_plane(current))?,
+        ),
     ];
     for (name, canvas) in &pictures {
         canvas.save(&a.out.join(name))?;
@@ -107,7 +128,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         frame = a.frame,
         time = frame.time,
         vehicle = %vehicle.id,
-        "wrote x1.png, x2.png, x2_masked.png, x3.png, scene.png"
+        "wrote x1.png, x2.png, x2_masked.png, x3.png, scene.png and the egocentric ego-x1.png, ego-x2_masked.png, ego-x3.png"
     );
     if let Some(dir) = &a.model {
         predictions(&a, dir, &scenario, &episode.frames)?;

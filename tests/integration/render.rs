@@ -1,4 +1,5 @@
-//! `maip render` on a recorded episode writes the five pictures.
+//! `maip render` on a recorded episode writes its pictures (the allocentric inputs, the scene,
+//! and the egocentric windows).
 
 use crate::common;
 
@@ -33,7 +34,16 @@ fn render_writes_pngs_of_a_recorded_frame() {
         .status()
         .unwrap();
     assert!(status.success());
-    for name in ["x1.png", "x2.png", "x2_masked.png", "x3.png", "scene.png"] {
+    for name in [
+        "x1.png",
+        "x2.png",
+        "x2_masked.png",
+        "x3.png",
+        "scene.png",
+        "ego-x1.png",
+        "ego-x2_masked.png",
+        "ego-x3.png",
+    ] {
         let bytes = std::fs::read(out.join(name)).unwrap();
         assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{name}");
         assert!(bytes.len() > 1000, "{name} is {} bytes", bytes.len());
