@@ -12,12 +12,15 @@ use maip::features::{FeatureBuilder, Normalizer};
 
 fn inputs(c: &mut Criterion) {
     let layout = layout();
-    let builder = FeatureBuilder::new(&layout, 10, Normalizer::identity()).unwrap();
     #[allow(deprecated)] // NdArray is the design's serving backend; burn 0.22 deprecates it
     let device = burn::tensor::Device::ndarray();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let artifact =
         maip::model::Artifact::load(&root.join(common::engine::model()), &device).unwrap();
+    // The model's inputs (its frame), with X4 unnormalised: the cost is the same.
+    let builder = FeatureBuilder::new(&layout, 10, Normalizer::identity())
+        .unwrap()
+        .with_frame(artifact.meta.model.frame());
     let branches = artifact
         .sparse_branches()
         .expect("the shipped model has convolutions");

@@ -275,7 +275,6 @@ mod tests {
         )
         .unwrap();
         let sampler = crate::infer::Sampler::new(&art, crate::infer::Convolver::host(&art));
-        let history = art.meta.model.history;
         // The far-origin map moved back to the origin, the others out to a city's frame.
         for (name, shift) in [
             ("intersection", [500.0, -500.0]),
@@ -288,10 +287,12 @@ mod tests {
             assert_eq!(a.x1, b.x1, "{name}: X1");
             let (frames, ids) = scene(&a, &groups);
             let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
-            let fa = FeatureBuilder::new(&a, history, art.meta.normalizer.clone()).unwrap();
-            let fb = FeatureBuilder::new(&b, history, art.meta.normalizer.clone()).unwrap();
+            // The shipped model's inputs, in its frame.
+            let fa = art.feature_builder(&a).unwrap();
+            let fb = art.feature_builder(&b).unwrap();
             let ba = fa.build(&frames, &ids).unwrap();
             let bb = fb.build(&moved(&frames, shift), &ids).unwrap();
+            assert_eq!(ba.x1, bb.x1, "{name}: X1 windows");
             assert_eq!(ba.x2, bb.x2, "{name}: X̂2");
             assert_eq!(ba.x3, bb.x3, "{name}: X3");
             for (p, q) in ba.x4.iter().zip(&bb.x4) {

@@ -310,8 +310,7 @@ mod tests {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
         let art = Artifact::load(&root.join("models/maip-family"), &device).unwrap();
         let layout = crate::map::layout::tests::shipped(art.meta.model.resolution_m);
-        let fb = FeatureBuilder::new(&layout, art.meta.model.history, art.meta.normalizer.clone())
-            .unwrap();
+        let fb = art.feature_builder(&layout).unwrap();
         let frames = frames();
         let host = Convolver::host(&art);
         assert!(host.on_host());

@@ -153,7 +153,6 @@ async fn grpc_and_http_give_the_same_trajectories_for_a_seed() {
 /// branch computed afresh) gives for the same seed: one feature pipeline, a faithful cache.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_server_equals_the_offline_dense_pipeline_with_fresh_static_features() {
-    use maip::features::FeatureBuilder;
     use maip::model::Artifact;
     use rand::SeedableRng;
 
@@ -167,7 +166,7 @@ async fn the_server_equals_the_offline_dense_pipeline_with_fresh_static_features
     let artifact = Artifact::load(&s.model, &device).unwrap();
     let scenario = maip::scenario::Scenario::load(&s.maps[0]).unwrap();
     let (_, _, layout) = maip::map::load(&scenario, artifact.meta.model.resolution_m).unwrap();
-    let fb = FeatureBuilder::new(&layout, 10, artifact.meta.normalizer.clone()).unwrap();
+    let fb = artifact.feature_builder(&layout).unwrap();
     let frames = &episode().frames[t + 1 - 10..=t];
     let ids: Vec<&str> = frames[9].vehicles.iter().map(|v| v.id.as_str()).collect();
     let st = artifact.model.static_features(fb.x1_tensor(&device));
