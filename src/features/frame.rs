@@ -10,6 +10,7 @@ mod tests {
     use rand::SeedableRng;
 
     use crate::features::FeatureBuilder;
+    use crate::map::Motion;
     use crate::map::layout::{Layout, Role, Strip};
     use crate::map::{Net, SignalGroups};
     use crate::model::Artifact;
@@ -112,6 +113,22 @@ mod tests {
         f
     }
 
+    /// `name`'s map (`a`, as [`layout`] gives it) turned by `angle` rad about its junction and
+    /// moved by `shift`, with the motion.
+    fn turned(name: &str, a: &Layout, angle: f64, shift: [f64; 2]) -> (Motion, Layout) {
+        let motion = Motion {
+            angle,
+            centre: a.centre(),
+            shift,
+        };
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(name);
+        let s = crate::scenario::Scenario::load(&dir).unwrap();
+        let (_, _, b) = crate::map::load_moved(&s, 1.0, Some(motion)).unwrap();
+        (motion, b)
+    }
+
     /// The share of two planes' non-zero cells they have in common (|A ∩ B| / |A ∪ B|).
     fn overlap(a: &crate::features::SparseRasters, b: &crate::features::SparseRasters) -> f64 {
         let (mut common, mut union) = (0usize, 0usize);
@@ -131,23 +148,13 @@ mod tests {
     #[test]
     fn egocentric_input_hardly_changes_when_the_map_is_rotated() {
         use crate::features::InputFrame;
-        use crate::map::Motion;
         for (name, deg) in [
             ("intersection", 37.0),
             ("skewed", -110.0),
             ("five-arm", 90.0),
         ] {
             let (a, groups) = layout(name, [0.0, 0.0]);
-            let motion = Motion {
-                angle: f64::to_radians(deg),
-                centre: a.centre(),
-                shift: [500.0, -250.0],
-            };
-            let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("scenarios")
-                .join(name);
-            let s = crate::scenario::Scenario::load(&dir).unwrap();
-            let (_, _, b) = crate::map::load_moved(&s, 1.0, Some(motion)).unwrap();
+            let (motion, b) = turned(name, &a, f64::to_radians(deg), [500.0, -250.0]);
             let (frames, ids) = scene(&a, &groups);
             let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
             let mut turned = frames.clone();
@@ -197,19 +204,16 @@ mod tests {
     fn egocentric_predictions_turn_with_the_map() {
         use crate::features::{InputFrame, Normalizer, TargetScale};
         use crate::infer::{Convolver, FromRng, Sampler};
-        use crate::map::Motion;
         use crate::model::ModelConfig;
         #[allow(deprecated)]
         let device = burn::tensor::Device::ndarray();
         let (a, groups) = layout("intersection", [0.0, 0.0]);
-        let motion = Motion {
-            angle: std::f64::consts::FRAC_PI_2,
-            centre: a.centre(),
-            shift: [300.0, 200.0],
-        };
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
-        let s = crate::scenario::Scenario::load(&dir).unwrap();
-        let (_, _, b) = crate::map::load_moved(&s, 1.0, Some(motion)).unwrap();
+        let (motion, b) = turned(
+            "intersection",
+            &a,
+            std::f64::consts::FRAC_PI_2,
+            [300.0, 200.0],
+        );
         let (frames, ids) = scene(&a, &groups);
         let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
         let mut turned = frames.clone();

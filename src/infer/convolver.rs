@@ -300,6 +300,18 @@ mod tests {
             .collect()
     }
 
+    /// Every speed and yaw of `a` and `b` within the host path's float rounding.
+    fn same_futures(a: &crate::infer::Prediction, b: &crate::infer::Prediction) {
+        for (p, q) in a
+            .speed
+            .iter()
+            .chain(&a.yaw)
+            .zip(b.speed.iter().chain(&b.yaw))
+        {
+            assert!((p - q).abs() < 1e-4, "{p} vs {q}");
+        }
+    }
+
     /// Parts prepared by different convolvers join into one batch of two runs, and its
     /// futures are those of the batch prepared one way (within the host path's float
     /// rounding): the mix that once panicked is simply computed.
@@ -333,14 +345,7 @@ mod tests {
         assert_eq!(mixed.runs.len(), 3, "host, device, host");
         assert_eq!(mixed.x4(), all.x4());
         let (a, b) = (sample(all), sample(mixed));
-        for (p, q) in a
-            .speed
-            .iter()
-            .chain(&a.yaw)
-            .zip(b.speed.iter().chain(&b.yaw))
-        {
-            assert!((p - q).abs() < 1e-4, "{p} vs {q}");
-        }
+        same_futures(&a, &b);
         // Parts prepared alike join into one run.
         let mut alike = host.prepare(fb.build(&frames, &["v0"]).unwrap());
         alike.extend(host.prepare(fb.build(&frames, &["v1", "v2"]).unwrap()));
@@ -385,14 +390,7 @@ mod tests {
             sampler.sample_with(st, batch.clone(), 4, &mut FromRng(&mut rng), &device)
         };
         let (a, b) = (sample(&host, &map_row), sample(&Convolver::Device, &zero));
-        for (p, q) in a
-            .speed
-            .iter()
-            .chain(&a.yaw)
-            .zip(b.speed.iter().chain(&b.yaw))
-        {
-            assert!((p - q).abs() < 1e-4, "{p} vs {q}");
-        }
+        same_futures(&a, &b);
         // Futures decode from each car's own heading (south), not from X4's relative yaw 0.
         let south = -std::f32::consts::FRAC_PI_2;
         let off = a.yaw.iter().map(|y| (y - south).abs()).fold(0f32, f32::max);

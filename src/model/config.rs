@@ -240,6 +240,11 @@ mod tests {
         let c = ModelConfig::of(ModelKind::CnnCvae).with_beta(0.25);
         let back: ModelConfig = serde_json::from_str(&serde_json::to_string(&c).unwrap()).unwrap();
         assert_eq!(back, c);
+        // Artifacts written before `input_frame` existed are allocentric.
+        let mut old = serde_json::to_value(ModelConfig::new()).unwrap();
+        old.as_object_mut().unwrap().remove("input_frame").unwrap();
+        let old: ModelConfig = serde_json::from_value(old).unwrap();
+        assert_eq!(old.frame(), InputFrame::Allocentric);
     }
 
     #[test]
@@ -259,5 +264,14 @@ mod tests {
                 .is_err()
         );
         assert!(ModelConfig::new().with_beta(f64::NAN).check().is_err());
+        let ego = Some(InputFrame::Egocentric);
+        assert!(
+            ModelConfig::of(ModelKind::MaipRecursive)
+                .with_input_frame(ego)
+                .check()
+                .is_err(),
+            "the recursive rollout feeds X4 back in the map's frame"
+        );
+        ModelConfig::new().with_input_frame(ego).check().unwrap();
     }
 }

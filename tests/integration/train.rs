@@ -63,43 +63,33 @@ fn ndarray() -> Device {
     Device::ndarray()
 }
 
-/// Every vehicle of the first test window's scene, through `artifact` with K = 20.
-fn predict(artifact: &Artifact, device: &Device) -> maip::infer::Prediction {
-    let (root, scenario) = dataset();
-    let test = Manifest::read(root)
+/// The scene [`predict`] predicts: the test episode's frames up to its 41st window's current
+/// frame (the last).
+fn test_scene() -> Vec<maip::scene::Frame> {
+    let (root, _) = dataset();
+    let mut test = Manifest::read(root)
         .unwrap()
         .load_split(root, Split::Test)
         .unwrap();
-    let frames = &test[0].frames;
-    let w = &windows(frames, WindowSpec::DEFAULT)[40];
+    let mut frames = std::mem::take(&mut test[0].frames);
+    let current = windows(&frames, WindowSpec::DEFAULT)[40].current;
+    frames.truncate(current + 1);
+    frames
+}
+
+/// Every vehicle of [`test_scene`]'s last frame, through `artifact` with K = 20.
+fn predict(artifact: &Artifact, device: &Device) -> maip::infer::Prediction {
+    let (_, scenario) = dataset();
+    let frames = test_scene();
     let (_, _, layout) = maip::map::load(scenario, artifact.meta.model.resolution_m).unwrap();
     artifact.meta.maps[0].check(&layout).unwrap();
     let fb = artifact.feature_builder(&layout).unwrap();
-    let ids: Vec<&str> = frames[w.current]
-        .vehicles
-        .iter()
-        .map(|v| v.id.as_str())
-        .collect();
-    let batch = fb.build(&frames[..=w.current], &ids).unwrap();
+    let last = frames.last().unwrap();
+    let ids: Vec<&str> = last.vehicles.iter().map(|v| v.id.as_str()).collect();
+    let batch = fb.build(&frames, &ids).unwrap();
     let st = artifact.model.static_features(fb.x1_tensor(device));
     let mut rng = rand::rngs::StdRng::seed_from_u64(3);
     Sampler::new(artifact, Convolver::Device).sample(&st, batch, 20, &mut rng, device)
-}
-
-/// The current yaw of each vehicle [`predict`] predicts, in its order.
-fn headings() -> Vec<f32> {
-    let (root, _) = dataset();
-    let test = Manifest::read(root)
-        .unwrap()
-        .load_split(root, Split::Test)
-        .unwrap();
-    let frames = &test[0].frames;
-    let w = &windows(frames, WindowSpec::DEFAULT)[40];
-    frames[w.current]
-        .vehicles
-        .iter()
-        .map(|v| v.yaw as f32)
-        .collect()
 }
 
 #[test]
@@ -130,7 +120,8 @@ fn smoke_preset_trains_saves_and_reloads_on_both_cpu_backends() {
         assert!(p.yaw.iter().all(|y| y.abs() <= std::f32::consts::PI + 1e-6));
         // 0.2 s ahead every sample's yaw is near the vehicle's own heading, in either frame
         // (an egocentric model's X4 yaw is 0 now: the future must decode from the heading).
-        for (b, h) in headings().into_iter().enumerate() {
+        let now = test_scene().pop().unwrap();
+        for (b, h) in now.vehicles.iter().map(|v| v.yaw as f32).enumerate() {
             for k in 0..p.samples {
                 let d = maip::scene::wrap_angle(f64::from(p.yaw(b, k)[0] - h));
                 assert!(
