@@ -56,9 +56,8 @@ struct Inner {
     admin: Arc<Admin>,
     info: pb::GetModelInfoResponse,
     limits: Limits,
-    normalizer: Normalizer,
-    /// The frame the model's inputs are in.
-    input_frame: InputFrame,
+    /// What each request's feature builder takes from the model.
+    inputs: InputSettings,
     /// Where requests are rasterised: one thread per core, so requests beyond that wait their
     /// turn instead of time-slicing with each other and with the model worker.
     rasterisers: rayon::ThreadPool,
@@ -152,6 +151,7 @@ struct PendingJob {
 }
 
 /// What a request's feature builder takes from the model: T_h, X4's normaliser, the frame.
+#[derive(Debug, Clone)]
 struct InputSettings {
     history: usize,
     norm: Normalizer,
@@ -276,8 +276,11 @@ impl Engine {
             max_samples: config.limits.max_samples,
             backend: config.backend.clone(),
         };
-        let normalizer = meta.normalizer.clone();
-        let input_frame = meta.model.frame();
+        let inputs = InputSettings {
+            history: meta.model.history,
+            norm: meta.normalizer.clone(),
+            frame: meta.model.frame(),
+        };
         let limits = Limits {
             history: meta.model.history,
             ..config.limits
@@ -322,8 +325,7 @@ impl Engine {
                 admin: Arc::new(admin),
                 info,
                 limits,
-                normalizer,
-                input_frame,
+                inputs,
                 rasterisers,
                 convolver,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
@@ -530,11 +532,7 @@ impl Engine {
             reply: tx,
             span: tracing::Span::current(),
         };
-        let inputs = InputSettings {
-            history: self.inner.limits.history,
-            norm: self.inner.normalizer.clone(),
-            frame: self.inner.input_frame,
-        };
+        let inputs = self.inner.inputs.clone();
         let convolver = self.inner.convolver.clone();
         let threads = self.inner.rasterisers.current_num_threads();
         let queue = self.inner.queue.clone();
