@@ -2,10 +2,11 @@
 # The overload bar of the queue-time budget: a release server (the shipped model and maps,
 # defaults) driven by maip-load over gRPC with dense ~29-vehicle scenes (so that the server's
 # work, not the transport both share these cores with, is what saturates) — its capacity
-# (closed loop, 8 in flight), its unloaded latency (open loop at a fifth of that), then 3× its
-# capacity in open loop for 10 s: with the defaults, with the queue-time budget off
-# (--max-queue-ms 0), and with the compute threads at the transports' priority
-# (--compute-nice 0).
+# (closed loop, 8 in flight, measured with the queue-time budget off so that refusals do not
+# cut it), its unloaded latency (open loop at a fifth of that), then 3× its capacity in open
+# loop for 10 s: with the defaults, with the queue-time budget off (--max-queue-ms 0), with the
+# long budget only (--standing-queue-ms 50: no shorter budget once refusals begin), and with
+# the compute threads at the transports' priority (--compute-nice 0).
 # Prints each run's figures, the admitted p99 against 4× the unloaded p99, and how fast the
 # refusals came.
 #
@@ -57,17 +58,18 @@ load() { # <name> <grpc port> [maip-load flags…]
 }
 json() { python3 -c "import json,sys; r=json.load(open('$out/$1.json')); print($2)"; }
 
-serve 18090 15090                    # the default budget
-serve 18091 15091 --max-queue-ms 0   # deadlines only
-serve 18092 15092 --compute-nice 0   # compute threads not niced
-load capacity 15090 --concurrency 8 --duration-s 10
+serve 18090 15090                          # the defaults
+serve 18091 15091 --max-queue-ms 0         # deadlines only
+serve 18092 15092 --compute-nice 0         # compute threads not niced
+serve 18093 15093 --standing-queue-ms 50   # the long budget throughout
+load capacity 15091 --concurrency 8 --duration-s 10
 capacity=$(json capacity "round(r['throughput_rps'])")
 load unloaded 15090 --rate "$((capacity / 5))" --duration-s 10
-for s in 15090 15091 15092; do
+for s in 15090 15091 15092 15093; do
     load "overload-$s" "$s" --rate "$((capacity * 3))" --duration-s 10 --timeout-ms 2000
 done
-echo "capacity (closed loop, 8 in flight): $capacity req/s"
-for r in unloaded overload-15090 overload-15091 overload-15092; do
+echo "capacity (closed loop, 8 in flight, no budget): $capacity req/s"
+for r in unloaded overload-15090 overload-15091 overload-15092 overload-15093; do
     json "$r" "'$r', r['ok'], 'ok,', sum(r['errors'].values()), 'errors; p50 / p99 ms', round(r['latency_ms']['p50'],2), round(r['latency_ms']['p99'],2), '; errors answered p50 / p99 / max ms', round(r['error_latency_ms']['p50'],2), round(r['error_latency_ms']['p99'],2), round(r['error_latency_ms']['max'],2), r['errors']"
 done
 unloaded=$(json unloaded "r['latency_ms']['p99']")

@@ -7,18 +7,59 @@
 //! rate. Each keeps a moving average of its time per vehicle, measured on the requests it
 //! serves; the expected wait of a new request is the vehicles admitted ahead of it times the
 //! slower stage's time per vehicle.
+//!
+//! How long a request may expect to wait depends on whether the backlog is a burst or a
+//! standing queue, the distinction CoDel draws (Nichols & Jacobson, 2012): while nothing has
+//! been refused for `interval`, a request may expect to wait the whole `burst` budget, so a
+//! burst at moderate load is absorbed; once one has been refused for its wait — the backlog
+//! outgrew the long budget — every request is held to the short `standing` budget until an
+//! interval passes without such a refusal. Under sustained overload refusals never stop, so
+//! the admitted wait at most the short budget, not the long one; the state leaves by itself
+//! when arrivals fit again.
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 /// Weight of a new measurement in the moving averages, in 1/1024ths (≈ the last 8 requests).
 const NEW_WEIGHT: u64 = 128;
+
+/// The queue-time budgets (`super::settings`: `--max-queue-ms`, `--standing-queue-ms`,
+/// `--standing-interval-ms`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct QueueBudget {
+    /// The longest expected wait admitted while nothing has been refused for `interval`.
+    pub burst: Duration,
+    /// The longest expected wait admitted within `interval` of a refusal (at most `burst`).
+    pub standing: Duration,
+    pub interval: Duration,
+}
+
+/// The budget a request is held to now.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Budget {
+    /// Nothing refused for its wait within the interval: the whole budget.
+    Burst(Duration),
+    /// A refusal within it: the short one.
+    Standing(Duration),
+}
+
+impl Budget {
+    pub fn limit(self) -> Duration {
+        match self {
+            Self::Burst(d) | Self::Standing(d) => d,
+        }
+    }
+}
 
 #[derive(Debug)]
 pub struct Backlog {
     /// Vehicles admitted and not yet answered.
     vehicles: AtomicUsize,
+    budget: Option<QueueBudget>,
+    /// When a request was last refused for its wait, ns after `born`; 0: never.
+    refused_ns: AtomicU64,
+    born: Instant,
     /// The rasterising pool's time per vehicle, ns (one thread's).
     raster_ns: AtomicU64,
     /// The model worker's time per vehicle of a forward pass, ns.
@@ -57,9 +98,16 @@ fn per_vehicle(d: Duration, vehicles: usize) -> u64 {
 }
 
 impl Backlog {
-    pub fn new(threads: usize) -> Arc<Self> {
+    /// `budget`: `None` admits whatever the wait (deadlines still hold, in the engine).
+    pub fn new(threads: usize, budget: Option<QueueBudget>) -> Arc<Self> {
         Arc::new(Self {
             vehicles: AtomicUsize::new(0),
+            budget: budget.map(|b| QueueBudget {
+                standing: b.standing.min(b.burst),
+                ..b
+            }),
+            refused_ns: AtomicU64::new(0),
+            born: Instant::now(),
             raster_ns: AtomicU64::new(0),
             model_ns: AtomicU64::new(0),
             threads: threads.max(1) as u64,
@@ -80,6 +128,31 @@ impl Backlog {
     /// The expected wait of a request admitted now, before its own work starts.
     pub fn expected_wait(&self) -> Duration {
         self.per_vehicle().saturating_mul(self.vehicles() as u32)
+    }
+
+    fn now_ns(&self) -> u64 {
+        // From 1, so that 0 can mean "never".
+        (self.born.elapsed().as_nanos() + 1).min(u64::MAX as u128) as u64
+    }
+
+    /// A request was refused for its expected wait: the short budget for an interval.
+    pub fn refused(&self) {
+        self.refused_ns.fetch_max(self.now_ns(), Ordering::Relaxed);
+    }
+
+    /// How long ago a request was last refused for its wait; `None`: never.
+    pub fn since_refusal(&self) -> Option<Duration> {
+        let at = self.refused_ns.load(Ordering::Relaxed);
+        (at > 0).then(|| Duration::from_nanos(self.now_ns().saturating_sub(at)))
+    }
+
+    /// The budget a request arriving now is held to; `None`: no budget.
+    pub fn budget(&self) -> Option<Budget> {
+        let b = self.budget?;
+        Some(match self.since_refusal() {
+            Some(d) if d <= b.interval => Budget::Standing(b.standing),
+            _ => Budget::Burst(b.burst),
+        })
     }
 
     /// Takes a place for `vehicles` vehicles.
@@ -108,7 +181,7 @@ mod tests {
 
     #[test]
     fn the_wait_is_the_vehicles_ahead_at_the_slower_stages_pace() {
-        let b = Backlog::new(2);
+        let b = Backlog::new(2, None);
         assert_eq!(
             b.expected_wait(),
             Duration::ZERO,
@@ -135,5 +208,47 @@ mod tests {
             p > Duration::from_micros(1900) && p <= Duration::from_millis(2),
             "{p:?}"
         );
+    }
+
+    #[test]
+    fn after_a_refusal_the_short_budget_holds_for_the_interval() {
+        let b = Backlog::new(
+            1,
+            Some(QueueBudget {
+                burst: Duration::from_millis(50),
+                standing: Duration::from_millis(10),
+                interval: Duration::from_millis(30),
+            }),
+        );
+        let burst = Some(Budget::Burst(Duration::from_millis(50)));
+        let standing = Some(Budget::Standing(Duration::from_millis(10)));
+        assert_eq!(b.budget(), burst, "nothing refused yet");
+        assert_eq!(b.since_refusal(), None);
+        let _admitted = b.admit(6);
+        assert_eq!(b.budget(), burst, "a backlog alone changes nothing");
+        b.refused();
+        assert_eq!(b.budget(), standing, "just refused");
+        std::thread::sleep(Duration::from_millis(20));
+        b.refused();
+        std::thread::sleep(Duration::from_millis(20));
+        assert_eq!(b.budget(), standing, "refused again within the interval");
+        std::thread::sleep(Duration::from_millis(15));
+        assert_eq!(b.budget(), burst, "an interval without refusals");
+        assert!(b.since_refusal().unwrap() > Duration::from_millis(30));
+    }
+
+    #[test]
+    fn the_short_budget_is_never_longer_than_the_long_one() {
+        let b = Backlog::new(
+            1,
+            Some(QueueBudget {
+                burst: Duration::from_millis(1),
+                standing: Duration::from_millis(10),
+                interval: Duration::from_secs(60),
+            }),
+        );
+        b.refused();
+        assert_eq!(b.budget(), Some(Budget::Standing(Duration::from_millis(1))));
+        assert_eq!(Backlog::new(1, None).budget(), None);
     }
 }

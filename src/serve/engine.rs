@@ -13,7 +13,7 @@ use tokio::sync::{Semaphore, oneshot, watch};
 use maip_api::v1 as pb;
 
 use super::admin::Admin;
-use super::backlog::Backlog;
+use super::backlog::{Backlog, Budget, QueueBudget};
 use super::error::{ServeError, quote};
 use super::maps::store::MapStore;
 use super::maps::{MapEntry, MapRegistry};
@@ -33,8 +33,9 @@ pub struct EngineConfig {
     /// Jobs waiting for the model worker; more get RESOURCE_EXHAUSTED / 429.
     pub queue_capacity: usize,
     /// A request whose expected wait (the vehicles admitted ahead of it at the measured drain
-    /// rate) exceeds this is refused at once with RESOURCE_EXHAUSTED / 429; `None`: no budget.
-    pub max_queue: Option<Duration>,
+    /// rate) exceeds its budget is refused at once with RESOURCE_EXHAUSTED / 429 (`super::backlog`:
+    /// the long budget for bursts, the short one for a standing queue); `None`: no budget.
+    pub queue_budget: Option<QueueBudget>,
     /// Niceness added to the rasterising and model threads (`super::priority`).
     pub compute_nice: u8,
     pub batch: BatchConfig,
@@ -67,7 +68,6 @@ struct Inner {
     permits: Arc<Semaphore>,
     max_concurrent: usize,
     backlog: Arc<Backlog>,
-    max_queue: Option<Duration>,
     queue: std::sync::mpsc::SyncSender<Job>,
     ready: watch::Sender<bool>,
     /// True once shutdown has begun (readiness is also false while starting).
@@ -330,8 +330,7 @@ impl Engine {
                 convolver,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
                 max_concurrent: config.max_concurrent_requests,
-                backlog: Backlog::new(threads),
-                max_queue: config.max_queue,
+                backlog: Backlog::new(threads, config.queue_budget),
                 queue,
                 ready,
                 stopping: watch::channel(false).0,
@@ -491,13 +490,26 @@ impl Engine {
         let backlog = &self.inner.backlog;
         let wait = backlog.expected_wait();
         let left = deadline.map(|d| d.saturating_duration_since(started));
-        let (budget, what) = match (self.inner.max_queue, left) {
-            (Some(m), Some(l)) if l < m => (l, "time left to the deadline"),
-            (Some(m), _) => (m, "queue-time budget"),
-            (None, Some(l)) => (l, "time left to the deadline"),
-            (None, None) => (Duration::MAX, ""),
+        let (budget, what) = match (backlog.budget(), left) {
+            (Some(b), Some(l)) if l < b.limit() => (l, None),
+            (Some(b), _) => (b.limit(), Some(b)),
+            (None, Some(l)) => (l, None),
+            (None, None) => (Duration::MAX, None),
         };
         if wait > budget {
+            let what = match what {
+                None => "time left to the deadline".to_owned(),
+                Some(b) => {
+                    // Only the budget's refusals, not a short deadline's, mark an overload.
+                    backlog.refused();
+                    match b {
+                        Budget::Burst(_) => "queue-time budget".to_owned(),
+                        Budget::Standing(_) => {
+                            "queue-time budget while the server is refusing".to_owned()
+                        }
+                    }
+                }
+            };
             metrics::counter!("maip_rejected_total", "reason" => "queue_time").increment(1);
             return Err(ServeError::overloaded(
                 format!(

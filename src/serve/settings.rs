@@ -6,6 +6,7 @@ use std::time::Duration;
 
 use burn::tensor::Device;
 
+use super::backlog::QueueBudget;
 use super::engine::EngineConfig;
 use super::validate::Limits;
 use super::worker::BatchConfig;
@@ -105,10 +106,19 @@ pub struct Settings {
     /// budget (deadlines still hold).
     #[arg(long, env = "MAIP_MAX_QUEUE_MS", default_value_t = 50)]
     pub max_queue_ms: u64,
+    /// The budget within `--standing-interval-ms` of a refusal by the budget, ms: once the
+    /// backlog has outgrown `--max-queue-ms`, requests are held to this shorter wait until an
+    /// interval passes without refusals, so that under sustained overload admitted requests
+    /// stay fast while a burst at moderate load gets the whole `--max-queue-ms` (at most it).
+    #[arg(long, env = "MAIP_STANDING_QUEUE_MS", default_value_t = 10)]
+    pub standing_queue_ms: u64,
+    /// How long the shorter budget holds after the last refusal by a budget, ms.
+    #[arg(long, env = "MAIP_STANDING_INTERVAL_MS", default_value_t = 100)]
+    pub standing_interval_ms: u64,
     /// Niceness added to the threads that rasterise and run the model (Linux), so that under
     /// overload the transports' threads — decoding, refusing, answering — run ahead of them.
     /// 0: the same priority as the rest.
-    #[arg(long, env = "MAIP_COMPUTE_NICE", default_value_t = 10,
+    #[arg(long, env = "MAIP_COMPUTE_NICE", default_value_t = 19,
         value_parser = clap::value_parser!(u8).range(0..=19))]
     pub compute_nice: u8,
     /// K when a request gives none.
@@ -293,7 +303,11 @@ impl Settings {
             },
             max_concurrent_requests: self.max_concurrent_requests,
             queue_capacity: self.queue_capacity,
-            max_queue: (self.max_queue_ms > 0).then(|| Duration::from_millis(self.max_queue_ms)),
+            queue_budget: (self.max_queue_ms > 0).then(|| QueueBudget {
+                burst: Duration::from_millis(self.max_queue_ms),
+                standing: Duration::from_millis(self.standing_queue_ms),
+                interval: Duration::from_millis(self.standing_interval_ms),
+            }),
             compute_nice: self.compute_nice,
             batch: BatchConfig {
                 max_batch_vehicles: self.max_batch_vehicles,

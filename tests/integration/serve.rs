@@ -1559,7 +1559,7 @@ fn threads_and_niceness() -> Vec<(String, i32)> {
     out
 }
 
-/// The rasterising and model threads run niced (`--compute-nice`, 10 by default), the
+/// The rasterising and model threads run niced (`--compute-nice`, 19 by default), the
 /// transports' threads not: under overload a refusal is answered ahead of admitted work
 /// (scripts/overload.sh measures it).
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -1576,7 +1576,7 @@ async fn compute_threads_run_below_the_transports() {
     // its priority yet: read again until every compute thread has (within 2 s).
     let mut threads = compute();
     for _ in 0..20 {
-        if threads.iter().all(|(_, nice)| *nice == 10) {
+        if threads.iter().all(|(_, nice)| *nice == 19) {
             break;
         }
         tokio::time::sleep(Duration::from_millis(100)).await;
@@ -1587,7 +1587,7 @@ async fn compute_threads_run_below_the_transports() {
             && threads.iter().any(|(n, _)| n == "maip-model"),
         "{threads:?}"
     );
-    assert!(threads.iter().all(|(_, nice)| *nice == 10), "{threads:?}");
+    assert!(threads.iter().all(|(_, nice)| *nice == 19), "{threads:?}");
     // This test's runtime threads, on which the server's transports run here.
     let me = std::fs::read_to_string("/proc/thread-self/stat").unwrap();
     let me: i32 = me[me.rfind(')').unwrap() + 2..]
