@@ -435,13 +435,55 @@ impl Engine {
     }
 
     /// What is admitted and not answered, and how fast it drains.
-    pub fn backlog(&self) -> &Backlog {
+    pub fn backlog(&self) -> &Arc<Backlog> {
         &self.inner.backlog
     }
 
     /// Requests admitted and not yet answered.
     pub fn in_flight(&self) -> usize {
         self.inner.max_concurrent - self.inner.permits.available_permits()
+    }
+
+    /// Refuses a request whose expected wait behind the admitted work — the vehicles ahead at
+    /// the measured drain rate — is over its queue-time budget (`super::backlog`) or the time
+    /// left to `deadline`. It needs nothing of the request, so the transports call it before
+    /// they decode a prediction's message (a refusal then costs no decoding), and
+    /// [`Engine::predict`] again before its work.
+    pub fn check_wait(&self, deadline: Option<Instant>) -> Result<(), ServeError> {
+        let backlog = &self.inner.backlog;
+        let wait = backlog.expected_wait();
+        let left = deadline.map(|d| d.saturating_duration_since(Instant::now()));
+        let (budget, what) = match (backlog.budget(), left) {
+            (Some(b), Some(l)) if l < b.limit() => (l, None),
+            (Some(b), _) => (b.limit(), Some(b)),
+            (None, Some(l)) => (l, None),
+            (None, None) => return Ok(()),
+        };
+        if wait <= budget {
+            return Ok(());
+        }
+        let what = match what {
+            None => "time left to the deadline",
+            Some(b) => {
+                // Only the budget's refusals, not a short deadline's, mark an overload.
+                backlog.refused();
+                match b {
+                    Budget::Burst(_) => "queue-time budget",
+                    Budget::Standing(_) => "queue-time budget while the server is refusing",
+                }
+            }
+        };
+        metrics::counter!("maip_rejected_total", "reason" => "queue_time").increment(1);
+        Err(ServeError::overloaded(
+            format!(
+                "the expected wait, {:.1} ms for the {} vehicles ahead, exceeds the {what} \
+                 ({:.1} ms); retry later",
+                ms(wait),
+                backlog.vehicles(),
+                ms(budget)
+            ),
+            wait - budget,
+        ))
     }
 
     /// K sampled futures for every requested vehicle of the scene. `deadline`: answer
@@ -486,42 +528,10 @@ impl Engine {
                 vehicles_outside_map: scene.outside,
             });
         }
-        // Overload by latency, before any work: the wait the vehicles ahead will cause.
+        // Overload by latency, before any work (the transports asked once before decoding;
+        // the backlog may have grown since, and now the deadline is known).
+        self.check_wait(deadline)?;
         let backlog = &self.inner.backlog;
-        let wait = backlog.expected_wait();
-        let left = deadline.map(|d| d.saturating_duration_since(started));
-        let (budget, what) = match (backlog.budget(), left) {
-            (Some(b), Some(l)) if l < b.limit() => (l, None),
-            (Some(b), _) => (b.limit(), Some(b)),
-            (None, Some(l)) => (l, None),
-            (None, None) => (Duration::MAX, None),
-        };
-        if wait > budget {
-            let what = match what {
-                None => "time left to the deadline".to_owned(),
-                Some(b) => {
-                    // Only the budget's refusals, not a short deadline's, mark an overload.
-                    backlog.refused();
-                    match b {
-                        Budget::Burst(_) => "queue-time budget".to_owned(),
-                        Budget::Standing(_) => {
-                            "queue-time budget while the server is refusing".to_owned()
-                        }
-                    }
-                }
-            };
-            metrics::counter!("maip_rejected_total", "reason" => "queue_time").increment(1);
-            return Err(ServeError::overloaded(
-                format!(
-                    "the expected wait, {:.1} ms for the {} vehicles ahead, exceeds the {what} \
-                     ({:.1} ms); retry later",
-                    ms(wait),
-                    backlog.vehicles(),
-                    ms(budget)
-                ),
-                wait - budget,
-            ));
-        }
         let _place = backlog.admit(scene.targets.len());
         let seed = scene
             .seed

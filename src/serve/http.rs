@@ -417,11 +417,14 @@ async fn predict(
     let received = Instant::now();
     let counted = telemetry::Counted::new("http", "Predict", received);
     let result = async {
-        let req = parse(
-            &headers,
-            &body.map_err(|r| rejection(r.status(), r.body_text()))?,
-        )?;
-        engine.predict(req, deadline(&headers, received)?).await
+        let body = body.map_err(|r| rejection(r.status(), r.body_text()))?;
+        let deadline = deadline(&headers, received)?;
+        // The queue-time budget before the body is parsed and validated: under overload most
+        // requests are refused, and a refusal then costs no parsing (the engine checks again
+        // after). The body is read first all the same: an HTTP/1 connection whose request
+        // body is left unread cannot carry the client's next request.
+        engine.check_wait(deadline)?;
+        engine.predict(parse(&headers, &body)?, deadline).await
     }
     .await;
     counted.predicted(result.as_ref());

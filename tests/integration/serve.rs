@@ -1304,6 +1304,62 @@ async fn an_expected_wait_over_the_budget_is_refused_with_a_retry_hint() {
     running.shutdown().await;
 }
 
+/// The queue-time budget is checked before a prediction's message is decoded: with a backlog
+/// of 10 s ahead, bytes that are no message are refused for the wait (RESOURCE_EXHAUSTED, 429),
+/// not read as a message (INVALID_ARGUMENT, 400) — a refusal costs no decoding — and once the
+/// backlog is gone the same bytes get their own status. After a refusal the short budget of a
+/// standing queue applies, and its message says so.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_refusal_by_the_budget_comes_before_decoding() {
+    let mut s = settings();
+    s.max_queue_ms = 50;
+    s.standing_queue_ms = 10;
+    s.standing_interval_ms = 60_000;
+    let running = start(&s).await;
+    let backlog = running.engine.backlog();
+    // 1 000 vehicles ahead at 10 ms each, as if admitted and measured.
+    backlog.inferred(Duration::from_millis(10), 1);
+    let ahead = backlog.admit(1000);
+    let first = raw_grpc(&running, vec![0xff; 16]).await;
+    assert_eq!(first.code(), Code::ResourceExhausted, "{}", first.message());
+    assert!(
+        first
+            .message()
+            .contains("exceeds the queue-time budget (50.0 ms)"),
+        "{}",
+        first.message()
+    );
+    assert!(first.metadata().get("grpc-retry-pushback-ms").is_some());
+    let res = common::http()
+        .post(http_url(&running, "/v1/predict"))
+        .header("content-type", "application/json")
+        .body("not json")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(res.status().as_u16(), 429);
+    assert!(res.headers().contains_key("retry-after"));
+    let body: pb::ErrorBody = res.json().await.unwrap();
+    assert!(
+        body.message
+            .contains("queue-time budget while the server is refusing (10.0 ms)"),
+        "{}",
+        body.message
+    );
+    drop(ahead);
+    let status = raw_grpc(&running, vec![0xff; 16]).await;
+    assert_eq!(status.code(), Code::InvalidArgument, "{}", status.message());
+    let res = common::http()
+        .post(http_url(&running, "/v1/predict"))
+        .header("content-type", "application/json")
+        .body("not json")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(res.status().as_u16(), 400);
+    running.shutdown().await;
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn overload_is_refused_at_once_while_admitted_requests_succeed() {
     let mut s = settings();

@@ -22,8 +22,11 @@ pub use stream::StreamHistory;
 /// client's own timer started when it sent the request, so answering DEADLINE_EXCEEDED at the
 /// full timeout after receipt would reach it after it had given up.
 pub fn deadline<T>(req: &Request<T>, received: Instant) -> Option<Instant> {
-    let value = req.metadata().get("grpc-timeout")?.to_str().ok()?;
-    let timeout = parse_timeout(value)?;
+    deadline_of(req.metadata().get("grpc-timeout")?.to_str().ok()?, received)
+}
+
+fn deadline_of(grpc_timeout: &str, received: Instant) -> Option<Instant> {
+    let timeout = parse_timeout(grpc_timeout)?;
     let margin = (timeout / 10).min(Duration::from_millis(5));
     Some(received + timeout - margin)
 }
@@ -210,12 +213,16 @@ pub async fn routes(
             authorizer.authorize(token).map_err(Status::from)?;
             Ok(req)
         });
-    let predictor = pb::predictor_server::PredictorServer::new(Predictor::new(engine))
+    let predictor = pb::predictor_server::PredictorServer::new(Predictor::new(engine.clone()))
         .max_decoding_message_size(max_message_bytes)
         .accept_compressed(Gzip)
         .accept_compressed(Zstd)
         .send_compressed(Gzip)
         .send_compressed(Zstd);
+    let predictor = BeforeDecoding {
+        inner: predictor,
+        engine,
+    };
     // Every Predictor call needs a key where the server has any; checked on the metadata,
     // before the message is decoded.
     let predictor =
@@ -229,6 +236,61 @@ pub async fn routes(
         .add_service(ClientFault(health))
         .add_service(reflection_v1)
         .add_service(reflection_v1alpha)
+}
+
+/// The path of the unary prediction, the call [`BeforeDecoding`] may refuse.
+const PREDICT: &str = "/maip.v1.Predictor/Predict";
+
+/// The Predictor's service behind the queue-time budget's check, made on a unary `Predict`'s
+/// head before its message is read or decoded: under overload most calls are refused, and a
+/// refusal then costs no decoding or validation of up to `--max-body-bytes` (the engine checks
+/// again after decoding). Inside the key check, so an unauthorised call still hears
+/// UNAUTHENTICATED. A stream's frames are refused one by one in `stream`, never its opening.
+#[derive(Clone)]
+struct BeforeDecoding<S> {
+    inner: S,
+    engine: Engine,
+}
+
+impl<S: tonic::server::NamedService> tonic::server::NamedService for BeforeDecoding<S> {
+    const NAME: &'static str = S::NAME;
+}
+
+impl<S, B> tower::Service<axum::http::Request<B>> for BeforeDecoding<S>
+where
+    S: tower::Service<
+            axum::http::Request<B>,
+            Response = axum::http::Response<tonic::body::Body>,
+            Error = std::convert::Infallible,
+        >,
+    S::Future: Send + 'static,
+{
+    type Response = S::Response;
+    type Error = S::Error;
+    type Future = Pin<Box<dyn std::future::Future<Output = Result<S::Response, S::Error>> + Send>>;
+
+    fn poll_ready(
+        &mut self,
+        cx: &mut std::task::Context<'_>,
+    ) -> std::task::Poll<Result<(), Self::Error>> {
+        self.inner.poll_ready(cx)
+    }
+
+    fn call(&mut self, req: axum::http::Request<B>) -> Self::Future {
+        if req.uri().path() == PREDICT {
+            let received = Instant::now();
+            let deadline = req
+                .headers()
+                .get("grpc-timeout")
+                .and_then(|v| v.to_str().ok())
+                .and_then(|v| deadline_of(v, received));
+            if let Err(e) = self.engine.check_wait(deadline) {
+                telemetry::Counted::new("grpc", "Predict", received).answered(Some(&e));
+                return Box::pin(std::future::ready(Ok(Status::from(e).into_http())));
+            }
+        }
+        Box::pin(self.inner.call(req))
+    }
 }
 
 /// A service generated with prost's codec (tonic-health's), with the status it gives a message
