@@ -14,7 +14,7 @@
 //! burst at moderate load is absorbed; once one has been refused for its wait — the backlog
 //! outgrew the long budget — every request is held to the short `standing` budget until an
 //! interval passes without such a refusal. Under sustained overload refusals never stop, so
-//! the admitted wait at most the short budget, not the long one; the state leaves by itself
+//! admitted requests wait at most the short budget, not the long one; the state ends by itself
 //! when arrivals fit again.
 
 use std::sync::Arc;
