@@ -239,6 +239,11 @@ impl Counted {
         }
     }
 
+    /// When the request arrived.
+    pub fn received(&self) -> std::time::Instant {
+        self.received
+    }
+
     pub fn answered(mut self, error: Option<&ServeError>) {
         self.done = true;
         let took = self.received.elapsed();

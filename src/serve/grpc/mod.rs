@@ -6,6 +6,7 @@
 mod stream;
 
 use std::pin::Pin;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use tokio_stream::Stream;
@@ -68,9 +69,14 @@ impl pb::predictor_server::Predictor for Predictor {
         &self,
         req: Request<pb::PredictRequest>,
     ) -> Result<Response<pb::PredictResponse>, Status> {
-        let received = Instant::now();
-        let counted = telemetry::Counted::new("grpc", "Predict", received);
-        let deadline = deadline(&req, received);
+        // Counted from the call's head (`BeforeDecoding`), so that one cancelled while its
+        // message was still arriving is counted too.
+        let counted = req
+            .extensions()
+            .get::<Arrived>()
+            .and_then(Arrived::take)
+            .unwrap_or_else(|| telemetry::Counted::new("grpc", "Predict", Instant::now()));
+        let deadline = deadline(&req, counted.received());
         let result = self.engine.predict(req.into_inner(), deadline).await;
         counted.predicted(result.as_ref());
         Ok(Response::new(result?))
@@ -246,6 +252,19 @@ const PREDICT: &str = "/maip.v1.Predictor/Predict";
 /// refusal then costs no decoding or validation of up to `--max-body-bytes` (the engine checks
 /// again after decoding). Inside the key check, so an unauthorised call still hears
 /// UNAUTHENTICATED. A stream's frames are refused one by one in `stream`, never its opening.
+/// The call's count starts here too ([`Arrived`]).
+/// A `Predict` call's count, started on its head and taken by the handler (a request's
+/// extensions must be `Clone`); dropped untaken — the call cancelled before its message was
+/// decoded — it counts as CANCELLED.
+#[derive(Clone)]
+struct Arrived(Arc<Mutex<Option<telemetry::Counted>>>);
+
+impl Arrived {
+    fn take(&self) -> Option<telemetry::Counted> {
+        self.0.lock().ok()?.take()
+    }
+}
+
 #[derive(Clone)]
 struct BeforeDecoding<S> {
     inner: S,
@@ -276,7 +295,7 @@ where
         self.inner.poll_ready(cx)
     }
 
-    fn call(&mut self, req: axum::http::Request<B>) -> Self::Future {
+    fn call(&mut self, mut req: axum::http::Request<B>) -> Self::Future {
         if req.uri().path() == PREDICT {
             let received = Instant::now();
             let deadline = req
@@ -284,10 +303,13 @@ where
                 .get("grpc-timeout")
                 .and_then(|v| v.to_str().ok())
                 .and_then(|v| deadline_of(v, received));
+            let counted = telemetry::Counted::new("grpc", "Predict", received);
             if let Err(e) = self.engine.check_wait(deadline) {
-                telemetry::Counted::new("grpc", "Predict", received).answered(Some(&e));
+                counted.answered(Some(&e));
                 return Box::pin(std::future::ready(Ok(Status::from(e).into_http())));
             }
+            req.extensions_mut()
+                .insert(Arrived(Arc::new(Mutex::new(Some(counted)))));
         }
         Box::pin(self.inner.call(req))
     }
