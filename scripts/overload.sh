@@ -14,7 +14,8 @@
 #
 # With SERVER_CPUS and LOAD_CPUS (taskset lists, e.g. 0 and 1) the servers and the load
 # generator run on cores of their own: the nearest this one machine comes to a generator on
-# another.
+# another. LOAD_FLAGS go to every maip-load run (e.g. `--connections 8`: the calls spread over
+# 8 connections, as many clients' would be, instead of all on one).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 SUMO_HOME="$(scripts/install-sumo.sh)"
@@ -54,7 +55,7 @@ serve() { # <http port> <grpc port> [serve flags…]
 }
 load() { # <name> <grpc port> [maip-load flags…]
     "${load_cpus[@]}" "$bin/maip-load" --addr "127.0.0.1:$2" --transport grpc --vehicles 29 \
-        --episode "$episode" --warmup-s 2 --out "$out/$1" "${@:3}" >/dev/null 2>"$out/$1.log"
+        --episode "$episode" --warmup-s 2 --out "$out/$1" "${@:3}" ${LOAD_FLAGS:-} >/dev/null 2>"$out/$1.log"
 }
 json() { python3 -c "import json,sys; r=json.load(open('$out/$1.json')); print($2)"; }
 

@@ -194,6 +194,8 @@ fn config(addr: String, transport: Transport, mode: Mode) -> LoadConfig {
         timeout: Duration::from_secs(2),
         max_in_flight: 64,
         streams: 2,
+        // More than one, so that the runs below also spread their calls round robin.
+        connections: 2,
     }
 }
 

@@ -58,6 +58,10 @@ struct Args {
     /// Open loop: most requests in flight.
     #[arg(long, default_value_t = 1024)]
     max_in_flight: usize,
+    /// Connections the unary calls are spread over, round robin (as many clients would).
+    #[arg(long, default_value_t = 1,
+        value_parser = clap::value_parser!(u16).range(1..=1024))]
+    connections: u16,
     /// `grpc-stream` in open loop: how many streams share the rate (default: rate / 5, a
     /// vehicle's 5 Hz each).
     #[arg(long)]
@@ -204,6 +208,7 @@ async fn main() -> anyhow::Result<()> {
         timeout: Duration::from_millis(a.timeout_ms),
         max_in_flight: a.max_in_flight,
         streams: 1,
+        connections: a.connections.into(),
     };
     let (markdown, json) = if let Some(bound) = a.sweep_p99_ms {
         cfg.streams = rate_streams(a.sweep_start);

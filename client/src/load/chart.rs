@@ -210,6 +210,7 @@ mod tests {
                 warmup_s: 0.0,
                 max_requests: None,
                 timeout_ms: 1,
+                connections: 1,
                 vehicles_per_scene: 6.0,
                 samples: 20,
                 scenes: 1,

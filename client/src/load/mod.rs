@@ -75,6 +75,9 @@ pub struct LoadConfig {
     pub max_in_flight: usize,
     /// Streams for `grpc-stream` in open loop (the rate is shared among them).
     pub streams: usize,
+    /// Connections the unary calls are spread over, round robin (gRPC multiplexes every call
+    /// of one onto one HTTP/2 connection, where a short answer waits behind long ones).
+    pub connections: usize,
 }
 
 /// What to send: unary scenes, or for streams the frames of recorded episodes in order.

@@ -20,6 +20,8 @@ pub struct RunConfig {
     pub warmup_s: f64,
     pub max_requests: Option<u64>,
     pub timeout_ms: u64,
+    /// Connections the unary calls were spread over.
+    pub connections: usize,
     /// Vehicles per scene, mean over the scenes sent (unary transports).
     pub vehicles_per_scene: f64,
     pub samples: u32,
@@ -47,6 +49,7 @@ impl RunConfig {
             warmup_s: cfg.warmup.as_secs_f64(),
             max_requests: cfg.max_requests,
             timeout_ms: cfg.timeout.as_millis() as u64,
+            connections: cfg.connections,
             vehicles_per_scene: sum / n.max(1) as f64,
             samples: w.options.samples,
             scenes: n,

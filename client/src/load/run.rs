@@ -98,10 +98,17 @@ pub async fn run(cfg: &LoadConfig, w: &Workload) -> Result<Report, Error> {
         ..Default::default()
     };
     let client = Client::connect_with(&target, &options).await?;
-    // A first call outside the clock: connection set-up is not the server's latency.
-    if let Some(s) = w.scenes.first() {
-        let _ = client.predict(s, Some(cfg.timeout)).await;
+    let mut clients = vec![client.clone()];
+    for _ in 1..cfg.connections.max(1) {
+        clients.push(Client::connect_with(&target, &options).await?);
     }
+    // A first call on each outside the clock: connection set-up is not the server's latency.
+    if let Some(s) = w.scenes.first() {
+        for c in &clients {
+            let _ = c.predict(s, Some(cfg.timeout)).await;
+        }
+    }
+    let clients = Arc::new(clients);
     let t0 = Instant::now() + Duration::from_millis(20);
     let clock = Clock {
         t0,
@@ -124,9 +131,9 @@ pub async fn run(cfg: &LoadConfig, w: &Workload) -> Result<Report, Error> {
             };
             streams(g, cfg, w, mode, &shared).await;
         }
-        (_, Mode::Open { rate }) => open_loop(client, rate, cfg, scenes, &shared).await,
+        (_, Mode::Open { rate }) => open_loop(clients, rate, cfg, scenes, &shared).await,
         (_, Mode::Closed { concurrency }) => {
-            closed_loop(client, concurrency, scenes, &shared).await
+            closed_loop(clients, concurrency, scenes, &shared).await
         }
     }
     let stats = shared.stats.lock().expect("stats lock").clone();
@@ -135,7 +142,7 @@ pub async fn run(cfg: &LoadConfig, w: &Workload) -> Result<Report, Error> {
 }
 
 async fn open_loop(
-    client: Client,
+    clients: Arc<Vec<Client>>,
     rate: f64,
     cfg: &LoadConfig,
     scenes: Arc<Vec<api::PredictRequest>>,
@@ -154,7 +161,8 @@ async fn open_loop(
             .acquire_owned()
             .await
             .expect("never closed");
-        let (client, scenes, shared) = (client.clone(), scenes.clone(), shared.clone());
+        let client = clients[i as usize % clients.len()].clone();
+        let (scenes, shared) = (scenes.clone(), shared.clone());
         tasks.spawn(async move {
             let scene = &scenes[i as usize % scenes.len()];
             let r = shared
@@ -172,7 +180,7 @@ async fn open_loop(
 }
 
 async fn closed_loop(
-    client: Client,
+    clients: Arc<Vec<Client>>,
     concurrency: usize,
     scenes: Arc<Vec<api::PredictRequest>>,
     shared: &Arc<Shared>,
@@ -180,9 +188,9 @@ async fn closed_loop(
     let mut tasks = JoinSet::new();
     let next = Arc::new(AtomicU64::new(0));
     sleep_until(shared.clock.t0).await;
-    for _ in 0..concurrency.max(1) {
-        let (client, scenes, shared, next) =
-            (client.clone(), scenes.clone(), shared.clone(), next.clone());
+    for c in 0..concurrency.max(1) {
+        let client = clients[c % clients.len()].clone();
+        let (scenes, shared, next) = (scenes.clone(), shared.clone(), next.clone());
         tasks.spawn(async move {
             loop {
                 let sent = Instant::now();
