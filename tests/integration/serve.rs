@@ -1330,13 +1330,14 @@ async fn a_refusal_by_the_budget_comes_before_decoding() {
         first.message()
     );
     assert!(first.metadata().get("grpc-retry-pushback-ms").is_some());
-    let res = common::http()
-        .post(http_url(&running, "/v1/predict"))
-        .header("content-type", "application/json")
-        .body("not json")
-        .send()
-        .await
-        .unwrap();
+    let not_json = || {
+        common::http()
+            .post(http_url(&running, "/v1/predict"))
+            .header("content-type", "application/json")
+            .body("not json")
+            .send()
+    };
+    let res = not_json().await.unwrap();
     assert_eq!(res.status().as_u16(), 429);
     assert!(res.headers().contains_key("retry-after"));
     let body: pb::ErrorBody = res.json().await.unwrap();
@@ -1349,14 +1350,7 @@ async fn a_refusal_by_the_budget_comes_before_decoding() {
     drop(ahead);
     let status = raw_grpc(&running, vec![0xff; 16]).await;
     assert_eq!(status.code(), Code::InvalidArgument, "{}", status.message());
-    let res = common::http()
-        .post(http_url(&running, "/v1/predict"))
-        .header("content-type", "application/json")
-        .body("not json")
-        .send()
-        .await
-        .unwrap();
-    assert_eq!(res.status().as_u16(), 400);
+    assert_eq!(not_json().await.unwrap().status().as_u16(), 400);
     running.shutdown().await;
 }
 
