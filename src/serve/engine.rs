@@ -62,6 +62,10 @@ struct Inner {
     /// Where requests are rasterised: one thread per core, so requests beyond that wait their
     /// turn instead of time-slicing with each other and with the model worker.
     rasterisers: rayon::ThreadPool,
+    /// Where answers are built and encoded, at the rasterisers' priority: off the async
+    /// threads, which under overload must answer refusals at once (a dense answer is ~440 KB
+    /// of protobuf), and beside the rasterisers rather than queued behind them.
+    answers: rayon::ThreadPool,
     /// Where CNN2's and CNN3's convolutions run: on the host as each request is rasterised,
     /// or in the worker's forward pass.
     convolver: Convolver,
@@ -305,6 +309,13 @@ impl Engine {
             .panic_handler(|_| tracing::error!("rasterising panicked"))
             .build()
             .map_err(std::io::Error::other)?;
+        let answers = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .thread_name(|i| format!("maip-answer-{i}"))
+            .start_handler(move |_| super::priority::lower_this_thread(config.compute_nice))
+            .panic_handler(|_| tracing::error!("building an answer panicked"))
+            .build()
+            .map_err(std::io::Error::other)?;
         let (queue, _worker) = worker::spawn(
             artifact,
             device,
@@ -327,6 +338,7 @@ impl Engine {
                 limits,
                 inputs,
                 rasterisers,
+                answers,
                 convolver,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
                 max_concurrent: config.max_concurrent_requests,
@@ -493,6 +505,17 @@ impl Engine {
         req: pb::PredictRequest,
         deadline: Option<Instant>,
     ) -> Result<pb::PredictResponse, ServeError> {
+        Ok(self.predict_as(req, deadline, |a| a).await?.answer)
+    }
+
+    /// [`Engine::predict`], the answer handed to `encode` on the answer pool (the transports
+    /// encode it there, so that their own threads only copy bytes).
+    pub async fn predict_as<T: Send + 'static>(
+        &self,
+        req: pb::PredictRequest,
+        deadline: Option<Instant>,
+        encode: fn(pb::PredictResponse) -> T,
+    ) -> Result<Answered<T>, ServeError> {
         let started = Instant::now();
         let permit = self
             .inner
@@ -515,18 +538,21 @@ impl Engine {
         }
         if scene.targets.is_empty() {
             // Every vehicle is off the map: nothing for the network.
-            return Ok(pb::PredictResponse {
-                map_id: req.map_id,
-                model_version: self.inner.info.version.clone(),
-                timestamp: scene.timestamp,
-                vehicles: Vec::new(),
-                timings: Some(pb::Timings {
-                    total_ms: ms(started.elapsed()),
-                    ..Default::default()
-                }),
-                map_version: map.version.clone(),
-                vehicles_outside_map: scene.outside,
-            });
+            return Ok(Answered::of(
+                pb::PredictResponse {
+                    map_id: req.map_id,
+                    model_version: self.inner.info.version.clone(),
+                    timestamp: scene.timestamp,
+                    vehicles: Vec::new(),
+                    timings: Some(pb::Timings {
+                        total_ms: ms(started.elapsed()),
+                        ..Default::default()
+                    }),
+                    map_version: map.version.clone(),
+                    vehicles_outside_map: scene.outside,
+                },
+                encode,
+            ));
         }
         // Overload by latency, before any work (the transports asked once before decoding;
         // the backlog may have grown since, and now the deadline is known).
@@ -575,28 +601,67 @@ impl Engine {
         })??;
         metrics::histogram!("maip_queue_duration_seconds").record(out.queue.as_secs_f64());
         backlog.inferred(out.inference, out.batch_vehicles);
+        // The answer — positions integrated, statistics over the samples, the message and its
+        // encoding, and freeing the message's many buffers — on the answer pool.
         let history = self.inner.limits.history;
-        let vehicles = tracing::info_span!("answer", vehicles = scene.targets.len())
-            .in_scope(|| {
+        let model_version = self.inner.info.version.clone();
+        let span = tracing::info_span!("answer", vehicles = scene.targets.len());
+        let (tx, rx) = oneshot::channel();
+        self.inner.answers.spawn(move || {
+            let _entered = span.entered();
+            let answer =
                 super::response::vehicles(&frames, &scene.targets, &out.prediction, history)
-            })
-            .map_err(|e| ServeError::Internal(e.to_string()))?;
+                    .map(|vehicles| {
+                        let timings = pb::Timings {
+                            queue_ms: ms(out.queue),
+                            inference_ms: ms(out.inference),
+                            features_ms: ms(out.features),
+                            total_ms: ms(started.elapsed()),
+                            batch_vehicles: out.batch_vehicles as u32,
+                        };
+                        Answered::of(
+                            pb::PredictResponse {
+                                map_id: req.map_id,
+                                model_version,
+                                timestamp: scene.timestamp,
+                                vehicles,
+                                timings: Some(timings),
+                                map_version,
+                                vehicles_outside_map: scene.outside,
+                            },
+                            encode,
+                        )
+                    })
+                    .map_err(|e| ServeError::Internal(e.to_string()));
+            let _ = tx.send(answer);
+        });
+        let answered = rx.await.map_err(|_| {
+            ServeError::Internal("the answer was dropped while it was built".into())
+        })??;
         drop(permit);
-        Ok(pb::PredictResponse {
-            map_id: req.map_id,
-            model_version: self.inner.info.version.clone(),
-            timestamp: scene.timestamp,
+        Ok(answered)
+    }
+}
+
+/// An answer as a transport encoded it, with what the log and the transports' headers say of it.
+#[derive(Debug, Clone)]
+pub struct Answered<T> {
+    pub answer: T,
+    pub map_id: String,
+    pub vehicles: usize,
+    pub timings: pb::Timings,
+}
+
+impl<T> Answered<T> {
+    fn of(answer: pb::PredictResponse, encode: fn(pb::PredictResponse) -> T) -> Self {
+        let (map_id, vehicles) = (answer.map_id.clone(), answer.vehicles.len());
+        let timings = answer.timings.unwrap_or_default();
+        Self {
+            answer: encode(answer),
+            map_id,
             vehicles,
-            timings: Some(pb::Timings {
-                queue_ms: ms(out.queue),
-                inference_ms: ms(out.inference),
-                features_ms: ms(out.features),
-                total_ms: ms(started.elapsed()),
-                batch_vehicles: out.batch_vehicles as u32,
-            }),
-            map_version,
-            vehicles_outside_map: scene.outside,
-        })
+            timings,
+        }
     }
 }
 

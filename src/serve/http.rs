@@ -17,7 +17,7 @@ use axum::Json;
 use axum::body::Bytes;
 use axum::extract::rejection::BytesRejection;
 use axum::extract::{DefaultBodyLimit, Path, Query, State};
-use axum::http::{HeaderMap, HeaderName, HeaderValue, StatusCode};
+use axum::http::{HeaderMap, HeaderName, HeaderValue, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post, put};
 use tower_http::compression::CompressionLayer;
@@ -30,7 +30,7 @@ use utoipa::OpenApi;
 use maip_api::v1 as pb;
 
 use super::access::{ApiKeys, Need};
-use super::engine::Engine;
+use super::engine::{Answered, Engine};
 use super::error::ServeError;
 use super::telemetry;
 
@@ -424,13 +424,27 @@ async fn predict(
         // after). The body is read first all the same: an HTTP/1 connection whose request
         // body is left unread cannot carry the client's next request.
         engine.check_wait(deadline)?;
-        engine.predict(parse(&headers, &body)?, deadline).await
+        // Written as JSON where it is built (the answer pool), off the async threads.
+        let answered = engine
+            .predict_as(parse(&headers, &body)?, deadline, |a| {
+                serde_json::to_vec(&a)
+            })
+            .await?;
+        match answered.answer {
+            Ok(json) => Ok(Answered {
+                answer: json,
+                map_id: answered.map_id,
+                vehicles: answered.vehicles,
+                timings: answered.timings,
+            }),
+            Err(e) => Err(ServeError::Internal(format!("writing the answer: {e}"))),
+        }
     }
     .await;
     counted.predicted(result.as_ref());
     match result {
         Ok(r) => {
-            let t = r.timings.unwrap_or_default();
+            let t = r.timings;
             let mut h = HeaderMap::new();
             for (name, ms) in [
                 ("x-queue-time", t.queue_ms),
@@ -442,7 +456,11 @@ async fn predict(
                     h.insert(name, v);
                 }
             }
-            (h, Json(r)).into_response()
+            h.insert(
+                header::CONTENT_TYPE,
+                HeaderValue::from_static("application/json"),
+            );
+            (h, r.answer).into_response()
         }
         Err(e) => e.into_response(),
     }

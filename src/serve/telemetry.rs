@@ -9,6 +9,7 @@ use metrics_exporter_prometheus::{Matcher, PrometheusBuilder, PrometheusHandle};
 
 use maip_api::v1 as pb;
 
+use super::engine::Answered;
 use super::error::ServeError;
 
 /// Latency buckets, s: 1 ms … 2.5 s.
@@ -253,11 +254,19 @@ impl Counted {
 
     /// As [`Counted::answered`], for a prediction: its line also names the map, the vehicles
     /// answered and the server's timings.
-    pub fn predicted(mut self, result: Result<&pb::PredictResponse, &ServeError>) {
+    pub fn predicted<T>(mut self, result: Result<&Answered<T>, &ServeError>) {
         self.done = true;
         let took = self.received.elapsed();
         record(self.transport, self.rpc, result.err(), took);
-        log(self.transport, self.rpc, result.err(), took, result.ok());
+        log(
+            self.transport,
+            self.rpc,
+            result.err(),
+            took,
+            result
+                .ok()
+                .map(|a| (a.map_id.as_str(), a.vehicles, &a.timings)),
+        );
     }
 }
 
@@ -302,7 +311,7 @@ fn log(
     rpc: &'static str,
     error: Option<&ServeError>,
     took: Duration,
-    answer: Option<&pb::PredictResponse>,
+    answer: Option<(&str, usize, &pb::Timings)>,
 ) {
     let code = error.map_or("OK", ServeError::code_name);
     let ms = round3(took.as_secs_f64() * 1e3);
@@ -311,15 +320,14 @@ fn log(
             tracing::error!(transport, rpc, code, ms, error = %e, "request failed")
         }
         (Some(e), _) => tracing::info!(transport, rpc, code, ms, error = %e, "request refused"),
-        (None, Some(a)) => {
-            let t = a.timings.unwrap_or_default();
+        (None, Some((map, vehicles, t))) => {
             tracing::info!(
                 transport,
                 rpc,
                 code,
                 ms,
-                map = %a.map_id,
-                vehicles = a.vehicles.len(),
+                map,
+                vehicles,
                 features_ms = round3(t.features_ms),
                 queue_ms = round3(t.queue_ms),
                 inference_ms = round3(t.inference_ms),

@@ -77,9 +77,10 @@ impl pb::predictor_server::Predictor for Predictor {
             .and_then(Arrived::take)
             .unwrap_or_else(|| telemetry::Counted::new("grpc", "Predict", Instant::now()));
         let deadline = deadline(&req, counted.received());
-        let result = self.engine.predict(req.into_inner(), deadline).await;
+        // Built on the answer pool.
+        let result = self.engine.predict_as(req.into_inner(), deadline, |a| a).await;
         counted.predicted(result.as_ref());
-        Ok(Response::new(result?))
+        Ok(Response::new(result?.answer))
     }
 
     type PredictStreamStream = PredictionStream;
