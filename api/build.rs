@@ -2,9 +2,10 @@
 //!
 //! 1. `protoc` (from protoc-bin-vendored: a bare machine needs no system protobuf compiler)
 //!    writes the file-descriptor set, which gRPC reflection serves and steps 2–3 read;
-//! 2. tonic-prost-build writes the messages and the client and server stubs, with
-//!    `utoipa::ToSchema` derived (behind the `openapi` feature) under the names and types the
-//!    JSON mapping uses;
+//! 2. tonic-prost-build writes the messages and the client stubs, with `utoipa::ToSchema`
+//!    derived (behind the `openapi` feature) under the names and types the JSON mapping uses,
+//!    then in a second pass the server stubs, with `Predict`'s answer taken as bytes encoded
+//!    ahead of time (`src/encoded.rs`);
 //! 3. pbjson-build writes their proto3 JSON mapping (serde), which is then made to write
 //!    non-finite doubles as the mapping's "NaN" / "Infinity" / "-Infinity" strings (pbjson
 //!    writes JSON `null`, which no parser reads back as a number).
@@ -68,7 +69,23 @@ fn main() -> BuildResult<()> {
             }
         }
     }
-    tonic.compile_fds(fds.clone())?;
+    // The messages and the client stubs here; the server stubs below.
+    tonic.build_server(false).compile_fds(fds.clone())?;
+    // The server stubs, every message taken from the first pass but for `Predict`'s answer,
+    // which the server sends encoded ahead of time (src/encoded.rs); into a directory of their
+    // own, as the file has the same name.
+    let server = out.join("server");
+    std::fs::create_dir_all(&server)?;
+    tonic_prost_build::configure()
+        .codec_path("crate::codec::StrictCodec")
+        .build_client(false)
+        .extern_path(format!(".{PACKAGE}"), "crate::v1")
+        .extern_path(
+            format!(".{PACKAGE}.PredictResponse"),
+            "crate::encoded::EncodedPredictResponse",
+        )
+        .out_dir(&server)
+        .compile_fds(fds.clone())?;
 
     pbjson_build::Builder::new()
         .register_descriptors(&bytes)?

@@ -6,6 +6,7 @@
 //! the clients share it, so that they cannot disagree on the schema; it depends on neither.
 
 pub mod codec;
+pub mod encoded;
 mod json;
 pub mod prescan;
 
@@ -13,6 +14,8 @@ pub mod prescan;
 pub mod v1 {
     #![allow(clippy::all, missing_docs)]
     tonic::include_proto!("maip.v1");
+    // The server stubs (build.rs: their second pass).
+    include!(concat!(env!("OUT_DIR"), "/server/maip.v1.rs"));
     include!(concat!(env!("OUT_DIR"), "/maip.v1.serde.rs"));
 
     /// The file-descriptor set of `maip.v1`, for gRPC reflection.

@@ -138,3 +138,51 @@ fn mangled_requests_never_panic_the_counts_or_the_parsers() {
         let _ = PredictStreamRequest::prescan(&w);
     }
 }
+
+/// An answer encoded ahead of time is the message's bytes: a client decodes it as the message,
+/// and it decodes back (field by field, as it came) to the same bytes; a truncated encoding
+/// is refused as the message's would be.
+#[test]
+fn an_encoded_answer_is_the_message_on_the_wire() {
+    use crate::encoded::EncodedPredictResponse;
+    use prost::Message;
+    let answer = PredictResponse {
+        map_id: "intersection".into(),
+        model_version: "1.0.0".into(),
+        timestamp: 180.0,
+        vehicles: vec![VehiclePrediction {
+            vehicle_id: "veh0".into(),
+            samples: vec![Trajectory {
+                points: vec![TrajectoryPoint {
+                    t: 0.2,
+                    speed: 4.5,
+                    yaw: -0.25,
+                    x: 10.0,
+                    y: -3.0,
+                }],
+            }],
+            stats: vec![StepStats::default()],
+            history_frames: 8,
+        }],
+        timings: Some(Timings {
+            batch_vehicles: 7,
+            ..Timings::default()
+        }),
+        map_version: "v1".into(),
+        vehicles_outside_map: vec!["far".into()],
+    };
+    let encoded = EncodedPredictResponse::new(&answer);
+    let wire = encoded.encode_to_vec();
+    assert_eq!(wire, answer.encode_to_vec());
+    assert_eq!(encoded.encoded_len(), wire.len());
+    assert_eq!(PredictResponse::decode(wire.as_slice()).unwrap(), answer);
+    let back = EncodedPredictResponse::decode(wire.as_slice()).unwrap();
+    assert_eq!(back, encoded);
+    for cut in [1, wire.len() / 2, wire.len() - 1] {
+        assert!(PredictResponse::decode(&wire[..cut]).is_err());
+        assert!(
+            EncodedPredictResponse::decode(&wire[..cut]).is_err(),
+            "cut at {cut}"
+        );
+    }
+}

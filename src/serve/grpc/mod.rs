@@ -13,6 +13,7 @@ use tokio_stream::Stream;
 use tonic::{Request, Response, Status};
 
 use super::engine::Engine;
+use maip_api::encoded::{Encoded, EncodedPredictResponse};
 use maip_api::v1 as pb;
 
 use super::telemetry;
@@ -68,7 +69,7 @@ impl pb::predictor_server::Predictor for Predictor {
     async fn predict(
         &self,
         req: Request<pb::PredictRequest>,
-    ) -> Result<Response<pb::PredictResponse>, Status> {
+    ) -> Result<Response<EncodedPredictResponse>, Status> {
         // Counted from the call's head (`BeforeDecoding`), so that one cancelled while its
         // message was still arriving is counted too.
         let counted = req
@@ -77,8 +78,11 @@ impl pb::predictor_server::Predictor for Predictor {
             .and_then(Arrived::take)
             .unwrap_or_else(|| telemetry::Counted::new("grpc", "Predict", Instant::now()));
         let deadline = deadline(&req, counted.received());
-        // Built on the answer pool.
-        let result = self.engine.predict_as(req.into_inner(), deadline, |a| a).await;
+        // Encoded where it is built (the answer pool): this thread only copies its bytes.
+        let result = self
+            .engine
+            .predict_as(req.into_inner(), deadline, |a| Encoded::new(&a))
+            .await;
         counted.predicted(result.as_ref());
         Ok(Response::new(result?.answer))
     }
