@@ -635,9 +635,14 @@ impl Engine {
                     .map_err(|e| ServeError::Internal(e.to_string()));
             let _ = tx.send(answer);
         });
-        let answered = rx.await.map_err(|_| {
-            ServeError::Internal("the answer was dropped while it was built".into())
-        })??;
+        // The deadline holds here too: the pool's threads yield to everything else.
+        let answered = match deadline {
+            Some(d) => tokio::time::timeout_at(d.into(), rx)
+                .await
+                .map_err(|_| ServeError::DeadlineExceeded)?,
+            None => rx.await,
+        }
+        .map_err(|_| ServeError::Internal("the answer was dropped while it was built".into()))??;
         drop(permit);
         Ok(answered)
     }
