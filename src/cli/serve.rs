@@ -27,7 +27,7 @@ const COLLECT_EVERY: Duration = Duration::from_millis(100);
 /// connection and freed on the one that ran the handler; mimalloc queues such a free for the
 /// owning thread, which takes it only when it next allocates, so an async thread that then
 /// slept kept it resident: after four refused 3.9 MB JSON bodies (scripts/hostile-bodies.py)
-/// 25–35 MiB against 24 before, over 20 % more in 7 of 10 runs; collected here, 26–28 against
+/// 25–35 MiB against 24 before, over 20 % more in 8 of 11 runs; collected here, 26–28 against
 /// 26 in 6 of 6. Forced (`true`): unforced, 26–31. At most every 100 ms, not less often: a
 /// thread that skips its collection (too soon after the last) and then sleeps keeps what it
 /// holds — every 1 s, 33 MiB in one run of four. Its cost under overload: docs/service.md,
