@@ -312,6 +312,8 @@ impl Engine {
         let answers = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .thread_name(|i| format!("maip-answer-{i}"))
+            // At the compute threads' niceness, not less: at nice 5 the refusals' p99 under 3×
+            // overload was 4.7 / 5.1 ms, at 0 5.7 / 5.8 (docs/service.md, "Overload").
             .start_handler(move |_| super::priority::lower_this_thread(config.compute_nice))
             .panic_handler(|_| tracing::error!("building an answer panicked"))
             .build()
