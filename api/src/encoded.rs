@@ -1,6 +1,6 @@
 //! A message encoded ahead of time, for the server stubs to send as it is.
 //!
-//! A prediction's answer is large (29 vehicles × K = 20 samples × 15 points: ~440 KB of
+//! A prediction's answer is large (29 vehicles × K = 20 samples × 15 points: ~430 KB of
 //! protobuf) and the stubs encode what a handler returns on the transport's own threads, where
 //! under overload the refusals wait behind it. The server stubs are generated with
 //! `PredictResponse` in the answer's place taken by [`EncodedPredictResponse`] (build.rs), so

@@ -63,7 +63,7 @@ struct Inner {
     /// turn instead of time-slicing with each other and with the model worker.
     rasterisers: rayon::ThreadPool,
     /// Where answers are built and encoded, at the rasterisers' priority: off the async
-    /// threads, which under overload must answer refusals at once (a dense answer is ~440 KB
+    /// threads, which under overload must answer refusals at once (a dense answer is ~430 KB
     /// of protobuf), and beside the rasterisers rather than queued behind them.
     answers: rayon::ThreadPool,
     /// Where CNN2's and CNN3's convolutions run: on the host as each request is rasterised,
