@@ -94,6 +94,24 @@ fn mix(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// A pool of `threads` threads named `{name}-{i}`, `nice` below the rest of the process. A
+/// panic in one answers its request with an error (its reply is dropped), is logged as `what`
+/// panicking, and leaves the pool running.
+fn niced_pool(
+    threads: usize,
+    name: &'static str,
+    nice: u8,
+    what: &'static str,
+) -> std::io::Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .thread_name(move |i| format!("{name}-{i}"))
+        .start_handler(move |_| super::priority::lower_this_thread(nice))
+        .panic_handler(move |_| tracing::error!("{what} panicked"))
+        .build()
+        .map_err(std::io::Error::other)
+}
+
 /// Rasterises the vehicles of one request and prepares them for the forward pass (on the
 /// host path CNN2 and CNN3 run here: [`Convolver::prepare`]). Called on the rasterising pool: a request of at least two
 /// [`MIN_CHUNK`]s is split over its threads (each chunk draws the frames' shared X2 once more)
@@ -300,24 +318,15 @@ impl Engine {
         // Built here, once, before the worker starts: readiness includes them.
         let convolver = Convolver::new(&artifact, config.convolutions);
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let rasterisers = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .thread_name(|i| format!("maip-features-{i}"))
-            .start_handler(move |_| super::priority::lower_this_thread(config.compute_nice))
-            // A panic answers its request with an error (its reply is dropped) and leaves
-            // the pool running.
-            .panic_handler(|_| tracing::error!("rasterising panicked"))
-            .build()
-            .map_err(std::io::Error::other)?;
-        let answers = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .thread_name(|i| format!("maip-answer-{i}"))
-            // At the compute threads' niceness, not less: at nice 5 the refusals' p99 under 3×
-            // overload was 4.7 / 5.1 ms, at 0 5.7 / 5.8 (docs/service.md, "Overload").
-            .start_handler(move |_| super::priority::lower_this_thread(config.compute_nice))
-            .panic_handler(|_| tracing::error!("building an answer panicked"))
-            .build()
-            .map_err(std::io::Error::other)?;
+        let rasterisers = niced_pool(threads, "maip-features", config.compute_nice, "rasterising")?;
+        // At the compute threads' niceness, not less: at nice 5 the refusals' p99 under 3×
+        // overload was 4.7 / 5.1 ms, at 0 5.7 / 5.8 (docs/service.md, "Overload").
+        let answers = niced_pool(
+            threads,
+            "maip-answer",
+            config.compute_nice,
+            "building an answer",
+        )?;
         let (queue, _worker) = worker::spawn(
             artifact,
             device,
