@@ -32,13 +32,6 @@ impl<M: Message> Encoded<M> {
     }
 }
 
-impl<M> Encoded<M> {
-    /// The encoding.
-    pub fn bytes(&self) -> &Bytes {
-        &self.bytes
-    }
-}
-
 impl<M> Clone for Encoded<M> {
     fn clone(&self) -> Self {
         Self {

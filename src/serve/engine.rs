@@ -668,6 +668,18 @@ pub struct Answered<T> {
     pub timings: pb::Timings,
 }
 
+impl<T, E> Answered<Result<T, E>> {
+    /// An encoding that may have failed, as the failure or the answer.
+    pub fn transpose(self) -> Result<Answered<T>, E> {
+        Ok(Answered {
+            answer: self.answer?,
+            map_id: self.map_id,
+            vehicles: self.vehicles,
+            timings: self.timings,
+        })
+    }
+}
+
 impl<T> Answered<T> {
     fn of(answer: pb::PredictResponse, encode: fn(pb::PredictResponse) -> T) -> Self {
         let (map_id, vehicles) = (answer.map_id.clone(), answer.vehicles.len());

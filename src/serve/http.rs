@@ -30,7 +30,7 @@ use utoipa::OpenApi;
 use maip_api::v1 as pb;
 
 use super::access::{ApiKeys, Need};
-use super::engine::{Answered, Engine};
+use super::engine::Engine;
 use super::error::ServeError;
 use super::telemetry;
 
@@ -425,20 +425,13 @@ async fn predict(
         // body is left unread cannot carry the client's next request.
         engine.check_wait(deadline)?;
         // Written as JSON where it is built (the answer pool), off the async threads.
-        let answered = engine
+        engine
             .predict_as(parse(&headers, &body)?, deadline, |a| {
                 serde_json::to_vec(&a)
             })
-            .await?;
-        match answered.answer {
-            Ok(json) => Ok(Answered {
-                answer: json,
-                map_id: answered.map_id,
-                vehicles: answered.vehicles,
-                timings: answered.timings,
-            }),
-            Err(e) => Err(ServeError::Internal(format!("writing the answer: {e}"))),
-        }
+            .await?
+            .transpose()
+            .map_err(|e| ServeError::Internal(format!("writing the answer: {e}")))
     }
     .await;
     counted.predicted(result.as_ref());
