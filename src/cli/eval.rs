@@ -250,7 +250,8 @@ fn check_horizons(methods: &[Method], horizon: usize) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// A family data set: every map's test seeds, per map and per map group, and issue 18's bars.
+/// A family data set: every map's test seeds (or, with `--split validation`, the validation
+/// maps' validation seeds), per map and per map group, and issue 18's bars.
 fn run_family(a: &Args) -> anyhow::Result<()> {
     use maip::dataset::{FamilyManifest, MapGroup};
     use maip::eval::family::{MOTION_GROUPS, bars, evaluate_family};
@@ -281,14 +282,27 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
         seed: a.seed,
     };
     let started = std::time::Instant::now();
-    let scores = evaluate_family(&methods, &a.data, &family, &settings, resolution, &device())?;
+    let scores = evaluate_family(
+        &methods,
+        &a.data,
+        &family,
+        a.split,
+        &settings,
+        resolution,
+        &device(),
+    )?;
     let mut doc = String::new();
     use std::fmt::Write;
     let horizon_s = a.horizon as f64 * maip::scene::DT;
     for (g, results) in &scores.groups {
         let what = match g {
             MapGroup::Train => "Training maps, their test seeds (new traffic, known geometry)",
-            _ => "Held-out test maps (geometry never trained on, tuned on or picked with)",
+            MapGroup::Validation => {
+                "Validation maps, their validation seeds (never trained on; for choosing)"
+            }
+            MapGroup::Test => {
+                "Held-out test maps (geometry never trained on, tuned on or picked with)"
+            }
         };
         let maps: Vec<&str> = scores
             .maps

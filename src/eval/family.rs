@@ -36,30 +36,29 @@ pub struct FamilyScores {
     pub groups: Vec<(MapGroup, Vec<MethodScores>)>,
 }
 
-/// Scores `methods` on the test seeds of every map of `family` that has them (training maps
-/// and test maps; validation maps have none). `resolution` gives each method's grid.
+/// Scores `methods` on the `split` seeds of every map of `family` that has them: the test
+/// seeds of the training maps and the test maps (the report), or the validation maps'
+/// validation seeds (for choosing between models without looking at any test seed).
+/// `resolution` gives each method's grid.
 pub fn evaluate_family(
     methods: &[Method],
     root: &Path,
     family: &FamilyManifest,
+    split: Split,
     s: &EvalSettings,
     resolution: impl Fn(&Method) -> f64,
     device: &Device,
 ) -> Result<FamilyScores, FamilyEvalError> {
     let mut maps = Vec::new();
     let mut merged: Vec<(MapGroup, Vec<Tally>)> = Vec::new();
-    for m in family
-        .maps
-        .iter()
-        .filter(|m| m.splits.contains(&Split::Test))
-    {
+    for m in family.maps.iter().filter(|m| m.splits.contains(&split)) {
         let err = |detail: String| FamilyEvalError::Map {
             map: m.id.clone(),
             detail,
         };
         let scenario = Scenario::load(Path::new(&m.scenario)).map_err(|e| err(e.to_string()))?;
         let episodes = family
-            .load(root, m, Split::Test)
+            .load(root, m, split)
             .map_err(|e| err(e.to_string()))?;
         let (net, groups, _) = crate::map::load(&scenario, crate::map::DEFAULT_RESOLUTION)
             .map_err(|e| err(e.to_string()))?;
@@ -113,17 +112,13 @@ fn step(seconds: f64) -> usize {
     (seconds / DT).round() as usize
 }
 
-/// Issue 18's bars on the group scores: on the held-out maps MAIP's minFDE₂₀ at 3 s at most
-/// half CTRA's FDE, its K-sample-mean speed RMSE at 3 s below CTRA's, its per-sample yaw RMSE
-/// at 1 s below CTRA's; in every motion group of both map groups the K-sample mean at or
-/// below CTRA (within 2 %) in speed and yaw at every horizon; the held-out maps' minADE₂₀ at
-/// 3 s within 25 % of the training maps'. Needs a horizon of 15 frames.
-pub fn bars(scores: &FamilyScores) -> Vec<Check> {
+/// The bars on the held-out maps alone (none without them, or below 3 s).
+fn held_out_bars(scores: &FamilyScores) -> Vec<Check> {
     let mut checks = Vec::new();
     let group = |g: MapGroup| scores.groups.iter().find(|(x, _)| *x == g).map(|(_, r)| r);
     let maip = |r: &MethodScores| r.kind == Some(ModelKind::Maip);
     let ctra = |r: &MethodScores| r.kind.is_none() && r.method == "CTRA";
-    let (Some(held), Some(known)) = (group(MapGroup::Test), group(MapGroup::Train)) else {
+    let Some(held) = group(MapGroup::Test) else {
         return checks;
     };
     let (Some(m), Some(c)) = (find(held, maip), find(held, ctra)) else {
@@ -158,6 +153,20 @@ pub fn bars(scores: &FamilyScores) -> Vec<Check> {
         holds: my < cy,
         detail: format!("{my:.2}° against {cy:.2}°"),
     });
+    checks
+}
+
+/// Issue 18's bars on the group scores: on the held-out maps MAIP's minFDE₂₀ at 3 s at most
+/// half CTRA's FDE, its K-sample-mean speed RMSE at 3 s below CTRA's, its per-sample yaw RMSE
+/// at 1 s below CTRA's; in every motion group of both map groups the K-sample mean at or
+/// below CTRA (within 2 %) in speed and yaw at every horizon; the held-out maps' minADE₂₀ at
+/// 3 s within 25 % of the training maps'. Needs a horizon of 15 frames.
+pub fn bars(scores: &FamilyScores) -> Vec<Check> {
+    let mut checks = held_out_bars(scores);
+    let maip = |r: &MethodScores| r.kind == Some(ModelKind::Maip);
+    let ctra = |r: &MethodScores| r.kind.is_none() && r.method == "CTRA";
+    let group = |g: MapGroup| scores.groups.iter().find(|(x, _)| *x == g).map(|(_, r)| r);
+    let (known, held) = (group(MapGroup::Train), group(MapGroup::Test));
     for (g, results) in &scores.groups {
         let (Some(m), Some(c)) = (find(results, maip), find(results, ctra)) else {
             continue;
@@ -183,7 +192,7 @@ pub fn bars(scores: &FamilyScores) -> Vec<Check> {
             }
         }
         let n = worse.len();
-        worse.truncate(6);
+        worse.truncate(20);
         checks.push(Check {
             claim: format!(
                 "{} maps: K-sample mean ≤ 1.02 × CTRA in speed and yaw, every motion group and horizon",
@@ -196,8 +205,10 @@ pub fn bars(scores: &FamilyScores) -> Vec<Check> {
             },
         });
     }
-    if let (Some(k), Some(h)) = (find(known, maip), find(held, maip))
-        && let (Some(ks), Some(hs)) = (k.groups.get(&Group::All), h.groups.get(&Group::All))
+    if let (Some(k), Some(h)) = (
+        known.and_then(|r| find(r, maip)),
+        held.and_then(|r| find(r, maip)),
+    ) && let (Some(ks), Some(hs)) = (k.groups.get(&Group::All), h.groups.get(&Group::All))
     {
         let gap = hs.min_ade / ks.min_ade - 1.0;
         checks.push(Check {
