@@ -45,6 +45,8 @@ fn inference(c: &mut Criterion) {
                 horizon: config.horizon,
                 convolver: Convolver::Device,
                 model_frame: config.frame(),
+                max_curvature: None,
+                step_scales: None,
             };
             let st = model.static_features(builder.x1_tensor(&device));
             for n in [6, 29] {
@@ -94,7 +96,7 @@ fn training(c: &mut Criterion) {
                     let t = batch.into_tensors(&device);
                     let st = model.static_features(x1.clone());
                     let x_out = model.encode(&st, t.x2, t.x3, t.x4);
-                    let l = loss(&model, x_out, y, eps, 1.0);
+                    let l = loss(&model, x_out, y, None, eps, 1.0);
                     let grads = GradientsParams::from_grads(l.total.backward(), &model);
                     model = optim.step(1e-3, model.clone(), grads);
                 },
@@ -125,6 +127,8 @@ fn worker_pass(c: &mut Criterion) {
         horizon: config.horizon,
         convolver: Convolver::Host(std::sync::Arc::new(branches)),
         model_frame: config.frame(),
+        max_curvature: None,
+        step_scales: None,
     };
     let st = model.static_features(builder.x1_tensor(&device));
     let pool = rayon::ThreadPoolBuilder::new()

@@ -56,6 +56,23 @@ pub struct Args {
     /// vehicle's (egocentric: rasters centred on it, its heading up; X4 relative to its pose).
     #[arg(long, default_value = "allocentric")]
     input: InputFrame,
+    /// Count a speed output at or below the clamp as exact where the vehicle stood still (its
+    /// samples may then all decode to 0 m/s; see `features::target::floors`).
+    #[arg(long)]
+    censor_standing: bool,
+    /// Fine-tune: start from this artifact's weights, X4 normaliser and target scale (its
+    /// network must be the one these options describe). An epoch is kept only if it beats the
+    /// artifact's own validation loss.
+    #[arg(long)]
+    init: Option<PathBuf>,
+    /// Bound the model's decoded futures to turn at most this curvature (1/m) per metre each
+    /// sample drives (stored in the artifact; a standing vehicle then keeps its heading).
+    #[arg(long)]
+    max_curvature: Option<f32>,
+    /// Scale each output frame's targets by their own RMS (the loss then weighs 0.2 s as
+    /// much as 3 s) instead of one scale for all frames.
+    #[arg(long)]
+    step_scales: bool,
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
@@ -82,6 +99,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if let Some(h) = a.horizon {
         config.model.horizon = h;
     }
+    config.censor_standing = a.censor_standing;
+    config.step_scales = a.step_scales;
+    config.init = a.init.map(|p| p.display().to_string());
     // Allocentric stays `None`, as models and checkpoints written before the option have it.
     config.model.input_frame = (a.input == InputFrame::Egocentric).then_some(a.input);
     let out = a
@@ -99,6 +119,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         out: &out,
         checkpoint: &checkpoint,
         resume: a.resume,
+        max_curvature: a.max_curvature,
         progress: std::io::stderr().is_terminal(),
         command,
     };

@@ -565,6 +565,7 @@ mod tests {
             samples_per_s: 1.0,
             backend: String::new(),
             stopped: String::new(),
+            init: None,
         };
         let svg = training_svg(&[("maip-family".into(), &t)], "training").unwrap();
         for label in [

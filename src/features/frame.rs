@@ -237,6 +237,8 @@ mod tests {
                 horizon: 15,
                 convolver: Convolver::Host(branches),
                 model_frame: frame,
+                max_curvature: None,
+                step_scales: None,
             };
             let predict = |l, frames: &[Frame]| {
                 let fb = FeatureBuilder::new(l, 10, norm.clone())

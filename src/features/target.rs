@@ -1,12 +1,12 @@
 //! Y: what the network predicts, and the way back to speed and yaw.
 //!
-//! For the T_p future frames t+1..t+T_p the label of a vehicle is its change from the current
-//! frame t: `(v_{t+k} − v_t, wrap(θ_{t+k} − θ_t))`, each divided by a scale fitted on the training
-//! split. Predicting yaw as a change from the current yaw means no label ever jumps at ±180°
-//! (a vehicle turns well under 180° in T_p ≤ 3 s); an output of all zeros is the constant
-//! speed and heading prediction, which the network learns corrections to. Decoding adds the
-//! change back, wraps the yaw into (−π, π] and clamps speed at 0 (SUMO's vehicles never
-//! reverse).
+//! For the T_p future frames t+1..t+T_p the label of a vehicle is its change from the current frame
+//! t: `(v_{t+k} − v_t, wrap(θ_{t+k} − θ_t))`, each divided by a scale fitted on the training split
+//! (one for all frames, or one per frame: [`TargetScale::fit_steps`]). Predicting yaw as a change
+//! from the current yaw means no label ever jumps at ±180° (a vehicle turns well under 180° in T_p
+//! ≤ 3 s); an output of all zeros is the constant speed and heading prediction, which the network
+//! learns corrections to. Decoding adds the change back, wraps the yaw into (−π, π] and clamps
+//! speed at 0 (SUMO's vehicles never reverse).
 
 use serde::{Deserialize, Serialize};
 
@@ -49,6 +49,17 @@ impl TargetScale {
         }
     }
 
+    /// One scale per output frame: [`Self::fit`] over the rows of each frame, from `rows`
+    /// laid out `steps` per window (as [`crate::train::data::WindowSet::label_rows`] gives
+    /// them). Frame 1's changes are a tenth of frame 15's; scaled by one divisor for all, the
+    /// loss is frame 15's and the network's precision at 0.2 s is a tenth of what it needs to
+    /// stay within extrapolation's error there.
+    pub fn fit_steps(rows: &[[f32; TARGET_CHANNELS]], steps: usize) -> Vec<Self> {
+        (0..steps)
+            .map(|k| Self::fit(rows.iter().skip(k).step_by(steps.max(1))))
+            .collect()
+    }
+
     pub fn check(&self) -> Result<(), FeatureError> {
         let ok = |v: f32| v.is_finite() && v > 0.0;
         if ok(self.speed) && ok(self.yaw) {
@@ -72,10 +83,39 @@ pub fn label_rows(current: &Vehicle, future: &[&Vehicle]) -> Vec<[f32; TARGET_CH
         .collect()
 }
 
-/// Scales raw label rows into the network's target units, flattened `[T_p · 2]`.
-pub fn encode(rows: &[[f32; TARGET_CHANNELS]], scale: TargetScale) -> Vec<f32> {
+/// Scales raw label rows into the network's target units, flattened `[T_p · 2]`: row k by
+/// `scales[k]` (one per output frame; see [`TargetScale::fit_steps`]).
+pub fn encode(rows: &[[f32; TARGET_CHANNELS]], scales: &[TargetScale]) -> Vec<f32> {
     rows.iter()
-        .flat_map(|[dv, dy]| [dv / scale.speed, dy / scale.yaw])
+        .zip(scales)
+        .flat_map(|([dv, dy], s)| [dv / s.speed, dy / s.yaw])
+        .collect()
+}
+
+/// A recorded speed below this (m/s) is a vehicle standing: what [`decode`]'s clamp at 0 gives.
+pub const STANDING_MPS: f64 = 0.01;
+
+/// No floor: a value below any output, so `max(output, NO_FLOOR)` is the output.
+pub const NO_FLOOR: f32 = -1e9;
+
+/// Per output of a window (`[T_p · 2]`, as [`encode`] lays them out), the value at or below
+/// which the output decodes to what was recorded — the speed output's clamp `−v_t / scale`
+/// where the vehicle stood at t+k ([`STANDING_MPS`]), else [`NO_FLOOR`]. A loss over
+/// `max(output, floor)` ([`crate::model::loss`]) counts every output that decodes to standing
+/// still as exact there: the network may then put a standing vehicle's samples below the
+/// clamp, so they decode to 0 m/s all together, where a loss on the raw output pulls them to the
+/// clamp itself and half of them decode above it (biasing the samples' mean up).
+pub fn floors(current: &Vehicle, future: &[&Vehicle], scales: &[TargetScale]) -> Vec<f32> {
+    future
+        .iter()
+        .zip(scales)
+        .flat_map(|(v, scale)| {
+            let speed = match v.speed < STANDING_MPS {
+                true => -(current.speed as f32) / scale.speed,
+                false => NO_FLOOR,
+            };
+            [speed, NO_FLOOR]
+        })
         .collect()
 }
 
@@ -120,11 +160,41 @@ mod tests {
         let mut later = vehicle("a");
         later.speed = 4.0;
         later.yaw = 0.3;
-        let y = encode(&label_rows(&now, &[&later]), scale);
+        let y = encode(&label_rows(&now, &[&later]), &[scale]);
         assert_eq!(y, vec![0.5, 0.6]);
         let (v, yaw) = decode(3.0, 0.0, [y[0], y[1]], scale);
         assert!((v - 4.0).abs() < 1e-6 && (yaw - 0.3).abs() < 1e-6);
         assert_eq!(decode(1.0, 0.0, [-5.0, 0.0], scale).0, 0.0);
+    }
+
+    #[test]
+    fn a_standing_future_floors_its_speed_outputs_at_the_clamp() {
+        let scale = TargetScale {
+            speed: 2.0,
+            yaw: 0.5,
+        };
+        let mut now = vehicle("a");
+        now.speed = 3.0;
+        let mut stands = vehicle("a");
+        stands.speed = 0.0;
+        let mut moves = vehicle("a");
+        moves.speed = 0.5;
+        let f = floors(&now, &[&stands, &moves], &[scale, scale]);
+        assert_eq!(f, vec![-1.5, NO_FLOOR, NO_FLOOR, NO_FLOOR]);
+        // The floor is where decoding reaches 0 m/s; anything below it decodes the same.
+        assert_eq!(decode(3.0, 0.0, [f[0], 0.0], scale).0, 0.0);
+        assert_eq!(decode(3.0, 0.0, [f[0] - 1.0, 0.0], scale).0, 0.0);
+    }
+
+    #[test]
+    fn each_frame_gets_the_rms_of_its_own_rows() {
+        // Two windows of two frames: frame 1's changes are small, frame 2's large.
+        let rows = [[0.1, 0.01], [3.0, 0.3], [-0.1, -0.01], [-3.0, -0.3]];
+        let s = TargetScale::fit_steps(&rows, 2);
+        assert_eq!(s.len(), 2);
+        assert!((s[0].speed - 0.1).abs() < 1e-6 && (s[0].yaw - 0.01).abs() < 1e-6);
+        assert!((s[1].speed - 3.0).abs() < 1e-6 && (s[1].yaw - 0.3).abs() < 1e-6);
+        assert_eq!(encode(&rows[..2], &s), vec![1.0, 1.0, 1.0, 1.0]);
     }
 
     #[test]

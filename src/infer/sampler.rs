@@ -6,7 +6,7 @@ use rand::Rng;
 
 use super::convolver::{Convolver, Prepared};
 use super::noise::{FromRng, Noise};
-use super::trajectory::integrate;
+use super::trajectory::{bounded_turn, integrate};
 use crate::features::state::{X4Row, yaw_rate};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, decode};
 use crate::features::{Batch, InputFrame, Normalizer, STATE_FEATURES};
@@ -85,11 +85,15 @@ pub struct Sampler<'a> {
     pub model: &'a Maip,
     pub normalizer: &'a Normalizer,
     pub scale: TargetScale,
+    /// One scale per output frame, replacing `scale` (the artifact's `step_scales`).
+    pub step_scales: Option<&'a [TargetScale]>,
     /// T_p: frames to predict.
     pub horizon: usize,
     pub convolver: Convolver,
     /// The frame the model's inputs are in.
     pub model_frame: InputFrame,
+    /// Bound on each sample's turning per metre driven (the artifact's `max_curvature`).
+    pub max_curvature: Option<f32>,
 }
 
 /// `[B, C]` → `[B·K, C]`, each row repeated K times in place (row b·K + j is sample j of b).
@@ -113,9 +117,11 @@ impl<'a> Sampler<'a> {
             model: &artifact.model,
             normalizer: &artifact.meta.normalizer,
             scale: artifact.meta.target_scale,
+            step_scales: artifact.meta.step_scales.as_deref(),
             horizon: artifact.meta.model.horizon,
             convolver,
             model_frame: artifact.meta.model.frame(),
+            max_curvature: artifact.meta.max_curvature,
         }
     }
 
@@ -215,10 +221,23 @@ impl<'a> Sampler<'a> {
             .iter()
             .flat_map(|c| std::iter::repeat_n(*c, kc))
             .collect();
+        // Per computed row, its heading now and the distance its sample has driven so far (as
+        // `integrate` moves it), for the bound on turning.
+        let starts: Vec<f32> = state.iter().map(X4Row::yaw).collect();
+        let mut driven = vec![0f32; state.len()];
         let mut write = |step: usize, out: &[f32], state: &mut Vec<X4Row>, feed_back: bool| {
             for (r, s) in state.iter_mut().enumerate() {
                 let o = &out[r * TARGET_CHANNELS..(r + 1) * TARGET_CHANNELS];
-                let (v, yaw) = decode(s.speed, s.yaw(), [o[0], o[1]], self.scale);
+                // The recursive variant outputs one frame per pass: its scale is the first.
+                let scale = self
+                    .step_scales
+                    .map_or(self.scale, |all| all[step.min(all.len() - 1)]);
+                let (v, yaw) = decode(s.speed, s.yaw(), [o[0], o[1]], scale);
+                driven[r] += v * DT as f32;
+                let yaw = match self.max_curvature {
+                    Some(k) => bounded_turn(starts[r], yaw, driven[r], k),
+                    None => yaw,
+                };
                 let (vb, j) = (r / kc, r % kc);
                 // Spread computed sample j over every requested sample it stands for.
                 for jj in (j..k).step_by(kc) {

@@ -113,6 +113,23 @@ pub struct TrainingSummary {
     pub samples_per_s: f64,
     pub backend: String,
     pub stopped: String,
+    /// The artifact this run started from (`maip train --init`), when it did not start from
+    /// random weights.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub init: Option<InitSummary>,
+}
+
+/// Where a fine-tuning run's weights came from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct InitSummary {
+    /// The artifact directory it was initialised from.
+    pub from: String,
+    /// Its version.
+    pub version: String,
+    /// Its validation loss under this run's loss, before the first step.
+    pub val_loss: f64,
+    /// How that artifact was trained (its own summary), so the whole training is on record.
+    pub training: Option<Box<TrainingSummary>>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -140,6 +157,26 @@ pub struct ArtifactMeta {
     pub dt: f64,
     pub maps: Vec<MapInfo>,
     pub training: Option<TrainingSummary>,
+    /// The largest curvature (1/m) a decoded future may turn at: each frame's heading change
+    /// is bounded by it times the distance the sample has driven
+    /// ([`crate::infer::trajectory::bounded_turn`]). `None` (models written before it): no bound.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_curvature: Option<f32>,
+    /// One target scale per output frame (`maip train --step-scales`), replacing
+    /// `target_scale` frame by frame; `None` (models written before it): `target_scale` for
+    /// every frame. Read them with [`Self::output_scales`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_scales: Option<Vec<TargetScale>>,
+}
+
+impl ArtifactMeta {
+    /// The scale of each frame the network outputs per pass (S of them).
+    pub fn output_scales(&self) -> Vec<TargetScale> {
+        match &self.step_scales {
+            Some(s) => s.clone(),
+            None => vec![self.target_scale; self.model.net_steps()],
+        }
+    }
 }
 
 /// A loaded model: its metadata and weights on a device.
@@ -200,6 +237,21 @@ impl Artifact {
         meta.target_scale
             .check()
             .map_err(|e| invalid(e.to_string()))?;
+        if let Some(steps) = &meta.step_scales {
+            if steps.len() != meta.model.net_steps() {
+                return Err(invalid(format!(
+                    "{} step scales for a network of {} output frames",
+                    steps.len(),
+                    meta.model.net_steps()
+                )));
+            }
+            for s in steps {
+                s.check().map_err(|e| invalid(e.to_string()))?;
+            }
+        }
+        if let Some(k) = meta.max_curvature.filter(|k| !(k.is_finite() && *k > 0.0)) {
+            return Err(invalid(format!("max_curvature must be positive, got {k}")));
+        }
         Ok(meta)
     }
 

@@ -32,7 +32,19 @@ pub fn kl_divergence(p: &Posterior) -> Tensor<1> {
 /// The training loss of one batch. `x_out [B, fused]`, `y [B, S·2]` (target units), `eps
 /// [B, L]` standard normal noise for z = μ + σ ⊙ ε (drawn by the caller, so training is
 /// reproducible from its seed; ignored by the deterministic variant).
-pub fn loss(model: &Maip, x_out: Tensor<2>, y: Tensor<2>, eps: Tensor<2>, beta: f64) -> Loss {
+///
+/// `floors [B, S·2]` ([`crate::features::target::floors`]), when given, censors the outputs
+/// at the speed clamp: the error is that of `max(Ŷ, floor)`, so an output below the clamp of a
+/// vehicle that stood still costs nothing (it decodes to exactly what was recorded) and has no
+/// gradient; elsewhere the floors are below any output and change nothing.
+pub fn loss(
+    model: &Maip,
+    x_out: Tensor<2>,
+    y: Tensor<2>,
+    floors: Option<Tensor<2>>,
+    eps: Tensor<2>,
+    beta: f64,
+) -> Loss {
     let (pred, kl) = match model.posterior(x_out.clone(), y.clone()) {
         Some(post) => {
             let z = post.mean.clone() + post.log_var.clone().mul_scalar(0.5).exp() * eps;
@@ -43,6 +55,11 @@ pub fn loss(model: &Maip, x_out: Tensor<2>, y: Tensor<2>, eps: Tensor<2>, beta: 
             let device = x_out.device();
             (model.decode(x_out, None), Tensor::<1>::zeros([1], &device))
         }
+    };
+    // max(Ŷ, floor) as Ŷ + relu(floor − Ŷ): the gradient is 1 above the floor, 0 below.
+    let pred = match floors {
+        Some(f) => pred.clone() + (f - pred).clamp_min(0.0),
+        None => pred,
     };
     let recon = (pred - y).powi_scalar(2).sum_dim(1).mean();
     let total = recon.clone() + kl.clone().mul_scalar(beta);

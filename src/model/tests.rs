@@ -163,7 +163,7 @@ fn overfit(kind: ModelKind, device: &Device, seed: u64, steps: usize) -> (f32, f
         let st = m.static_features(i.x1.clone());
         let x_out = m.encode(&st, i.x2.clone(), i.x3.clone(), i.x4.clone());
         let eps = normal(&mut rng, 8, 2, device);
-        let l = loss(&m, x_out, y.clone(), eps, c.beta);
+        let l = loss(&m, x_out, y.clone(), None, eps, c.beta);
         last = l.recon.clone().into_scalar::<f32>();
         first.get_or_insert(last);
         let grads = GradientsParams::from_grads(l.total.backward(), &m);
@@ -210,4 +210,59 @@ fn the_default_network_is_small() {
     assert_eq!(m.num_params(), 41_262);
     let d = ModelConfig::of(ModelKind::CnnLstm).init(&cpu());
     assert_eq!(d.num_params(), 41_262 - 772 - 2 * 16);
+}
+
+#[cfg(feature = "train")]
+#[test]
+fn an_output_below_its_floor_costs_nothing_and_floors_elsewhere_change_nothing() {
+    use crate::features::target::NO_FLOOR;
+    let device = cpu();
+    let c = small(ModelKind::CnnLstm); // deterministic: the loss is the reconstruction alone
+    let m = c.init_seeded(&device, 3);
+    let i = inputs(&c, 4, &device);
+    let x_out = m.encode(&m.static_features(i.x1), i.x2, i.x3, i.x4);
+    let pred = m.decode(x_out.clone(), None);
+    let eps = normal(&mut StdRng::seed_from_u64(1), 4, 1, &device);
+    let recon = |y: Tensor<2>, floors: Option<Tensor<2>>| {
+        loss(&m, x_out.clone(), y, floors, eps.clone(), 1.0)
+            .recon
+            .into_scalar::<f32>()
+    };
+    let outputs = (c.net_steps() * 2) as f32;
+    // Recorded at the floor, predicted 0.5 below it: decodes to the record, no error.
+    let above = pred.clone().add_scalar(0.5);
+    assert!(recon(above.clone(), Some(above.clone())).abs() < 1e-6);
+    assert!((recon(above.clone(), None) - 0.25 * outputs).abs() < 1e-4);
+    // Predicted above the floor: the error is the output's own.
+    let below = pred.clone().sub_scalar(0.5);
+    assert!((recon(below.clone(), Some(below.clone())) - 0.25 * outputs).abs() < 1e-4);
+    // No floor: the plain loss.
+    let none = Tensor::<2>::full(pred.dims(), NO_FLOOR, &device);
+    assert!((recon(above.clone(), Some(none)) - recon(above, None)).abs() < 1e-6);
+}
+
+#[test]
+fn rescaled_outputs_are_the_same_predictions_in_other_units() {
+    let device = cpu();
+    let c = small(ModelKind::Maip);
+    let m = c.init_seeded(&device, 4);
+    let i = inputs(&c, 3, &device);
+    let x_out = m.encode(&m.static_features(i.x1), i.x2, i.x3, i.x4);
+    let z = normal(&mut StdRng::seed_from_u64(2), 3, c.latent, &device);
+    let y = normal(&mut StdRng::seed_from_u64(3), 3, c.net_steps() * 2, &device);
+    let factors: Vec<f32> = (0..c.net_steps() * 2).map(|i| 0.5 + i as f32).collect();
+    let f = Tensor::<1>::from_floats(factors.as_slice(), &device).reshape([1, factors.len()]);
+    let before = m.decode(x_out.clone(), Some(z.clone()));
+    let post = m.posterior(x_out.clone(), y.clone()).unwrap();
+    let r = m.rescale_outputs(&factors);
+    let after = r.decode(x_out.clone(), Some(z));
+    // New outputs = old × factor; the posterior of Y in the new units is the old one's.
+    let diff = (after - before * f.clone())
+        .abs()
+        .max()
+        .into_scalar::<f32>();
+    assert!(diff < 1e-4, "{diff}");
+    let post2 = r.posterior(x_out, y * f).unwrap();
+    let d = (post2.mean - post.mean).abs().max().into_scalar::<f32>();
+    assert!(d < 1e-4, "{d}");
 }

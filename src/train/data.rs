@@ -4,9 +4,9 @@
 //! map's builder.
 
 use crate::dataset::{WindowSpec, windows};
-use crate::features::target::{TARGET_CHANNELS, TargetScale, encode, label_rows};
+use crate::features::target::{TARGET_CHANNELS, TargetScale, encode, floors, label_rows};
 use crate::features::{Batch, FeatureBuilder, FeatureError, Normalizer};
-use crate::scene::Episode;
+use crate::scene::{Episode, Vehicle};
 
 /// One window: a vehicle of an episode at a current frame.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -31,6 +31,9 @@ pub struct WindowSet {
 pub struct LabelledBatch {
     pub inputs: Batch,
     pub labels: Vec<f32>,
+    /// Per label, the output at or below which it decodes to what was recorded
+    /// ([`floors`]), `[B, T_p · 2]`.
+    pub floors: Vec<f32>,
     /// Each vehicle's map (its X1, through the static branch).
     pub maps: Vec<usize>,
 }
@@ -110,6 +113,12 @@ impl WindowSet {
     }
 
     fn raw_labels(&self, s: &Sample) -> Vec<[f32; TARGET_CHANNELS]> {
+        let (now, future) = self.window(s);
+        label_rows(now, &future)
+    }
+
+    /// A sample's vehicle at its current frame and at each future frame.
+    fn window(&self, s: &Sample) -> (&Vehicle, Vec<&Vehicle>) {
         let frames = &self.episodes[s.episode].frames;
         let now = frames[s.current]
             .vehicle(&s.vehicle)
@@ -121,7 +130,7 @@ impl WindowSet {
                     .expect("a window's vehicle is in its future frames")
             })
             .collect();
-        label_rows(now, &future)
+        (now, future)
     }
 
     /// X4's normaliser fitted on every `every`-th sample (`builders`: one per map).
@@ -139,16 +148,17 @@ impl WindowSet {
     }
 
     /// The batch of the samples at `indices`, labelled with their first `steps` future frames
-    /// (T_p, or 1 for the recursive variant).
+    /// (T_p, or 1 for the recursive variant), frame k in units of `scales[k]`.
     pub fn batch(
         &self,
         builders: &[FeatureBuilder<'_>],
-        scale: TargetScale,
+        scales: &[TargetScale],
         steps: usize,
         indices: &[usize],
     ) -> Result<LabelledBatch, FeatureError> {
         let mut inputs: Option<Batch> = None;
         let mut labels = Vec::with_capacity(indices.len() * steps * TARGET_CHANNELS);
+        let mut floor = Vec::with_capacity(labels.capacity());
         let mut maps = Vec::with_capacity(indices.len());
         for &i in indices {
             let s = &self.samples[i];
@@ -159,11 +169,14 @@ impl WindowSet {
                 Some(b) => b.extend(one),
                 None => inputs = Some(one),
             }
-            labels.extend(encode(&self.raw_labels(s)[..steps], scale));
+            let (now, future) = self.window(s);
+            labels.extend(encode(&label_rows(now, &future[..steps]), scales));
+            floor.extend(floors(now, &future[..steps], scales));
         }
         Ok(LabelledBatch {
             inputs: inputs.ok_or(FeatureError::NoFrames)?,
             labels,
+            floors: floor,
             maps,
         })
     }

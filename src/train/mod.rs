@@ -8,6 +8,10 @@
 //! once per batch, and each vehicle takes its map's row), and the validation maps' validation
 //! seeds pick the epoch. Held-out test maps are never read here.
 //!
+//! A run can also fine-tune an artifact (`init`): it starts from its weights and keeps its X4
+//! normaliser and target scale, and an epoch is kept only if it beats the artifact's own
+//! validation loss (measured under the run's loss before the first step).
+//!
 //! Runs on burn's flex CPU backend under autodiff (its convolution backward is ~3× NdArray's
 //! here). Deterministic for a seed: the weights' initialisation, the batch order and the
 //! reparameterisation noise all derive from it, per epoch, so a resumed run continues the
@@ -32,7 +36,7 @@ use rand::seq::SliceRandom;
 
 use crate::dataset::{FamilyManifest, Manifest, MapGroup, WindowSpec};
 use crate::features::{FeatureBuilder, FeatureError, Normalizer, TARGET_CHANNELS, TargetScale};
-use crate::model::artifact::{ArtifactMeta, EpochSummary, FORMAT_VERSION};
+use crate::model::artifact::{ArtifactMeta, EpochSummary, FORMAT_VERSION, InitSummary};
 use crate::model::loss::loss;
 use crate::model::loss::normal;
 use crate::model::{
@@ -90,6 +94,18 @@ pub struct TrainConfig {
     pub val_limit: Option<usize>,
     #[config(default = 42)]
     pub seed: u64,
+    /// Censor the speed outputs at the clamp where the vehicle stood
+    /// ([`crate::features::target::floors`]); off for the models trained before it existed.
+    #[config(default = false)]
+    pub censor_standing: bool,
+    /// Fine-tune: the artifact directory whose weights, X4 normaliser and target scale the run
+    /// starts from instead of random weights and fitted statistics (its network must be
+    /// `model`). Part of the settings, so a resumed run must name the same one.
+    pub init: Option<String>,
+    /// Scale each output frame's targets by their own RMS ([`TargetScale::fit_steps`])
+    /// instead of one scale for all frames.
+    #[config(default = false)]
+    pub step_scales: bool,
 }
 
 impl TrainConfig {
@@ -147,6 +163,9 @@ pub struct TrainJob<'a> {
     pub checkpoint: &'a Path,
     /// Continue from `checkpoint` if it holds a run of the same settings.
     pub resume: bool,
+    /// Written into the artifact: the bound on its samples' turning per metre driven (1/m),
+    /// applied when it is decoded, not in training.
+    pub max_curvature: Option<f32>,
     pub progress: bool,
     /// Recorded in the artifact.
     pub command: String,
@@ -164,12 +183,16 @@ fn epoch_rng(seed: u64, epoch: usize, stream: u64) -> StdRng {
     )
 }
 
-fn labels_tensor(b: &LabelledBatch, steps: usize, device: &Device) -> Tensor<2> {
-    let n = b.inputs.len();
-    Tensor::from_data(
-        TensorData::new(b.labels.clone(), [n, steps * TARGET_CHANNELS]),
-        device,
-    )
+/// The batch's labels `[B, S·2]` and, when the run censors at the clamp, their floors.
+fn labels_tensor(
+    b: &LabelledBatch,
+    steps: usize,
+    censor: bool,
+    device: &Device,
+) -> (Tensor<2>, Option<Tensor<2>>) {
+    let shape = [b.inputs.len(), steps * TARGET_CHANNELS];
+    let tensor = |v: &[f32]| Tensor::from_data(TensorData::new(v.to_vec(), shape), device);
+    (tensor(&b.labels), censor.then(|| tensor(&b.floors)))
 }
 
 fn scalar(t: Tensor<1>) -> f64 {
@@ -188,7 +211,8 @@ struct Run<'a> {
     config: &'a TrainConfig,
     /// One per map, in the maps' order (the samples' `map` indices).
     builders: Vec<FeatureBuilder<'a>>,
-    scale: TargetScale,
+    /// Each output frame's target scale.
+    scales: Vec<TargetScale>,
     steps: usize,
 }
 
@@ -262,7 +286,7 @@ impl Run<'_> {
             let (run, order) = (self, &order);
             scope.spawn(move || {
                 for chunk in order.chunks(run.config.batch_size) {
-                    let b = train_set.batch(&run.builders, run.scale, run.steps, chunk);
+                    let b = train_set.batch(&run.builders, &run.scales, run.steps, chunk);
                     if tx.send(b).is_err() {
                         return;
                     }
@@ -271,12 +295,12 @@ impl Run<'_> {
             for (i, b) in rx.into_iter().enumerate() {
                 let b = b?;
                 let n = b.inputs.len();
-                let y = labels_tensor(&b, steps, device);
+                let (y, floors) = labels_tensor(&b, steps, config.censor_standing, device);
                 let t = b.inputs.into_tensors(device);
                 let st = Run::static_features(&model, x1s, t.x1, &b.maps, device);
                 let x_out = model.encode(&st, t.x2, t.x3, t.x4);
                 let eps = normal(&mut noise, n, model.latent().max(1), device);
-                let l = loss(&model, x_out, y, eps, config.model.beta);
+                let l = loss(&model, x_out, y, floors, eps, config.model.beta);
                 let value = scalar(l.total.clone());
                 if !value.is_finite() {
                     return Err(TrainError::Diverged { epoch, batch: i });
@@ -310,13 +334,13 @@ impl Run<'_> {
         let (mut sum, mut n) = (Eval::default(), 0usize);
         let idx: Vec<usize> = (0..set.len()).collect();
         for chunk in idx.chunks(256) {
-            let b = set.batch(&self.builders, self.scale, self.steps, chunk)?;
-            let y = labels_tensor(&b, self.steps, device);
+            let b = set.batch(&self.builders, &self.scales, self.steps, chunk)?;
+            let (y, floors) = labels_tensor(&b, self.steps, self.config.censor_standing, device);
             let t = b.inputs.into_tensors(device);
             let st = Self::static_features(model, &x1s, t.x1, &b.maps, device);
             let x_out = model.encode(&st, t.x2, t.x3, t.x4);
             let eps = normal(&mut rng, chunk.len(), model.latent().max(1), device);
-            let l = loss(model, x_out, y, eps, self.config.model.beta);
+            let l = loss(model, x_out, y, floors, eps, self.config.model.beta);
             let w = chunk.len() as f64;
             sum.total += scalar(l.total) * w;
             sum.recon += scalar(l.recon) * w;
@@ -350,12 +374,39 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
             })
             .collect::<Result<Vec<_>, _>>()
     };
-    let normalizer = train_set.fit_normalizer(&builders(&Normalizer::identity())?, 10)?;
-    let scale = TargetScale::fit(train_set.label_rows(10, steps).iter());
+    let init_dir = config.init.as_deref().map(Path::new);
+    let parent = init_dir.map(|dir| load_init(dir, &config)).transpose()?;
+    let (normalizer, scale) = match &parent {
+        // Fine-tuning keeps the inputs and outputs the weights were trained in.
+        Some(p) => (p.meta.normalizer.clone(), p.meta.target_scale),
+        None => (
+            train_set.fit_normalizer(&builders(&Normalizer::identity())?, 10)?,
+            TargetScale::fit(train_set.label_rows(10, steps).iter()),
+        ),
+    };
+    let scales = match (config.step_scales, &parent) {
+        (true, _) => TargetScale::fit_steps(&train_set.label_rows(10, steps), steps),
+        (false, Some(p)) => p.meta.output_scales(),
+        (false, None) => vec![scale; steps],
+    };
+    // Fine-tuning into other output units: the same function, its outputs rescaled.
+    let parent = parent.map(|mut p| {
+        let factors: Vec<f32> = p
+            .meta
+            .output_scales()
+            .iter()
+            .zip(&scales)
+            .flat_map(|(old, new)| [old.speed / new.speed, old.yaw / new.yaw])
+            .collect();
+        if factors.iter().any(|f| *f != 1.0) {
+            p.model = p.model.rescale_outputs(&factors);
+        }
+        p
+    });
     let run = Run {
         config: &config,
         builders: builders(&normalizer)?,
-        scale,
+        scales: scales.clone(),
         steps,
     };
     tracing::info!(
@@ -370,13 +421,36 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
 
     let device = training_device();
     let ckpt = Checkpoint::new(job.checkpoint);
-    let (mut model, mut optim, mut state) = start_or_resume(job, &ckpt, &config, &device)?;
+    let (mut model, mut optim, mut state) =
+        start_or_resume(job, &ckpt, &config, parent.as_ref(), &device)?;
     let wall_before = state.wall_s;
+    // The starting weights' validation loss under this run's loss: what fine-tuning must beat
+    // for its epochs to be kept, and on record in the summary.
+    let init = match (&parent, init_dir) {
+        (Some(p), Some(dir)) => {
+            let eval = run.evaluate(&p.model.valid(), &val_set, &valid_device(&device))?;
+            tracing::info!(val_loss = format!("{:.4}", eval.total), from = %dir.display(), "initial weights");
+            if state.epoch == 0 {
+                state.best_val = eval.total;
+            }
+            Some(InitSummary {
+                from: dir.display().to_string(),
+                version: p.meta.version.clone(),
+                val_loss: eval.total,
+                training: p.meta.training.clone().map(Box::new),
+            })
+        }
+        _ => None,
+    };
 
     let meta = |summary: Option<TrainingSummary>, best_epoch: usize| ArtifactMeta {
         format: FORMAT_VERSION,
         name: config.model.kind.name().to_owned(),
-        version: format!("1.0.0+seed{}.epoch{}", config.seed, best_epoch),
+        // A fine-tuned model's version extends its parent's.
+        version: match &parent {
+            Some(p) => format!("{}.tune{best_epoch}", p.meta.version),
+            None => format!("1.0.0+seed{}.epoch{}", config.seed, best_epoch),
+        },
         model: config.model.clone(),
         normalizer: normalizer.clone(),
         target_scale: scale,
@@ -387,6 +461,8 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
             .map(|&m| MapInfo::of(&layouts[m].id, &layouts[m]))
             .collect(),
         training: summary,
+        max_curvature: job.max_curvature,
+        step_scales: config.step_scales.then(|| scales.clone()),
     };
     let x1s = run.x1s(&device);
     let mut stopped = format!("max_epochs {} reached", config.max_epochs);
@@ -461,8 +537,16 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
         samples_per_s: state.train_samples as f64 / state.train_s.max(1e-9),
         backend: "flex (autodiff), CPU".into(),
         stopped,
+        init,
     };
     // The best weights are on disk; rewrite their metadata with the summary.
+    if state.best_epoch == 0 {
+        return Err(TrainError::Settings(format!(
+            "no epoch improved on the initial weights' validation loss {:.4}; nothing written to {}",
+            state.best_val,
+            job.out.display()
+        )));
+    }
     let mut best = Artifact::read_meta(job.out)?;
     best.training = Some(summary.clone());
     best.version = meta(None, state.best_epoch).version;
@@ -515,9 +599,13 @@ fn start_or_resume(
     job: &TrainJob<'_>,
     ckpt: &Checkpoint,
     config: &TrainConfig,
+    parent: Option<&Artifact>,
     device: &Device,
 ) -> Result<(Maip, ModuleOptimizer, State), TrainError> {
-    let model = config.model.init_seeded(device, config.seed);
+    let model = match parent {
+        Some(p) => p.model.clone(),
+        None => config.model.init_seeded(device, config.seed),
+    };
     let optim = AdamConfig::new()
         .with_grad_clipping(Some(GradientClippingConfig::Norm(config.grad_clip)))
         .init();
@@ -548,6 +636,21 @@ fn start_or_resume(
         ..saved
     };
     Ok((model, optim, state))
+}
+
+/// The artifact a fine-tuning run starts from, on the training device; its network must be the
+/// run's.
+fn load_init(dir: &Path, config: &TrainConfig) -> Result<Artifact, TrainError> {
+    let parent = Artifact::load(dir, &training_device())?;
+    if parent.meta.model != config.model {
+        return Err(TrainError::Settings(format!(
+            "--init {}: its network ({:?}) is not this run's ({:?})",
+            dir.display(),
+            parent.meta.model,
+            config.model
+        )));
+    }
+    Ok(parent)
 }
 
 /// What a run trains and validates on: the maps' layouts and, per split, each map's episodes.

@@ -49,6 +49,7 @@ fn job<'a>(config: TrainConfig, out: &'a Path, checkpoint: &'a Path, resume: boo
         out,
         checkpoint,
         resume,
+        max_curvature: None,
         progress: false,
         command: "cargo test".into(),
     }
