@@ -47,9 +47,20 @@ pub fn run(c: Command) -> anyhow::Result<()> {
                 let label = m
                     .file_name()
                     .map_or_else(|| m.display().to_string(), |n| n.to_string_lossy().into());
-                let training = meta
+                let mut training = meta
                     .training
                     .with_context(|| format!("{}: no training record", path.display()))?;
+                // A fine-tuned model: the run it started from first, then its own epochs
+                // numbered on from there (their loss is the fine-tune's, in its own units).
+                if let Some(parent) = training.init.as_ref().and_then(|i| i.training.clone()) {
+                    for e in &mut training.history {
+                        e.epoch += parent.epochs_run;
+                    }
+                    training.best_epoch += parent.epochs_run;
+                    metas.push((format!("{label} (run it was fine-tuned from)"), *parent));
+                    metas.push((format!("{label}, fine-tuning"), training));
+                    continue;
+                }
                 metas.push((label, training));
             }
             let runs: Vec<_> = metas.iter().map(|(l, t)| (l.clone(), t)).collect();
