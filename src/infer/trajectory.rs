@@ -44,6 +44,7 @@ pub fn bounded_turn(start: f32, yaw: f32, distance: f32, max_curvature: f32) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f32::consts::FRAC_PI_2;
 
     #[test]
     fn a_vehicle_turns_only_as_far_as_it_drives() {
@@ -58,7 +59,6 @@ mod tests {
         // Within the bound nothing changes.
         assert_eq!(bounded_turn(0.0, 0.2, 1.0, 0.35), 0.2);
     }
-    use std::f32::consts::FRAC_PI_2;
 
     #[test]
     fn straight_line_and_a_quarter_turn() {

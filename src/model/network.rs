@@ -352,32 +352,30 @@ impl Maip {
     /// `factors[i]`, and the encoder's Y input, which comes in the new units, divided by it, so
     /// every prediction and posterior is unchanged. For fine-tuning into other target scales.
     pub fn rescale_outputs(mut self, factors: &[f32]) -> Self {
-        let n = factors.len();
-        let scale = |param: burn::module::Param<Tensor<2>>, per: Tensor<2>| {
+        /// `param ⊙ per` (broadcast), still a trainable leaf if it was one.
+        fn scaled<const D: usize>(
+            param: burn::module::Param<Tensor<D>>,
+            per: Tensor<D>,
+        ) -> burn::module::Param<Tensor<D>> {
             param.map(|w| {
                 let grad = w.is_require_grad();
                 (w * per).detach().set_require_grad(grad)
             })
-        };
+        }
+        let n = factors.len();
         let device = self.decoder.out.weight.device();
         let cols = Tensor::<1>::from_floats(factors, &device);
         // Linear weights are [in, out]: the decoder's output columns, the encoder's Y rows.
-        self.decoder.out.weight = scale(self.decoder.out.weight, cols.clone().reshape([1, n]));
-        self.decoder.out.bias = self.decoder.out.bias.map(|b| {
-            b.map(|b| {
-                let grad = b.is_require_grad();
-                (b * cols.clone()).detach().set_require_grad(grad)
-            })
-        });
+        self.decoder.out.weight = scaled(self.decoder.out.weight, cols.clone().reshape([1, n]));
+        self.decoder.out.bias = self.decoder.out.bias.map(|b| scaled(b, cols));
         if let Some(enc) = self.encoder.as_mut() {
             let first = &mut enc.hidden[0];
             let [inputs, _] = first.weight.dims();
-            let rows: Vec<f32> = (0..inputs - n)
-                .map(|_| 1.0)
+            let rows: Vec<f32> = std::iter::repeat_n(1.0, inputs - n)
                 .chain(factors.iter().map(|f| 1.0 / f))
                 .collect();
             let rows = Tensor::<1>::from_floats(rows.as_slice(), &device).reshape([inputs, 1]);
-            first.weight = scale(first.weight.clone(), rows);
+            first.weight = scaled(first.weight.clone(), rows);
         }
         self
     }

@@ -203,6 +203,50 @@ fn same_seed_same_model_and_a_resumed_run_equals_an_uninterrupted_one() {
 }
 
 #[test]
+fn fine_tuning_starts_from_an_artifact_in_other_units_and_records_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let base = smoke(ModelKind::Maip).with_max_epochs(1);
+    train(&job(base.clone(), &d.join("base"), &d.join("cb"), false)).unwrap();
+    let parent = Artifact::read_meta(&d.join("base")).unwrap();
+    let tuned = base
+        .with_init(Some(d.join("base").display().to_string()))
+        .with_step_scales(true)
+        .with_censor_standing(true)
+        .with_learning_rate(1e-3)
+        .with_max_epochs(3);
+    let (out, ckpt) = (d.join("tuned"), d.join("ct"));
+    let mut j = job(tuned, &out, &ckpt, false);
+    j.max_curvature = Some(0.35);
+    let summary = train(&j).unwrap();
+    let meta = Artifact::read_meta(&d.join("tuned")).unwrap();
+    assert_eq!(
+        meta.version,
+        format!("{}.tune{}", parent.version, summary.best_epoch)
+    );
+    // Its inputs are its parent's; its outputs have a scale per frame; the bound is stored.
+    assert_eq!(meta.normalizer, parent.normalizer);
+    assert_eq!(meta.step_scales.as_ref().map(Vec::len), Some(5));
+    assert_eq!(meta.max_curvature, Some(0.35));
+    // The parent's whole training is on record, and the kept epoch beat the parent's own loss.
+    let init = summary.init.as_ref().unwrap();
+    assert_eq!(init.training.as_deref(), parent.training.as_ref());
+    let kept = &summary.history[summary.best_epoch - 1];
+    assert!(kept.val_loss < init.val_loss, "{summary:?}");
+    let p = predict(
+        &Artifact::load(&d.join("tuned"), &ndarray()).unwrap(),
+        &ndarray(),
+    );
+    assert!(p.speed.iter().all(|v| v.is_finite() && *v >= 0.0));
+    // A network of another shape is refused.
+    let other = smoke(ModelKind::CnnLstm).with_init(Some(d.join("base").display().to_string()));
+    let err = train(&job(other, &d.join("x"), &d.join("cx"), false))
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("is not this run's"), "{err}");
+}
+
+#[test]
 fn resume_refuses_a_checkpoint_of_other_settings() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
