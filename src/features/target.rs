@@ -149,16 +149,23 @@ mod tests {
         assert!((yaw as f64 - next.yaw).abs() < 1e-6);
     }
 
+    const SCALE: TargetScale = TargetScale {
+        speed: 2.0,
+        yaw: 0.5,
+    };
+
+    /// Vehicle "a" at `speed` m/s.
+    fn at_speed(speed: f64) -> Vehicle {
+        let mut v = vehicle("a");
+        v.speed = speed;
+        v
+    }
+
     #[test]
     fn encode_then_decode_is_the_identity_and_clamps_speed() {
-        let scale = TargetScale {
-            speed: 2.0,
-            yaw: 0.5,
-        };
-        let mut now = vehicle("a");
-        now.speed = 3.0;
-        let mut later = vehicle("a");
-        later.speed = 4.0;
+        let scale = SCALE;
+        let now = at_speed(3.0);
+        let mut later = at_speed(4.0);
         later.yaw = 0.3;
         let y = encode(&label_rows(&now, &[&later]), &[scale]);
         assert_eq!(y, vec![0.5, 0.6]);
@@ -169,16 +176,8 @@ mod tests {
 
     #[test]
     fn a_standing_future_floors_its_speed_outputs_at_the_clamp() {
-        let scale = TargetScale {
-            speed: 2.0,
-            yaw: 0.5,
-        };
-        let mut now = vehicle("a");
-        now.speed = 3.0;
-        let mut stands = vehicle("a");
-        stands.speed = 0.0;
-        let mut moves = vehicle("a");
-        moves.speed = 0.5;
+        let scale = SCALE;
+        let (now, stands, moves) = (at_speed(3.0), at_speed(0.0), at_speed(0.5));
         let f = floors(&now, &[&stands, &moves], &[scale, scale]);
         assert_eq!(f, vec![-1.5, NO_FLOOR, NO_FLOOR, NO_FLOOR]);
         // The floor is where decoding reaches 0 m/s; anything below it decodes the same.
