@@ -201,7 +201,11 @@ async fn the_server_equals_the_offline_dense_pipeline_with_fresh_static_features
 /// futures it gets alone.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn batched_requests_equal_unbatched_ones() {
-    let running = start(&settings()).await;
+    // The worker waits for more requests once it holds one: with no wait, a loaded 2-core
+    // runner could take each request alone before the next is queued (CI saw it once).
+    let mut s = settings();
+    s.max_queue_delay_ms = 250;
+    let running = start(&s).await;
     let frames: Vec<usize> = (0..8).map(|i| 20 + 15 * i).collect();
     let mut alone = Vec::new();
     for (i, &t) in frames.iter().enumerate() {
