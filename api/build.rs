@@ -8,7 +8,8 @@
 //!    ahead of time (`src/encoded.rs`);
 //! 3. pbjson-build writes their proto3 JSON mapping (serde), which is then made to write
 //!    non-finite doubles as the mapping's "NaN" / "Infinity" / "-Infinity" strings (pbjson
-//!    writes JSON `null`, which no parser reads back as a number).
+//!    writes JSON `null`, which no parser reads back as a number) and to read numbers through
+//!    `crate::json::Number` (pbjson's own formats an error message for every number it reads).
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -92,7 +93,23 @@ fn main() -> BuildResult<()> {
         // Every field, defaults included: an answer always has the same keys.
         .emit_fields()
         .build(&[format!(".{PACKAGE}")])?;
-    proto3_doubles(&out.join(format!("{PACKAGE}.serde.rs")), &fds)?;
+    let serde = out.join(format!("{PACKAGE}.serde.rs"));
+    proto3_doubles(&serde, &fds)?;
+    direct_numbers(&serde)?;
+    Ok(())
+}
+
+/// pbjson reads every number through an untagged enum (a string, else the number): serde
+/// buffers the value, tries the string first and formats that failure's message — the float
+/// written out — before taking the number. Reading a 29-vehicle answer (8 700 points) spent
+/// most of its time there. `crate::json::Number` reads the same two forms with one visitor.
+fn direct_numbers(path: &Path) -> BuildResult<()> {
+    let text = std::fs::read_to_string(path)?;
+    let from = "::pbjson::private::NumberDeserialize";
+    if !text.contains(from) {
+        return Err(format!("pbjson's output changed: no `{from}` to replace").into());
+    }
+    std::fs::write(path, text.replace(from, "crate::json::Number"))?;
     Ok(())
 }
 

@@ -1,7 +1,8 @@
 //! The answer path of a request: from the network's K sampled (speed, yaw) futures to the bytes
 //! sent — positions integrated and per-step statistics (`serve::response::vehicles`), then the
-//! HTTP body (the generated proto3 JSON mapping, serde_json) or the gRPC message (prost). For 29 vehicles, K = 20, at T_p = 5
-//! (1 s) and T_p = 15 (3 s, the shipped model), to set beside `engine/…/29 vehicles, K=20`.
+//! HTTP body (the generated proto3 JSON mapping, serde_json) or the gRPC message (prost) — and
+//! a client reading each back. For 29 vehicles, K = 20, at T_p = 5 (1 s) and T_p = 15 (3 s, the
+//! shipped model), to set beside `engine/…/29 vehicles, K=20`.
 
 mod common;
 
@@ -49,6 +50,17 @@ fn answer(c: &mut Criterion) {
         });
         group.bench_function("protobuf message", |b| {
             b.iter(|| black_box(black_box(&body).encode_to_vec()))
+        });
+        // A client's side: the same bytes read back into the generated types.
+        let json = serde_json::to_vec(&body).unwrap();
+        group.bench_function("reading the JSON body", |b| {
+            b.iter(|| {
+                black_box(serde_json::from_slice::<pb::PredictResponse>(black_box(&json)).unwrap())
+            })
+        });
+        let wire = body.encode_to_vec();
+        group.bench_function("reading the protobuf message", |b| {
+            b.iter(|| black_box(pb::PredictResponse::decode(black_box(wire.as_slice())).unwrap()))
         });
         group.finish();
     }

@@ -54,6 +54,29 @@ fn requests_take_camel_case_or_proto_names_enum_names_and_seeds_as_strings_or_nu
     assert_eq!(empty, PredictRequest::default());
 }
 
+/// Numbers are JSON numbers or strings of them; one out of its field's range or of the wrong
+/// kind is refused with what was wrong.
+#[test]
+fn numbers_read_from_numbers_or_strings_and_bad_ones_say_why() {
+    let options = |json: &str| serde_json::from_str::<PredictOptions>(json);
+    assert_eq!(options(r#"{"samples": 3}"#).unwrap().samples, 3);
+    assert_eq!(options(r#"{"samples": "3"}"#).unwrap().samples, 3);
+    for (json, says) in [
+        (r#"{"samples": 3.5}"#, "floating point `3.5`"),
+        (r#"{"samples": -1}"#, "integer `-1`"),
+        (r#"{"samples": 5000000000}"#, "integer `5000000000`"),
+        (r#"{"samples": "three"}"#, r#""three" is not a number"#),
+        (r#"{"samples": null}"#, "null"),
+        (r#"{"samples": [3]}"#, "a number, or a string holding one"),
+    ] {
+        let e = options(json).unwrap_err().to_string();
+        assert!(e.contains(says), "{json}: {e}");
+    }
+    let v: Vehicle =
+        serde_json::from_str(r#"{"id": "a", "x": 2, "y": "-1.25", "speed": 1e-3}"#).unwrap();
+    assert_eq!((v.x, v.y, v.speed), (2.0, -1.25, 1e-3));
+}
+
 #[test]
 fn unknown_fields_and_enum_names_are_refused_by_name() {
     let e = serde_json::from_str::<PredictRequest>(r#"{"mapId": "m", "frame": []}"#).unwrap_err();
