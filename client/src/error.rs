@@ -37,6 +37,14 @@ impl Error {
         }
     }
 
+    /// The server's retry hint, where it refused for now and gave one.
+    pub fn retry_after(&self) -> Option<std::time::Duration> {
+        match self {
+            Self::Status { retry_after, .. } => *retry_after,
+            _ => None,
+        }
+    }
+
     /// A short label for counting errors: the gRPC code name (with the HTTP status where
     /// there is one), or the kind of client-side failure.
     pub fn label(&self) -> String {

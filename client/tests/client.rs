@@ -196,6 +196,7 @@ fn config(addr: String, transport: Transport, mode: Mode) -> LoadConfig {
         streams: 2,
         // More than one, so that the runs below also spread their calls round robin.
         connections: 2,
+        retry_hints: true,
     }
 }
 
@@ -244,6 +245,44 @@ async fn the_harness_measures_a_real_server_without_errors_at_a_low_rate() {
         }
         assert!(r.markdown().contains("| p50 ms |"));
     }
+    running.shutdown().await;
+}
+
+/// In closed loop a refused client waits the server's hint before sending again (HTTP's
+/// `Retry-After` is whole seconds, so at most ~3 refusals per client in 2.3 s); told to
+/// ignore it, the same clients send again at once and are refused many times more.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn closed_loop_clients_wait_the_retry_hint_unless_told_not_to() {
+    let mut s = Settings::local(&root());
+    s.max_concurrent_requests = 1;
+    let running = server::start(&s).await.unwrap();
+    assert!(running.engine.wait_ready(Duration::from_secs(60)).await);
+    let w = workload();
+    let mut cfg = config(
+        running.http_addr.to_string(),
+        Transport::Http,
+        Mode::Closed { concurrency: 4 },
+    );
+    let waiting = load::run(&cfg, &w).await.unwrap();
+    cfg.retry_hints = false;
+    let storming = load::run(&cfg, &w).await.unwrap();
+    assert!(waiting.ok >= 1, "{:?}", waiting.error_messages);
+    assert!(
+        waiting.error_count() <= 4 * 3,
+        "{} refusals while waiting the hint",
+        waiting.error_count()
+    );
+    assert!(
+        storming.error_count() > 4 * waiting.error_count().max(3),
+        "{} refusals resending at once, {} waiting",
+        storming.error_count(),
+        waiting.error_count()
+    );
+    assert!(
+        storming.load().contains("resent at once"),
+        "{}",
+        storming.load()
+    );
     running.shutdown().await;
 }
 

@@ -62,6 +62,10 @@ struct Args {
     #[arg(long, default_value_t = 1,
         value_parser = clap::value_parser!(u16).range(1..=1024))]
     connections: u16,
+    /// Closed loop: send again at once when refused, not after the server's retry hint (a
+    /// retry storm).
+    #[arg(long)]
+    ignore_retry_hints: bool,
     /// `grpc-stream` in open loop: how many streams share the rate (default: rate / 5, a
     /// vehicle's 5 Hz each).
     #[arg(long)]
@@ -209,6 +213,7 @@ async fn main() -> anyhow::Result<()> {
         max_in_flight: a.max_in_flight,
         streams: 1,
         connections: a.connections.into(),
+        retry_hints: !a.ignore_retry_hints,
     };
     let (markdown, json) = if let Some(bound) = a.sweep_p99_ms {
         cfg.streams = rate_streams(a.sweep_start);

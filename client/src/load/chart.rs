@@ -211,6 +211,7 @@ mod tests {
                 max_requests: None,
                 timeout_ms: 1,
                 connections: 1,
+                retry_hints: true,
                 vehicles_per_scene: 6.0,
                 samples: 20,
                 scenes: 1,

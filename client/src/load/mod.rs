@@ -78,6 +78,10 @@ pub struct LoadConfig {
     /// Connections the unary calls are spread over, round robin (gRPC multiplexes every call
     /// of one onto one HTTP/2 connection, where a short answer waits behind long ones).
     pub connections: usize,
+    /// Closed loop: a refused client waits the server's retry hint before its next request,
+    /// as [`crate::Retry`]'s callers do. Off, it sends again at once: a retry storm, whose
+    /// refusals take the cores from the requests admitted.
+    pub retry_hints: bool,
 }
 
 /// What to send: unary scenes, or for streams the frames of recorded episodes in order.

@@ -22,6 +22,10 @@ pub struct RunConfig {
     pub timeout_ms: u64,
     /// Connections the unary calls were spread over.
     pub connections: usize,
+    /// Closed loop: refused clients waited the server's retry hint (false in reports from
+    /// before the harness did).
+    #[serde(default)]
+    pub retry_hints: bool,
     /// Vehicles per scene, mean over the scenes sent (unary transports).
     pub vehicles_per_scene: f64,
     pub samples: u32,
@@ -50,6 +54,7 @@ impl RunConfig {
             max_requests: cfg.max_requests,
             timeout_ms: cfg.timeout.as_millis() as u64,
             connections: cfg.connections,
+            retry_hints: cfg.retry_hints,
             vehicles_per_scene: sum / n.max(1) as f64,
             samples: w.options.samples,
             scenes: n,
@@ -102,7 +107,12 @@ impl Report {
     pub fn load(&self) -> String {
         match self.config.mode {
             Mode::Open { rate } => format!("open loop, {rate} /s"),
-            Mode::Closed { concurrency } => format!("closed loop, {concurrency} in flight"),
+            Mode::Closed { concurrency } if self.config.retry_hints => {
+                format!("closed loop, {concurrency} in flight")
+            }
+            Mode::Closed { concurrency } => {
+                format!("closed loop, {concurrency} in flight, refused ones resent at once")
+            }
         }
     }
 

@@ -133,7 +133,7 @@ pub async fn run(cfg: &LoadConfig, w: &Workload) -> Result<Report, Error> {
         }
         (_, Mode::Open { rate }) => open_loop(clients, rate, cfg, scenes, &shared).await,
         (_, Mode::Closed { concurrency }) => {
-            closed_loop(clients, concurrency, scenes, &shared).await
+            closed_loop(clients, concurrency, cfg.retry_hints, scenes, &shared).await
         }
     }
     let stats = shared.stats.lock().expect("stats lock").clone();
@@ -182,6 +182,7 @@ async fn open_loop(
 async fn closed_loop(
     clients: Arc<Vec<Client>>,
     concurrency: usize,
+    hints: bool,
     scenes: Arc<Vec<api::PredictRequest>>,
     shared: &Arc<Shared>,
 ) {
@@ -203,6 +204,9 @@ async fn closed_loop(
                     .await;
                 if measured {
                     shared.record(sent, &r);
+                }
+                if let Some(wait) = r.err().and_then(|e| e.retry_after()).filter(|_| hints) {
+                    sleep_until((Instant::now() + wait).min(shared.clock.end)).await;
                 }
             }
         });
