@@ -78,7 +78,7 @@ run "${on_http[@]}" --transport http --rate 40 --vehicles 6 --episode "$default"
 run "${on[@]}" --transport grpc-stream --rate 40 --streams 8 --episode "$default" "${common[@]}"
 run "${on[@]}" --transport grpc --rate 10 --vehicles 29 --episode "$dense" "${common[@]}"
 
-section "Batching on and off" "Closed loop, 8 and 32 requests in flight: the same load against a server with batching on (the default: up to 128 vehicles per forward pass) and one with \`--max-batch-vehicles 1\` (every request its own pass), one after the other."
+section "Batching on and off" "Closed loop, 8 and 32 requests in flight: the same load against a server with batching on (the default: up to 128 vehicles per forward pass) and one with \`--max-batch-vehicles 1\` (every request its own pass), one after the other. A refused client waits the server's retry hint before its next request, as a client with a retry policy does (\`maip-load\`'s default; gRPC's hint is in milliseconds, HTTP's \`Retry-After\` in whole seconds): the errors are those refusals."
 run "${on[@]}" --transport grpc --concurrency 8 --vehicles 6 --episode "$default" "${common[@]}"
 run "${off[@]}" --transport grpc --concurrency 8 --vehicles 6 --episode "$default" "${common[@]}"
 run "${on[@]}" --transport grpc --concurrency 32 --vehicles 6 --episode "$default" "${common[@]}"
