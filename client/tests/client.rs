@@ -250,7 +250,9 @@ async fn the_harness_measures_a_real_server_without_errors_at_a_low_rate() {
 
 /// In closed loop a refused client waits the server's hint before sending again (HTTP's
 /// `Retry-After` is whole seconds, so at most ~3 refusals per client in 2.3 s); told to
-/// ignore it, the same clients send again at once and are refused many times more.
+/// ignore it, the same clients send again at once: their first 100 requests are nearly all
+/// refused, at once. (Bounded so: a storm of seconds starves the other tests' servers, whose
+/// compute threads are niced, and they refuse too.)
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn closed_loop_clients_wait_the_retry_hint_unless_told_not_to() {
     let mut s = Settings::local(&root());
@@ -265,7 +267,10 @@ async fn closed_loop_clients_wait_the_retry_hint_unless_told_not_to() {
     );
     let waiting = load::run(&cfg, &w).await.unwrap();
     cfg.retry_hints = false;
+    cfg.max_requests = Some(100);
+    let started = std::time::Instant::now();
     let storming = load::run(&cfg, &w).await.unwrap();
+    let storm_s = started.elapsed().as_secs_f64();
     assert!(waiting.ok >= 1, "{:?}", waiting.error_messages);
     assert!(
         waiting.error_count() <= 4 * 3,
@@ -278,6 +283,8 @@ async fn closed_loop_clients_wait_the_retry_hint_unless_told_not_to() {
         storming.error_count(),
         waiting.error_count()
     );
+    // Waiting, 100 requests would take over 25 s (3 of 4 clients at 1 s a refusal).
+    assert!(storm_s < 2.0, "100 requests in {storm_s:.2} s");
     assert!(
         storming.load().contains("resent at once"),
         "{}",
