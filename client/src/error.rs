@@ -11,7 +11,8 @@ pub enum Error {
         code: Code,
         http_status: Option<u16>,
         message: String,
-        /// The server's retry hint with an overload: `Retry-After` or `grpc-retry-pushback-ms`.
+        /// The server's retry hint with an overload: `grpc-retry-pushback-ms`, or over HTTP
+        /// the error body's `retryAfterMs` (a stream frame's error too), else `Retry-After`.
         retry_after: Option<std::time::Duration>,
     },
     /// No connection could be made.

@@ -243,8 +243,8 @@ impl PredictionReceiver {
                 Some(Outcome::Error(e)) => Err(Error::Status {
                     code: code_from_http(Some(&e.code), 500),
                     http_status: None,
+                    retry_after: e.retry_after_ms.map(|ms| Duration::from_millis(ms.into())),
                     message: e.message,
-                    retry_after: None,
                 }),
                 None => Err(Error::Decode(format!(
                     "frame {}: the answer has neither a prediction nor an error",

@@ -261,6 +261,13 @@ async fn read<T: DeserializeOwned>(
         return serde_json::from_slice(&body).map_err(|e| Error::Decode(e.to_string()));
     }
     let parsed: Option<api::ErrorBody> = serde_json::from_slice(&body).ok();
+    // The body's hint is the server's own, in ms; `Retry-After` is it rounded up to seconds
+    // (or a proxy's, when the body is not ours).
+    let retry_after = parsed
+        .as_ref()
+        .and_then(|b| b.retry_after_ms)
+        .map(|ms| Duration::from_millis(ms.into()))
+        .or(retry_after);
     let code = code_from_http(parsed.as_ref().map(|b| b.code.as_str()), status.as_u16());
     Err(Error::Status {
         code,
@@ -271,4 +278,46 @@ async fn read<T: DeserializeOwned>(
         ),
         retry_after,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An HTTP answer as reqwest hands it to [`read`].
+    fn answer(status: u16, retry_after: Option<&str>, body: &str) -> reqwest::Response {
+        let mut b = http::Response::builder().status(status);
+        if let Some(s) = retry_after {
+            b = b.header("retry-after", s);
+        }
+        b.body(body.to_owned()).unwrap().into()
+    }
+
+    async fn hint(r: reqwest::Response) -> Option<Duration> {
+        read::<api::ErrorBody>(Ok(r))
+            .await
+            .unwrap_err()
+            .retry_after()
+    }
+
+    /// The body's millisecond hint wins over `Retry-After`'s rounded-up seconds; without it
+    /// (an older server, a proxy's 429) the header is the hint.
+    #[tokio::test]
+    async fn the_retry_hint_is_the_bodys_milliseconds_else_the_header() {
+        let ours = r#"{"code":"RESOURCE_EXHAUSTED","message":"busy","retryAfterMs":7}"#;
+        let older = r#"{"code":"RESOURCE_EXHAUSTED","message":"busy"}"#;
+        assert_eq!(
+            hint(answer(429, Some("1"), ours)).await,
+            Some(Duration::from_millis(7))
+        );
+        assert_eq!(
+            hint(answer(429, Some("2"), older)).await,
+            Some(Duration::from_secs(2))
+        );
+        assert_eq!(
+            hint(answer(429, Some("3"), "Too Many Requests")).await,
+            Some(Duration::from_secs(3))
+        );
+        assert_eq!(hint(answer(422, None, older)).await, None);
+    }
 }

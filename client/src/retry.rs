@@ -1,9 +1,9 @@
 //! Retries with exponential backoff for the calls a server refuses for now (429 /
 //! RESOURCE_EXHAUSTED, 503 / UNAVAILABLE) or that found no connection: every call of this API
 //! is safe to repeat (a prediction is a function of its request; registering and deleting a
-//! map are idempotent). The wait is the server's hint (`Retry-After`,
-//! `grpc-retry-pushback-ms`) when it gives one, else `base · 2ⁿ` with full jitter, at most
-//! `max`.
+//! map are idempotent). The wait is the server's hint (`grpc-retry-pushback-ms`, the HTTP
+//! error body's `retryAfterMs`, else `Retry-After`) when it gives one, else `base · 2ⁿ` with
+//! full jitter, at most `max`.
 
 use std::future::Future;
 use std::time::Duration;

@@ -248,11 +248,11 @@ async fn the_harness_measures_a_real_server_without_errors_at_a_low_rate() {
     running.shutdown().await;
 }
 
-/// In closed loop a refused client waits the server's hint before sending again (HTTP's
-/// `Retry-After` is whole seconds, so at most ~3 refusals per client in 2.3 s); told to
-/// ignore it, the same clients send again at once: their first 100 requests are nearly all
-/// refused, at once. (Bounded so: a storm of seconds starves the other tests' servers, whose
-/// compute threads are niced, and they refuse too.)
+/// In closed loop a refused client waits the server's hint before sending again: with one
+/// place for four clients the hint is about when it frees, so each answer costs about one
+/// refusal per other client; told to ignore it, the same clients send again at once: their
+/// first 100 requests are nearly all refused, at once. (Bounded so: a storm of seconds starves
+/// the other tests' servers, whose compute threads are niced, and they refuse too.)
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn closed_loop_clients_wait_the_retry_hint_unless_told_not_to() {
     let mut s = Settings::local(&root());
@@ -271,19 +271,25 @@ async fn closed_loop_clients_wait_the_retry_hint_unless_told_not_to() {
     let started = std::time::Instant::now();
     let storming = load::run(&cfg, &w).await.unwrap();
     let storm_s = started.elapsed().as_secs_f64();
-    assert!(waiting.ok >= 1, "{:?}", waiting.error_messages);
+    let per_answer = |r: &load::Report| r.error_count() as f64 / r.ok.max(1) as f64;
+    assert!(waiting.ok >= 5, "{:?}", waiting.error_messages);
+    // Measured: 2.8 an answer idle, 3.0–4.6 with both cores busy beside (with the backlog's
+    // drain time as the hint, 5 and ~100).
     assert!(
-        waiting.error_count() <= 4 * 3,
-        "{} refusals while waiting the hint",
-        waiting.error_count()
+        per_answer(&waiting) <= 8.0,
+        "{} refusals for {} answers while waiting the hint",
+        waiting.error_count(),
+        waiting.ok
     );
     assert!(
-        storming.error_count() > 4 * waiting.error_count().max(3),
-        "{} refusals resending at once, {} waiting",
+        storming.error_count() >= 90 && per_answer(&storming) > 4.0 * per_answer(&waiting),
+        "{} refusals for {} answers resending at once; {} for {} waiting",
         storming.error_count(),
-        waiting.error_count()
+        storming.ok,
+        waiting.error_count(),
+        waiting.ok
     );
-    // Waiting, 100 requests would take over 25 s (3 of 4 clients at 1 s a refusal).
+    // Waiting, 100 requests would take about 25 answers' time, over 100 ms.
     assert!(storm_s < 2.0, "100 requests in {storm_s:.2} s");
     assert!(
         storming.load().contains("resent at once"),

@@ -64,6 +64,9 @@ pub struct Backlog {
     raster_ns: AtomicU64,
     /// The model worker's time per vehicle of a forward pass, ns.
     model_ns: AtomicU64,
+    /// How long an answered request held its place among the concurrent ones, ns: admission
+    /// to its answer encoded, every stage and wait between them included.
+    held_ns: AtomicU64,
     /// Rasterising threads.
     threads: u64,
 }
@@ -110,6 +113,7 @@ impl Backlog {
             born: Instant::now(),
             raster_ns: AtomicU64::new(0),
             model_ns: AtomicU64::new(0),
+            held_ns: AtomicU64::new(0),
             threads: threads.max(1) as u64,
         })
     }
@@ -173,6 +177,22 @@ impl Backlog {
     pub fn inferred(&self, d: Duration, vehicles: usize) {
         average(&self.model_ns, per_vehicle(d, vehicles));
     }
+
+    /// An answered request held one of the concurrent places for `d`.
+    pub fn held(&self, d: Duration) {
+        average(&self.held_ns, d.as_nanos().min(u64::MAX as u128) as u64);
+    }
+
+    /// The retry hint for a request refused because all `limit` concurrent places are taken:
+    /// when one is likely to be free. With `limit` requests in flight that each hold a place
+    /// for `held` on average, one ends every `held / limit`; and no sooner than the backlog
+    /// drains. (The drain time alone is the stages' compute; under contention the time a place
+    /// is held — waits between the stages, the answer's encoding — was 40× longer, and
+    /// clients told the drain time came back dozens of times per answer.)
+    pub fn place_wait(&self, limit: usize) -> Duration {
+        let held = Duration::from_nanos(self.held_ns.load(Ordering::Relaxed));
+        (held / limit.max(1) as u32).max(self.expected_wait())
+    }
 }
 
 #[cfg(test)]
@@ -208,6 +228,20 @@ mod tests {
             p > Duration::from_micros(1900) && p <= Duration::from_millis(2),
             "{p:?}"
         );
+    }
+
+    #[test]
+    fn a_place_frees_after_the_time_one_is_held_over_the_places_or_the_drain() {
+        let b = Backlog::new(2, None);
+        assert_eq!(b.place_wait(4), Duration::ZERO, "nothing measured");
+        b.held(Duration::from_millis(40));
+        assert_eq!(b.place_wait(4), Duration::from_millis(10));
+        assert_eq!(b.place_wait(1), Duration::from_millis(40));
+        assert_eq!(b.place_wait(0), Duration::from_millis(40));
+        // A backlog that drains later than that sets the hint.
+        b.inferred(Duration::from_millis(6), 6);
+        let _ahead = b.admit(30);
+        assert_eq!(b.place_wait(4), Duration::from_millis(30));
     }
 
     #[test]

@@ -537,7 +537,7 @@ impl Engine {
                 metrics::counter!("maip_rejected_total", "reason" => "concurrency").increment(1);
                 ServeError::overloaded(
                     "the server is at its limit of concurrent requests; retry later",
-                    self.inner.backlog.expected_wait(),
+                    self.inner.backlog.place_wait(self.inner.max_concurrent),
                 )
             })?;
         let map = self.inner.maps.get(&req.map_id)?;
@@ -654,6 +654,7 @@ impl Engine {
             None => rx.await,
         }
         .map_err(|_| ServeError::Internal("the answer was dropped while it was built".into()))??;
+        backlog.held(started.elapsed());
         drop(permit);
         Ok(answered)
     }

@@ -132,6 +132,7 @@ impl ServeError {
         pb::ErrorBody {
             code: self.code_name().to_owned(),
             message: self.message(),
+            retry_after_ms: self.retry_after().map(retry_after_ms),
         }
     }
 
@@ -159,11 +160,17 @@ impl From<ServeError> for tonic::Status {
         if let Some(after) = e.retry_after() {
             status.metadata_mut().insert(
                 "grpc-retry-pushback-ms",
-                (after.as_millis().clamp(1, u64::MAX as u128) as u64).into(),
+                u64::from(retry_after_ms(after)).into(),
             );
         }
         status
     }
+}
+
+/// A retry hint in milliseconds (`grpc-retry-pushback-ms`, `ErrorBody.retry_after_ms`), at
+/// least 1: 0 would read as "at once".
+pub fn retry_after_ms(after: Duration) -> u32 {
+    after.as_millis().clamp(1, u32::MAX as u128) as u32
 }
 
 /// `Retry-After` in whole seconds (HTTP's unit), at least 1.

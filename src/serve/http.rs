@@ -313,6 +313,7 @@ async fn json_errors(req: axum::extract::Request, next: axum::middleware::Next) 
         Json(pb::ErrorBody {
             code: code.into(),
             message,
+            retry_after_ms: None,
         }),
     )
         .into_response()
@@ -404,7 +405,7 @@ fn parse(headers: &HeaderMap, body: &Bytes) -> Result<pb::PredictRequest, ServeE
         (status = 404, description = "Unknown map", body = pb::ErrorBody),
         (status = 413, description = "Body over the limit", body = pb::ErrorBody),
         (status = 422, description = "A field breaks a rule; the message names it", body = pb::ErrorBody),
-        (status = 429, description = "Over the concurrency limit, the queue's capacity, or an expected wait over the queue-time budget or the deadline; retry after `Retry-After` seconds", body = pb::ErrorBody,
+        (status = 429, description = "Over the concurrency limit, the queue's capacity, or an expected wait over the queue-time budget or the deadline; retry after the body's `retryAfterMs` (or `Retry-After`, in whole seconds)", body = pb::ErrorBody,
             headers(("Retry-After" = u64, description = "Seconds to wait before retrying: the backlog's expected drain time, at least 1"))),
         (status = 504, description = "The deadline passed", body = pb::ErrorBody),
     )

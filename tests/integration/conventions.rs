@@ -290,7 +290,10 @@ async fn http_takes_and_gives_gzip_and_zstd_bodies_and_counts_the_limit_after_in
         .await
         .unwrap();
     assert_eq!(r.status(), 413);
-    assert_eq!(error_body(r).await.code, "RESOURCE_EXHAUSTED");
+    let body = error_body(r).await;
+    assert_eq!(body.code, "RESOURCE_EXHAUSTED");
+    // Too large is no overload: waiting would not help.
+    assert_eq!(body.retry_after_ms, None, "{body:?}");
     running.shutdown().await;
 }
 

@@ -1278,7 +1278,15 @@ async fn an_expected_wait_over_the_budget_is_refused_with_a_retry_hint() {
     assert_eq!(admitted + refused.len(), 16, "{answers:?}");
     for a in &refused {
         assert!(a.body.contains("queue-time budget"), "{a:?}");
-        assert!(a.retry_after.is_some_and(|s| s >= 1), "{a:?}");
+        // The body's hint in ms; `Retry-After` is it in whole seconds, rounded up.
+        let body: pb::ErrorBody = serde_json::from_str(&a.body).unwrap();
+        let ms = body.retry_after_ms.expect("a hint in the body");
+        assert!(ms >= 1, "{a:?}");
+        assert_eq!(
+            a.retry_after,
+            Some(u64::from(ms).div_ceil(1000).max(1)),
+            "{a:?}"
+        );
     }
     // Every place in the backlog given back, refused and admitted alike.
     assert_eq!(running.engine.backlog().vehicles(), 0);
@@ -1333,7 +1341,31 @@ async fn a_refusal_by_the_budget_comes_before_decoding() {
         "{}",
         first.message()
     );
-    assert!(first.metadata().get("grpc-retry-pushback-ms").is_some());
+    // The hint: when the wait would fit the budget — 1 000 vehicles × 10 ms, less 50 ms.
+    assert_eq!(
+        first.metadata().get("grpc-retry-pushback-ms").unwrap(),
+        "9950"
+    );
+    // From now on the short budget (10 ms). A stream's frame is refused alone, its error
+    // with the hint.
+    let frame = pb::PredictStreamRequest {
+        map_id: "intersection".into(),
+        frame: Some(episode().frames[30].to_wire()),
+        options: None,
+    };
+    let mut answers = grpc(&running)
+        .await
+        .predict_stream(tokio_stream::iter([frame]))
+        .await
+        .unwrap()
+        .into_inner();
+    match answers.message().await.unwrap().and_then(|a| a.outcome) {
+        Some(Outcome::Error(e)) => {
+            assert_eq!(e.code, "RESOURCE_EXHAUSTED", "{}", e.message);
+            assert_eq!(e.retry_after_ms, Some(9990), "{}", e.message);
+        }
+        other => panic!("wanted a refusal, got {other:?}"),
+    }
     let not_json = || {
         common::http()
             .post(http_url(&running, "/v1/predict"))
@@ -1343,8 +1375,9 @@ async fn a_refusal_by_the_budget_comes_before_decoding() {
     };
     let res = not_json().await.unwrap();
     assert_eq!(res.status().as_u16(), 429);
-    assert!(res.headers().contains_key("retry-after"));
+    assert_eq!(res.headers().get("retry-after").unwrap(), "10");
     let body: pb::ErrorBody = res.json().await.unwrap();
+    assert_eq!(body.retry_after_ms, Some(9990), "{body:?}");
     assert!(
         body.message
             .contains("queue-time budget while the server is refusing (10.0 ms)"),

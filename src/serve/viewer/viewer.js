@@ -61,8 +61,10 @@ async function api(path, init = {}) {
     if (body && body.code) msg += ` ${body.code}`;
     if (body && body.message) msg += `: ${body.message}`;
     if (res.status === 429) {
-      const after = res.headers.get("retry-after");
-      msg += after ? ` (the server is overloaded; retry after ${after} s)` : " (the server is overloaded)";
+      // The body's hint in ms; Retry-After is it rounded up to whole seconds.
+      const ms = body && body.retryAfterMs;
+      const after = ms ? (ms < 1000 ? `${ms} ms` : `${(ms / 1000).toFixed(1)} s`) : res.headers.get("retry-after") && `${res.headers.get("retry-after")} s`;
+      msg += after ? ` (the server is overloaded; retry after ${after})` : " (the server is overloaded)";
     }
     if (res.status === 401) msg += " (enter the server's API key above)";
     throw new ApiError(msg);
