@@ -3,15 +3,16 @@
 //! `serve`'s criterion group measures batching on for seconds, then off for seconds; on a
 //! shared machine whose speed wanders by tens of percent within a minute, the ratio of the two
 //! moves as much as the effect. Here two engines run side by side (the idle one's worker
-//! sleeps) and `clients` closed-loop clients (each sends its next 6-vehicle request, K = 20,
-//! when its last is answered) drive them in alternating short windows: on, off, off, on, …
-//! Each pair of adjacent windows gives one ratio; the report is the median throughput of each
-//! mode, the median and quartiles of the ratios, and from the answers' own timings the mean
-//! vehicles per pass and where a request's server time went.
+//! sleeps) and `clients` closed-loop clients (each sends its next request, 6 vehicles by
+//! default, K = 20, when its last is answered) drive them in alternating short windows: on,
+//! off, off, on, … Each pair of adjacent windows gives one ratio; the report is the median
+//! throughput of each mode, the median and quartiles of the ratios, and from the answers' own
+//! timings the mean vehicles per pass and where a request's server time went.
 //!
-//! `MAIP_BENCH_CLIENTS` (8), `MAIP_BENCH_PAIRS` (40), `MAIP_BENCH_WINDOW_MS` (400); the engine
-//! settings are those of `maip serve` (batching on: `max_batch_vehicles` 128; off: 1). Not a
-//! criterion benchmark: it takes no filter, and `cargo bench` runs it whole (~40 s).
+//! `MAIP_BENCH_CLIENTS` (8), `MAIP_BENCH_VEHICLES` (6 a request), `MAIP_BENCH_PAIRS` (40),
+//! `MAIP_BENCH_WINDOW_MS` (400); the engine settings are those of `maip serve` (batching on:
+//! `max_batch_vehicles` 128; off: 1). Not a criterion benchmark: it takes no filter, and
+//! `cargo bench` runs it whole (~40 s).
 // A benchmark that reports its ratios on stdout beside criterion's own output.
 #![allow(clippy::print_stdout)]
 
@@ -102,7 +103,16 @@ fn window(
                 tokio::spawn(async move {
                     let mut timings = Timings::default();
                     while Instant::now() < until {
-                        let out = e.predict(r.clone(), None).await.expect("a valid request");
+                        // Refused (a backlog of dense scenes can outgrow the queue-time
+                        // budget): wait the hint, as a client does; only answers count.
+                        let out = match e.predict(r.clone(), None).await {
+                            Ok(out) => out,
+                            Err(err) => {
+                                let after = err.retry_after().expect("only overload refusals");
+                                tokio::time::sleep(after).await;
+                                continue;
+                            }
+                        };
                         vehicles.fetch_add(out.vehicles.len() as u64, Ordering::Relaxed);
                         timings.add(&out.timings.unwrap_or_default());
                     }
@@ -133,11 +143,12 @@ fn sorted(mut v: Vec<f64>) -> Vec<f64> {
 fn main() {
     common::one_thread_per_matmul();
     let clients = setting("MAIP_BENCH_CLIENTS", 8);
+    let vehicles = setting("MAIP_BENCH_VEHICLES", 6) as usize;
     let pairs = setting("MAIP_BENCH_PAIRS", 40) as usize;
     let length = Duration::from_millis(setting("MAIP_BENCH_WINDOW_MS", 400));
     let rt = tokio::runtime::Runtime::new().expect("a runtime");
     let (on, off) = (engine(&rt, 128), engine(&rt, 1));
-    let req = request(6);
+    let req = request(vehicles);
     // Warm-up: caches, the allocator's pages, the pools' threads.
     window(&rt, &on, &req, clients, length);
     window(&rt, &off, &req, clients, length);
@@ -159,7 +170,7 @@ fn main() {
     }
     let (ons, offs, ratios) = (sorted(ons), sorted(offs), sorted(ratios));
     println!(
-        "engine/{}/{clients} clients × 6 vehicles, {pairs} pairs of {} ms windows",
+        "engine/{}/{clients} clients × {vehicles} vehicles, {pairs} pairs of {} ms windows",
         label(),
         length.as_millis()
     );
