@@ -273,7 +273,7 @@ async fn closed_loop_clients_wait_the_retry_hint_unless_told_not_to() {
     let storm_s = started.elapsed().as_secs_f64();
     let per_answer = |r: &load::Report| r.error_count() as f64 / r.ok.max(1) as f64;
     assert!(waiting.ok >= 5, "{:?}", waiting.error_messages);
-    // Measured: 2.8 an answer idle, 3.0–4.6 with both cores busy beside (with the backlog's
+    // Measured: 2.7 an answer idle, 2.2–3.4 with both cores busy beside (with the backlog's
     // drain time as the hint, 5 and ~100).
     assert!(
         per_answer(&waiting) <= 8.0,

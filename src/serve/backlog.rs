@@ -24,6 +24,11 @@ use std::time::{Duration, Instant};
 /// Weight of a new measurement in the moving averages, in 1/1024ths (≈ the last 8 requests).
 const NEW_WEIGHT: u64 = 128;
 
+/// How far ahead refused requests are scheduled at most ([`Backlog::retry_slot`]): an open
+/// loop's refused requests may never come back, and past this a client's own backoff knows
+/// as much as the queue of hints does. (A request's own expected wait is told as it is.)
+pub const MAX_RETRY_AHEAD: Duration = Duration::from_secs(1);
+
 /// The queue-time budgets (`super::settings`: `--max-queue-ms`, `--standing-queue-ms`,
 /// `--standing-interval-ms`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -67,6 +72,15 @@ pub struct Backlog {
     /// How long an answered request held its place among the concurrent ones, ns: admission
     /// to its answer encoded, every stage and wait between them included.
     held_ns: AtomicU64,
+    /// Vehicles of an admitted request, moving average (×1024, for the fraction).
+    request_vehicles: AtomicU64,
+    /// The end of the queue of refused requests told to come back, ns after `born` (0: none):
+    /// each refusal's hint is a slot after the ones already given, a request's drain time
+    /// long, so that refused clients return one after another at the rate the server drains
+    /// rather than all at the first instant one would fit (where all but one are refused
+    /// again: with 32 closed-loop clients, ~40 000 refusals in 10 s, costing a quarter of the
+    /// answers).
+    retry_end_ns: AtomicU64,
     /// Rasterising threads.
     threads: u64,
 }
@@ -114,6 +128,8 @@ impl Backlog {
             raster_ns: AtomicU64::new(0),
             model_ns: AtomicU64::new(0),
             held_ns: AtomicU64::new(0),
+            request_vehicles: AtomicU64::new(0),
+            retry_end_ns: AtomicU64::new(0),
             threads: threads.max(1) as u64,
         })
     }
@@ -162,6 +178,7 @@ impl Backlog {
     /// Takes a place for `vehicles` vehicles.
     pub fn admit(self: &Arc<Self>, vehicles: usize) -> Place {
         self.vehicles.fetch_add(vehicles, Ordering::Relaxed);
+        average(&self.request_vehicles, vehicles as u64 * 1024);
         Place {
             backlog: self.clone(),
             vehicles,
@@ -181,6 +198,27 @@ impl Backlog {
     /// An answered request held one of the concurrent places for `d`.
     pub fn held(&self, d: Duration) {
         average(&self.held_ns, d.as_nanos().min(u64::MAX as u128) as u64);
+    }
+
+    /// The retry hint of a refused request that could be admitted `earliest` from now: the
+    /// next free slot in the queue of refused requests, at least `earliest` from now, each
+    /// slot a mean request's drain time (its vehicles at the slower stage's pace), the queue
+    /// at most [`MAX_RETRY_AHEAD`] long. Takes the slot.
+    pub fn retry_slot(&self, earliest: Duration) -> Duration {
+        let now = self.now_ns();
+        let earliest = now.saturating_add(earliest.as_nanos().min(u64::MAX as u128) as u64);
+        let slot = (self.per_vehicle().as_nanos() as u64)
+            .saturating_mul(self.request_vehicles.load(Ordering::Relaxed))
+            / 1024;
+        let ahead = now.saturating_add(MAX_RETRY_AHEAD.as_nanos() as u64);
+        let start = |end: u64| end.min(ahead).max(earliest);
+        let previous = self
+            .retry_end_ns
+            .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |end| {
+                Some(start(end).saturating_add(slot))
+            })
+            .expect("the update always gives a value");
+        Duration::from_nanos(start(previous) - now)
     }
 
     /// The retry hint for a request refused because all `limit` concurrent places are taken:
@@ -242,6 +280,37 @@ mod tests {
         b.inferred(Duration::from_millis(6), 6);
         let _ahead = b.admit(30);
         assert_eq!(b.place_wait(4), Duration::from_millis(30));
+    }
+
+    #[test]
+    fn refused_requests_are_told_to_come_back_one_after_another() {
+        let b = Backlog::new(1, None);
+        // 1 ms a vehicle, 6-vehicle requests: a slot is 6 ms.
+        b.inferred(Duration::from_millis(6), 6);
+        drop(b.admit(6));
+        let hints: Vec<Duration> = (0..3)
+            .map(|_| b.retry_slot(Duration::from_millis(2)))
+            .collect();
+        let ms: Vec<f64> = hints.iter().map(|h| h.as_secs_f64() * 1e3).collect();
+        // 2, 8 and 14 ms, less what passed between the calls.
+        for (got, want) in ms.iter().zip([2.0, 8.0, 14.0]) {
+            assert!(*got <= want && *got > want - 0.5, "{ms:?}");
+        }
+        // Later than the queue's end: from the request's own earliest.
+        assert!(b.retry_slot(Duration::from_millis(50)) > Duration::from_millis(49));
+        // Never further ahead than the cap, however many were refused; a request's own wait
+        // is told as it is.
+        for _ in 0..1000 {
+            assert!(b.retry_slot(Duration::ZERO) <= MAX_RETRY_AHEAD);
+        }
+        assert_eq!(b.retry_slot(Duration::from_secs(5)), Duration::from_secs(5));
+        // Once the queue's end has passed, a refusal's hint is its own earliest again.
+        let fresh = Backlog::new(1, None);
+        fresh.inferred(Duration::from_millis(6), 6);
+        drop(fresh.admit(6));
+        assert!(fresh.retry_slot(Duration::from_millis(1)) <= Duration::from_millis(1));
+        std::thread::sleep(Duration::from_millis(10));
+        assert!(fresh.retry_slot(Duration::from_millis(1)) <= Duration::from_millis(1));
     }
 
     #[test]

@@ -226,7 +226,6 @@ impl PendingJob {
         drop(features_span);
         metrics::histogram!("maip_features_duration_seconds").record(features.as_secs_f64());
         backlog.rasterised(features, inputs.len());
-        let retry_after = backlog.expected_wait();
         let job = Job {
             map: self.map,
             inputs,
@@ -245,7 +244,7 @@ impl PendingJob {
                 metrics::counter!("maip_rejected_total", "reason" => "queue").increment(1);
                 let _ = job.reply.send(Err(ServeError::overloaded(
                     "the model queue is full; retry later",
-                    retry_after,
+                    backlog.retry_slot(backlog.expected_wait()),
                 )));
             }
             Err(std::sync::mpsc::TrySendError::Disconnected(job)) => {
@@ -485,9 +484,12 @@ impl Engine {
         if wait <= budget {
             return Ok(());
         }
+        let mut hint = wait - budget;
         let what = match what {
             None => "time left to the deadline",
             Some(b) => {
+                // Other refused clients were told to come back before this one.
+                hint = backlog.retry_slot(hint);
                 // Only the budget's refusals, not a short deadline's, mark an overload.
                 backlog.refused();
                 match b {
@@ -505,7 +507,7 @@ impl Engine {
                 backlog.vehicles(),
                 ms(budget)
             ),
-            wait - budget,
+            hint,
         ))
     }
 
@@ -537,7 +539,9 @@ impl Engine {
                 metrics::counter!("maip_rejected_total", "reason" => "concurrency").increment(1);
                 ServeError::overloaded(
                     "the server is at its limit of concurrent requests; retry later",
-                    self.inner.backlog.place_wait(self.inner.max_concurrent),
+                    self.inner
+                        .backlog
+                        .retry_slot(self.inner.backlog.place_wait(self.inner.max_concurrent)),
                 )
             })?;
         let map = self.inner.maps.get(&req.map_id)?;
