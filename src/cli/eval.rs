@@ -162,7 +162,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             });
         }
     });
-    let results = slots
+    let mut results = slots
         .into_iter()
         .map(|s| {
             s.into_inner()
@@ -170,6 +170,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
                 .unwrap_or_else(|| Err(anyhow::anyhow!("an evaluation thread panicked")))
         })
         .collect::<anyhow::Result<Vec<MethodScores>>>()?;
+    let dirs: Vec<Option<&std::path::Path>> = sources
+        .iter()
+        .map(|s| (s.len() == 1).then(|| s[0].as_path()))
+        .collect();
+    maip::eval::distinguish(&mut results, &dirs);
     let windows = results
         .first()
         .and_then(|r| r.groups.get(&Group::All))
@@ -282,7 +287,7 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
         seed: a.seed,
     };
     let started = std::time::Instant::now();
-    let scores = evaluate_family(
+    let mut scores = evaluate_family(
         &methods,
         &a.data,
         &family,
@@ -291,6 +296,17 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
         resolution,
         &device(),
     )?;
+    // The baselines first, then one method per `--model`.
+    let dirs: Vec<Option<&std::path::Path>> =
+        std::iter::repeat_n(None, methods.len() - a.models.len())
+            .chain(a.models.iter().map(|p| Some(p.as_path())))
+            .collect();
+    for m in &mut scores.maps {
+        maip::eval::distinguish(&mut m.results, &dirs);
+    }
+    for (_, results) in &mut scores.groups {
+        maip::eval::distinguish(results, &dirs);
+    }
     let mut doc = String::new();
     use std::fmt::Write;
     let horizon_s = a.horizon as f64 * maip::scene::DT;

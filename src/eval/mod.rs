@@ -202,6 +202,25 @@ pub struct EvalSettings {
     pub seed: u64,
 }
 
+/// Gives every method of `results` (in `methods`' order, as the evaluations return them) a
+/// row label of its own: where two share one ("MAIP (full)" for two checkpoints of one
+/// training), each gets the name of the directory it was loaded from after it. `sources`:
+/// per method, that directory (`None` for the baselines).
+pub fn distinguish(results: &mut [MethodScores], sources: &[Option<&std::path::Path>]) {
+    let names: Vec<String> = results.iter().map(|r| r.method.clone()).collect();
+    for (i, r) in results.iter_mut().enumerate() {
+        let shared = names.iter().filter(|n| **n == names[i]).count() > 1;
+        let dir = sources.get(i).copied().flatten().and_then(|p| {
+            p.file_name()
+                .or_else(|| p.parent().and_then(|q| q.file_name()))
+                .map(|n| n.to_string_lossy().into_owned())
+        });
+        if let (true, Some(dir)) = (shared, dir) {
+            r.method = format!("{} · {dir}", names[i]);
+        }
+    }
+}
+
 /// One method's scores per group.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct MethodScores {
@@ -413,4 +432,46 @@ pub fn tally(
         groups: acc,
         coverage,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scores(method: &str) -> MethodScores {
+        MethodScores {
+            method: method.into(),
+            kind: None,
+            groups: BTreeMap::new(),
+            multimodality: Default::default(),
+        }
+    }
+
+    /// Two checkpoints of one training share a label: each gets its directory's name; labels
+    /// that are already distinct stay as they are.
+    #[test]
+    fn methods_that_share_a_label_are_told_apart_by_their_directory() {
+        let mut r = vec![
+            scores("CTRA"),
+            scores("MAIP (full)"),
+            scores("MAIP (full)"),
+            scores("CNN-LSTM (full)"),
+        ];
+        let (base, tuned, lstm) = (
+            std::path::Path::new("out/maip-family-base"),
+            std::path::Path::new("models/maip-family/"),
+            std::path::Path::new("models/cnn-lstm-family"),
+        );
+        distinguish(&mut r, &[None, Some(base), Some(tuned), Some(lstm)]);
+        let labels: Vec<&str> = r.iter().map(|s| s.method.as_str()).collect();
+        assert_eq!(
+            labels,
+            [
+                "CTRA",
+                "MAIP (full) · maip-family-base",
+                "MAIP (full) · maip-family",
+                "CNN-LSTM (full)"
+            ]
+        );
+    }
 }
