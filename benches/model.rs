@@ -41,12 +41,11 @@ fn inference(c: &mut Criterion) {
             let sampler = Sampler {
                 model: &model,
                 normalizer: &norm,
-                scale: TargetScale::IDENTITY,
+                scales: &[TargetScale::IDENTITY],
                 horizon: config.horizon,
                 convolver: Convolver::Device,
                 model_frame: config.frame(),
                 max_curvature: None,
-                step_scales: None,
             };
             let st = model.static_features(builder.x1_tensor(&device));
             for n in [6, 29] {
@@ -123,12 +122,11 @@ fn worker_pass(c: &mut Criterion) {
     let sampler = Sampler {
         model: &model,
         normalizer: &norm,
-        scale: TargetScale::IDENTITY,
+        scales: &[TargetScale::IDENTITY],
         horizon: config.horizon,
         convolver: Convolver::Host(std::sync::Arc::new(branches)),
         model_frame: config.frame(),
         max_curvature: None,
-        step_scales: None,
     };
     let st = model.static_features(builder.x1_tensor(&device));
     let pool = rayon::ThreadPoolBuilder::new()

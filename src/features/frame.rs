@@ -233,12 +233,11 @@ mod tests {
             let sampler = Sampler {
                 model: &model,
                 normalizer: &norm,
-                scale: TargetScale::IDENTITY,
+                scales: &[TargetScale::IDENTITY],
                 horizon: 15,
                 convolver: Convolver::Host(branches),
                 model_frame: frame,
                 max_curvature: None,
-                step_scales: None,
             };
             let predict = |l, frames: &[Frame]| {
                 let fb = FeatureBuilder::new(l, 10, norm.clone())

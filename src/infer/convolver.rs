@@ -381,12 +381,11 @@ mod tests {
             let sampler = Sampler {
                 model: &model,
                 normalizer: &norm,
-                scale: TargetScale::IDENTITY,
+                scales: &[TargetScale::IDENTITY],
                 horizon: config.horizon,
                 convolver: convolver.clone(),
                 model_frame: frame,
                 max_curvature: None,
-                step_scales: None,
             };
             let mut rng = rand::rngs::StdRng::seed_from_u64(3);
             sampler.sample_with(st, batch.clone(), 4, &mut FromRng(&mut rng), &device)

@@ -84,9 +84,9 @@ fn advance(row: &X4Row, speed: f32, yaw: f32) -> X4Row {
 pub struct Sampler<'a> {
     pub model: &'a Maip,
     pub normalizer: &'a Normalizer,
-    pub scale: TargetScale,
-    /// One scale per output frame, replacing `scale` (the artifact's `step_scales`).
-    pub step_scales: Option<&'a [TargetScale]>,
+    /// The target scale of each frame a pass outputs (the artifact's `step_scales`, else its
+    /// one `target_scale`); frames past the last take the last.
+    pub scales: &'a [TargetScale],
     /// T_p: frames to predict.
     pub horizon: usize,
     pub convolver: Convolver,
@@ -116,8 +116,11 @@ impl<'a> Sampler<'a> {
         Self {
             model: &artifact.model,
             normalizer: &artifact.meta.normalizer,
-            scale: artifact.meta.target_scale,
-            step_scales: artifact.meta.step_scales.as_deref(),
+            scales: artifact
+                .meta
+                .step_scales
+                .as_deref()
+                .unwrap_or(std::slice::from_ref(&artifact.meta.target_scale)),
             horizon: artifact.meta.model.horizon,
             convolver,
             model_frame: artifact.meta.model.frame(),
@@ -229,9 +232,7 @@ impl<'a> Sampler<'a> {
             for (r, s) in state.iter_mut().enumerate() {
                 let o = &out[r * TARGET_CHANNELS..(r + 1) * TARGET_CHANNELS];
                 // The recursive variant outputs one frame per pass: its scale is the first.
-                let scale = self
-                    .step_scales
-                    .map_or(self.scale, |all| all[step.min(all.len() - 1)]);
+                let scale = self.scales[step.min(self.scales.len() - 1)];
                 let (v, yaw) = decode(s.speed, s.yaw(), [o[0], o[1]], scale);
                 driven[r] += v * DT as f32;
                 let yaw = match self.max_curvature {
