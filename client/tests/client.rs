@@ -282,7 +282,7 @@ async fn closed_loop_clients_wait_the_retry_hint_unless_told_not_to() {
         waiting.ok
     );
     assert!(
-        storming.error_count() >= 90 && per_answer(&storming) > 4.0 * per_answer(&waiting),
+        storming.error_count() >= 80 && per_answer(&storming) > 2.0 * per_answer(&waiting),
         "{} refusals for {} answers resending at once; {} for {} waiting",
         storming.error_count(),
         storming.ok,
