@@ -63,7 +63,10 @@ async function api(path, init = {}) {
     if (res.status === 429) {
       // The body's hint in ms; Retry-After is it rounded up to whole seconds.
       const ms = body && body.retryAfterMs;
-      const after = ms ? (ms < 1000 ? `${ms} ms` : `${(ms / 1000).toFixed(1)} s`) : res.headers.get("retry-after") && `${res.headers.get("retry-after")} s`;
+      const seconds = res.headers.get("retry-after");
+      let after = null;
+      if (ms) after = ms < 1000 ? `${ms} ms` : `${(ms / 1000).toFixed(1)} s`;
+      else if (seconds) after = `${seconds} s`;
       msg += after ? ` (the server is overloaded; retry after ${after})` : " (the server is overloaded)";
     }
     if (res.status === 401) msg += " (enter the server's API key above)";
