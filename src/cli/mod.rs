@@ -43,12 +43,13 @@ enum Command {
     Render(render::Args),
     /// Train a model (MAIP or a comparison variant) on a data set and write its artifact.
     Train(train::Args),
-    /// Score constant velocity, IDM and trained models on the test split (Table I + ADE/FDE).
+    /// Score constant velocity, CTRA, IDM and trained models on a split (Table I, displacement,
+    /// likelihood; per map group and motion for a family data set).
     Eval(eval::Args),
     /// Draw charts (SVG) from what training and evaluation wrote.
     #[command(subcommand)]
     Chart(chart::Command),
-    /// Run the prediction service: HTTP/JSON and gRPC over the shipped model and map.
+    /// Run the prediction service: HTTP/JSON and gRPC over the shipped model and every shipped map.
     Serve(maip::serve::Settings),
     /// Ask a running server whether it is ready (gRPC health); exit status 0 when SERVING.
     Health(health::Args),
