@@ -211,15 +211,32 @@ pub fn bars(scores: &FamilyScores) -> Vec<Check> {
     ) && let (Some(ks), Some(hs)) = (k.groups.get(&Group::All), h.groups.get(&Group::All))
     {
         let gap = hs.min_ade / ks.min_ade - 1.0;
+        let mut detail = format!(
+            "{:.3} m held out against {:.3} m on the training maps' test seeds ({:+.0} %)",
+            hs.min_ade,
+            ks.min_ade,
+            100.0 * gap
+        );
+        // How much harder the held-out maps' traffic is for a method that learns no map: CTRA's
+        // own gap (its one sample's ADE), and MAIP's gap relative to it.
+        let ctra_ade = |g: Option<&Vec<MethodScores>>| {
+            g.and_then(|r| find(r, ctra))
+                .and_then(|c| c.groups.get(&Group::All))
+                .map(|s| s.min_ade)
+        };
+        if let (Some(kc), Some(hc)) = (ctra_ade(known), ctra_ade(held)) {
+            detail += &format!(
+                "; CTRA's ADE {:.3} against {:.3} m ({:+.0} %), so relative to CTRA {:+.0} %",
+                hc,
+                kc,
+                100.0 * (hc / kc - 1.0),
+                100.0 * ((hs.min_ade / hc) / (ks.min_ade / kc) - 1.0)
+            );
+        }
         checks.push(Check {
             claim: "held-out minADE₂₀ at 3 s within 25 % of the training maps'".into(),
             holds: gap <= 0.25,
-            detail: format!(
-                "{:.3} m held out against {:.3} m on the training maps' test seeds ({:+.0} %)",
-                hs.min_ade,
-                ks.min_ade,
-                100.0 * gap
-            ),
+            detail,
         });
     }
     checks
@@ -311,5 +328,11 @@ mod tests {
         let held: Vec<bool> = bad.iter().map(|c| c.holds).collect();
         assert_eq!(held, [false, false, true, true, false, false], "{bad:?}");
         assert!(bad[4].detail.contains("exceptions"), "{}", bad[4].detail);
+        // CTRA is alike on both groups (ADE 1.0 m), so MAIP's gap relative to it is its own.
+        assert!(
+            bad[5].detail.contains("(+50 %)") && bad[5].detail.ends_with("relative to CTRA +50 %"),
+            "{}",
+            bad[5].detail
+        );
     }
 }
