@@ -50,7 +50,7 @@ impl TargetScale {
     }
 
     /// One scale per output frame: [`Self::fit`] over the rows of each frame, from `rows`
-    /// laid out `steps` per window (as [`crate::train::data::WindowSet::label_rows`] gives
+    /// laid out `steps` per window (as training's `WindowSet::label_rows` gives
     /// them). Frame 1's changes are a tenth of frame 15's; scaled by one divisor for all, the
     /// loss is frame 15's and the network's precision at 0.2 s is a tenth of what it needs to
     /// stay within extrapolation's error there.

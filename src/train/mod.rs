@@ -1,6 +1,6 @@
-//! `maip train`: fits a [`ModelKind`](crate::model::ModelKind) on a data set's training split
-//! with Adam, validates each epoch, keeps the best weights as a shipped
-//! [`Artifact`](crate::model::Artifact), stops early, and resumes from its checkpoint.
+//! `maip train`: fits a [`ModelKind`] on a data set's training split with Adam, validates each
+//! epoch, keeps the best weights as a shipped [`Artifact`], stops early, and resumes from its
+//! checkpoint.
 //!
 //! The data set is one map's (its train and validation splits) or a family's
 //! ([`crate::dataset::family`]): then the training maps' train seeds train one model for all

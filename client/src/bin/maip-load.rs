@@ -1,13 +1,15 @@
 //! `maip-load`: load-tests a MAIP server with scenes from recorded episodes.
 //!
-//!     # open loop, 20 scenes/s of ~6 vehicles over gRPC for 30 s
-//!     maip-load --transport grpc --rate 20 --duration-s 30 --episode data/default/test/seed-9001
-//!     # closed loop, 8 in flight, dense scenes, HTTP
-//!     maip-load --transport http --concurrency 8 --vehicles 29 --episode data/dense/seed-9101
-//!     # the highest rate with p99 ≤ 25 ms
-//!     maip-load --transport grpc --sweep-p99-ms 25 --episode data/default/test/seed-9001
-//!     # a chart of runs' JSON reports: latency and throughput against the offered rate
-//!     maip-load chart --load rate --series grpc=a.json,b.json --series http=c.json --out x.svg
+//! ```sh
+//! # open loop, 20 scenes/s of ~6 vehicles over gRPC for 30 s
+//! maip-load --transport grpc --rate 20 --duration-s 30 --episode data/default/test/seed-9001
+//! # closed loop, 8 in flight, dense scenes, HTTP
+//! maip-load --transport http --concurrency 8 --vehicles 29 --episode data/dense/seed-9101
+//! # the highest rate with p99 ≤ 25 ms
+//! maip-load --transport grpc --sweep-p99-ms 25 --episode data/default/test/seed-9001
+//! # a chart of runs' JSON reports: latency and throughput against the offered rate
+//! maip-load chart --load rate --series grpc=a.json,b.json --series http=c.json --out x.svg
+//! ```
 //!
 //! It targets only `--addr`, runs for `--duration-s` (at most an hour) and writes a Markdown
 //! and a JSON report with `--out`.
@@ -91,7 +93,7 @@ struct Args {
     sweep_max: f64,
     #[arg(long, default_value_t = 3)]
     sweep_bisections: usize,
-    /// Writes <out>.md and <out>.json.
+    /// Writes `<out>.md` and `<out>.json`.
     #[arg(long)]
     out: Option<PathBuf>,
 }

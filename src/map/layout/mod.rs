@@ -1,7 +1,7 @@
 //! A map as the features see it: the junction's lanes, paths, crosswalks, stop lines and signal
 //! heads drawn on the grid, the static raster X1, and what each movement must attend to.
 //!
-//! Built once per map from the SUMO net ([`build`]; the server caches it per map id), then
+//! Built once per map from the SUMO net ([`Layout::new`]; the server caches it per map id), then
 //! read by index: a matched [`Position`] carries its lane's index, and every lane holds its
 //! role, stop line, heads, links and crosswalks ([`Lane`]); signal groups are [`GroupId`]s and
 //! a frame's colours are resolved to them once ([`Layout::colours`]).
