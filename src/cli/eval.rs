@@ -34,8 +34,9 @@ pub struct Args {
     /// Frames scored ahead, T_p (5 Hz; at most the models' horizon and the data set's windows).
     #[arg(long, default_value_t = maip::dataset::WindowSpec::DEFAULT.future)]
     horizon: usize,
-    /// Rotate the map and its scenes by this many degrees about the junction before scoring
-    /// (allocentric inputs are not rotation-invariant: this measures how much that costs).
+    /// Rotate the map and its scenes (each map of a family with its own) by this many degrees
+    /// about its junction before scoring (allocentric inputs are not rotation-invariant: this
+    /// measures how much that costs).
     #[arg(long, default_value_t = 0.0)]
     rotate_deg: f64,
     /// Evaluate every n-th test frame.
@@ -76,15 +77,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let motion = (a.rotate_deg != 0.0)
         .then(|| -> anyhow::Result<maip::map::Motion> {
             let net = maip::map::Net::from_file(&scenario.net)?;
-            let j = net
-                .junctions
-                .get(&scenario.junction)
-                .with_context(|| format!("the net has no junction {}", scenario.junction))?;
-            Ok(maip::map::Motion {
-                angle: a.rotate_deg.to_radians(),
-                centre: [j.x, j.y],
-                shift: [0.0, 0.0],
-            })
+            maip::map::Motion::about_junction(&net, &scenario.junction, a.rotate_deg.to_radians())
+                .with_context(|| format!("the net has no junction {}", scenario.junction))
         })
         .transpose()?;
     if let Some(m) = motion {
@@ -259,7 +253,7 @@ fn check_horizons(methods: &[Method], horizon: usize) -> anyhow::Result<()> {
 /// maps' validation seeds), per map and per map group, and issue 18's bars.
 fn run_family(a: &Args) -> anyhow::Result<()> {
     use maip::dataset::{FamilyManifest, MapGroup};
-    use maip::eval::family::{MOTION_GROUPS, bars, evaluate_family};
+    use maip::eval::family::{FamilySplit, MOTION_GROUPS, bars, evaluate_family};
     let family = FamilyManifest::read(&a.data)?;
     // IDM's desired speed from every training map's training seeds.
     let mut train_frames = Vec::new();
@@ -273,11 +267,22 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
     }
     let idm = IdmParams::default().fit_desired_speed(&train_frames);
     drop(train_frames);
+    let load = |p: &PathBuf| {
+        Artifact::load(p, &device()).with_context(|| format!("loading {}", p.display()))
+    };
     let mut methods = vec![Method::ConstantVelocity, Method::Ctra, Method::Idm(idm)];
+    // Each method's model directory, for telling apart methods that share a label: none for
+    // the baselines and the ensemble.
+    let mut dirs: Vec<Option<&std::path::Path>> = vec![None; methods.len()];
     for p in &a.models {
-        let art =
-            Artifact::load(p, &device()).with_context(|| format!("loading {}", p.display()))?;
-        methods.push(Method::Model(Box::new(art)));
+        methods.push(Method::Model(Box::new(load(p)?)));
+        dirs.push(Some(p.as_path()));
+    }
+    if !a.ensemble.is_empty() {
+        methods.push(Method::Ensemble(
+            a.ensemble.iter().map(load).collect::<Result<_, _>>()?,
+        ));
+        dirs.push(None);
     }
     check_horizons(&methods, a.horizon)?;
     let settings = EvalSettings {
@@ -289,18 +294,16 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
     let started = std::time::Instant::now();
     let mut scores = evaluate_family(
         &methods,
-        &a.data,
-        &family,
-        a.split,
+        &FamilySplit {
+            root: &a.data,
+            family: &family,
+            split: a.split,
+            rotate: (a.rotate_deg != 0.0).then(|| a.rotate_deg.to_radians()),
+        },
         &settings,
         resolution,
         &device(),
     )?;
-    // The baselines first, then one method per `--model`.
-    let dirs: Vec<Option<&std::path::Path>> =
-        std::iter::repeat_n(None, methods.len() - a.models.len())
-            .chain(a.models.iter().map(|p| Some(p.as_path())))
-            .collect();
     for m in &mut scores.maps {
         maip::eval::distinguish(&mut m.results, &dirs);
     }
@@ -408,19 +411,30 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
     match &a.out {
         None => println!("{doc}"),
         Some(path) => {
+            let quoted = |ps: &[PathBuf]| {
+                ps.iter()
+                    .map(|p| format!("`{}`", p.display()))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let mut models = quoted(&a.models);
+            if !a.ensemble.is_empty() {
+                models += &format!("; an ensemble of {}", quoted(&a.ensemble));
+            }
+            let turned = match a.rotate_deg {
+                0.0 => String::new(),
+                deg => format!(" Every map and its scenes turned {deg}° about its junction."),
+            };
             let head = format!(
                 "# Results across the family of intersections\n\nWritten by `{}` ({:.0} s on this \
-                 machine). Every {}-th test frame of each map, K = {}, seed {}. Models: {}.\n\n",
+                 machine). Every {}-th test frame of each map, K = {}, seed {}. Models: {}.{}\n\n",
                 std::env::args().collect::<Vec<_>>().join(" "),
                 started.elapsed().as_secs_f64(),
                 a.frame_stride,
                 a.k,
                 a.seed,
-                a.models
-                    .iter()
-                    .map(|p| format!("`{}`", p.display()))
-                    .collect::<Vec<_>>()
-                    .join(", ")
+                models,
+                turned
             );
             std::fs::write(path, head + &doc)
                 .with_context(|| format!("writing {}", path.display()))?;

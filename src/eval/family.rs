@@ -1,7 +1,9 @@
 //! Evaluation over a family of maps (`maip eval --data <family data set>`): every map's test
 //! seeds scored as one map's are, and the tallies merged per map group — the training maps
 //! (new traffic on geometry the model was trained on) and the held-out test maps (geometry it
-//! never saw) — with issue 18's bars checked on them.
+//! never saw) — with issue 18's bars checked on them. Every map and its episodes may be turned
+//! about its junction first (`--rotate-deg`), to measure what the allocentric input owes to the
+//! maps' orientation.
 
 use std::path::Path;
 
@@ -11,6 +13,7 @@ use super::report::Check;
 use super::{EvalSettings, Group, Method, MethodScores, Tally, tally};
 use crate::dataset::situations::Classifier;
 use crate::dataset::{FamilyManifest, MapGroup};
+use crate::map::{Motion, Net};
 use crate::model::ModelKind;
 use crate::scenario::{Scenario, Split};
 use crate::scene::DT;
@@ -36,19 +39,34 @@ pub struct FamilyScores {
     pub groups: Vec<(MapGroup, Vec<MethodScores>)>,
 }
 
-/// Scores `methods` on the `split` seeds of every map of `family` that has them: the test
-/// seeds of the training maps and the test maps (the report), or the validation maps'
-/// validation seeds (for choosing between models without looking at any test seed).
-/// `resolution` gives each method's grid.
+/// What [`evaluate_family`] scores: the `split` seeds of every map of a family data set that
+/// has them, each map and its episodes turned about its junction first where `rotate` is set.
+#[derive(Debug, Clone, Copy)]
+pub struct FamilySplit<'a> {
+    /// The data set's root directory and its `family.json`.
+    pub root: &'a Path,
+    pub family: &'a FamilyManifest,
+    pub split: Split,
+    /// An angle in radians, counter-clockwise.
+    pub rotate: Option<f64>,
+}
+
+/// Scores `methods` on `data`: the test seeds of the training maps and the test maps (the
+/// report), or the validation maps' validation seeds (for choosing between models without
+/// looking at any test seed). `resolution` gives each method's grid.
 pub fn evaluate_family(
     methods: &[Method],
-    root: &Path,
-    family: &FamilyManifest,
-    split: Split,
+    data: &FamilySplit<'_>,
     s: &EvalSettings,
     resolution: impl Fn(&Method) -> f64,
     device: &Device,
 ) -> Result<FamilyScores, FamilyEvalError> {
+    let FamilySplit {
+        root,
+        family,
+        split,
+        rotate,
+    } = *data;
     let mut maps = Vec::new();
     let mut merged: Vec<(MapGroup, Vec<Tally>)> = Vec::new();
     for m in family.maps.iter().filter(|m| m.splits.contains(&split)) {
@@ -57,16 +75,28 @@ pub fn evaluate_family(
             detail,
         };
         let scenario = Scenario::load(Path::new(&m.scenario)).map_err(|e| err(e.to_string()))?;
-        let episodes = family
+        let mut episodes = family
             .load(root, m, split)
             .map_err(|e| err(e.to_string()))?;
-        let (net, groups, _) = crate::map::load(&scenario, crate::map::DEFAULT_RESOLUTION)
-            .map_err(|e| err(e.to_string()))?;
+        let motion = match rotate {
+            None => None,
+            Some(angle) => {
+                let net = Net::from_file(&scenario.net).map_err(|e| err(e.to_string()))?;
+                let m = Motion::about_junction(&net, &scenario.junction, angle)
+                    .ok_or_else(|| err(format!("the net has no junction {}", scenario.junction)))?;
+                for e in &mut episodes {
+                    m.frames(&mut e.frames);
+                }
+                Some(m)
+            }
+        };
+        let load =
+            |res| crate::map::load_moved(&scenario, res, motion).map_err(|e| err(e.to_string()));
+        let (net, groups, _) = load(crate::map::DEFAULT_RESOLUTION)?;
         let classifier = Classifier::new(&net, &scenario.junction, groups);
         let mut tallies = Vec::new();
         for method in methods {
-            let (_, _, layout) =
-                crate::map::load(&scenario, resolution(method)).map_err(|e| err(e.to_string()))?;
+            let (_, _, layout) = load(resolution(method))?;
             let t = tally(method, &layout, &classifier, &episodes, s, device)
                 .map_err(|e| err(e.to_string()))?;
             tracing::info!(map = %m.id, method = %t.method, "evaluated");

@@ -44,6 +44,16 @@ pub struct Motion {
 }
 
 impl Motion {
+    /// A rotation by `angle` rad about the junction `id` of `net`; none if it has no such one.
+    pub fn about_junction(net: &Net, id: &str, angle: f64) -> Option<Motion> {
+        let j = net.junctions.get(id)?;
+        Some(Motion {
+            angle,
+            centre: [j.x, j.y],
+            shift: [0.0, 0.0],
+        })
+    }
+
     pub fn point(&self, x: f64, y: f64) -> (f64, f64) {
         let (s, c) = self.angle.sin_cos();
         let (dx, dy) = (x - self.centre[0], y - self.centre[1]);

@@ -12,6 +12,7 @@ mod corpus;
 mod dataset;
 mod deploy;
 mod examples;
+mod family;
 mod features;
 mod golden;
 mod maps;

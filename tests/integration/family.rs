@@ -1,0 +1,142 @@
+//! A small family built and scored end to end: `maip::dataset::build_family` over copies of two
+//! shipped maps (one training, one held out; short episodes) and
+//! `maip::eval::family::evaluate_family` on them, as they are and with every map and its
+//! scenes turned about its junction (`maip eval --rotate-deg`).
+
+use crate::common;
+
+use std::path::Path;
+
+use maip::dataset::family::{FamilySpec, build_family};
+use maip::dataset::{FamilyManifest, MapGroup};
+use maip::eval::family::{FamilyScores, FamilySplit, evaluate_family};
+use maip::eval::{EvalSettings, Group, Method, MethodScores};
+use maip::model::Artifact;
+use maip::scenario::Split;
+
+/// `ids`' scenario directories copied under `to`, one 150 s episode per split.
+fn short_copies(ids: &[&str], to: &Path) {
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    for id in ids {
+        let dir = to.join(id);
+        std::fs::create_dir_all(&dir).unwrap();
+        for e in std::fs::read_dir(shipped.join(id)).unwrap() {
+            let e = e.unwrap();
+            if e.file_type().unwrap().is_file() {
+                std::fs::copy(e.path(), dir.join(e.file_name())).unwrap();
+            }
+        }
+        let toml = dir.join("scenario.toml");
+        let text = std::fs::read_to_string(&toml).unwrap();
+        let short = text
+            .replace("episode_s = 1000.0", "episode_s = 150.0")
+            .replace("train = [1, 2, 3, 4]", "train = [1]")
+            .replace("test = [9001, 9002]", "test = [9001]");
+        assert_ne!(
+            short, text,
+            "{id}'s splits are not the ones this test shortens"
+        );
+        std::fs::write(&toml, short).unwrap();
+    }
+}
+
+#[allow(deprecated)] // NdArray is the service's CPU backend
+fn device() -> burn::tensor::Device {
+    burn::tensor::Device::ndarray()
+}
+
+fn group(scores: &FamilyScores, g: MapGroup) -> &[MethodScores] {
+    &scores.groups.iter().find(|(x, _)| *x == g).unwrap().1
+}
+
+#[test]
+fn a_family_is_scored_alike_by_the_baselines_when_every_map_and_its_scenes_are_turned() {
+    let tmp = tempfile::tempdir().unwrap();
+    let (scenarios, root) = (tmp.path().join("scenarios"), tmp.path().join("data"));
+    short_copies(&["t-junction", "y-junction"], &scenarios);
+    let spec = FamilySpec {
+        train: vec!["t-junction".into()],
+        validation: Vec::new(),
+        test: vec!["y-junction".into()],
+    };
+    let built = build_family(
+        &common::sumo(),
+        &spec,
+        &scenarios,
+        "default",
+        &root,
+        2,
+        |_, _, _, _| {},
+    )
+    .unwrap();
+    assert_eq!(built, FamilyManifest::read(&root).unwrap());
+
+    let model = Artifact::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/maip-family"),
+        &device(),
+    )
+    .unwrap();
+    let methods = [
+        Method::ConstantVelocity,
+        Method::Ctra,
+        Method::Model(Box::new(model)),
+    ];
+    let settings = EvalSettings {
+        samples: 4,
+        horizon: 15,
+        frame_stride: 10,
+        seed: 1,
+    };
+    let score = |rotate: Option<f64>| {
+        let data = FamilySplit {
+            root: &root,
+            family: &built,
+            split: Split::Test,
+            rotate,
+        };
+        evaluate_family(
+            &methods,
+            &data,
+            &settings,
+            |_| maip::map::DEFAULT_RESOLUTION,
+            &device(),
+        )
+        .unwrap()
+    };
+    let (plain, turned) = (score(None), score(Some(100f64.to_radians())));
+    for g in [MapGroup::Train, MapGroup::Test] {
+        let (a, b) = (group(&plain, g), group(&turned, g));
+        for (ma, mb) in a.iter().zip(b) {
+            // The motion groups come from the map (lanes, the junction's area): the same
+            // windows fall in each only if the map turned with its scenes.
+            for (grp, sa) in &ma.groups {
+                assert_eq!(sa.windows, mb.groups[grp].windows, "{} {grp:?}", ma.method);
+            }
+            let (sa, sb) = (&ma.groups[&Group::All], &mb.groups[&Group::All]);
+            assert!(sa.windows > 50, "{g:?}: {} windows", sa.windows);
+            // Alike to the rounding of the turned coordinates.
+            let same = (sa.min_ade - sb.min_ade).abs() < 1e-6 * sa.min_ade
+                && (sa.yaw_rmse_deg[14].mean - sb.yaw_rmse_deg[14].mean).abs() < 1e-4;
+            match ma.method.as_str() {
+                // A rigid motion changes nothing for extrapolation.
+                "constant velocity" | "CTRA" => assert!(
+                    same,
+                    "{g:?} {}: minADE {} / {}",
+                    ma.method, sa.min_ade, sb.min_ade
+                ),
+                // The allocentric model reads absolute headings and the map's orientation: its
+                // answers change, but it still reads the turned map (off its roads, they would
+                // be far worse than the plain map's).
+                _ => {
+                    assert!(!same, "{g:?}: the model's scores did not move");
+                    assert!(
+                        sb.min_ade < 1.5 * sa.min_ade,
+                        "{g:?}: minADE {} turned against {}",
+                        sb.min_ade,
+                        sa.min_ade
+                    );
+                }
+            }
+        }
+    }
+}
