@@ -1,14 +1,14 @@
 //! The ports' accept loop: hyper's connection builder driven directly (axum::serve sets no
 //! timeouts), so that a client cannot hold the server's sockets for nothing.
 //!
-//! - **A cap on open connections**, both ports together ([`Connections::new`]'s `max`), below the file
-//!   limit (often 1024), so the process can still open files and accept. At the cap a new
+//! - **A cap on open connections**, both ports together ([`Connections::new`]'s `max`), below
+//!   the file limit (often 1024), so the process can still open files and accept. At the cap a new
 //!   connection takes the slot of the oldest connection that has not yet had a request served
 //!   (one that sent nothing, or half a request head), which is closed — so idle and half-open
 //!   connections can never lock good clients out; when every open connection has had a
 //!   request served the new one is closed at once, before anything is read.
-//! - **The first bytes within the `header_timeout`** of [`Connections::new`]: a connection that sends
-//!   nothing is closed then (hyper's protocol detection would wait for ever).
+//! - **The first bytes within the `header_timeout`** of [`Connections::new`]: a connection that
+//!   sends nothing is closed then (hyper's protocol detection would wait for ever).
 //! - **HTTP/1: the request head within the same timeout**, for every request of a keep-alive
 //!   connection — which is also its idle timeout.
 //! - **HTTP/2: keep-alive pings** (every 20 s, 10 s to answer) close dead peers; at most 256
