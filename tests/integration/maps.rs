@@ -100,7 +100,20 @@ async fn a_registered_map_predicts_as_shipped_survives_a_restart_and_is_deleted(
         !info.trained,
         "the model was trained on \"intersection\", not this id"
     );
-    assert!(info.registered_at.ends_with('Z'), "{}", info.registered_at);
+    let at = info.registered_at.as_deref().unwrap_or_default();
+    assert!(at.ends_with('Z'), "registeredAt {at:?}");
+    // A shipped map has no registration time: the JSON mapping leaves the field out.
+    let listed: serde_json::Value = common::http()
+        .get(http_url(&running, "/v1/maps/intersection"))
+        .bearer_auth(TOKEN)
+        .send()
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert_eq!(listed["source"], "MAP_SOURCE_SHIPPED", "{listed}");
+    assert!(listed.get("registeredAt").is_none(), "{listed}");
     let shipped = running.engine.map("intersection").unwrap();
     // The same net rasterises to the same X1: the same version, the same static features.
     assert_eq!(info.version, shipped.version);

@@ -76,10 +76,10 @@ impl MapEntry {
     pub fn info(&self) -> pb::MapInfo {
         let g = &self.layout.grid;
         let (source, registered_at) = match self.source {
-            Source::Shipped => (pb::MapSource::Shipped, String::new()),
+            Source::Shipped => (pb::MapSource::Shipped, None),
             Source::Registered(at) => (
                 pb::MapSource::Registered,
-                humantime::format_rfc3339_millis(at).to_string(),
+                Some(humantime::format_rfc3339_millis(at).to_string()),
             ),
         };
         pb::MapInfo {
