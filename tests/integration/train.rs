@@ -389,6 +389,11 @@ fn eval_writes_the_results_document() {
     ] {
         assert!(md.contains(section), "{section} missing from\n{md}");
     }
+    // The horizon scored is the one asked for (the default, 5 frames), and the command is
+    // the one that ran.
+    assert!(md.contains("with T_p = 5\nrecorded future frames"), "{md}");
+    assert!(md.contains("Written by `maip eval`"), "{md}");
+    assert!(md.contains(" eval --data "), "{md}");
     assert!(md.contains("| MAIP (smoke) | θ (°) |"), "{md}");
     assert!(
         md.contains("| CNN-LSTM (smoke), ensemble of 2 | θ (°) |"),
