@@ -91,8 +91,14 @@ pub struct Vehicle {
     pub lane: String,
     /// Position of the front bumper along that lane, m.
     pub lane_pos: f64,
-    /// The movement its route takes through the junction.
-    pub movement: Movement,
+    /// The movement its route takes through the junction; `None` where it takes none of them:
+    /// its route does not pass through the junction (a side road's or a driveway's traffic, a
+    /// trip that ends before it) or turns back there. Such a vehicle is recorded like any
+    /// other — the others react to it — and is a prediction target like any other; only the
+    /// statistics and the situations that depend on a movement leave it out. Unknown, so
+    /// `None`, for a served vehicle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub movement: Option<Movement>,
     /// The vehicle teleported or collided during the episode: it stays visible to the others
     /// (they reacted to it) but is never a prediction target.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
@@ -280,7 +286,7 @@ mod tests {
             width: 1.8,
             lane: "N2C_1".into(),
             lane_pos: 0.0,
-            movement: Movement::Straight,
+            movement: Some(Movement::Straight),
             flagged: false,
         };
         let f = Frame {

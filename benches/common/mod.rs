@@ -41,7 +41,7 @@ use std::path::Path;
 use maip::map::Layout;
 use maip::map::grid::heading_at;
 use maip::map::layout::Role;
-use maip::scene::{Frame, Movement, Pedestrian, SignalColour, Vehicle};
+use maip::scene::{Frame, Pedestrian, SignalColour, Vehicle};
 
 pub fn layout() -> Layout {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
@@ -90,7 +90,7 @@ pub fn scene(layout: &Layout, n: usize) -> Vec<Frame> {
                         width: 1.8,
                         lane: String::new(),
                         lane_pos: 0.0,
-                        movement: Movement::Straight,
+                        movement: None,
                         flagged: false,
                     }
                 })

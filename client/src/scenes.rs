@@ -133,7 +133,7 @@ mod tests {
             width: 1.8,
             lane: String::new(),
             lane_pos: 0.0,
-            movement: maip::scene::Movement::Straight,
+            movement: None,
             flagged: false,
         }
     }

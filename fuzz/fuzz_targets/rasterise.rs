@@ -4,7 +4,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use maip::scene::{Frame, Movement, Pedestrian, SignalColour, Vehicle};
+use maip::scene::{Frame, Pedestrian, SignalColour, Vehicle};
 
 /// Bytes read as small numbers, 0 once they run out.
 struct Bytes<'a>(&'a [u8]);
@@ -55,7 +55,7 @@ fuzz_target!(|data: &[u8]| {
                 width: 0.5 + f64::from(b.u8()) * 0.02,
                 lane: String::new(),
                 lane_pos: 0.0,
-                movement: Movement::Straight,
+                movement: None,
                 flagged: false,
             });
         }

@@ -186,7 +186,7 @@ impl Classifier {
     /// The situations `v` is in at `frame`.
     pub fn classify(&self, frame: &Frame, v: &Vehicle) -> Vec<Situation> {
         let mut out = Vec::new();
-        let creeping_right = v.movement == Movement::Right && v.speed < MERGE_CREEP;
+        let creeping_right = v.movement == Some(Movement::Right) && v.speed < MERGE_CREEP;
         if v.speed >= STOPPED && !creeping_right {
             return out;
         }
@@ -208,18 +208,18 @@ impl Classifier {
             Place::Approach { to_stop, .. } => head && to_stop < max_d,
             Place::Away => false,
         };
-        let signal = self
-            .groups
-            .group_of(approach, v.movement)
+        let signal = v
+            .movement
+            .and_then(|m| self.groups.group_of(approach, m))
             .and_then(|g| frame.signals.get(g))
             .copied()
             .unwrap_or(SignalColour::Off);
-        let may_go = signal != SignalColour::Red || v.movement == Movement::Right;
+        let may_go = signal != SignalColour::Red || v.movement == Some(Movement::Right);
 
-        if v.movement == Movement::Left && at_front(3.0) && signal != SignalColour::Red {
+        if v.movement == Some(Movement::Left) && at_front(3.0) && signal != SignalColour::Red {
             let oncoming = self.opposite.get(approach).is_some_and(|opp| {
                 frame.vehicles.iter().any(|o| {
-                    o.movement != Movement::Left
+                    o.movement != Some(Movement::Left)
                         && o.speed > 1.0
                         && match self.place(o) {
                             Place::Junction { edge } => edge == opp,
@@ -233,7 +233,9 @@ impl Classifier {
             }
         }
         let pedestrian = may_go && at_front(10.0) && {
-            let exit = self.exit.get(&(approach.to_owned(), v.movement));
+            let exit = v
+                .movement
+                .and_then(|m| self.exit.get(&(approach.to_owned(), m)));
             frame.pedestrians.iter().any(|p| {
                 self.crossing
                     .get(&p.edge)
@@ -243,28 +245,31 @@ impl Classifier {
         if pedestrian {
             out.push(Situation::PedestrianYield);
         }
-        if v.movement == Movement::Right && at_front(8.0) && {
+        if v.movement == Some(Movement::Right) && at_front(8.0) && {
             // A vehicle bound for the same exit edge (the cross street's straight traffic)
             // is coming: the right-turner waits for a gap in it.
-            let exit = self.exit.get(&(approach.to_owned(), v.movement));
-            frame.vehicles.iter().any(|o| {
-                o.id != v.id
-                    && o.speed > 1.0
-                    && match self.place(o) {
-                        Place::Junction { edge } | Place::Approach { edge, .. } => {
-                            edge != approach
-                                && self.exit.get(&(edge.to_owned(), o.movement)) == exit
+            let exit = self.exit.get(&(approach.to_owned(), Movement::Right));
+            exit.is_some()
+                && frame.vehicles.iter().any(|o| {
+                    o.id != v.id
+                        && o.speed > 1.0
+                        && match self.place(o) {
+                            Place::Junction { edge } | Place::Approach { edge, .. } => {
+                                edge != approach
+                                    && o.movement
+                                        .and_then(|m| self.exit.get(&(edge.to_owned(), m)))
+                                        == exit
+                            }
+                            Place::Away => false,
                         }
-                        Place::Away => false,
-                    }
-            })
+                })
         } {
             out.push(Situation::RightTurnMerge);
         }
         if let Place::Approach { to_stop, .. } = place {
             if head
                 && to_stop < 8.0
-                && v.movement != Movement::Right
+                && v.movement != Some(Movement::Right)
                 && matches!(signal, SignalColour::Red | SignalColour::Yellow)
             {
                 out.push(Situation::StopAtRed);
@@ -319,7 +324,7 @@ mod tests {
             lane: lane.into(),
             lane_pos: pos,
             speed,
-            movement: m,
+            movement: Some(m),
             ..vehicle(id)
         }
     }

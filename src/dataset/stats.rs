@@ -22,6 +22,9 @@ pub struct SplitStats {
     pub pedestrians_mean: f64,
     /// Distinct vehicles, by movement.
     pub vehicles_by_movement: BTreeMap<Movement, usize>,
+    /// Distinct vehicles whose route takes no movement through the junction (side roads,
+    /// driveways, trips ending before it, U-turns).
+    pub vehicles_without_movement: usize,
     pub flagged_vehicles: usize,
     pub teleports: usize,
     pub collisions: usize,
@@ -48,7 +51,10 @@ pub fn split_stats(episodes: &[Episode], spec: WindowSpec, classifier: &Classifi
         let mut seen = BTreeSet::new();
         for v in e.frames.iter().flat_map(|f| &f.vehicles) {
             if seen.insert(v.id.as_str()) {
-                *s.vehicles_by_movement.entry(v.movement).or_default() += 1;
+                match v.movement {
+                    Some(m) => *s.vehicles_by_movement.entry(m).or_default() += 1,
+                    None => s.vehicles_without_movement += 1,
+                }
             }
         }
         s.flagged_vehicles += e.meta.flagged_vehicles.len();
@@ -116,6 +122,9 @@ pub fn markdown(stats: &BTreeMap<String, SplitStats>) -> String {
                 .to_string()
         });
     }
+    row("vehicles through no movement (side roads, U-turns)", &|s| {
+        s.vehicles_without_movement.to_string()
+    });
     for k in Situation::ALL {
         row(k.label(), &|s| {
             s.situations.get(&k).copied().unwrap_or(0).to_string()

@@ -99,7 +99,7 @@ pub(crate) mod tests {
             width: 1.8,
             lane: "N2C_2".into(),
             lane_pos: 10.0,
-            movement: Movement::Straight,
+            movement: Some(Movement::Straight),
             flagged: false,
         }
     }

@@ -420,8 +420,8 @@ pub fn tally(
                     acc.get_mut(&g).expect("every group").add(&tr, samples);
                 }
                 let later = frames[t + s.horizon].vehicle(&v.id).expect("a target");
-                if let Some(turn) = multimodal::case(layout, v, later) {
-                    coverage.add(v.movement, turn, v.yaw, samples);
+                if let Some((took, turn)) = multimodal::case(layout, v, later) {
+                    coverage.add(took, turn, v.yaw, samples);
                 }
             }
         }

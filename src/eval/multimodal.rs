@@ -17,8 +17,10 @@ use crate::scene::{Movement, Vehicle, wrap_angle};
 /// Yaw change (degrees) over the horizon that counts as turning.
 pub const TURN_DEG: f64 = 10.0;
 
-/// The turn a straight-or-turn lane allows besides straight, if `v` is a case.
-pub fn case(layout: &Layout, now: &Vehicle, later: &Vehicle) -> Option<Movement> {
+/// If `now` is a case — on a straight-or-turn lane, in the junction by `later`, taking one
+/// of the lane's two movements — the movement it took and the turn the lane allows besides
+/// straight.
+pub fn case(layout: &Layout, now: &Vehicle, later: &Vehicle) -> Option<(Movement, Movement)> {
     let pos = layout.locate(now.x, now.y, now.yaw)?;
     let Role::Incoming { movements, .. } = &layout.lane_at(&pos).role else {
         return None;
@@ -30,8 +32,8 @@ pub fn case(layout: &Layout, now: &Vehicle, later: &Vehicle) -> Option<Movement>
     let in_junction = layout
         .locate(later.x, later.y, later.yaw)
         .is_some_and(|p| matches!(layout.lane_at(&p).role, Role::Internal { .. }));
-    let took = now.movement;
-    (in_junction && (took == Movement::Straight || took == turn)).then_some(turn)
+    let took = now.movement?;
+    (in_junction && (took == Movement::Straight || took == turn)).then_some((took, turn))
 }
 
 /// A sample's movement from its yaw change.

@@ -151,7 +151,7 @@ mod tests {
             yaw,
             // What the mask may not use: make it wrong on purpose.
             lane: "nowhere".into(),
-            movement: Movement::Right,
+            movement: Some(Movement::Right),
             ..vehicle("v")
         }
     }

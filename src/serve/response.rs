@@ -199,7 +199,7 @@ mod tests {
             width: 1.8,
             lane: String::new(),
             lane_pos: 0.0,
-            movement: crate::scene::Movement::Straight,
+            movement: None,
             flagged: false,
         };
         let frames = [Frame {

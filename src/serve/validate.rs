@@ -225,7 +225,7 @@ fn vehicle(
         // Not observable by a client; the features map-match from x, y and yaw instead.
         lane: String::new(),
         lane_pos: 0.0,
-        movement: scene::Movement::Straight,
+        movement: None,
         flagged: false,
     })
 }

@@ -207,7 +207,7 @@ struct FrameBuilder<'a> {
     /// Per-step signal states; `None` for an unsignalised junction.
     tls: Option<&'a TlsStates>,
     /// Movement per vehicle, computed once from its route.
-    movements: BTreeMap<String, Movement>,
+    movements: BTreeMap<String, Option<Movement>>,
 }
 
 impl FrameBuilder<'_> {
@@ -309,8 +309,10 @@ impl FrameBuilder<'_> {
         })
     }
 
-    /// The movement of the vehicle's route through the scenario's junction.
-    fn movement(&mut self, id: &str) -> Result<Movement, SimError> {
+    /// The movement of the vehicle's route through the scenario's junction: `None` where the
+    /// route does not pass through it (traffic of a side road or a driveway in the area, a trip
+    /// that ends before the junction) or turns back there (a U-turn).
+    fn movement(&mut self, id: &str) -> Result<Option<Movement>, SimError> {
         if let Some(m) = self.movements.get(id) {
             return Ok(*m);
         }
@@ -323,13 +325,7 @@ impl FrameBuilder<'_> {
                 self.net.edges.get(&w[0]).and_then(|e| e.to.as_deref())
                     == Some(self.scenario.junction.as_str())
             })
-            .and_then(|w| self.net.movement(&w[0], &w[1]))
-            .ok_or_else(|| {
-                SimError::Inconsistent(format!(
-                    "route {route:?} of vehicle {id} does not cross junction {}",
-                    self.scenario.junction
-                ))
-            })?;
+            .and_then(|w| self.net.movement(&w[0], &w[1]));
         self.movements.insert(id.to_owned(), m);
         Ok(m)
     }

@@ -27,6 +27,12 @@ pub fn family() -> Vec<Scenario> {
     v
 }
 
+/// A netconvert net without its header comment (its date and the options' paths).
+pub fn without_header(xml: &str) -> &str {
+    let end = xml.find("-->").expect("netconvert writes a header comment");
+    &xml[end + 3..]
+}
+
 /// The SUMO the tests run. A missing SUMO fails the test: CI installs it with
 /// scripts/install-sumo.sh, and the README's test command sets SUMO_HOME.
 pub fn sumo() -> Sumo {

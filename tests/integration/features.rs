@@ -6,7 +6,7 @@ use crate::common;
 
 use maip::dataset::{WindowSpec, windows};
 use maip::features::{FeatureBuilder, Normalizer};
-use maip::scene::{Frame, Movement};
+use maip::scene::Frame;
 use maip::sim::{RecordSettings, record};
 
 #[test]
@@ -56,7 +56,7 @@ fn dataset_window_and_hand_written_scene_give_identical_tensors() {
             for v in &mut f.vehicles {
                 v.lane.clear();
                 v.lane_pos = 0.0;
-                v.movement = Movement::Straight;
+                v.movement = None;
             }
             for p in &mut f.pedestrians {
                 p.edge.clear();

@@ -8,12 +8,6 @@ use std::collections::BTreeSet;
 use maip::map::{Net, SignalGroups};
 use maip::scene::Movement;
 
-/// netconvert's output without its leading comment (which holds a time stamp and paths).
-fn without_header(xml: &str) -> &str {
-    let end = xml.find("-->").expect("netconvert writes a header comment");
-    &xml[end + 3..]
-}
-
 #[test]
 fn every_committed_net_is_rebuilt_from_its_sources() {
     let family = common::family();
@@ -25,7 +19,7 @@ fn every_committed_net_is_rebuilt_from_its_sources() {
         let fresh = std::fs::read_to_string(fresh).unwrap();
         let committed = std::fs::read_to_string(&s.net).unwrap();
         assert!(
-            without_header(&fresh) == without_header(&committed),
+            common::without_header(&fresh) == common::without_header(&committed),
             "{} is stale: run `maip build-net --scenario {}` and commit it",
             s.net.display(),
             s.dir.display()
@@ -61,7 +55,7 @@ fn every_scenario_simulates_and_records() {
         let movements: BTreeSet<Movement> = e
             .frames
             .iter()
-            .flat_map(|f| f.vehicles.iter().map(|v| v.movement))
+            .flat_map(|f| f.vehicles.iter().filter_map(|v| v.movement))
             .collect();
         assert!(movements.len() >= 2, "{}: {movements:?}", s.id);
         let want: BTreeSet<&str> = groups.ids().collect();

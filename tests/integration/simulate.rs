@@ -55,7 +55,12 @@ fn two_simulated_minutes_hold_the_scene() {
     assert!(vehicles_seen as f64 / 600.0 > 2.0, "vehicles in the area");
     assert_eq!(
         movements,
-        BTreeSet::from([Movement::Straight, Movement::Left, Movement::Right])
+        // Every route of the shipped demand crosses the junction: none without a movement.
+        BTreeSet::from([
+            Some(Movement::Straight),
+            Some(Movement::Left),
+            Some(Movement::Right)
+        ])
     );
     for g in ["ns", "ew"] {
         for c in [SignalColour::Green, SignalColour::Yellow, SignalColour::Red] {
