@@ -56,10 +56,11 @@ pub struct StatsArgs {
     /// Data set directory (a single map's, or a family's: then every map's statistics).
     #[arg(long, default_value = "data/default")]
     data: PathBuf,
-    /// Scenario directory (for the map the situations are recognised on; a family's maps
-    /// name their own).
-    #[arg(long, default_value = "scenarios/intersection")]
-    scenario: PathBuf,
+    /// Scenario directory (for the map the situations are recognised on) of a one-map data
+    /// set; by default the one it was built from (`scenarios/<its map>` where that is gone).
+    /// Another map's is refused. A family's maps name their own.
+    #[arg(long)]
+    scenario: Option<PathBuf>,
     #[command(flatten)]
     windows: WindowArgs,
 }
@@ -135,7 +136,7 @@ pub fn run(c: Command) -> anyhow::Result<()> {
         Command::Stats(a) => {
             let spec =
                 WindowSpec::new(a.windows.history, a.windows.future).map_err(anyhow::Error::msg)?;
-            let scenario = Scenario::load(&a.scenario)?;
+            let scenario = super::data_map::scenario_of(&a.data, a.scenario.as_deref())?;
             report(&scenario, &a.data, spec)
         }
     }

@@ -8,7 +8,7 @@ use maip::dataset::Manifest;
 use maip::dataset::situations::Classifier;
 use maip::eval::{EvalSettings, Group, Method, MethodScores, evaluate, report};
 use maip::model::Artifact;
-use maip::scenario::{Scenario, Split};
+use maip::scenario::Split;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -19,8 +19,10 @@ pub struct Args {
     /// choosing hyperparameters without looking at the test split.
     #[arg(long, value_enum, default_value = "test")]
     split: Split,
-    #[arg(long, default_value = "scenarios/intersection")]
-    scenario: PathBuf,
+    /// The scenario directory of a one-map data set; by default the one it was built from
+    /// (`scenarios/<its map>` where that is gone). Another map's is refused.
+    #[arg(long)]
+    scenario: Option<PathBuf>,
     /// Trained model directories, each evaluated with K samples.
     #[arg(long = "model")]
     models: Vec<PathBuf>,
@@ -71,7 +73,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if maip::dataset::FamilyManifest::exists(&a.data) {
         return run_family(&a);
     }
-    let scenario = Scenario::load(&a.scenario)?;
+    let scenario = super::data_map::scenario_of(&a.data, a.scenario.as_deref())?;
     let manifest = Manifest::read(&a.data)?;
     let mut test = manifest.load_split(&a.data, a.split)?;
     let motion = (a.rotate_deg != 0.0)

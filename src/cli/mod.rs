@@ -1,6 +1,7 @@
 //! Subcommands: each parses its own settings and calls into the library.
 
 mod chart;
+mod data_map;
 mod dataset;
 mod eval;
 mod health;

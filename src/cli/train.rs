@@ -4,7 +4,6 @@ use std::path::PathBuf;
 use anyhow::Context;
 use maip::features::InputFrame;
 use maip::model::ModelKind;
-use maip::scenario::Scenario;
 use maip::train::{TrainConfig, TrainJob, train};
 
 #[derive(Debug, clap::Args)]
@@ -20,9 +19,11 @@ pub struct Args {
     /// model on all its training maps).
     #[arg(long, default_value = "data/default")]
     data: PathBuf,
-    /// Scenario directory of a single-map data set (its map is rasterised for X1..X3).
-    #[arg(long, default_value = "scenarios/intersection")]
-    scenario: PathBuf,
+    /// Scenario directory of a one-map data set (its map is rasterised for X1..X3); by default
+    /// the one it was built from (`scenarios/<its map>` where that is gone). Another map's is
+    /// refused.
+    #[arg(long)]
+    scenario: Option<PathBuf>,
     /// Artifact directory; defaults to models/<model>.
     #[arg(long)]
     out: Option<PathBuf>,
@@ -76,10 +77,7 @@ pub struct Args {
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
-    let scenario = match maip::dataset::FamilyManifest::exists(&a.data) {
-        true => None,
-        false => Some(Scenario::load(&a.scenario)?),
-    };
+    // The settings are checked before any file is read.
     let mut config = TrainConfig::preset(&a.preset, a.model)?.with_seed(a.seed);
     if let Some(e) = a.epochs {
         config.max_epochs = e;
@@ -110,6 +108,13 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let checkpoint = a.checkpoint_dir.unwrap_or_else(|| {
         PathBuf::from("data/checkpoints").join(format!("{}-{}-seed{}", a.model, a.preset, a.seed))
     });
+    let scenario = match maip::dataset::FamilyManifest::exists(&a.data) {
+        true => None,
+        false => Some(super::data_map::scenario_of(
+            &a.data,
+            a.scenario.as_deref(),
+        )?),
+    };
     let command = std::env::args().collect::<Vec<_>>().join(" ");
     let job = TrainJob {
         config,

@@ -25,7 +25,13 @@ pub enum BuildError {
 /// `manifest.json` at a data set's root.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Manifest {
+    /// The id of the map it was recorded at.
     pub scenario: String,
+    /// The scenario directory it was built from, as `dataset build` was given it (relative to
+    /// where that ran): `maip train`, `eval` and `dataset stats` read the map from it unless
+    /// `--scenario` names one. Absent in data sets written before it was recorded.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scenario_dir: Option<String>,
     pub preset: String,
     pub scale: f64,
     pub episode_s: f64,
@@ -130,6 +136,7 @@ pub fn build_splits(
     episodes.sort_by_key(|e| (e.split, e.seed));
     let manifest = Manifest {
         scenario: scenario.id.clone(),
+        scenario_dir: Some(scenario.dir.display().to_string()),
         preset: preset.to_owned(),
         scale,
         episode_s: scenario.splits.episode_s,
