@@ -16,6 +16,7 @@ mod family;
 mod features;
 mod golden;
 mod maps;
+mod osm;
 mod render;
 mod scenario;
 mod serve;

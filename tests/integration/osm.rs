@@ -1,0 +1,269 @@
+//! A junction of one's own, from OpenStreetMap, the way docs/service.md ("A map from
+//! OpenStreetMap") says: `docs/examples/osm/` — `junction.osm` (a signalised four-arm junction
+//! at 84–98°, a side street, a cycleway and a footway), the net `netconvert -c osm.netccfg`
+//! builds from it in its UTM frame (5.8 million metres north), demand over it — recorded with
+//! SUMO, and served in its own frame and moved to the origin.
+
+use std::collections::BTreeSet;
+use std::path::{Path, PathBuf};
+
+use maip::scenario::Scenario;
+use maip::scene::{Frame, Movement};
+use maip::sim::{RecordSettings, record};
+use maip_api::v1 as pb;
+
+use crate::common;
+use crate::serve::{settings, start};
+
+/// The OSM node of the signalised junction, which keeps its id in the net.
+const JUNCTION: &str = "1";
+
+fn example() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/examples/osm")
+}
+
+/// The net's `netOffset` (net = projected + offset).
+fn net_offset(net: &Path) -> (f64, f64) {
+    let text = std::fs::read_to_string(net).unwrap();
+    let at = text.find("netOffset=\"").expect("a location element") + "netOffset=\"".len();
+    let value = &text[at..at + text[at..].find('"').unwrap()];
+    let (x, y) = value.split_once(',').unwrap();
+    (x.parse().unwrap(), y.parse().unwrap())
+}
+
+fn registration(id: &str, net: &Path) -> pb::RegisterMapRequest {
+    pb::RegisterMapRequest {
+        map_id: id.into(),
+        net: std::fs::read(net).unwrap(),
+        junction: JUNCTION.into(),
+        area_half_size_m: 0.0,
+        signal_groups: Vec::new(),
+    }
+}
+
+/// The T_h frames up to `t` on map `id`, every position moved by (dx, dy).
+fn scene(frames: &[Frame], t: usize, id: &str, (dx, dy): (f64, f64)) -> pb::PredictRequest {
+    let mut frames: Vec<pb::Frame> = frames[t + 1 - 10..=t].iter().map(Frame::to_wire).collect();
+    for f in &mut frames {
+        for v in &mut f.vehicles {
+            v.x += dx;
+            v.y += dy;
+        }
+        for p in &mut f.pedestrians {
+            p.x += dx;
+            p.y += dy;
+        }
+    }
+    pb::PredictRequest {
+        map_id: id.into(),
+        frames,
+        options: Some(pb::PredictOptions {
+            samples: 20,
+            vehicle_ids: Vec::new(),
+            seed: Some(7),
+        }),
+    }
+}
+
+/// SUMO records the junction's traffic, the vehicles that take no movement through it
+/// included; the net in its UTM frame and the net moved to the origin are one map (the same
+/// X1 version and signal groups), and a scene recorded on it gets the same futures in either
+/// frame, to 1e-6 m, each vehicle's within the map.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_junction_from_openstreetmap_is_recorded_and_served_in_its_own_frame() {
+    let s = Scenario::load(&example()).unwrap();
+    let sumo = common::sumo();
+    let dir = tempfile::tempdir().unwrap();
+    // The committed net is what the documented options make of the extract.
+    let fresh = dir.path().join("fresh.net.xml");
+    sumo.build_net(&s.netccfg, &fresh).unwrap();
+    let committed = std::fs::read_to_string(&s.net).unwrap();
+    assert!(
+        common::without_header(&std::fs::read_to_string(&fresh).unwrap())
+            == common::without_header(&committed),
+        "{} is stale: run `maip build-net --scenario {}` and commit it",
+        s.net.display(),
+        s.dir.display()
+    );
+    assert_eq!(net_offset(&s.net), (0.0, 0.0), "the UTM frame kept");
+    // The same extract moved near the origin, as netconvert does by default.
+    let near = dir.path().join("near.net.xml");
+    let mut cmd = sumo.command("netconvert");
+    cmd.arg("-c")
+        .arg(&s.netccfg)
+        .arg("--output-file")
+        .arg(&near)
+        .args(["--offset.disable-normalization", "false"])
+        .current_dir(&s.dir);
+    sumo.run("netconvert", &mut cmd).unwrap();
+    let (ox, oy) = net_offset(&near);
+    assert!(
+        oy < -5.8e6 && ox < -3.9e5,
+        "netOffset {ox}, {oy}: UTM zone 33 north"
+    );
+
+    let two_minutes = RecordSettings {
+        seed: 3,
+        duration_s: 120.0,
+        scale: 1.0,
+    };
+    let episode = record(&sumo, &s, &two_minutes).unwrap();
+    let mut movements = BTreeSet::new();
+    for v in episode.frames.iter().flat_map(|f| &f.vehicles) {
+        movements.insert((v.id.split('.').next().unwrap().to_owned(), v.movement));
+    }
+    for (flow, movement) in [
+        ("we", Some(Movement::Straight)),
+        ("ns", Some(Movement::Straight)),
+        ("wn", Some(Movement::Left)),
+        ("ws", Some(Movement::Right)),
+        ("side", None),
+        ("uturn", None),
+        ("short", None),
+    ] {
+        assert!(
+            movements.contains(&(flow.to_owned(), movement)),
+            "{flow}: {movements:?}"
+        );
+    }
+    // Both signal groups change in two minutes.
+    let colours: BTreeSet<_> = episode
+        .frames
+        .iter()
+        .flat_map(|f| f.signals.values().copied())
+        .collect();
+    assert!(colours.len() >= 2, "{colours:?}");
+
+    let store = tempfile::tempdir().unwrap();
+    let mut admin = settings();
+    admin.admin_token = Some("token".into());
+    admin.map_store = store.path().to_owned();
+    let running = start(&admin).await;
+    let utm_info = running
+        .engine
+        .register_map(registration("osm-utm", &s.net))
+        .await
+        .unwrap()
+        .map
+        .unwrap();
+    let near_info = running
+        .engine
+        .register_map(registration("osm", &near))
+        .await
+        .unwrap()
+        .map
+        .unwrap();
+    assert!(!near_info.trained);
+    assert_eq!(
+        near_info.version, utm_info.version,
+        "one X1 in either frame"
+    );
+    assert_eq!(near_info.signal_groups, utm_info.signal_groups);
+    assert_eq!(near_info.signal_groups.len(), 2, "{near_info:?}");
+    assert!((utm_info.origin_y - near_info.origin_y + oy).abs() < 1e-6);
+
+    let f = &episode.frames;
+    let busiest = (9..f.len()).max_by_key(|&t| f[t].vehicles.len()).unwrap();
+    let mut compared = 0;
+    for t in [busiest, 9 + (f.len() - 10) / 2, f.len() - 1] {
+        let a = running
+            .engine
+            .predict(scene(f, t, "osm", (ox, oy)), None)
+            .await
+            .unwrap();
+        let b = running
+            .engine
+            .predict(scene(f, t, "osm-utm", (0.0, 0.0)), None)
+            .await
+            .unwrap();
+        assert!(a.vehicles_outside_map.is_empty());
+        assert_eq!(a.vehicles.len(), f[t].vehicles.len());
+        assert_eq!(a.vehicles.len(), b.vehicles.len());
+        for (va, vb) in a.vehicles.iter().zip(&b.vehicles) {
+            assert_eq!(va.vehicle_id, vb.vehicle_id);
+            for (sa, sb) in va.samples.iter().zip(&vb.samples) {
+                for (pa, pb) in sa.points.iter().zip(&sb.points) {
+                    let (x, y) = (pb.x + ox, pb.y + oy);
+                    assert!(
+                        (pa.x - x).abs() < 1e-6 && (pa.y - y).abs() < 1e-6,
+                        "{} at t = {}: ({}, {}) against ({x}, {y})",
+                        va.vehicle_id,
+                        pa.t,
+                        pa.x,
+                        pa.y
+                    );
+                    assert!((pa.speed - pb.speed).abs() < 1e-9 && (pa.yaw - pb.yaw).abs() < 1e-9);
+                    compared += 1;
+                }
+            }
+        }
+    }
+    assert!(compared > 3 * 20 * 15, "{compared} points compared");
+    running.shutdown().await;
+}
+
+/// A data set built at the example's map is read with that map by `maip dataset stats` (and
+/// `train`, `eval`: one function picks it) without `--scenario` — before, they took the
+/// shipped intersection's whatever the data set's map — and another map's `--scenario` is
+/// refused, naming both.
+#[test]
+fn a_data_set_is_read_with_the_map_it_was_recorded_at() {
+    let dir = tempfile::tempdir().unwrap();
+    for e in std::fs::read_dir(example()).unwrap() {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), dir.path().join(e.file_name())).unwrap();
+    }
+    let toml = dir.path().join("scenario.toml");
+    let text = std::fs::read_to_string(&toml).unwrap();
+    std::fs::write(
+        &toml,
+        text.replace("episode_s = 1000.0", "episode_s = 60.0"),
+    )
+    .unwrap();
+    let s = Scenario::load(dir.path()).unwrap();
+    let root = dir.path().join("data");
+    let manifest =
+        maip::dataset::build(&common::sumo(), &s, "default", 1.0, &root, 2, |_, _, _| {}).unwrap();
+    assert_eq!(manifest.scenario, "osm-example");
+
+    let maip = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+            .arg("dataset")
+            .arg("stats")
+            .arg("--data")
+            .arg(&root)
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let own = maip(&[]);
+    let stdout = String::from_utf8_lossy(&own.stdout);
+    assert!(
+        own.status.success(),
+        "{}",
+        String::from_utf8_lossy(&own.stderr)
+    );
+    // Situations are found on the map's own lanes: on another map's, where none of the
+    // recorded lanes is, there would be none.
+    let count = |label: &str| -> u32 {
+        let row = stdout
+            .lines()
+            .find(|l| l.starts_with(&format!("| {label}")))
+            .unwrap_or_else(|| panic!("no {label} in {stdout}"));
+        row.split('|')
+            .filter_map(|c| c.trim().parse::<u32>().ok())
+            .sum()
+    };
+    assert!(count("queued behind a stopped vehicle") > 0, "{stdout}");
+    assert!(count("vehicles through no movement") > 0, "{stdout}");
+
+    let other = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
+    let refused = maip(&["--scenario", other.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success());
+    assert!(
+        stderr.contains("recorded at map \"osm-example\"")
+            && stderr.contains("is map \"intersection\""),
+        "{stderr}"
+    );
+}
