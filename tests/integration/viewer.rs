@@ -142,7 +142,9 @@ async fn open_file(c: &Client, file: &Path) {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_viewer_draws_every_vehicles_futures_and_shows_bad_files() {
     let mut s = settings();
-    s.maps = vec![Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios")];
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // Beside the shipped maps, the OpenStreetMap example in its UTM frame (5.8e6 m north).
+    s.maps = vec![root.join("scenarios"), root.join("docs/examples/osm")];
     let running = start(&s).await;
     let driver = Driver::start().await;
     let c = driver.session().await;
@@ -177,6 +179,32 @@ async fn the_viewer_draws_every_vehicles_futures_and_shows_bad_files() {
     .await;
 
     // An example, picked in its list, brings its map; play it for 20 frames.
+    // A map in a UTM frame is drawn in metres from the view's centre: the canvas's matrix
+    // (single precision in Chromium) gets no world coordinates, which it would resolve to half
+    // a metre there. And a link with the map in its query keeps it through `/viewer`'s
+    // redirect to the page.
+    c.goto(&http_url(&running, "/viewer?map=osm-example"))
+        .await
+        .unwrap();
+    until(
+        &c,
+        "return document.body.dataset.ready === 'true' && document.body.dataset.map === 'osm-example'",
+        Duration::from_secs(30),
+    )
+    .await;
+    let drawn = eval(
+        &c,
+        "const c = document.getElementById('canvas'), m = c.getContext('2d').getTransform();
+         return [m.e, m.f, c.width, c.height, window.maip.state.geometry.map.originY];",
+    )
+    .await;
+    let [e, f, w, h, origin_y] = std::array::from_fn(|i| drawn[i].as_f64().unwrap());
+    assert!(origin_y > 5.8e6, "{drawn}");
+    assert!(
+        e.abs() <= w && f.abs() <= h,
+        "the canvas translates by {e}, {f}"
+    );
+
     select(&c, "example", EXAMPLE).await;
     until(
         &c,

@@ -308,6 +308,14 @@ function vehicleHue(id) {
   return h % 360;
 }
 
+// The canvas draws in metres from `at`, the world point at its centre, not in the map's own
+// frame: Chromium's canvas (Skia) holds paths and its matrix in single precision, which at a
+// UTM northing (5.8 million metres) resolves half a metre, and a transform that subtracts such
+// numbers loses more. World → drawn coordinates in double precision here, per frame.
+let at = { x: 0, y: 0 };
+const lx = (x) => num(x) - at.x;
+const ly = (y) => num(y) - at.y;
+
 function draw() {
   const c = $("canvas");
   const dpr = window.devicePixelRatio || 1;
@@ -322,8 +330,9 @@ function draw() {
   ctx.fillStyle = "#6d8a62";
   ctx.fillRect(0, 0, c.width, c.height);
   const v = state.view;
-  // World (x east, y north) to canvas pixels: y flips.
-  ctx.setTransform(dpr * v.scale, 0, 0, -dpr * v.scale, dpr * (w / 2 - v.cx * v.scale), dpr * (h / 2 + v.cy * v.scale));
+  // Metres from the view's centre (x east, y north) to canvas pixels: y flips.
+  at = { x: v.cx, y: v.cy };
+  ctx.setTransform(dpr * v.scale, 0, 0, -dpr * v.scale, (dpr * w) / 2, (dpr * h) / 2);
   const px = 1 / v.scale; // one screen pixel in metres
   if (state.geometry) drawMap(ctx, px);
   const frame = state.scene && state.scene.frames[state.index];
@@ -347,7 +356,7 @@ function draw() {
 
 function path(ctx, pts, close = false) {
   ctx.beginPath();
-  pts.forEach((p, i) => (i ? ctx.lineTo(num(p.x), num(p.y)) : ctx.moveTo(num(p.x), num(p.y))));
+  pts.forEach((p, i) => (i ? ctx.lineTo(lx(p.x), ly(p.y)) : ctx.moveTo(lx(p.x), ly(p.y))));
   if (close) ctx.closePath();
 }
 
@@ -365,7 +374,7 @@ function drawMap(ctx, px) {
   const g = state.geometry;
   const { x0, y0, size } = square();
   ctx.fillStyle = "#7a9670"; // the raster square, a shade lighter
-  ctx.fillRect(x0, y0, size, size);
+  ctx.fillRect(lx(x0), ly(y0), size, size);
   for (const s of g.sidewalks || []) strip(ctx, s, "#c4c4bd");
   ctx.fillStyle = "#c4c4bd";
   for (const w of g.walkingAreas || []) {
@@ -413,7 +422,7 @@ function drawMap(ctx, px) {
   ctx.strokeStyle = "rgba(255,255,255,0.35)";
   ctx.lineWidth = 1.5 * px;
   ctx.setLineDash([6 * px, 4 * px]);
-  ctx.strokeRect(x0, y0, size, size);
+  ctx.strokeRect(lx(x0), ly(y0), size, size);
   ctx.setLineDash([]);
 }
 
@@ -425,7 +434,7 @@ function drawSignals(ctx, frame) {
   for (const h of g.signalHeads || []) {
     const p = h.position || {};
     ctx.beginPath();
-    ctx.arc(num(p.x), num(p.y), 0.8, 0, 2 * Math.PI);
+    ctx.arc(lx(p.x), ly(p.y), 0.8, 0, 2 * Math.PI);
     ctx.fillStyle = COLOUR[colours[h.group]] || COLOUR.SIGNAL_COLOUR_OFF;
     ctx.fill();
     ctx.lineWidth = 0.15;
@@ -466,7 +475,7 @@ function drawPredictions(ctx, response, frame, px, record) {
         const my = pts.reduce((a, p) => a + num(p.y), 0) / pts.length;
         const r = Math.sqrt(pts.reduce((a, p) => a + (num(p.x) - mx) ** 2 + (num(p.y) - my) ** 2, 0) / pts.length);
         ctx.beginPath();
-        ctx.arc(mx, my, Math.max(r, 0.15), 0, 2 * Math.PI);
+        ctx.arc(lx(mx), ly(my), Math.max(r, 0.15), 0, 2 * Math.PI);
         ctx.fill();
       }
     }
@@ -498,7 +507,7 @@ function drawPredictions(ctx, response, frame, px, record) {
 function drawActors(ctx, frame, record) {
   for (const p of frame.pedestrians || []) {
     ctx.beginPath();
-    ctx.arc(num(p.x), num(p.y), 0.45, 0, 2 * Math.PI);
+    ctx.arc(lx(p.x), ly(p.y), 0.45, 0, 2 * Math.PI);
     ctx.fillStyle = "#ffd60a";
     ctx.fill();
     ctx.lineWidth = 0.1;
@@ -509,7 +518,7 @@ function drawActors(ctx, frame, record) {
     const length = v.length ?? 5.0;
     const width = v.width ?? 1.8;
     ctx.save();
-    ctx.translate(num(v.x), num(v.y));
+    ctx.translate(lx(v.x), ly(v.y));
     ctx.rotate(num(v.yaw));
     ctx.fillStyle = v.id === state.selected ? "#ff9f1c" : "#f2f2f2";
     ctx.strokeStyle = "#151515";
@@ -530,14 +539,14 @@ function drawActors(ctx, frame, record) {
 function drawLabels(ctx, frame, record) {
   const vehicles = frame.vehicles || [];
   const dpr = window.devicePixelRatio || 1;
-  const m = ctx.getTransform(); // world metres → device pixels
+  const m = ctx.getTransform(); // metres from `at` → device pixels
   const screen = (x, y) => [(m.a * x + m.c * y + m.e) / dpr, (m.b * x + m.d * y + m.f) / dpr];
   const scale = state.view.scale;
   const taken = []; // [x0, y0, x1, y1]
   const free = (r) => taken.every((t) => r[2] <= t[0] || r[0] >= t[2] || r[3] <= t[1] || r[1] >= t[3]);
   const centre = new Map();
   for (const v of vehicles) {
-    const [cx, cy] = screen(num(v.x), num(v.y));
+    const [cx, cy] = screen(lx(v.x), ly(v.y));
     const half = 0.5 * Math.hypot(v.length ?? 5.0, v.width ?? 1.8) * scale;
     centre.set(v.id, [cx, cy, half]);
     // The box's own bounds, a little inside its circle: a label may touch a corner's circle,
