@@ -18,7 +18,8 @@ pub struct Args {
     /// Vehicle whose mask and X3 are drawn; default: the one attending to most cells.
     #[arg(long)]
     vehicle: Option<String>,
-    /// Scenario directory; by default `scenarios/<the map the episode was recorded at>`.
+    /// Scenario directory; by default the one of the data set the episode lies in, else
+    /// `scenarios/<the map the episode was recorded at>`. Another map's is refused.
     #[arg(long)]
     scenario: Option<PathBuf>,
     /// Grid resolution, m per cell.
@@ -41,19 +42,12 @@ pub struct Args {
 
 pub fn run(a: Args) -> anyhow::Result<()> {
     let episode = format::read_episode(&a.episode)?;
-    let recorded_at = &episode.meta.scenario;
-    let dir = a
-        .scenario
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("scenarios").join(recorded_at));
-    let scenario = Scenario::load(&dir).with_context(|| format!("scenario {}", dir.display()))?;
     // Drawn on another map, the episode's entities would fall off it or onto the wrong lanes.
-    anyhow::ensure!(
-        &scenario.id == recorded_at,
-        "the episode was recorded at {recorded_at:?}, {} is {:?}",
-        dir.display(),
-        scenario.id
-    );
+    let scenario = super::data_map::scenario_of_episode(
+        &a.episode,
+        &episode.meta.scenario,
+        a.scenario.as_deref(),
+    )?;
     let (_, _, layout) = maip::map::load(&scenario, a.resolution)?;
     let frame = episode
         .frames

@@ -203,9 +203,9 @@ async fn a_junction_from_openstreetmap_is_recorded_and_served_in_its_own_frame()
 }
 
 /// A data set built at the example's map is read with that map by `maip dataset stats` (and
-/// `train`, `eval`: one function picks it) without `--scenario` — before, they took the
-/// shipped intersection's whatever the data set's map — and another map's `--scenario` is
-/// refused, naming both.
+/// `train`, `eval`: one function picks it) and `render` without `--scenario` — before, they
+/// took the shipped intersection's (render: `scenarios/<the map>`, not there) — and another
+/// map's `--scenario` is refused, naming both.
 #[test]
 fn a_data_set_is_read_with_the_map_it_was_recorded_at() {
     let dir = tempfile::tempdir().unwrap();
@@ -256,6 +256,23 @@ fn a_data_set_is_read_with_the_map_it_was_recorded_at() {
     };
     assert!(count("queued behind a stopped vehicle") > 0, "{stdout}");
     assert!(count("vehicles through no movement") > 0, "{stdout}");
+
+    // `maip render` finds the map of an episode of the data set the same way.
+    let pictures = dir.path().join("pictures");
+    let render = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+        .arg("render")
+        .arg("--episode")
+        .arg(root.join("test/seed-9001"))
+        .args(["--frame", "100", "--out"])
+        .arg(&pictures)
+        .output()
+        .unwrap();
+    assert!(
+        render.status.success(),
+        "{}",
+        String::from_utf8_lossy(&render.stderr)
+    );
+    assert!(pictures.join("x1.png").is_file());
 
     let other = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
     let refused = maip(&["--scenario", other.to_str().unwrap()]);

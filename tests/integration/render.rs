@@ -97,5 +97,5 @@ fn render_draws_an_episode_on_its_own_map() {
     let out = render(&["--scenario", "scenarios/intersection"]);
     assert!(!out.status.success());
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("recorded at \"far-origin\""), "{err}");
+    assert!(err.contains("recorded at map \"far-origin\""), "{err}");
 }
