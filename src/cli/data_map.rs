@@ -13,7 +13,15 @@ use maip::scenario::Scenario;
 /// another map than the data set's — else the directory its manifest records (where it still
 /// is), else `scenarios/<the map's id>`.
 pub fn scenario_of(data: &Path, flag: Option<&Path>) -> anyhow::Result<Scenario> {
-    let manifest = Manifest::read(data)?;
+    scenario_in(&Manifest::read(data)?, data, flag)
+}
+
+/// [`scenario_of`] for a data set whose manifest the caller has read.
+pub fn scenario_in(
+    manifest: &Manifest,
+    data: &Path,
+    flag: Option<&Path>,
+) -> anyhow::Result<Scenario> {
     resolve(
         &format!("data set {}", data.display()),
         &manifest.scenario,

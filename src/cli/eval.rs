@@ -73,8 +73,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     if maip::dataset::FamilyManifest::exists(&a.data) {
         return run_family(&a);
     }
-    let scenario = super::data_map::scenario_of(&a.data, a.scenario.as_deref())?;
     let manifest = Manifest::read(&a.data)?;
+    let scenario = super::data_map::scenario_in(&manifest, &a.data, a.scenario.as_deref())?;
     let mut test = manifest.load_split(&a.data, a.split)?;
     let motion = (a.rotate_deg != 0.0)
         .then(|| -> anyhow::Result<maip::map::Motion> {

@@ -105,7 +105,6 @@ async fn a_registered_map_predicts_as_shipped_survives_a_restart_and_is_deleted(
     // A shipped map has no registration time: the JSON mapping leaves the field out.
     let listed: serde_json::Value = common::http()
         .get(http_url(&running, "/v1/maps/intersection"))
-        .bearer_auth(TOKEN)
         .send()
         .await
         .unwrap()

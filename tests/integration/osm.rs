@@ -15,9 +15,6 @@ use maip_api::v1 as pb;
 use crate::common;
 use crate::serve::{settings, start};
 
-/// The OSM node of the signalised junction, which keeps its id in the net.
-const JUNCTION: &str = "1";
-
 fn example() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/examples/osm")
 }
@@ -31,13 +28,12 @@ fn net_offset(net: &Path) -> (f64, f64) {
     (x.parse().unwrap(), y.parse().unwrap())
 }
 
-fn registration(id: &str, net: &Path) -> pb::RegisterMapRequest {
+/// The example's registration under `id`, with the net at `net` (`maip-client map register
+/// --scenario` sends the same).
+fn registration(s: &Scenario, id: &str, net: &Path) -> pb::RegisterMapRequest {
     pb::RegisterMapRequest {
-        map_id: id.into(),
         net: std::fs::read(net).unwrap(),
-        junction: JUNCTION.into(),
-        area_half_size_m: 0.0,
-        signal_groups: Vec::new(),
+        ..s.registration(Some(id)).unwrap()
     }
 }
 
@@ -141,14 +137,14 @@ async fn a_junction_from_openstreetmap_is_recorded_and_served_in_its_own_frame()
     let running = start(&admin).await;
     let utm_info = running
         .engine
-        .register_map(registration("osm-utm", &s.net))
+        .register_map(registration(&s, "osm-utm", &s.net))
         .await
         .unwrap()
         .map
         .unwrap();
     let near_info = running
         .engine
-        .register_map(registration("osm", &near))
+        .register_map(registration(&s, "osm", &near))
         .await
         .unwrap()
         .map

@@ -366,6 +366,8 @@ fn eval_writes_the_results_document() {
         .args(["--scenario", &scenario.dir.display().to_string()])
         .args(&args)
         .args(["--k", "4", "--frame-stride", "15", "--figure", "img/a.png"])
+        // Not the default horizon (5), so that the report's T_p is the one asked for.
+        .args(["--horizon", "4"])
         .args([
             "--out",
             &doc.display().to_string(),
@@ -389,9 +391,8 @@ fn eval_writes_the_results_document() {
     ] {
         assert!(md.contains(section), "{section} missing from\n{md}");
     }
-    // The horizon scored is the one asked for (the default, 5 frames), and the command is
-    // the one that ran.
-    assert!(md.contains("with T_p = 5\nrecorded future frames"), "{md}");
+    // The horizon scored is the one asked for, and the command is the one that ran.
+    assert!(md.contains("with T_p = 4\nrecorded future frames"), "{md}");
     assert!(md.contains("Written by `maip eval`"), "{md}");
     assert!(md.contains(" eval --data "), "{md}");
     assert!(md.contains("| MAIP (smoke) | θ (°) |"), "{md}");
