@@ -7,6 +7,7 @@ mod eval;
 mod health;
 mod net;
 mod render;
+mod scenario;
 mod serve;
 mod simulate;
 #[cfg(feature = "train")]
@@ -40,6 +41,9 @@ enum Command {
     Dataset(dataset::Command),
     /// Rebuild a scenario's SUMO network from its plain-XML sources with netconvert.
     BuildNet(net::Args),
+    /// Scenario directories of one's own: `init` writes one around a net one has.
+    #[command(subcommand)]
+    Scenario(scenario::Command),
     /// Draw a recorded frame: X1, X2, X2 with one vehicle's mask, X3 and a scene view (PNG).
     Render(render::Args),
     /// Train a model (MAIP or a comparison variant) on a data set and write its artifact.
@@ -101,6 +105,7 @@ pub fn run(cli: Cli) -> anyhow::Result<bool> {
         Command::Simulate(a) => simulate::run(a).map(|()| true),
         Command::Dataset(c) => dataset::run(c).map(|()| true),
         Command::BuildNet(a) => net::run(a).map(|()| true),
+        Command::Scenario(c) => scenario::run(c).map(|()| true),
         Command::Render(a) => render::run(a).map(|()| true),
         Command::Train(a) => train::run(a).map(|()| true),
         Command::Eval(a) => eval::run(a).map(|()| true),

@@ -10,7 +10,15 @@ pub struct Args {
 
 pub fn run(a: Args) -> anyhow::Result<()> {
     let (sumo, scenario) = a.sumo.load()?;
-    sumo.build_net(&scenario.netccfg, &scenario.net)?;
+    let Some(netccfg) = &scenario.netccfg else {
+        anyhow::bail!(
+            "scenario {} has no netccfg in its scenario.toml: its net ({}) came as it is, not \
+             from plain-XML sources here, so there is nothing to rebuild it from",
+            scenario.id,
+            scenario.net.display()
+        );
+    };
+    sumo.build_net(netccfg, &scenario.net)?;
     let net = Net::from_file(&scenario.net)?;
     tracing::info!(
         net = %scenario.net.display(),

@@ -136,5 +136,32 @@ pub fn build(
     Ok((groups, layout))
 }
 
+/// The longest map id.
+pub const MAX_MAP_ID_CHARS: usize = 64;
+
+/// Checks a map id: 1..64 of `[A-Za-z0-9._-]`, not starting with a dot — it names a scenario
+/// directory's files, a map store's file (hidden files being the store's temporaries), a URL
+/// segment and a metric label. The message says what is wrong.
+pub fn check_id(id: &str) -> Result<(), String> {
+    if id.is_empty() {
+        return Err("must not be empty".into());
+    }
+    if id.chars().count() > MAX_MAP_ID_CHARS {
+        return Err(format!("longer than {MAX_MAP_ID_CHARS} characters"));
+    }
+    if id.starts_with('.') {
+        return Err("must not start with \".\"".into());
+    }
+    if let Some(c) = id
+        .chars()
+        .find(|c| !(c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-')))
+    {
+        return Err(format!(
+            "{c:?} is not allowed: use letters, digits, \".\", \"_\" and \"-\""
+        ));
+    }
+    Ok(())
+}
+
 /// The default grid resolution, m per cell (see [`grid`]).
 pub const DEFAULT_RESOLUTION: f64 = 1.0;

@@ -72,7 +72,7 @@ async fn a_junction_from_openstreetmap_is_recorded_and_served_in_its_own_frame()
     let dir = tempfile::tempdir().unwrap();
     // The committed net is what the documented options make of the extract.
     let fresh = dir.path().join("fresh.net.xml");
-    sumo.build_net(&s.netccfg, &fresh).unwrap();
+    sumo.build_net(s.netccfg.as_ref().unwrap(), &fresh).unwrap();
     let committed = std::fs::read_to_string(&s.net).unwrap();
     assert!(
         common::without_header(&std::fs::read_to_string(&fresh).unwrap())
@@ -86,7 +86,7 @@ async fn a_junction_from_openstreetmap_is_recorded_and_served_in_its_own_frame()
     let near = dir.path().join("near.net.xml");
     let mut cmd = sumo.command("netconvert");
     cmd.arg("-c")
-        .arg(&s.netccfg)
+        .arg(s.netccfg.as_ref().unwrap())
         .arg("--output-file")
         .arg(&near)
         .args(["--offset.disable-normalization", "false"])
@@ -278,5 +278,101 @@ fn a_data_set_is_read_with_the_map_it_was_recorded_at() {
         stderr.contains("recorded at map \"osm-example\"")
             && stderr.contains("is map \"intersection\""),
         "{stderr}"
+    );
+}
+
+/// `maip scenario init` around the example's net — what a user with only a net does — writes a
+/// scenario SUMO runs: in five minutes at density 1 every kind of movement is driven (U-turns
+/// recorded without one), each flow of 100 veh/h or more is seen, pedestrians cross, and no
+/// vehicle teleports or collides. A second init into the same directory is refused, and
+/// `build-net` says the scenario has no sources to rebuild its net from.
+#[test]
+fn a_scenario_written_around_a_net_records_every_movement() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("mine");
+    let init = || {
+        std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+            .args(["scenario", "init", "--net"])
+            .arg(example().join("osm.net.xml"))
+            .arg("--out")
+            .arg(&out)
+            .output()
+            .unwrap()
+    };
+    let first = init();
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let s = Scenario::load(&out).unwrap();
+    assert_eq!((s.id.as_str(), s.junction.as_str()), ("mine", "1"));
+    let net = maip::map::Net::from_file(&s.net).unwrap();
+    let demand = maip::scenario::demand::at_junction(&net, "1").unwrap();
+
+    let five_minutes = RecordSettings {
+        seed: 1,
+        duration_s: 300.0,
+        scale: 1.0,
+    };
+    let episode = record(&common::sumo(), &s, &five_minutes).unwrap();
+    let mut seen: BTreeSet<(String, Option<Movement>)> = BTreeSet::new();
+    for v in episode.frames.iter().flat_map(|f| &f.vehicles) {
+        let flow = v.id.rsplit_once('.').map_or(v.id.as_str(), |(f, _)| f);
+        seen.insert((flow.to_owned(), v.movement));
+    }
+    use maip::scenario::demand::Turn;
+    for f in &demand.flows {
+        let want = match f.turn {
+            Turn::Straight => Some(Movement::Straight),
+            Turn::Left => Some(Movement::Left),
+            Turn::Right => Some(Movement::Right),
+            Turn::UTurn => None,
+        };
+        let id = format!("{}__{}", f.approach, f.exit);
+        let recorded: Vec<_> = seen.iter().filter(|(flow, _)| *flow == id).collect();
+        assert!(
+            recorded.iter().all(|(_, m)| *m == want),
+            "{id}: {recorded:?}, want {want:?}"
+        );
+        if f.per_hour >= 100.0 {
+            assert!(!recorded.is_empty(), "{id} ({} veh/h) not seen", f.per_hour);
+        }
+    }
+    for want in [
+        Some(Movement::Straight),
+        Some(Movement::Left),
+        Some(Movement::Right),
+        None,
+    ] {
+        assert!(seen.iter().any(|(_, m)| *m == want), "{want:?}: {seen:?}");
+    }
+    assert!(
+        episode.frames.iter().any(|f| !f.pedestrians.is_empty()),
+        "no pedestrians"
+    );
+    assert!(
+        episode.meta.flagged_vehicles.is_empty(),
+        "{:?}",
+        episode.meta
+    );
+
+    let again = init();
+    assert!(!again.status.success());
+    assert!(
+        String::from_utf8_lossy(&again.stderr).contains("exists"),
+        "{}",
+        String::from_utf8_lossy(&again.stderr)
+    );
+    let rebuild = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+        .args(["build-net", "--scenario"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(!rebuild.status.success());
+    assert!(
+        String::from_utf8_lossy(&rebuild.stderr).contains("has no netccfg"),
+        "{}",
+        String::from_utf8_lossy(&rebuild.stderr)
     );
 }

@@ -15,7 +15,9 @@ fn every_committed_net_is_rebuilt_from_its_sources() {
     let dir = tempfile::tempdir().unwrap();
     for s in family {
         let fresh = dir.path().join(format!("{}.net.xml", s.id));
-        common::sumo().build_net(&s.netccfg, &fresh).unwrap();
+        common::sumo()
+            .build_net(s.netccfg.as_ref().unwrap(), &fresh)
+            .unwrap();
         let fresh = std::fs::read_to_string(fresh).unwrap();
         let committed = std::fs::read_to_string(&s.net).unwrap();
         assert!(

@@ -25,8 +25,6 @@ pub const DEFAULT_MAX_NET_BYTES: usize = 16 << 20;
 pub const MAX_ELEMENTS: usize = 500_000;
 /// Element nesting: a SUMO net is 4 deep (net, edge, lane, param).
 pub const MAX_DEPTH: usize = 64;
-/// Map ids: what a file name, a URL path segment and a metric label can all hold.
-pub const MAX_MAP_ID_CHARS: usize = 64;
 /// Group names, and the links a group may name.
 const MAX_GROUPS: usize = 256;
 const MAX_GROUP_LINKS: usize = 1024;
@@ -48,31 +46,9 @@ fn refuse(field: impl Into<String>, message: impl Into<String>) -> Refusal {
     }
 }
 
-/// Checks a map id: 1..64 of `[A-Za-z0-9._-]`, not starting with a dot (a store file name,
-/// hidden files being the store's temporaries).
+/// Checks a map id ([`crate::map::check_id`]'s rule).
 pub fn map_id(field: &str, id: &str) -> Result<(), Refusal> {
-    if id.is_empty() {
-        return Err(refuse(field, "must not be empty"));
-    }
-    if id.chars().count() > MAX_MAP_ID_CHARS {
-        return Err(refuse(
-            field,
-            format!("longer than {MAX_MAP_ID_CHARS} characters"),
-        ));
-    }
-    if id.starts_with('.') {
-        return Err(refuse(field, "must not start with \".\""));
-    }
-    if let Some(c) = id
-        .chars()
-        .find(|c| !(c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-')))
-    {
-        return Err(refuse(
-            field,
-            format!("{c:?} is not allowed: use letters, digits, \".\", \"_\" and \"-\""),
-        ));
-    }
-    Ok(())
+    crate::map::check_id(id).map_err(|message| refuse(field, message))
 }
 
 /// The net's bytes as text: inflated if gzip (by its magic number), at most `max` bytes, UTF-8.

@@ -1,6 +1,10 @@
 //! A scenario directory (`scenarios/<name>/`): SUMO's plain-XML sources, the net netconvert built
 //! from them, and `scenario.toml` with what maip adds (area of interest, signal groups, density
-//! presets, split seeds).
+//! presets, split seeds). [`init`] writes one around a net one already has (an OpenStreetMap
+//! import, a city's own), with demand derived from its connections ([`demand`]).
+
+pub mod demand;
+pub mod init;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -82,7 +86,10 @@ impl Splits {
 struct File {
     id: String,
     sumocfg: PathBuf,
-    netccfg: PathBuf,
+    /// netconvert's configuration for the net's sources; absent where the net came as it is
+    /// (`maip scenario init`).
+    #[serde(default)]
+    netccfg: Option<PathBuf>,
     net: PathBuf,
     junction: String,
     aoi_half_size_m: f64,
@@ -99,7 +106,9 @@ pub struct Scenario {
     pub id: String,
     pub dir: PathBuf,
     pub sumocfg: PathBuf,
-    pub netccfg: PathBuf,
+    /// netconvert's configuration that builds [`Scenario::net`] from plain-XML sources; `None`
+    /// for a net imported as it is.
+    pub netccfg: Option<PathBuf>,
     pub net: PathBuf,
     pub junction: String,
     pub aoi_half_size_m: f64,
@@ -155,7 +164,7 @@ impl Scenario {
         })?;
         let s = Self {
             sumocfg: dir.join(&f.sumocfg),
-            netccfg: dir.join(&f.netccfg),
+            netccfg: f.netccfg.map(|p| dir.join(p)),
             net: dir.join(&f.net),
             dir,
             id: f.id,
@@ -237,7 +246,11 @@ mod tests {
         let s = Scenario::load(&repo_scenario()).unwrap();
         assert_eq!(s.id, "intersection");
         assert_eq!(s.junction, "C");
-        assert!(s.net.is_absolute() && s.sumocfg.exists() && s.netccfg.exists());
+        assert!(
+            s.net.is_absolute()
+                && s.sumocfg.exists()
+                && s.netccfg.as_ref().is_some_and(|p| p.exists())
+        );
         assert_eq!(s.preset_scale("default").unwrap(), 1.0);
         assert!(s.preset_scale("dense").unwrap() > 1.0);
         assert!(matches!(

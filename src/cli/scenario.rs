@@ -1,0 +1,98 @@
+//! `maip scenario`: scenario directories of one's own.
+
+use std::path::PathBuf;
+
+use maip::scenario::demand::Turn;
+use maip::scenario::init;
+
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// Write a scenario directory around a SUMO net one already has (netconvert's import of an
+    /// OpenStreetMap extract, a city's own net): demand over every movement at the junction and
+    /// over its crosswalks, the simulation settings and scenario.toml, ready for `maip simulate`,
+    /// `dataset build`, `eval` and `serve --map`.
+    Init(InitArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct InitArgs {
+    /// The SUMO net (.net.xml, or gzipped); copied into the directory.
+    #[arg(long)]
+    net: PathBuf,
+    /// The junction the area is centred on; by default the net's one signalised junction (else
+    /// its one junction of three or more approaches).
+    #[arg(long)]
+    junction: Option<String>,
+    /// The directory to write; must not exist.
+    #[arg(long)]
+    out: PathBuf,
+    /// The scenario's id (its files' names and the map id it is served under); by default the
+    /// directory's name.
+    #[arg(long)]
+    id: Option<String>,
+    /// Half the side of the area of interest, m (the shipped models' grid: 50).
+    #[arg(long, default_value_t = 50.0)]
+    area_half_size_m: f64,
+}
+
+pub fn run(c: Command) -> anyhow::Result<()> {
+    match c {
+        Command::Init(a) => run_init(a),
+    }
+}
+
+fn run_init(a: InitArgs) -> anyhow::Result<()> {
+    let id = match &a.id {
+        Some(id) => id.clone(),
+        None => a
+            .out
+            .file_name()
+            .and_then(|n| n.to_str())
+            .map(str::to_owned)
+            .ok_or_else(|| {
+                anyhow::anyhow!(
+                    "--out {} has no name to use as the id: give --id",
+                    a.out.display()
+                )
+            })?,
+    };
+    let command: Vec<String> = std::env::args().collect();
+    let options = init::Options {
+        id,
+        junction: a.junction.clone(),
+        area_half_size_m: a.area_half_size_m,
+        command: command.join(" "),
+    };
+    let w = init::write(&a.net, &a.out, &options)?;
+    let per_hour = |turn: Turn| -> f64 {
+        w.demand
+            .flows
+            .iter()
+            .filter(|f| f.turn == turn)
+            .map(|f| f.per_hour)
+            .fold(0.0, |a, b| a + b)
+    };
+    tracing::info!(
+        dir = %a.out.display(),
+        id = %w.scenario.id,
+        junction = %w.scenario.junction,
+        signal_groups = %w.signal_groups.join(", "),
+        movements = w.demand.flows.len(),
+        straight_veh_h = format!("{:.0}", per_hour(Turn::Straight)),
+        left_veh_h = format!("{:.0}", per_hour(Turn::Left)),
+        right_veh_h = format!("{:.0}", per_hour(Turn::Right)),
+        uturn_veh_h = format!("{:.0}", per_hour(Turn::UTurn)),
+        walker_flows = w.demand.walks.len(),
+        "scenario written; next: maip dataset build --scenario {0} --out data/{1} --future 15, \
+         then maip eval --data data/{1} --horizon 15",
+        a.out.display(),
+        w.scenario.id,
+    );
+    if !w.demand.skipped_crossings.is_empty() {
+        tracing::warn!(
+            crossings = %w.demand.skipped_crossings.join(", "),
+            "no walkers over these crosswalks: each crosses a one-way road or a road without sidewalks"
+        );
+    }
+    Ok(())
+}

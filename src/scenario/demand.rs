@@ -1,0 +1,517 @@
+//! Traffic for a junction one has only a net of: a Poisson flow over every vehicle movement its
+//! connections allow, and pedestrians over each of its crosswalks — the demand model the
+//! shipped family's generator (`scripts/gen-scenarios.py`) uses, derived from the net instead
+//! of from a geometry's description.
+//!
+//! Rates, at density scale 1: per approach lane with a connection of that direction, 100 veh/h
+//! straight, 45 left, 75 right (the family's), shared among the exits it reaches that way; a
+//! U-turn 10 veh/h per approach that has one (netconvert builds turnarounds by default; few take
+//! them). Pedestrians 36 per hour each way over each crosswalk. Each vehicle route starts up to
+//! [`REACH_M`] before the junction and ends up to as far after it, following the net's
+//! connections (straight on where there is a choice), so vehicles enter and leave the area of
+//! interest at speed rather than appear in it.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use crate::map::net::{EdgeFunction, Net};
+
+/// Vehicles per hour, per approach lane with a connection of the direction.
+const STRAIGHT_PER_LANE_H: f64 = 100.0;
+const LEFT_PER_LANE_H: f64 = 45.0;
+const RIGHT_PER_LANE_H: f64 = 75.0;
+/// Vehicles per hour per approach with a turnaround.
+const UTURN_PER_APPROACH_H: f64 = 10.0;
+/// Pedestrians per hour, each way over one crosswalk (the family's `exp(0.01)` per second).
+const WALKERS_PER_H: f64 = 36.0;
+/// How far a route reaches before and after the junction, m: beyond the default area's corner
+/// (50 m half side: 71 m), so a vehicle is seen entering it.
+pub const REACH_M: f64 = 150.0;
+/// Where a walker starts and ends on the sidewalks either side of a crosswalk, m from the
+/// junction (at most half the edge).
+const WALK_FROM_JUNCTION_M: f64 = 12.0;
+
+#[derive(Debug, thiserror::Error)]
+pub enum DemandError {
+    #[error("the net has no junction {junction:?}; {candidates}")]
+    UnknownJunction {
+        junction: String,
+        candidates: String,
+    },
+    #[error(
+        "junction {0:?} has no vehicle movement: no connection between car lanes of two road edges passes it"
+    )]
+    NoMovement(String),
+}
+
+/// A movement's direction, SUMO's connection `dir` grouped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Turn {
+    Straight,
+    Left,
+    Right,
+    UTurn,
+}
+
+impl Turn {
+    fn from_sumo_dir(dir: &str) -> Option<Self> {
+        match dir {
+            "s" => Some(Self::Straight),
+            "l" | "L" => Some(Self::Left),
+            "r" | "R" => Some(Self::Right),
+            "t" => Some(Self::UTurn),
+            _ => None,
+        }
+    }
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Straight => "straight",
+            Self::Left => "left",
+            Self::Right => "right",
+            Self::UTurn => "U-turn",
+        }
+    }
+}
+
+/// Vehicles over one movement: from `approach` to `exit` through the junction, on `route`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Flow {
+    pub approach: String,
+    pub exit: String,
+    pub turn: Turn,
+    /// Edge ids, consecutive by the net's connections; contains `approach` then `exit`.
+    pub route: Vec<String>,
+    pub per_hour: f64,
+}
+
+/// Pedestrians over one crosswalk, one way: from the sidewalk of `from` to that of `to`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Walk {
+    pub crossing: String,
+    pub from: String,
+    /// m from the start of `from` (negative: from its end), as SUMO's `departPos`.
+    pub from_pos: f64,
+    pub to: String,
+    pub to_pos: f64,
+    pub per_hour: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Demand {
+    pub junction: String,
+    pub flows: Vec<Flow>,
+    pub walks: Vec<Walk>,
+    /// Crosswalks over a one-way road (one edge crossed): no walk is written for them, since
+    /// SUMO's routes cannot say which of its sidewalks a walker starts on.
+    pub skipped_crossings: Vec<String>,
+}
+
+/// The junction to centre a scenario on when none is named: the net's one signalised junction,
+/// else its one junction of three or more approaches; an error listing the candidates when
+/// there are several or none.
+pub fn default_junction(net: &Net) -> Result<String, DemandError> {
+    let approaches = |j: &str| net.incoming_edges(j).count();
+    let signalised: Vec<&str> = net
+        .junctions
+        .values()
+        .filter(|j| j.kind == "traffic_light")
+        .map(|j| j.id.as_str())
+        .collect();
+    let picked = match signalised.as_slice() {
+        [one] => Some(*one),
+        [] => {
+            let crossroads: Vec<&str> = net
+                .junctions
+                .values()
+                .filter(|j| j.kind != "internal" && approaches(&j.id) >= 3)
+                .map(|j| j.id.as_str())
+                .collect();
+            (crossroads.len() == 1).then(|| crossroads[0])
+        }
+        _ => None,
+    };
+    picked.map(str::to_owned).ok_or_else(|| {
+        let list = candidates(net);
+        DemandError::UnknownJunction {
+            junction: String::new(),
+            candidates: format!("name one with --junction: {list}"),
+        }
+    })
+}
+
+/// The net's junctions of three or more approaches, signalised first, for an error message.
+fn candidates(net: &Net) -> String {
+    let mut all: Vec<(bool, usize, &str)> = net
+        .junctions
+        .values()
+        .filter(|j| j.kind != "internal")
+        .map(|j| {
+            (
+                j.kind != "traffic_light",
+                usize::MAX - net.incoming_edges(&j.id).count(),
+                j.id.as_str(),
+            )
+        })
+        .filter(|(_, n, _)| usize::MAX - n >= 3)
+        .collect();
+    all.sort();
+    if all.is_empty() {
+        return "it has no junction of three or more approaches".into();
+    }
+    let shown: Vec<String> = all
+        .iter()
+        .take(10)
+        .map(|(unsignalised, n, id)| {
+            let kind = if *unsignalised { "" } else { ", signalised" };
+            format!("{id} ({} approaches{kind})", usize::MAX - n)
+        })
+        .collect();
+    let more = all.len().saturating_sub(shown.len());
+    let tail = if more > 0 {
+        format!(" and {more} more")
+    } else {
+        String::new()
+    };
+    format!(
+        "junctions of three or more approaches: {}{tail}",
+        shown.join(", ")
+    )
+}
+
+/// The demand at `junction` of `net`.
+pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
+    if !net.junctions.contains_key(junction) {
+        return Err(DemandError::UnknownJunction {
+            junction: junction.to_owned(),
+            candidates: candidates(net),
+        });
+    }
+    let roads = Roads::new(net);
+    // (approach, turn) → exit → approach lanes with a connection to it.
+    let mut movements: BTreeMap<(&str, Turn), BTreeMap<&str, BTreeSet<usize>>> = BTreeMap::new();
+    for c in roads.links() {
+        if net.edges[&c.from].to.as_deref() != Some(junction) {
+            continue;
+        }
+        let Some(turn) = Turn::from_sumo_dir(&c.dir) else {
+            continue;
+        };
+        movements
+            .entry((c.from.as_str(), turn))
+            .or_default()
+            .entry(c.to.as_str())
+            .or_default()
+            .insert(c.from_lane);
+    }
+    if movements.is_empty() {
+        return Err(DemandError::NoMovement(junction.to_owned()));
+    }
+    let mut flows = Vec::new();
+    for ((approach, turn), exits) in &movements {
+        // The approach lanes that turn this way, their demand shared among the exits.
+        let lanes: BTreeSet<usize> = exits.values().flatten().copied().collect();
+        let total = match turn {
+            Turn::Straight => STRAIGHT_PER_LANE_H * lanes.len() as f64,
+            Turn::Left => LEFT_PER_LANE_H * lanes.len() as f64,
+            Turn::Right => RIGHT_PER_LANE_H * lanes.len() as f64,
+            Turn::UTurn => UTURN_PER_APPROACH_H,
+        };
+        for exit in exits.keys() {
+            let mut route = roads.upstream(approach);
+            route.extend(roads.downstream(exit));
+            flows.push(Flow {
+                approach: (*approach).to_owned(),
+                exit: (*exit).to_owned(),
+                turn: *turn,
+                route,
+                per_hour: total / exits.len() as f64,
+            });
+        }
+    }
+
+    let mut walks = Vec::new();
+    let mut skipped_crossings = Vec::new();
+    let prefix = format!(":{junction}_");
+    for crossing in net
+        .crossings()
+        .filter(|c| c.id.starts_with(&prefix) && c.function == EdgeFunction::Crossing)
+    {
+        let [a, b] = crossing.crossing_edges.as_slice() else {
+            skipped_crossings.push(crossing.id.clone());
+            continue;
+        };
+        let (Some(pa), Some(pb)) = (roads.walk_pos(a, junction), roads.walk_pos(b, junction))
+        else {
+            skipped_crossings.push(crossing.id.clone());
+            continue;
+        };
+        for ((from, from_pos), (to, to_pos)) in [((a, pa), (b, pb)), ((b, pb), (a, pa))] {
+            walks.push(Walk {
+                crossing: crossing.id.clone(),
+                from: from.clone(),
+                from_pos,
+                to: to.clone(),
+                to_pos,
+                per_hour: WALKERS_PER_H,
+            });
+        }
+    }
+    Ok(Demand {
+        junction: junction.to_owned(),
+        flows,
+        walks,
+        skipped_crossings,
+    })
+}
+
+/// The net's road edges and the connections between their car lanes.
+struct Roads<'a> {
+    net: &'a Net,
+}
+
+impl<'a> Roads<'a> {
+    fn new(net: &'a Net) -> Self {
+        Self { net }
+    }
+
+    fn is_road(&self, edge: &str) -> bool {
+        self.net
+            .edges
+            .get(edge)
+            .is_some_and(|e| e.function == EdgeFunction::Normal)
+    }
+
+    fn car_lane(&self, edge: &str, index: usize) -> bool {
+        self.net
+            .edges
+            .get(edge)
+            .and_then(|e| e.lanes.get(index))
+            .and_then(|id| self.net.lanes.get(id))
+            .is_some_and(|l| l.vehicle)
+    }
+
+    /// Connections from a car lane of one road edge to a car lane of another.
+    fn links(&self) -> impl Iterator<Item = &'a crate::map::net::Connection> + '_ {
+        self.net.connections.iter().filter(|c| {
+            self.is_road(&c.from)
+                && self.is_road(&c.to)
+                && self.car_lane(&c.from, c.from_lane)
+                && self.car_lane(&c.to, c.to_lane)
+        })
+    }
+
+    /// m.
+    fn length(&self, edge: &str) -> f64 {
+        self.net.edges[edge]
+            .lanes
+            .first()
+            .and_then(|l| self.net.lanes.get(l))
+            .map_or(0.0, |l| l.length)
+    }
+
+    /// The next edge on from `edge` (forward) or before it (backward): straight on where there
+    /// is a choice, else the first by id; never a U-turn.
+    fn neighbour(&self, edge: &str, forward: bool) -> Option<&'a str> {
+        let mut best: Option<(bool, &'a str)> = None;
+        for c in self.links().filter(|c| c.dir != "t") {
+            let (here, there) = if forward {
+                (&c.from, &c.to)
+            } else {
+                (&c.to, &c.from)
+            };
+            if here != edge || there == edge {
+                continue;
+            }
+            let candidate = (c.dir != "s", there.as_str());
+            if best.is_none_or(|b| candidate < b) {
+                best = Some(candidate);
+            }
+        }
+        best.map(|(_, e)| e)
+    }
+
+    /// Edges leading to `approach` over up to [`REACH_M`], ending with it.
+    fn upstream(&self, approach: &str) -> Vec<String> {
+        let mut route = vec![approach.to_owned()];
+        let mut reach = self.length(approach);
+        while reach < REACH_M {
+            let Some(prev) = self.neighbour(&route[0], false) else {
+                break;
+            };
+            if route.iter().any(|e| e == prev) {
+                break;
+            }
+            reach += self.length(prev);
+            route.insert(0, prev.to_owned());
+        }
+        route
+    }
+
+    /// `exit` and the edges after it over up to [`REACH_M`].
+    fn downstream(&self, exit: &str) -> Vec<String> {
+        let mut route = vec![exit.to_owned()];
+        let mut reach = self.length(exit);
+        while reach < REACH_M {
+            let Some(next) = self.neighbour(route.last().expect("not empty"), true) else {
+                break;
+            };
+            if route.iter().any(|e| e == next) {
+                break;
+            }
+            reach += self.length(next);
+            route.push(next.to_owned());
+        }
+        route
+    }
+
+    /// Where a walker stands on `edge`'s sidewalk near `junction` (SUMO's position: negative
+    /// counts from the edge's end); `None` if the edge has no sidewalk or does not touch it.
+    fn walk_pos(&self, edge: &str, junction: &str) -> Option<f64> {
+        let e = self.net.edges.get(edge)?;
+        let sidewalk = e
+            .lanes
+            .iter()
+            .filter_map(|l| self.net.lanes.get(l))
+            .any(|l| l.pedestrian_only);
+        if !sidewalk {
+            return None;
+        }
+        let d = WALK_FROM_JUNCTION_M.min(self.length(edge) / 2.0);
+        if e.to.as_deref() == Some(junction) {
+            Some(-d)
+        } else if e.from.as_deref() == Some(junction) {
+            Some(d)
+        } else {
+            None
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+
+    fn net(dir: &str) -> Net {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let s = crate::scenario::Scenario::load(&root.join(dir)).unwrap();
+        Net::from_file(&s.net).unwrap()
+    }
+
+    #[test]
+    fn every_movement_of_the_shipped_intersection_gets_a_flow() {
+        let net = net("scenarios/intersection");
+        let d = at_junction(&net, "C").unwrap();
+        // Four arms, each with straight, left and right exits.
+        let mut turns = BTreeMap::new();
+        for f in &d.flows {
+            *turns.entry(f.turn).or_insert(0) += 1;
+            let at = f.route.iter().position(|e| *e == f.approach).unwrap();
+            assert_eq!(f.route[at + 1], f.exit, "{f:?}");
+            assert_eq!(
+                net.movement(&f.approach, &f.exit).is_some(),
+                f.turn != Turn::UTurn
+            );
+            // Consecutive by the net's connections.
+            for pair in f.route.windows(2) {
+                assert!(
+                    net.connections
+                        .iter()
+                        .any(|c| c.from == pair[0] && c.to == pair[1]),
+                    "{pair:?}"
+                );
+            }
+        }
+        assert_eq!(turns[&Turn::Straight], 4, "{turns:?}");
+        assert_eq!(turns[&Turn::Left], 4, "{turns:?}");
+        assert_eq!(turns[&Turn::Right], 4, "{turns:?}");
+        // A crosswalk on every arm, walked both ways.
+        assert_eq!(d.walks.len(), 8, "{:?}", d.walks);
+        assert!(d.skipped_crossings.is_empty());
+        for w in &d.walks {
+            assert!(w.from_pos.abs() <= WALK_FROM_JUNCTION_M && w.from_pos != 0.0);
+        }
+    }
+
+    #[test]
+    fn rates_follow_the_approach_lanes() {
+        let net = net("scenarios/intersection");
+        let d = at_junction(&net, "C").unwrap();
+        // Connections between car lanes (not a sidewalk's into a walking area).
+        let car = |edge: &str, index: usize| {
+            net.edges[edge]
+                .lanes
+                .get(index)
+                .is_some_and(|l| net.lanes[l].vehicle)
+        };
+        for f in &d.flows {
+            let these: Vec<_> = net
+                .connections
+                .iter()
+                .filter(|c| {
+                    c.from == f.approach
+                        && Turn::from_sumo_dir(&c.dir) == Some(f.turn)
+                        && !c.to.starts_with(':')
+                        && car(&c.from, c.from_lane)
+                })
+                .collect();
+            let lanes: BTreeSet<usize> = these.iter().map(|c| c.from_lane).collect();
+            let exits: BTreeSet<&str> = these.iter().map(|c| c.to.as_str()).collect();
+            let per_lane = match f.turn {
+                Turn::Straight => STRAIGHT_PER_LANE_H,
+                Turn::Left => LEFT_PER_LANE_H,
+                Turn::Right => RIGHT_PER_LANE_H,
+                Turn::UTurn => continue,
+            };
+            let want = per_lane * lanes.len() as f64 / exits.len() as f64;
+            assert!((f.per_hour - want).abs() < 1e-9, "{f:?}: {want}");
+        }
+        // E2C: three car lanes straight on (and a sidewalk, which is no lane for a car).
+        let e2c = d
+            .flows
+            .iter()
+            .find(|f| f.approach == "E2C" && f.turn == Turn::Straight);
+        assert_eq!(e2c.map(|f| f.per_hour), Some(3.0 * STRAIGHT_PER_LANE_H));
+    }
+
+    #[test]
+    fn a_route_reaches_beyond_a_neighbouring_junction() {
+        // The side-road map: its main road passes a second junction inside the area.
+        let s = crate::scenario::Scenario::load(
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/side-road"),
+        )
+        .unwrap();
+        let net = Net::from_file(&s.net).unwrap();
+        let d = at_junction(&net, &s.junction).unwrap();
+        assert!(
+            d.flows.iter().any(|f| f.route.len() > 2),
+            "{:?}",
+            d.flows.iter().map(|f| &f.route).collect::<Vec<_>>()
+        );
+    }
+
+    #[test]
+    fn an_unknown_junction_is_answered_with_candidates() {
+        let net = net("scenarios/intersection");
+        let err = at_junction(&net, "X").unwrap_err().to_string();
+        assert!(
+            err.contains("no junction \"X\"") && err.contains("C (4 approaches, signalised)"),
+            "{err}"
+        );
+        assert_eq!(default_junction(&net).unwrap(), "C");
+    }
+
+    #[test]
+    fn the_cars_are_the_familys() {
+        // scenario::init writes the family generator's vehicle types; the two must not drift.
+        let script = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/gen-scenarios.py"),
+        )
+        .unwrap();
+        assert!(
+            script.contains(crate::scenario::init::TYPES),
+            "init::TYPES differs from the script's CARS"
+        );
+    }
+}

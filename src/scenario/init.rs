@@ -1,0 +1,425 @@
+//! `maip scenario init`: a scenario directory around a net one already has, so traffic can be
+//! recorded at one's own junction and a model scored there before it is trusted.
+//!
+//! Writes `<id>.net.xml` (the net as given, inflated if gzipped), `<id>.rou.xml` (the
+//! [`demand`](super::demand) at the junction, with the family's vehicle and pedestrian types),
+//! `<id>.sumocfg` (the family's simulation settings) and `scenario.toml` (no `netccfg`: the net
+//! has no sources here). Everything is written into a temporary directory beside `out`, checked
+//! — the scenario loads and its map builds as a server would build it — and renamed into place,
+//! so a refusal or a crash leaves nothing half-written.
+
+use std::fmt::Write as _;
+use std::io::Read as _;
+use std::path::{Path, PathBuf};
+
+use super::demand::{self, Demand, DemandError};
+use super::{Scenario, ScenarioError};
+use crate::map::{self, MapError, Net};
+
+/// The family's vehicle and pedestrian types (`scripts/gen-scenarios.py`'s `CARS`, which a test
+/// holds this to): the mix the shipped models were trained on.
+pub const TYPES: &str = r#"    <vTypeDistribution id="cars">
+        <vType id="compact"  probability="0.30" vClass="passenger" length="3.8" width="1.7" accel="2.9" decel="4.8" minGap="2.0" tau="1.0" speedFactor="normc(1.00,0.08,0.8,1.2)" impatience="0.2" jmTimegapMinor="3.0"/>
+        <vType id="sedan"    probability="0.30" vClass="passenger" length="4.7" width="1.8" accel="2.6" decel="4.5" minGap="2.5" tau="1.1" speedFactor="normc(1.00,0.10,0.8,1.2)" impatience="0.1" jmTimegapMinor="3.5"/>
+        <vType id="suv"      probability="0.15" vClass="passenger" length="5.0" width="2.0" accel="2.2" decel="4.2" minGap="2.5" tau="1.3" speedFactor="normc(0.95,0.08,0.8,1.2)" impatience="0.0" jmTimegapMinor="4.0"/>
+        <vType id="sporty"   probability="0.10" vClass="passenger" length="4.4" width="1.8" accel="3.6" decel="5.5" minGap="1.5" tau="0.8" speedFactor="normc(1.10,0.08,0.9,1.3)" impatience="0.6" jmTimegapMinor="2.5"/>
+        <vType id="cautious" probability="0.10" vClass="passenger" length="4.5" width="1.8" accel="1.8" decel="3.8" minGap="3.0" tau="1.6" speedFactor="normc(0.85,0.06,0.7,1.0)" impatience="0.0" jmTimegapMinor="5.0"/>
+        <vType id="van"      probability="0.05" vClass="delivery"  length="6.5" width="2.1" accel="1.6" decel="4.0" minGap="2.5" tau="1.4" speedFactor="normc(0.90,0.06,0.75,1.05)" impatience="0.1" jmTimegapMinor="4.5"/>
+    </vTypeDistribution>
+    <vTypeDistribution id="walkers">
+        <vType id="ped_slow"   probability="0.25" vClass="pedestrian" length="0.3" width="0.5" speed="0.9" speedFactor="normc(1.0,0.10,0.7,1.3)"/>
+        <vType id="ped_normal" probability="0.55" vClass="pedestrian" length="0.3" width="0.5" speed="1.3" speedFactor="normc(1.0,0.10,0.7,1.3)"/>
+        <vType id="ped_fast"   probability="0.20" vClass="pedestrian" length="0.3" width="0.5" speed="1.8" speedFactor="normc(1.0,0.10,0.7,1.3)"/>
+    </vTypeDistribution>
+"#;
+
+/// A net larger than this is refused (a district's is a few MB; the server's limit is 16 MiB).
+pub const MAX_NET_BYTES: u64 = 256 << 20;
+
+#[derive(Debug, thiserror::Error)]
+pub enum InitError {
+    #[error("scenario id {id:?} {why}")]
+    Id { id: String, why: String },
+    #[error("{0} exists: give a directory that does not")]
+    Exists(PathBuf),
+    #[error("cannot read the net {path}: {source}")]
+    ReadNet {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("the net {path} is larger than {MAX_NET_BYTES} bytes (inflated)")]
+    NetTooLarge { path: String },
+    #[error("the net {path} is not UTF-8 text: {source}")]
+    NotText {
+        path: String,
+        source: std::string::FromUtf8Error,
+    },
+    #[error("cannot write {path}: {source}")]
+    Write {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error(transparent)]
+    Map(#[from] MapError),
+    #[error(transparent)]
+    Demand(#[from] DemandError),
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+}
+
+/// What to write.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// The scenario's id: its files' stem and the map id it is served under.
+    pub id: String,
+    /// The junction the area is centred on; `None`: [`demand::default_junction`].
+    pub junction: Option<String>,
+    /// Half the side of the area of interest, m.
+    pub area_half_size_m: f64,
+    /// The command line, for the files' headers.
+    pub command: String,
+}
+
+/// What was written.
+#[derive(Debug)]
+pub struct Written {
+    pub scenario: Scenario,
+    pub demand: Demand,
+    /// The signal groups the map's program gives (empty for an unsignalised junction).
+    pub signal_groups: Vec<String>,
+}
+
+/// Writes the scenario directory `out` (which must not exist) around the net at `net`.
+pub fn write(net: &Path, out: &Path, options: &Options) -> Result<Written, InitError> {
+    map::check_id(&options.id).map_err(|why| InitError::Id {
+        id: options.id.clone(),
+        why,
+    })?;
+    if out.exists() {
+        return Err(InitError::Exists(out.to_owned()));
+    }
+    let text = read_net(net)?;
+    let parsed = Net::from_xml(&text).map_err(|e| match e {
+        map::net::NetError::Xml { source, .. } => map::net::NetError::Xml {
+            path: net.display().to_string(),
+            source,
+        },
+        other => other,
+    });
+    let parsed = parsed.map_err(MapError::from)?;
+    let junction = match &options.junction {
+        Some(j) => j.clone(),
+        None => demand::default_junction(&parsed)?,
+    };
+    let demand = demand::at_junction(&parsed, &junction)?;
+    // The map as a server builds it: refuses an area without vehicle lanes, a program whose
+    // links disagree, and the like, before anything is written.
+    let (groups, _) = map::build(
+        &options.id,
+        &parsed,
+        &map::Source {
+            junction: &junction,
+            names: &Default::default(),
+            area_half_size_m: options.area_half_size_m,
+        },
+        map::DEFAULT_RESOLUTION,
+    )?;
+
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_owned(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent).map_err(|source| write_error(&parent, source))?;
+    let staging = tempfile::Builder::new()
+        .prefix(".maip-scenario-")
+        .tempdir_in(&parent)
+        .map_err(|source| write_error(&parent, source))?;
+    let id = &options.id;
+    let files = [
+        (format!("{id}.net.xml"), text),
+        (format!("{id}.rou.xml"), routes(&demand, &options.command)),
+        (format!("{id}.sumocfg"), sumocfg(id)),
+        (
+            "scenario.toml".to_owned(),
+            scenario_toml(id, &junction, options, net),
+        ),
+    ];
+    for (name, body) in &files {
+        let path = staging.path().join(name);
+        std::fs::write(&path, body).map_err(|source| write_error(&path, source))?;
+    }
+    // It loads as a scenario (its own checks) before it is put in place.
+    Scenario::load(staging.path())?;
+    let staged = staging.keep();
+    if let Err(source) = std::fs::rename(&staged, out) {
+        let _ = std::fs::remove_dir_all(&staged);
+        return Err(write_error(out, source));
+    }
+    Ok(Written {
+        scenario: Scenario::load(out)?,
+        demand,
+        signal_groups: groups.ids().map(str::to_owned).collect(),
+    })
+}
+
+fn write_error(path: &Path, source: std::io::Error) -> InitError {
+    InitError::Write {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// The net's text: gzip inflated (by its magic number), at most [`MAX_NET_BYTES`].
+fn read_net(path: &Path) -> Result<String, InitError> {
+    let read_error = |source| InitError::ReadNet {
+        path: path.display().to_string(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(read_error)?;
+    let mut head = [0u8; 2];
+    let mut reader = std::io::BufReader::new(file);
+    let mut bytes = Vec::new();
+    {
+        use std::io::BufRead as _;
+        let buf = reader.fill_buf().map_err(read_error)?;
+        head[..buf.len().min(2)].copy_from_slice(&buf[..buf.len().min(2)]);
+    }
+    if head == [0x1f, 0x8b] {
+        flate2::read::GzDecoder::new(reader)
+            .take(MAX_NET_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(read_error)?;
+    } else {
+        reader
+            .take(MAX_NET_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(read_error)?;
+    }
+    if bytes.len() as u64 > MAX_NET_BYTES {
+        return Err(InitError::NetTooLarge {
+            path: path.display().to_string(),
+        });
+    }
+    String::from_utf8(bytes).map_err(|source| InitError::NotText {
+        path: path.display().to_string(),
+        source,
+    })
+}
+
+/// XML-escapes an attribute value (edge ids from OSM may hold anything but `"` and `<`).
+fn attr(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('"', "&quot;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+/// `--` is not allowed inside an XML comment.
+fn comment(s: &str) -> String {
+    s.replace("--", "- -")
+}
+
+/// `<id>.rou.xml`: one flow per movement, two walker flows per crosswalk.
+fn routes(d: &Demand, command: &str) -> String {
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        out,
+        "<!-- Written by `{}`: Poisson demand over every movement at junction {} and over its\n     \
+         crosswalks (src/scenario/demand.rs gives the rates; maip simulate's density scale\n     \
+         multiplies them). Flows are named approach__exit. -->",
+        comment(command),
+        comment(&d.junction)
+    );
+    out.push_str("<routes>\n");
+    out.push_str(TYPES);
+    for f in &d.flows {
+        let _ = writeln!(
+            out,
+            "    <!-- {}, {:.1} veh/h -->\n    <flow id=\"{}\" type=\"cars\" begin=\"0\" end=\"1e6\" \
+             period=\"exp({:.6})\" departLane=\"best\" departSpeed=\"max\" departPos=\"base\">\
+             <route edges=\"{}\"/></flow>",
+            f.turn.name(),
+            f.per_hour,
+            attr(&format!("{}__{}", f.approach, f.exit)),
+            f.per_hour / 3600.0,
+            attr(&f.route.join(" "))
+        );
+    }
+    for (i, w) in d.walks.iter().enumerate() {
+        let _ = writeln!(
+            out,
+            "    <personFlow id=\"walk{i}_{}\" type=\"walkers\" begin=\"0\" end=\"1e6\" \
+             period=\"exp({:.6})\" departPos=\"{:.2}\"><walk from=\"{}\" to=\"{}\" \
+             arrivalPos=\"{:.2}\"/></personFlow>",
+            attr(&w.crossing.replace(':', "")),
+            w.per_hour / 3600.0,
+            w.from_pos,
+            attr(&w.from),
+            attr(&w.to),
+            w.to_pos
+        );
+    }
+    out.push_str("</routes>\n");
+    out
+}
+
+/// `<id>.sumocfg`: the family's settings.
+fn sumocfg(id: &str) -> String {
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<!-- The scenario's simulation settings. `maip simulate` adds the seed, duration, density scale
+     and the output files on the command line. -->
+<configuration>
+    <input>
+        <net-file value="{id}.net.xml"/>
+        <route-files value="{id}.rou.xml"/>
+    </input>
+    <time>
+        <step-length value="0.2"/>
+    </time>
+    <processing>
+        <collision.check-junctions value="true"/>
+        <collision.action value="warn"/>
+        <time-to-teleport value="120"/>
+        <pedestrian.model value="striping"/>
+    </processing>
+    <report>
+        <no-step-log value="true"/>
+        <duration-log.disable value="true"/>
+    </report>
+</configuration>
+"#
+    )
+}
+
+/// TOML's basic string.
+fn toml_string(s: &str) -> String {
+    toml::Value::String(s.to_owned()).to_string()
+}
+
+fn scenario_toml(id: &str, junction: &str, options: &Options, net: &Path) -> String {
+    format!(
+        "# Written by `{command}`, around {net}.\n\
+         # Signal groups are derived from the program (src/map/signals.rs); name them in a\n\
+         # [signal_groups] table. Seeds: every split needs one; the test seeds are what\n\
+         # `maip eval` scores.\n\
+         id = {id}\n\
+         sumocfg = {sumocfg}\n\
+         net = {netfile}\n\
+         junction = {junction}\n\
+         aoi_half_size_m = {area:?}\n\
+         warmup_s = 120.0\n\
+         \n\
+         [density]\n\
+         default = 1.0\n\
+         dense = 3.0\n\
+         \n\
+         [splits]\n\
+         episode_s = 1000.0\n\
+         train = [1]\n\
+         validation = [101]\n\
+         test = [9001, 9002]\n",
+        command = options.command.replace('\n', " "),
+        net = net.display().to_string().replace('\n', " "),
+        id = toml_string(id),
+        sumocfg = toml_string(&format!("{id}.sumocfg")),
+        netfile = toml_string(&format!("{id}.net.xml")),
+        junction = toml_string(junction),
+        area = options.area_half_size_m,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn shipped(name: &str) -> PathBuf {
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(name)
+            .join(format!("{name}.net.xml"))
+    }
+
+    fn options(id: &str) -> Options {
+        Options {
+            id: id.into(),
+            junction: None,
+            area_half_size_m: 50.0,
+            command: "maip scenario init --test".into(),
+        }
+    }
+
+    #[test]
+    fn writes_a_scenario_that_loads_with_the_same_map() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("mine");
+        let w = write(&shipped("t-junction"), &out, &options("mine")).unwrap();
+        assert_eq!(w.scenario.id, "mine");
+        assert_eq!(w.scenario.junction, "J");
+        assert!(w.scenario.netccfg.is_none());
+        assert_eq!(
+            std::fs::read(&w.scenario.net).unwrap(),
+            std::fs::read(shipped("t-junction")).unwrap()
+        );
+        // The same map as the shipped scenario's: the same groups and X1.
+        let (_, groups, layout) = map::load(&w.scenario, 1.0).unwrap();
+        let theirs = Scenario::load(shipped("t-junction").parent().unwrap()).unwrap();
+        let (_, their_groups, their_layout) = map::load(&theirs, 1.0).unwrap();
+        assert!(groups.ids().eq(their_groups.ids()));
+        assert_eq!(layout.x1, their_layout.x1);
+        // A T-junction's stem has no straight movement: four flows are turns, two straight.
+        let straight = w
+            .demand
+            .flows
+            .iter()
+            .filter(|f| f.turn == demand::Turn::Straight)
+            .count();
+        assert_eq!(straight, 2, "{:?}", w.demand.flows);
+        let routes = std::fs::read_to_string(out.join("mine.rou.xml")).unwrap();
+        assert_eq!(routes.matches("<flow ").count(), w.demand.flows.len());
+        assert_eq!(routes.matches("<personFlow ").count(), w.demand.walks.len());
+        // Nothing left beside it.
+        let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+        assert_eq!(left.len(), 1);
+    }
+
+    #[test]
+    fn refuses_without_writing() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("x");
+        let mut o = options("x");
+        o.junction = Some("nowhere".into());
+        let err = write(&shipped("intersection"), &out, &o)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("no junction \"nowhere\""), "{err}");
+        let err = write(&shipped("intersection"), &out, &options("a/b"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("'/' is not allowed"), "{err}");
+        let not_a_net = dir.path().join("n.xml");
+        std::fs::write(&not_a_net, "<routes/>").unwrap();
+        assert!(write(&not_a_net, &out, &options("x")).is_err());
+        assert_eq!(
+            std::fs::read_dir(dir.path()).unwrap().count(),
+            1,
+            "only n.xml"
+        );
+        std::fs::create_dir(&out).unwrap();
+        let err = write(&shipped("intersection"), &out, &options("x"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("exists"), "{err}");
+    }
+
+    #[test]
+    fn reads_a_gzipped_net() {
+        let dir = tempfile::tempdir().unwrap();
+        let gz = dir.path().join("net.xml.gz");
+        let text = std::fs::read(shipped("intersection")).unwrap();
+        let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::fast());
+        std::io::Write::write_all(&mut enc, &text).unwrap();
+        std::fs::write(&gz, enc.finish().unwrap()).unwrap();
+        assert_eq!(read_net(&gz).unwrap().as_bytes(), text.as_slice());
+    }
+}
