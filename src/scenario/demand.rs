@@ -29,6 +29,8 @@ pub const REACH_M: f64 = 150.0;
 /// Where a walker starts and ends on the sidewalks either side of a crosswalk, m from the
 /// junction (at most half the edge).
 const WALK_FROM_JUNCTION_M: f64 = 12.0;
+/// Crosswalks over two carriageways of one divided road lie a median apart, m.
+const PAIRED_CROSSINGS_M: f64 = 30.0;
 
 #[derive(Debug, thiserror::Error)]
 pub enum DemandError {
@@ -101,8 +103,8 @@ pub struct Demand {
     pub junction: String,
     pub flows: Vec<Flow>,
     pub walks: Vec<Walk>,
-    /// Crosswalks over a one-way road (one edge crossed): no walk is written for them, since
-    /// SUMO's routes cannot say which of its sidewalks a walker starts on.
+    /// Crosswalks no walk is written over: one over a one-way road with no crosswalk over a
+    /// second carriageway near it, or between edges without sidewalks.
     pub skipped_crossings: Vec<String>,
 }
 
@@ -229,25 +231,69 @@ pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
         }
     }
 
-    let mut walks = Vec::new();
+    // A crosswalk over a two-way road joins the sidewalks of its two edges. One over a one-way
+    // road — a carriageway of a divided road, as OSM maps them — reaches a median: it is
+    // walked together with the nearest such crosswalk over another carriageway (within
+    // PAIRED_CROSSINGS_M), from one carriageway's sidewalk to the other's.
+    let mut sides: Vec<(String, String, String)> = Vec::new();
+    let mut singles: Vec<(&str, &str, [f64; 2])> = Vec::new();
     let mut skipped_crossings = Vec::new();
     let prefix = format!(":{junction}_");
-    for crossing in net
-        .crossings()
-        .filter(|c| c.id.starts_with(&prefix) && c.function == EdgeFunction::Crossing)
-    {
-        let [a, b] = crossing.crossing_edges.as_slice() else {
-            skipped_crossings.push(crossing.id.clone());
+    for crossing in net.crossings().filter(|c| c.id.starts_with(&prefix)) {
+        match crossing.crossing_edges.as_slice() {
+            [a, b] => sides.push((crossing.id.clone(), a.clone(), b.clone())),
+            [a] => match roads.centre(&crossing.id) {
+                Some(at) => singles.push((crossing.id.as_str(), a.as_str(), at)),
+                None => skipped_crossings.push(crossing.id.clone()),
+            },
+            _ => skipped_crossings.push(crossing.id.clone()),
+        }
+    }
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for i in 0..singles.len() {
+        for j in i + 1..singles.len() {
+            let (p, q) = (singles[i].2, singles[j].2);
+            let d = (p[0] - q[0]).hypot(p[1] - q[1]);
+            if d <= PAIRED_CROSSINGS_M && singles[i].1 != singles[j].1 {
+                pairs.push((d, i, j));
+            }
+        }
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut used = vec![false; singles.len()];
+    for (_, i, j) in pairs {
+        if used[i] || used[j] {
             continue;
-        };
-        let (Some(pa), Some(pb)) = (roads.walk_pos(a, junction), roads.walk_pos(b, junction))
+        }
+        used[i] = true;
+        used[j] = true;
+        sides.push((
+            format!(
+                "{}+{}",
+                singles[i].0,
+                singles[j].0.trim_start_matches(&prefix)
+            ),
+            singles[i].1.to_owned(),
+            singles[j].1.to_owned(),
+        ));
+    }
+    skipped_crossings.extend(
+        singles
+            .iter()
+            .zip(&used)
+            .filter(|(_, u)| !**u)
+            .map(|(s, _)| s.0.to_owned()),
+    );
+    let mut walks = Vec::new();
+    for (crossing, a, b) in sides {
+        let (Some(pa), Some(pb)) = (roads.walk_pos(&a, junction), roads.walk_pos(&b, junction))
         else {
-            skipped_crossings.push(crossing.id.clone());
+            skipped_crossings.push(crossing);
             continue;
         };
-        for ((from, from_pos), (to, to_pos)) in [((a, pa), (b, pb)), ((b, pb), (a, pa))] {
+        for ((from, from_pos), (to, to_pos)) in [((&a, pa), (&b, pb)), ((&b, pb), (&a, pa))] {
             walks.push(Walk {
-                crossing: crossing.id.clone(),
+                crossing: crossing.clone(),
                 from: from.clone(),
                 from_pos,
                 to: to.clone(),
@@ -256,6 +302,7 @@ pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
             });
         }
     }
+    skipped_crossings.sort();
     Ok(Demand {
         junction: junction.to_owned(),
         flows,
@@ -362,6 +409,20 @@ impl<'a> Roads<'a> {
             route.push(next.to_owned());
         }
         route
+    }
+
+    /// The middle of a crosswalk's centre line.
+    fn centre(&self, crossing: &str) -> Option<[f64; 2]> {
+        let lane = self
+            .net
+            .lanes
+            .get(self.net.edges.get(crossing)?.lanes.first()?)?;
+        let n = lane.shape.len() as f64;
+        let sum = lane
+            .shape
+            .iter()
+            .fold([0.0, 0.0], |a, p| [a[0] + p[0], a[1] + p[1]]);
+        Some([sum[0] / n, sum[1] / n])
     }
 
     /// Where a walker stands on `edge`'s sidewalk near `junction` (SUMO's position: negative

@@ -137,7 +137,7 @@ pub fn write(net: &Path, out: &Path, options: &Options) -> Result<Written, InitE
     let id = &options.id;
     let files = [
         (format!("{id}.net.xml"), text),
-        (format!("{id}.rou.xml"), routes(&demand, &options.command)),
+        (format!("{id}.rou.xml"), routes(&demand)),
         (format!("{id}.sumocfg"), sumocfg(id)),
         (
             "scenario.toml".to_owned(),
@@ -220,14 +220,14 @@ fn comment(s: &str) -> String {
 }
 
 /// `<id>.rou.xml`: one flow per movement, two walker flows per crosswalk.
-fn routes(d: &Demand, command: &str) -> String {
+fn routes(d: &Demand) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         out,
-        "<!-- Written by `{}`: Poisson demand over every movement at junction {} and over its\n     \
-         crosswalks (src/scenario/demand.rs gives the rates; maip simulate's density scale\n     \
-         multiplies them). Flows are named approach__exit. -->",
-        comment(command),
+        "<!-- Written by `maip scenario init` (its command in scenario.toml): Poisson demand over\n     \
+         every movement at junction {} and over its crosswalks (src/scenario/demand.rs gives\n     \
+         the rates; maip simulate's density scale multiplies them). Flows are named\n     \
+         approach__exit. -->",
         comment(&d.junction)
     );
     out.push_str("<routes>\n");
@@ -251,7 +251,7 @@ fn routes(d: &Demand, command: &str) -> String {
             "    <personFlow id=\"walk{i}_{}\" type=\"walkers\" begin=\"0\" end=\"1e6\" \
              period=\"exp({:.6})\" departPos=\"{:.2}\"><walk from=\"{}\" to=\"{}\" \
              arrivalPos=\"{:.2}\"/></personFlow>",
-            attr(&w.crossing.replace(':', "")),
+            attr(&w.crossing.replace(':', "").replace('+', "-")),
             w.per_hour / 3600.0,
             w.from_pos,
             attr(&w.from),

@@ -376,3 +376,74 @@ fn a_scenario_written_around_a_net_records_every_movement() {
         String::from_utf8_lossy(&rebuild.stderr)
     );
 }
+
+/// A divided road from OpenStreetMap (`docs/examples/osm-divided/`): two one-way carriageways,
+/// each crossing node tagged as a signal, are one junction (`cluster_1_2`) with one program of
+/// two groups once netconvert joins them; `maip scenario init` finds it, and its walkers cross
+/// the divided road through the median (each carriageway's crosswalk crosses one edge).
+#[test]
+fn a_divided_road_is_one_junction_walked_across_its_median() {
+    let example = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/examples/osm-divided");
+    let sumo = common::sumo();
+    let dir = tempfile::tempdir().unwrap();
+    let fresh = dir.path().join("fresh.net.xml");
+    sumo.build_net(&example.join("divided.netccfg"), &fresh)
+        .unwrap();
+    let committed = example.join("divided.net.xml");
+    assert!(
+        common::without_header(&std::fs::read_to_string(&fresh).unwrap())
+            == common::without_header(&std::fs::read_to_string(&committed).unwrap()),
+        "{} is stale: run `netconvert -c divided.netccfg` there and commit it",
+        committed.display()
+    );
+
+    let out = dir.path().join("divided");
+    let options = maip::scenario::init::Options {
+        id: "divided".into(),
+        junction: None,
+        area_half_size_m: 50.0,
+        command: "test".into(),
+    };
+    let w = maip::scenario::init::write(&committed, &out, &options).unwrap();
+    assert_eq!(w.scenario.junction, "cluster_1_2");
+    assert_eq!(w.signal_groups.len(), 2, "{:?}", w.signal_groups);
+    // Both roads' crosswalks are walked: the secondary road's two, and the divided road's two
+    // pairs of one-way crosswalks, east and west of the secondary road.
+    assert_eq!(w.demand.walks.len(), 8, "{:?}", w.demand.walks);
+    assert!(w.demand.skipped_crossings.is_empty(), "{:?}", w.demand);
+
+    let episode = record(
+        &sumo,
+        &w.scenario,
+        &RecordSettings {
+            seed: 2,
+            duration_s: 300.0,
+            scale: 1.0,
+        },
+    )
+    .unwrap();
+    // The carriageways' centre lines, m north in the net's frame.
+    let net = maip::map::Net::from_file(&w.scenario.net).unwrap();
+    let north = |edge: &str| net.lanes[&net.edges[edge].lanes[0]].shape[0][1];
+    let (westbound, eastbound) = (north("20#0"), north("21#0"));
+    assert!(westbound > eastbound + 5.0, "{westbound} {eastbound}");
+    let mut tracks: std::collections::BTreeMap<&str, (f64, f64)> = Default::default();
+    for p in episode.frames.iter().flat_map(|f| &f.pedestrians) {
+        let t = tracks.entry(p.id.as_str()).or_insert((p.y, p.y));
+        *t = (t.0.min(p.y), t.1.max(p.y));
+    }
+    let across = tracks
+        .values()
+        .filter(|(lo, hi)| *lo < eastbound && *hi > westbound)
+        .count();
+    assert!(
+        across >= 2,
+        "{across} of {} walkers crossed both carriageways",
+        tracks.len()
+    );
+    let mut movements = BTreeSet::new();
+    for v in episode.frames.iter().flat_map(|f| &f.vehicles) {
+        movements.insert(v.movement);
+    }
+    assert!(movements.len() == 4, "{movements:?}");
+}
