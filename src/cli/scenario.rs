@@ -7,20 +7,27 @@ use maip::scenario::init;
 
 #[derive(Debug, clap::Subcommand)]
 pub enum Command {
-    /// Write a scenario directory around a SUMO net one already has (netconvert's import of an
-    /// OpenStreetMap extract, a city's own net): demand over every movement at the junction and
-    /// over its crosswalks, the simulation settings and scenario.toml, ready for `maip simulate`,
-    /// `dataset build`, `eval` and `serve --map`.
+    /// Write a scenario directory around a junction one has a map of — a SUMO net (a city's
+    /// own, an import) or an OpenStreetMap extract, which netconvert turns into one: demand over
+    /// every movement at the junction and over its crosswalks, the simulation settings and
+    /// scenario.toml, ready for `maip simulate`, `dataset build`, `eval` and `serve --map`.
     Init(InitArgs),
 }
 
 #[derive(Debug, clap::Args)]
+#[command(group(clap::ArgGroup::new("map").required(true).args(["net", "osm"])))]
 pub struct InitArgs {
-    /// The SUMO net (.net.xml, or gzipped); copied into the directory.
+    /// A SUMO net (.net.xml, or gzipped); copied into the directory.
     #[arg(long)]
-    net: PathBuf,
-    /// The junction the area is centred on; by default the net's one signalised junction (else
-    /// its one junction of three or more approaches).
+    net: Option<PathBuf>,
+    /// An OpenStreetMap extract (.osm XML, or gzipped; openstreetmap.org's export, JOSM,
+    /// Overpass); copied in with a netconvert configuration (the options docs/service.md
+    /// gives), from which netconvert builds the net.
+    #[arg(long)]
+    osm: Option<PathBuf>,
+    /// The junction the area is centred on: a net's junction id, or an OSM node id (also one
+    /// that netconvert joined into a cluster); by default the net's one signalised junction
+    /// (else its one junction of three or more approaches).
     #[arg(long)]
     junction: Option<String>,
     /// The directory to write; must not exist.
@@ -33,6 +40,9 @@ pub struct InitArgs {
     /// Half the side of the area of interest, m (the shipped models' grid: 50).
     #[arg(long, default_value_t = 50.0)]
     area_half_size_m: f64,
+    /// SUMO installation directory (for --osm: netconvert); defaults to $SUMO_HOME.
+    #[arg(long, env = "SUMO_HOME")]
+    sumo_home: Option<PathBuf>,
 }
 
 pub fn run(c: Command) -> anyhow::Result<()> {
@@ -63,7 +73,16 @@ fn run_init(a: InitArgs) -> anyhow::Result<()> {
         area_half_size_m: a.area_half_size_m,
         command: command.join(" "),
     };
-    let w = init::write(&a.net, &a.out, &options)?;
+    let sumo;
+    let source = match (&a.net, &a.osm) {
+        (Some(net), _) => init::Source::Net(net),
+        (None, Some(osm)) => {
+            sumo = maip::sim::Sumo::locate(a.sumo_home.as_deref())?;
+            init::Source::Osm { sumo: &sumo, osm }
+        }
+        (None, None) => unreachable!("clap requires --net or --osm"),
+    };
+    let w = init::write(source, &a.out, &options)?;
     let per_hour = |turn: Turn| -> f64 {
         w.demand
             .flows
@@ -83,16 +102,20 @@ fn run_init(a: InitArgs) -> anyhow::Result<()> {
         right_veh_h = format!("{:.0}", per_hour(Turn::Right)),
         uturn_veh_h = format!("{:.0}", per_hour(Turn::UTurn)),
         walker_flows = w.demand.walks.len(),
-        "scenario written; next: maip dataset build --scenario {0} --out data/{1} --future 15, \
-         then maip eval --data data/{1} --horizon 15",
-        a.out.display(),
-        w.scenario.id,
+        "scenario written"
     );
     if !w.demand.skipped_crossings.is_empty() {
         tracing::warn!(
             crossings = %w.demand.skipped_crossings.join(", "),
-            "no walkers over these crosswalks: each crosses a one-way road or a road without sidewalks"
+            "no walkers over these crosswalks: a one-way road's with no crosswalk over another \
+             carriageway near it, or one between edges without sidewalks"
         );
     }
+    tracing::info!(
+        "next: maip dataset build --scenario {0} --out data/{1} --future 15; maip eval --data \
+         data/{1} --horizon 15 --frame-stride 5 --model models/maip-family",
+        a.out.display(),
+        w.scenario.id,
+    );
     Ok(())
 }

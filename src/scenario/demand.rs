@@ -141,6 +141,29 @@ pub fn default_junction(net: &Net) -> Result<String, DemandError> {
     })
 }
 
+/// The junction `name` names: its id, or — for an OpenStreetMap node that netconvert's
+/// `junctions.join` merged with others into `cluster_<id>_<id>…` — the cluster holding it.
+pub fn find_junction(net: &Net, name: &str) -> Result<String, DemandError> {
+    if net
+        .junctions
+        .get(name)
+        .is_some_and(|j| j.kind != "internal")
+    {
+        return Ok(name.to_owned());
+    }
+    net.junctions
+        .keys()
+        .find(|id| {
+            id.strip_prefix("cluster_")
+                .is_some_and(|nodes| nodes.split('_').any(|n| n == name))
+        })
+        .cloned()
+        .ok_or_else(|| DemandError::UnknownJunction {
+            junction: name.to_owned(),
+            candidates: candidates(net),
+        })
+}
+
 /// The net's junctions of three or more approaches, signalised first, for an error message.
 fn candidates(net: &Net) -> String {
     let mut all: Vec<(bool, usize, &str)> = net
@@ -561,6 +584,11 @@ mod tests {
             "{err}"
         );
         assert_eq!(default_junction(&net).unwrap(), "C");
+        assert_eq!(find_junction(&net, "C").unwrap(), "C");
+        assert!(
+            find_junction(&net, ":C_0_0").is_err(),
+            "an internal junction"
+        );
     }
 
     #[test]

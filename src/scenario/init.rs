@@ -10,11 +10,13 @@
 
 use std::fmt::Write as _;
 use std::io::Read as _;
+
 use std::path::{Path, PathBuf};
 
 use super::demand::{self, Demand, DemandError};
 use super::{Scenario, ScenarioError};
 use crate::map::{self, MapError, Net};
+use crate::sim::{SimError, Sumo};
 
 /// The family's vehicle and pedestrian types (`scripts/gen-scenarios.py`'s `CARS`, which a test
 /// holds this to): the mix the shipped models were trained on.
@@ -33,7 +35,8 @@ pub const TYPES: &str = r#"    <vTypeDistribution id="cars">
     </vTypeDistribution>
 "#;
 
-/// A net larger than this is refused (a district's is a few MB; the server's limit is 16 MiB).
+/// A net or an extract larger than this is refused (a district's net is a few MB; the
+/// server's limit is 16 MiB).
 pub const MAX_NET_BYTES: u64 = 256 << 20;
 
 #[derive(Debug, thiserror::Error)]
@@ -42,13 +45,13 @@ pub enum InitError {
     Id { id: String, why: String },
     #[error("{0} exists: give a directory that does not")]
     Exists(PathBuf),
-    #[error("cannot read the net {path}: {source}")]
-    ReadNet {
+    #[error("cannot read {path}: {source}")]
+    Read {
         path: String,
         source: std::io::Error,
     },
-    #[error("the net {path} is larger than {MAX_NET_BYTES} bytes (inflated)")]
-    NetTooLarge { path: String },
+    #[error("{path} is larger than {MAX_NET_BYTES} bytes (inflated)")]
+    TooLarge { path: String },
     #[error("the net {path} is not UTF-8 text: {source}")]
     NotText {
         path: String,
@@ -65,6 +68,8 @@ pub enum InitError {
     Demand(#[from] DemandError),
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
+    #[error(transparent)]
+    Sim(#[from] SimError),
 }
 
 /// What to write.
@@ -89,8 +94,19 @@ pub struct Written {
     pub signal_groups: Vec<String>,
 }
 
-/// Writes the scenario directory `out` (which must not exist) around the net at `net`.
-pub fn write(net: &Path, out: &Path, options: &Options) -> Result<Written, InitError> {
+/// Where the net comes from.
+#[derive(Debug, Clone, Copy)]
+pub enum Source<'a> {
+    /// A SUMO net as it is (`.net.xml`, or gzipped); copied in.
+    Net(&'a Path),
+    /// An OpenStreetMap extract (`.osm`, or gzipped), copied in with a netconvert
+    /// configuration of [`OSM_OPTIONS`]; netconvert builds the net from them, so the scenario
+    /// has sources (`maip build-net` rebuilds it).
+    Osm { sumo: &'a Sumo, osm: &'a Path },
+}
+
+/// Writes the scenario directory `out` (which must not exist) around the net of `source`.
+pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Written, InitError> {
     map::check_id(&options.id).map_err(|why| InitError::Id {
         id: options.id.clone(),
         why,
@@ -98,24 +114,58 @@ pub fn write(net: &Path, out: &Path, options: &Options) -> Result<Written, InitE
     if out.exists() {
         return Err(InitError::Exists(out.to_owned()));
     }
-    let text = read_net(net)?;
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_owned(),
+        _ => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&parent).map_err(|source| write_error(&parent, source))?;
+    // Dropped (and removed) on every early return below.
+    let staging = tempfile::Builder::new()
+        .prefix(".maip-scenario-")
+        .tempdir_in(&parent)
+        .map_err(|source| write_error(&parent, source))?;
+    let id = &options.id;
+    let net_file = staging.path().join(format!("{id}.net.xml"));
+    let (text, netccfg, given) = match source {
+        Source::Net(net) => {
+            let text = read_net(net)?;
+            put(&net_file, &text)?;
+            (text, None, net)
+        }
+        Source::Osm { sumo, osm } => {
+            let bytes = read_bounded(osm)?;
+            // netconvert reads gzipped input as it is; the name says which it is.
+            let name = if bytes.starts_with(&GZIP) {
+                format!("{id}.osm.gz")
+            } else {
+                format!("{id}.osm")
+            };
+            put(&staging.path().join(&name), &bytes)?;
+            let cfg = format!("{id}.netccfg");
+            let netccfg = staging.path().join(&cfg);
+            put(&netccfg, osm_netccfg(&name, &format!("{id}.net.xml")))?;
+            sumo.build_net(&netccfg, &net_file)?;
+            let text = read_net(&net_file)?;
+            (text, Some(cfg), osm)
+        }
+    };
     let parsed = Net::from_xml(&text).map_err(|e| match e {
         map::net::NetError::Xml { source, .. } => map::net::NetError::Xml {
-            path: net.display().to_string(),
+            path: given.display().to_string(),
             source,
         },
         other => other,
     });
     let parsed = parsed.map_err(MapError::from)?;
     let junction = match &options.junction {
-        Some(j) => j.clone(),
+        Some(j) => demand::find_junction(&parsed, j)?,
         None => demand::default_junction(&parsed)?,
     };
     let demand = demand::at_junction(&parsed, &junction)?;
     // The map as a server builds it: refuses an area without vehicle lanes, a program whose
-    // links disagree, and the like, before anything is written.
+    // links disagree, and the like, before anything is put in place.
     let (groups, _) = map::build(
-        &options.id,
+        id,
         &parsed,
         &map::Source {
             junction: &junction,
@@ -124,29 +174,16 @@ pub fn write(net: &Path, out: &Path, options: &Options) -> Result<Written, InitE
         },
         map::DEFAULT_RESOLUTION,
     )?;
-
-    let parent = match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_owned(),
-        _ => PathBuf::from("."),
-    };
-    std::fs::create_dir_all(&parent).map_err(|source| write_error(&parent, source))?;
-    let staging = tempfile::Builder::new()
-        .prefix(".maip-scenario-")
-        .tempdir_in(&parent)
-        .map_err(|source| write_error(&parent, source))?;
-    let id = &options.id;
     let files = [
-        (format!("{id}.net.xml"), text),
         (format!("{id}.rou.xml"), routes(&demand)),
         (format!("{id}.sumocfg"), sumocfg(id)),
         (
             "scenario.toml".to_owned(),
-            scenario_toml(id, &junction, options, net),
+            scenario_toml(id, &junction, netccfg.as_deref(), options, given),
         ),
     ];
     for (name, body) in &files {
-        let path = staging.path().join(name);
-        std::fs::write(&path, body).map_err(|source| write_error(&path, source))?;
+        put(&staging.path().join(name), body.as_bytes())?;
     }
     // It loads as a scenario (its own checks) before it is put in place.
     Scenario::load(staging.path())?;
@@ -162,6 +199,12 @@ pub fn write(net: &Path, out: &Path, options: &Options) -> Result<Written, InitE
     })
 }
 
+const GZIP: [u8; 2] = [0x1f, 0x8b];
+
+fn put(path: &Path, body: impl AsRef<[u8]>) -> Result<(), InitError> {
+    std::fs::write(path, body).map_err(|source| write_error(path, source))
+}
+
 fn write_error(path: &Path, source: std::io::Error) -> InitError {
     InitError::Write {
         path: path.display().to_string(),
@@ -169,36 +212,43 @@ fn write_error(path: &Path, source: std::io::Error) -> InitError {
     }
 }
 
-/// The net's text: gzip inflated (by its magic number), at most [`MAX_NET_BYTES`].
-fn read_net(path: &Path) -> Result<String, InitError> {
-    let read_error = |source| InitError::ReadNet {
-        path: path.display().to_string(),
-        source,
-    };
-    let file = std::fs::File::open(path).map_err(read_error)?;
-    let mut head = [0u8; 2];
-    let mut reader = std::io::BufReader::new(file);
+/// A file's bytes, at most [`MAX_NET_BYTES`].
+fn read_bounded(path: &Path) -> Result<Vec<u8>, InitError> {
+    let file = std::fs::File::open(path).map_err(|source| read_error(path, source))?;
     let mut bytes = Vec::new();
-    {
-        use std::io::BufRead as _;
-        let buf = reader.fill_buf().map_err(read_error)?;
-        head[..buf.len().min(2)].copy_from_slice(&buf[..buf.len().min(2)]);
-    }
-    if head == [0x1f, 0x8b] {
-        flate2::read::GzDecoder::new(reader)
-            .take(MAX_NET_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(read_error)?;
-    } else {
-        reader
-            .take(MAX_NET_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(read_error)?;
-    }
+    file.take(MAX_NET_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|source| read_error(path, source))?;
     if bytes.len() as u64 > MAX_NET_BYTES {
-        return Err(InitError::NetTooLarge {
+        return Err(InitError::TooLarge {
             path: path.display().to_string(),
         });
+    }
+    Ok(bytes)
+}
+
+fn read_error(path: &Path, source: std::io::Error) -> InitError {
+    InitError::Read {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+/// The net's text: gzip inflated (by its magic number), at most [`MAX_NET_BYTES`] either way.
+fn read_net(path: &Path) -> Result<String, InitError> {
+    let mut bytes = read_bounded(path)?;
+    if bytes.starts_with(&GZIP) {
+        let mut inflated = Vec::new();
+        flate2::read::GzDecoder::new(bytes.as_slice())
+            .take(MAX_NET_BYTES + 1)
+            .read_to_end(&mut inflated)
+            .map_err(|source| read_error(path, source))?;
+        if inflated.len() as u64 > MAX_NET_BYTES {
+            return Err(InitError::TooLarge {
+                path: path.display().to_string(),
+            });
+        }
+        bytes = inflated;
     }
     String::from_utf8(bytes).map_err(|source| InitError::NotText {
         path: path.display().to_string(),
@@ -297,14 +347,29 @@ fn toml_string(s: &str) -> String {
     toml::Value::String(s.to_owned()).to_string()
 }
 
-fn scenario_toml(id: &str, junction: &str, options: &Options, net: &Path) -> String {
+fn scenario_toml(
+    id: &str,
+    junction: &str,
+    netccfg: Option<&str>,
+    options: &Options,
+    given: &Path,
+) -> String {
+    let sources = match netccfg {
+        Some(cfg) => format!(
+            "# `maip build-net --scenario <this directory>` rebuilds the net from the extract.\n\
+             netccfg = {}\n",
+            toml_string(cfg)
+        ),
+        None => String::new(),
+    };
     format!(
-        "# Written by `{command}`, around {net}.\n\
+        "# Written by `{command}`, from {given}.\n\
          # Signal groups are derived from the program (src/map/signals.rs); name them in a\n\
          # [signal_groups] table. Seeds: every split needs one; the test seeds are what\n\
          # `maip eval` scores.\n\
          id = {id}\n\
          sumocfg = {sumocfg}\n\
+         {sources}\
          net = {netfile}\n\
          junction = {junction}\n\
          aoi_half_size_m = {area:?}\n\
@@ -320,12 +385,47 @@ fn scenario_toml(id: &str, junction: &str, options: &Options, net: &Path) -> Str
          validation = [101]\n\
          test = [9001, 9002]\n",
         command = options.command.replace('\n', " "),
-        net = net.display().to_string().replace('\n', " "),
+        given = given.display().to_string().replace('\n', " "),
         id = toml_string(id),
         sumocfg = toml_string(&format!("{id}.sumocfg")),
         netfile = toml_string(&format!("{id}.net.xml")),
         junction = toml_string(junction),
         area = options.area_half_size_m,
+    )
+}
+
+/// netconvert's options for an OpenStreetMap extract (docs/service.md, "A map from
+/// OpenStreetMap", says what each is for; `docs/examples/osm/osm.netccfg` is this, and a test
+/// holds the two equal).
+pub const OSM_OPTIONS: &str = r#"    <processing>
+        <geometry.remove value="true"/>
+        <!-- The projected frame (UTM) kept: scenes in the coordinates a city's GIS gives. -->
+        <offset.disable-normalization value="true"/>
+    </processing>
+    <tls_building>
+        <tls.guess-signals value="true"/>
+    </tls_building>
+    <junctions>
+        <junctions.join value="true"/>
+    </junctions>
+    <pedestrian>
+        <sidewalks.guess value="true"/>
+        <crossings.guess value="true"/>
+    </pedestrian>
+"#;
+
+/// A netconvert configuration building `net` from the extract `osm` with [`OSM_OPTIONS`].
+fn osm_netccfg(osm: &str, net: &str) -> String {
+    format!(
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
+         <!-- Written by `maip scenario init`: netconvert -c this file builds {net} from the\n     \
+         OpenStreetMap extract {osm}. -->\n\
+         <netconvertConfiguration>\n    \
+         <input>\n        <osm-files value=\"{osm}\"/>\n    </input>\n    \
+         <output>\n        <output-file value=\"{net}\"/>\n    </output>\n\
+         {OSM_OPTIONS}</netconvertConfiguration>\n",
+        osm = attr(osm),
+        net = attr(net),
     )
 }
 
@@ -353,7 +453,7 @@ mod tests {
     fn writes_a_scenario_that_loads_with_the_same_map() {
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().join("mine");
-        let w = write(&shipped("t-junction"), &out, &options("mine")).unwrap();
+        let w = write(Source::Net(&shipped("t-junction")), &out, &options("mine")).unwrap();
         assert_eq!(w.scenario.id, "mine");
         assert_eq!(w.scenario.junction, "J");
         assert!(w.scenario.netccfg.is_none());
@@ -389,27 +489,40 @@ mod tests {
         let out = dir.path().join("x");
         let mut o = options("x");
         o.junction = Some("nowhere".into());
-        let err = write(&shipped("intersection"), &out, &o)
+        let err = write(Source::Net(&shipped("intersection")), &out, &o)
             .unwrap_err()
             .to_string();
         assert!(err.contains("no junction \"nowhere\""), "{err}");
-        let err = write(&shipped("intersection"), &out, &options("a/b"))
+        let err = write(Source::Net(&shipped("intersection")), &out, &options("a/b"))
             .unwrap_err()
             .to_string();
         assert!(err.contains("'/' is not allowed"), "{err}");
         let not_a_net = dir.path().join("n.xml");
         std::fs::write(&not_a_net, "<routes/>").unwrap();
-        assert!(write(&not_a_net, &out, &options("x")).is_err());
+        assert!(write(Source::Net(&not_a_net), &out, &options("x")).is_err());
         assert_eq!(
             std::fs::read_dir(dir.path()).unwrap().count(),
             1,
             "only n.xml"
         );
         std::fs::create_dir(&out).unwrap();
-        let err = write(&shipped("intersection"), &out, &options("x"))
+        let err = write(Source::Net(&shipped("intersection")), &out, &options("x"))
             .unwrap_err()
             .to_string();
         assert!(err.contains("exists"), "{err}");
+    }
+
+    #[test]
+    fn the_osm_options_are_the_documented_example_s() {
+        let example = std::fs::read_to_string(
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/examples/osm/osm.netccfg"),
+        )
+        .unwrap();
+        let body = |text: &str| text[text.find("<netconvertConfiguration>").unwrap()..].to_owned();
+        assert_eq!(
+            body(&osm_netccfg("junction.osm", "osm.net.xml")),
+            body(&example)
+        );
     }
 
     #[test]

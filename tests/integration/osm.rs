@@ -8,6 +8,7 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 use maip::scenario::Scenario;
+use maip::scenario::init::Source;
 use maip::scene::{Frame, Movement};
 use maip::sim::{RecordSettings, record};
 use maip_api::v1 as pb;
@@ -404,7 +405,7 @@ fn a_divided_road_is_one_junction_walked_across_its_median() {
         area_half_size_m: 50.0,
         command: "test".into(),
     };
-    let w = maip::scenario::init::write(&committed, &out, &options).unwrap();
+    let w = maip::scenario::init::write(Source::Net(&committed), &out, &options).unwrap();
     assert_eq!(w.scenario.junction, "cluster_1_2");
     assert_eq!(w.signal_groups.len(), 2, "{:?}", w.signal_groups);
     // Both roads' crosswalks are walked: the secondary road's two, and the divided road's two
@@ -446,4 +447,63 @@ fn a_divided_road_is_one_junction_walked_across_its_median() {
         movements.insert(v.movement);
     }
     assert!(movements.len() == 4, "{movements:?}");
+}
+
+/// `maip scenario init --osm` runs netconvert with the documented options: from each example's
+/// extract it builds that example's committed net — the divided road's centred on the cluster
+/// one of its OSM nodes was joined into — and the scenario has sources, so `build-net`
+/// rebuilds the same net.
+#[test]
+fn a_scenario_from_an_openstreetmap_extract_has_its_sources() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dir = tempfile::tempdir().unwrap();
+    for (extract, junction, committed, want) in [
+        (
+            "docs/examples/osm/junction.osm",
+            None,
+            "docs/examples/osm/osm.net.xml",
+            "1",
+        ),
+        (
+            "docs/examples/osm-divided/divided.osm",
+            Some("2"),
+            "docs/examples/osm-divided/divided.net.xml",
+            "cluster_1_2",
+        ),
+    ] {
+        let out = dir.path().join(want);
+        let mut init = std::process::Command::new(env!("CARGO_BIN_EXE_maip"));
+        init.args(["scenario", "init", "--osm"])
+            .arg(root.join(extract))
+            .arg("--out")
+            .arg(&out);
+        if let Some(j) = junction {
+            init.args(["--junction", j]);
+        }
+        let done = init.output().unwrap();
+        assert!(
+            done.status.success(),
+            "{extract}: {}",
+            String::from_utf8_lossy(&done.stderr)
+        );
+        let s = Scenario::load(&out).unwrap();
+        assert_eq!(s.junction, want);
+        let same = |net: &Path| {
+            common::without_header(&std::fs::read_to_string(net).unwrap())
+                == common::without_header(&std::fs::read_to_string(root.join(committed)).unwrap())
+        };
+        assert!(same(&s.net), "{extract}: not the committed {committed}");
+        std::fs::remove_file(&s.net).unwrap();
+        let rebuilt = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+            .args(["build-net", "--scenario"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            rebuilt.status.success(),
+            "{}",
+            String::from_utf8_lossy(&rebuilt.stderr)
+        );
+        assert!(same(&s.net), "{extract}: build-net built another net");
+    }
 }
