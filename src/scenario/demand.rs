@@ -11,6 +11,7 @@
 //! connections (straight on where there is a choice), so vehicles enter and leave the area of
 //! interest at speed rather than appear in it.
 
+use std::cmp::Reverse;
 use std::collections::{BTreeMap, BTreeSet};
 
 use crate::map::net::{EdgeFunction, Net};
@@ -166,18 +167,20 @@ pub fn find_junction(net: &Net, name: &str) -> Result<String, DemandError> {
 
 /// The net's junctions of three or more approaches, signalised first, for an error message.
 fn candidates(net: &Net) -> String {
-    let mut all: Vec<(bool, usize, &str)> = net
+    // Signalised first, then by approaches, most first.
+    let mut all: Vec<(bool, Reverse<usize>, &str)> = net
         .junctions
         .values()
         .filter(|j| j.kind != "internal")
         .map(|j| {
+            let approaches = net.incoming_edges(&j.id).count();
             (
                 j.kind != "traffic_light",
-                usize::MAX - net.incoming_edges(&j.id).count(),
+                Reverse(approaches),
                 j.id.as_str(),
             )
         })
-        .filter(|(_, n, _)| usize::MAX - n >= 3)
+        .filter(|(_, Reverse(n), _)| *n >= 3)
         .collect();
     all.sort();
     if all.is_empty() {
@@ -186,9 +189,9 @@ fn candidates(net: &Net) -> String {
     let shown: Vec<String> = all
         .iter()
         .take(10)
-        .map(|(unsignalised, n, id)| {
+        .map(|(unsignalised, Reverse(n), id)| {
             let kind = if *unsignalised { "" } else { ", signalised" };
-            format!("{id} ({} approaches{kind})", usize::MAX - n)
+            format!("{id} ({n} approaches{kind})")
         })
         .collect();
     let more = all.len().saturating_sub(shown.len());
@@ -254,6 +257,17 @@ pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
         }
     }
 
+    let (walks, skipped_crossings) = walks(net, &roads, junction);
+    Ok(Demand {
+        junction: junction.to_owned(),
+        flows,
+        walks,
+        skipped_crossings,
+    })
+}
+
+/// Walker flows over the crosswalks at `junction`, and the crosswalks left without any.
+fn walks(net: &Net, roads: &Roads<'_>, junction: &str) -> (Vec<Walk>, Vec<String>) {
     // A crosswalk over a two-way road joins the sidewalks of its two edges. One over a one-way
     // road — a carriageway of a divided road, as OSM maps them — reaches a median: it is
     // walked together with the nearest such crosswalk over another carriageway (within
@@ -326,12 +340,7 @@ pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
         }
     }
     skipped_crossings.sort();
-    Ok(Demand {
-        junction: junction.to_owned(),
-        flows,
-        walks,
-        skipped_crossings,
-    })
+    (walks, skipped_crossings)
 }
 
 /// The net's road edges and the connections between their car lanes.

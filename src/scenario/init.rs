@@ -1,12 +1,14 @@
-//! `maip scenario init`: a scenario directory around a net one already has, so traffic can be
-//! recorded at one's own junction and a model scored there before it is trusted.
+//! `maip scenario init`: a scenario directory around a junction one has a map of — a SUMO net
+//! or an OpenStreetMap extract — so traffic can be recorded there and a model scored before it
+//! is trusted.
 //!
-//! Writes `<id>.net.xml` (the net as given, inflated if gzipped), `<id>.rou.xml` (the
+//! Writes `<id>.net.xml` (the net as given, inflated if gzipped; or netconvert's from the extract,
+//! which is kept as `<id>.osm` with `<id>.netccfg`), `<id>.rou.xml` (the
 //! [`demand`](super::demand) at the junction, with the family's vehicle and pedestrian types),
-//! `<id>.sumocfg` (the family's simulation settings) and `scenario.toml` (no `netccfg`: the net
-//! has no sources here). Everything is written into a temporary directory beside `out`, checked
-//! — the scenario loads and its map builds as a server would build it — and renamed into place,
-//! so a refusal or a crash leaves nothing half-written.
+//! `<id>.sumocfg` (the family's simulation settings) and `scenario.toml` (`netccfg` only where
+//! the net has sources). Everything is written into a temporary directory beside `out`, checked
+//! — the scenario loads and its map builds as a server would build it — flushed to disk and
+//! renamed into place, so a refusal or a crash leaves nothing half-written.
 
 use std::fmt::Write as _;
 use std::io::Read as _;
@@ -149,14 +151,16 @@ pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Writte
             (text, Some(cfg), osm)
         }
     };
-    let parsed = Net::from_xml(&text).map_err(|e| match e {
-        map::net::NetError::Xml { source, .. } => map::net::NetError::Xml {
-            path: given.display().to_string(),
-            source,
-        },
-        other => other,
-    });
-    let parsed = parsed.map_err(MapError::from)?;
+    let parsed = Net::from_xml(&text).map_err(|e| {
+        let named = match e {
+            map::net::NetError::Xml { source, .. } => map::net::NetError::Xml {
+                path: given.display().to_string(),
+                source,
+            },
+            other => other,
+        };
+        InitError::Map(named.into())
+    })?;
     let junction = match &options.junction {
         Some(j) => demand::find_junction(&parsed, j)?,
         None => demand::default_junction(&parsed)?,
@@ -185,13 +189,16 @@ pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Writte
     for (name, body) in &files {
         put(&staging.path().join(name), body.as_bytes())?;
     }
-    // It loads as a scenario (its own checks) before it is put in place.
+    // It loads as a scenario (its own checks) before it is put in place, and is on disk
+    // before the rename makes it visible: a crash leaves no directory or a whole one.
     Scenario::load(staging.path())?;
+    sync_dir(staging.path())?;
     let staged = staging.keep();
     if let Err(source) = std::fs::rename(&staged, out) {
         let _ = std::fs::remove_dir_all(&staged);
         return Err(write_error(out, source));
     }
+    sync_dir(&parent)?;
     Ok(Written {
         scenario: Scenario::load(out)?,
         demand,
@@ -201,8 +208,21 @@ pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Writte
 
 const GZIP: [u8; 2] = [0x1f, 0x8b];
 
+/// Writes a file and flushes it to disk.
 fn put(path: &Path, body: impl AsRef<[u8]>) -> Result<(), InitError> {
-    std::fs::write(path, body).map_err(|source| write_error(path, source))
+    let write = || -> std::io::Result<()> {
+        let mut file = std::fs::File::create(path)?;
+        std::io::Write::write_all(&mut file, body.as_ref())?;
+        file.sync_all()
+    };
+    write().map_err(|source| write_error(path, source))
+}
+
+/// Flushes a directory's entries to disk.
+fn sync_dir(dir: &Path) -> Result<(), InitError> {
+    std::fs::File::open(dir)
+        .and_then(|d| d.sync_all())
+        .map_err(|source| write_error(dir, source))
 }
 
 fn write_error(path: &Path, source: std::io::Error) -> InitError {
