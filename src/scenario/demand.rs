@@ -601,8 +601,9 @@ mod tests {
     }
 
     #[test]
-    fn the_cars_are_the_familys() {
-        // scenario::init writes the family generator's vehicle types; the two must not drift.
+    fn the_vehicle_types_and_settings_are_the_familys() {
+        // scenario::init writes the family generator's vehicle types and simulation settings;
+        // the two must not drift.
         let script = std::fs::read_to_string(
             Path::new(env!("CARGO_MANIFEST_DIR")).join("scripts/gen-scenarios.py"),
         )
@@ -610,6 +611,13 @@ mod tests {
         assert!(
             script.contains(crate::scenario::init::TYPES),
             "init::TYPES differs from the script's CARS"
+        );
+        // And the simulation settings: the script's f-string names the files `{name}.…`.
+        let settings = crate::scenario::init::sumocfg("{name}");
+        let body = &settings[settings.find("<configuration>").unwrap()..];
+        assert!(
+            script.contains(body),
+            "init::sumocfg differs from the script's"
         );
     }
 }

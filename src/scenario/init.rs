@@ -333,8 +333,9 @@ fn routes(d: &Demand) -> String {
     out
 }
 
-/// `<id>.sumocfg`: the family's settings.
-fn sumocfg(id: &str) -> String {
+/// `<id>.sumocfg`: the family's settings (`scripts/gen-scenarios.py`'s, which a test holds
+/// this to).
+pub(crate) fn sumocfg(id: &str) -> String {
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
 <!-- The scenario's simulation settings. `maip simulate` adds the seed, duration, density scale
