@@ -506,4 +506,26 @@ fn a_scenario_from_an_openstreetmap_extract_has_its_sources() {
         );
         assert!(same(&s.net), "{extract}: build-net built another net");
     }
+    // A junction the net does not have is refused after netconvert ran, and nothing is left:
+    // no directory, no staging directory beside it.
+    let refused = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+        .args(["scenario", "init", "--junction", "99", "--osm"])
+        .arg(root.join("docs/examples/osm-divided/divided.osm"))
+        .arg("--out")
+        .arg(dir.path().join("refused"))
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success());
+    assert!(
+        stderr.contains("no junction \"99\"")
+            && stderr.contains("cluster_1_2 (4 approaches, signalised)"),
+        "{stderr}"
+    );
+    let mut left: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(left, ["1", "cluster_1_2"]);
 }
