@@ -4,7 +4,7 @@
 //!
 //! Writes `<id>.net.xml` (the net as given, inflated if gzipped; or netconvert's from the extract,
 //! which is kept as `<id>.osm` with `<id>.netccfg`), `<id>.rou.xml` (the
-//! [`demand`](super::demand) at the junction, with the family's vehicle and pedestrian types),
+//! [`demand`] at the junction, with the family's vehicle and pedestrian types),
 //! `<id>.sumocfg` (the family's simulation settings) and `scenario.toml` (`netccfg` only where
 //! the net has sources). Everything is written into a temporary directory beside `out`, checked
 //! — the scenario loads and its map builds as a server would build it — flushed to disk and
