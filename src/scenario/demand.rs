@@ -6,7 +6,8 @@
 //! Rates, at density scale 1: per approach lane with a connection of that direction, 100 veh/h
 //! straight, 45 left, 75 right (the family's), shared among the exits it reaches that way; a
 //! U-turn 10 veh/h per approach that has one (netconvert builds turnarounds by default; few take
-//! them). Pedestrians 36 per hour each way over each crosswalk. Each vehicle route starts up to
+//! them). Pedestrians 36 per hour each way over each crosswalk (a divided road's two one-way
+//! crosswalks, either side of its median, walked as one). Each vehicle route starts up to
 //! [`REACH_M`] before the junction and ends up to as far after it, following the net's
 //! connections (straight on where there is a choice), so vehicles enter and leave the area of
 //! interest at speed rather than appear in it.

@@ -1,7 +1,7 @@
 //! A scenario directory (`scenarios/<name>/`): SUMO's plain-XML sources, the net netconvert built
 //! from them, and `scenario.toml` with what maip adds (area of interest, signal groups, density
-//! presets, split seeds). [`init`] writes one around a net one already has (an OpenStreetMap
-//! import, a city's own), with demand derived from its connections ([`demand`]).
+//! presets, split seeds). [`init`] writes one around a net or an OpenStreetMap extract one
+//! already has, with demand derived from the net's connections ([`demand`]).
 
 pub mod demand;
 pub mod init;
