@@ -283,6 +283,66 @@ impl Net {
         })
     }
 
+    /// The junction `name` names: a junction of that id (not an internal one), else the
+    /// `cluster_<a>_<b>…` that netconvert's `junctions.join` merged OpenStreetMap node `name`
+    /// into.
+    pub fn junction_named(&self, name: &str) -> Option<&str> {
+        if self
+            .junctions
+            .get(name)
+            .is_some_and(|j| j.kind != "internal")
+        {
+            return self.junctions.get_key_value(name).map(|(k, _)| k.as_str());
+        }
+        self.junctions
+            .keys()
+            .find(|id| {
+                id.strip_prefix("cluster_")
+                    .is_some_and(|nodes| nodes.split('_').any(|n| n == name))
+            })
+            .map(String::as_str)
+    }
+
+    /// The junctions of three or more approaches, signalised first, then by approaches (at most
+    /// ten named), for a message that asks for one.
+    pub fn crossroads(&self) -> String {
+        use std::cmp::Reverse;
+        let mut all: Vec<(bool, Reverse<usize>, &str)> = self
+            .junctions
+            .values()
+            .filter(|j| j.kind != "internal")
+            .map(|j| {
+                let approaches = self.incoming_edges(&j.id).count();
+                (
+                    j.kind != "traffic_light",
+                    Reverse(approaches),
+                    j.id.as_str(),
+                )
+            })
+            .filter(|(_, Reverse(n), _)| *n >= 3)
+            .collect();
+        all.sort();
+        if all.is_empty() {
+            return "it has no junction of three or more approaches".into();
+        }
+        let shown: Vec<String> = all
+            .iter()
+            .take(10)
+            .map(|(unsignalised, Reverse(n), id)| {
+                let kind = if *unsignalised { "" } else { ", signalised" };
+                format!("{id} ({n} approaches{kind})")
+            })
+            .collect();
+        let more = match all.len() - shown.len() {
+            0 => String::new(),
+            n => format!(" and {n} more"),
+        };
+        format!(
+            "junctions of three or more approaches: {}{more}",
+            shown.join(", ")
+        )
+    }
+
     /// Crossings at `junction`.
     pub fn crossings(&self) -> impl Iterator<Item = &Edge> {
         self.edges
@@ -557,5 +617,32 @@ mod tests {
             Net::from_xml("<net><edge id=\"x\">"),
             Err(NetError::Xml { .. })
         ));
+    }
+
+    #[test]
+    fn an_osm_node_names_the_cluster_it_was_joined_into() {
+        let net = Net::from_file(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("docs/examples/osm-divided/divided.net.xml"),
+        )
+        .unwrap();
+        assert_eq!(net.junction_named("2"), Some("cluster_1_2"));
+        assert_eq!(net.junction_named("1"), Some("cluster_1_2"));
+        assert_eq!(net.junction_named("cluster_1_2"), Some("cluster_1_2"));
+        assert_eq!(
+            net.junction_named("3"),
+            Some("3"),
+            "a dead end is a junction"
+        );
+        assert_eq!(
+            net.junction_named("12"),
+            None,
+            "not one of the cluster's nodes"
+        );
+        assert_eq!(net.junction_named(":cluster_1_2_18_0"), None, "internal");
+        assert_eq!(
+            net.crossroads(),
+            "junctions of three or more approaches: cluster_1_2 (4 approaches, signalised)"
+        );
     }
 }

@@ -12,7 +12,6 @@
 //! connections (straight on where there is a choice), so vehicles enter and leave the area of
 //! interest at speed rather than appear in it.
 
-use std::cmp::Reverse;
 use std::collections::{BTreeMap, BTreeSet};
 
 use crate::map::net::{EdgeFunction, Net};
@@ -134,77 +133,23 @@ pub fn default_junction(net: &Net) -> Result<String, DemandError> {
         }
         _ => None,
     };
-    picked.map(str::to_owned).ok_or_else(|| {
-        let list = candidates(net);
-        DemandError::UnknownJunction {
+    picked
+        .map(str::to_owned)
+        .ok_or_else(|| DemandError::UnknownJunction {
             junction: String::new(),
-            candidates: format!("name one with --junction: {list}"),
-        }
-    })
+            candidates: format!("name one with --junction: {}", net.crossroads()),
+        })
 }
 
-/// The junction `name` names: its id, or — for an OpenStreetMap node that netconvert's
-/// `junctions.join` merged with others into `cluster_<id>_<id>…` — the cluster holding it.
+/// The junction `name` names ([`Net::junction_named`]): its id, or the `cluster_…` an
+/// OpenStreetMap node was joined into.
 pub fn find_junction(net: &Net, name: &str) -> Result<String, DemandError> {
-    if net
-        .junctions
-        .get(name)
-        .is_some_and(|j| j.kind != "internal")
-    {
-        return Ok(name.to_owned());
-    }
-    net.junctions
-        .keys()
-        .find(|id| {
-            id.strip_prefix("cluster_")
-                .is_some_and(|nodes| nodes.split('_').any(|n| n == name))
-        })
-        .cloned()
+    net.junction_named(name)
+        .map(str::to_owned)
         .ok_or_else(|| DemandError::UnknownJunction {
             junction: name.to_owned(),
-            candidates: candidates(net),
+            candidates: net.crossroads(),
         })
-}
-
-/// The net's junctions of three or more approaches, signalised first, for an error message.
-fn candidates(net: &Net) -> String {
-    // Signalised first, then by approaches, most first.
-    let mut all: Vec<(bool, Reverse<usize>, &str)> = net
-        .junctions
-        .values()
-        .filter(|j| j.kind != "internal")
-        .map(|j| {
-            let approaches = net.incoming_edges(&j.id).count();
-            (
-                j.kind != "traffic_light",
-                Reverse(approaches),
-                j.id.as_str(),
-            )
-        })
-        .filter(|(_, Reverse(n), _)| *n >= 3)
-        .collect();
-    all.sort();
-    if all.is_empty() {
-        return "it has no junction of three or more approaches".into();
-    }
-    let shown: Vec<String> = all
-        .iter()
-        .take(10)
-        .map(|(unsignalised, Reverse(n), id)| {
-            let kind = if *unsignalised { "" } else { ", signalised" };
-            format!("{id} ({n} approaches{kind})")
-        })
-        .collect();
-    let more = all.len().saturating_sub(shown.len());
-    let tail = if more > 0 {
-        format!(" and {more} more")
-    } else {
-        String::new()
-    };
-    format!(
-        "junctions of three or more approaches: {}{tail}",
-        shown.join(", ")
-    )
 }
 
 /// The demand at `junction` of `net`.
@@ -212,7 +157,7 @@ pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
     if !net.junctions.contains_key(junction) {
         return Err(DemandError::UnknownJunction {
             junction: junction.to_owned(),
-            candidates: candidates(net),
+            candidates: net.crossroads(),
         });
     }
     let roads = Roads::new(net);

@@ -158,27 +158,17 @@ pub fn scan_xml(text: &str) -> Result<(), Refusal> {
 /// Values a built net must have for the grid arithmetic to mean anything.
 fn plausible(net: &Net, junction: &str) -> Result<(), Refusal> {
     let Some(j) = net.junctions.get(junction) else {
-        let mut some: Vec<&str> = net
-            .junctions
-            .keys()
-            .filter(|k| !k.starts_with(':'))
-            .map(String::as_str)
-            .take(8)
-            .collect();
-        if net.junctions.len() > some.len() {
-            some.push("…");
-        }
+        let hint = match net.junction_named(junction) {
+            Some(cluster) => format!(
+                "OpenStreetMap node {} was joined into junction {}: register that",
+                super::quote(junction),
+                super::quote(cluster)
+            ),
+            None => net.crossroads(),
+        };
         return Err(refuse(
             "junction",
-            format!(
-                "the net has no junction {}; it has {}",
-                super::quote(junction),
-                if some.is_empty() {
-                    "none".to_owned()
-                } else {
-                    some.join(", ")
-                }
-            ),
+            format!("the net has no junction {}; {hint}", super::quote(junction)),
         ));
     };
     if !(j.x.abs() <= MAX_COORDINATE_M && j.y.abs() <= MAX_COORDINATE_M) {
@@ -339,6 +329,33 @@ mod tests {
         assert!(scan_xml("<net><edge>").is_err());
         assert!(scan_xml("").is_err());
         assert!(scan_xml("<net/><net/>").is_err());
+    }
+
+    #[test]
+    fn an_unknown_junction_is_answered_with_what_to_register() {
+        let net = Net::from_file(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("docs/examples/osm-divided/divided.net.xml"),
+        )
+        .unwrap();
+        assert_eq!(plausible(&net, "cluster_1_2"), Ok(()));
+        // An OSM node joined into a cluster: the cluster's id.
+        let e = plausible(&net, "2").unwrap_err();
+        assert_eq!(e.field, "junction");
+        assert!(
+            e.message
+                .contains("node \"2\" was joined into junction \"cluster_1_2\""),
+            "{e}"
+        );
+        // Else the junctions a map could be centred on, not the first ids by name (here dead
+        // ends "3", "4", …).
+        let e = plausible(&net, "nowhere").unwrap_err();
+        assert!(
+            e.message.ends_with(
+                "junctions of three or more approaches: cluster_1_2 (4 approaches, signalised)"
+            ),
+            "{e}"
+        );
     }
 
     #[test]
