@@ -1,10 +1,6 @@
 //! The `maip` binary as a newcomer meets it.
 
-use std::process::Command;
-
-fn maip() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_maip"))
-}
+use crate::common::maip;
 
 #[test]
 fn without_sumo_it_says_how_to_install_it() {

@@ -128,3 +128,26 @@ pub fn http() -> reqwest::Client {
     });
     reqwest::Client::new()
 }
+
+/// The `maip` binary this test build made, to run as a user runs it.
+pub fn maip() -> std::process::Command {
+    std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
+}
+
+/// Runs `cmd` and asserts it succeeded (its stderr in the message otherwise); its stdout.
+pub fn succeeds(cmd: &mut std::process::Command) -> String {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Runs `cmd` and asserts it failed; its stderr.
+pub fn fails(cmd: &mut std::process::Command) -> String {
+    let out = cmd.output().unwrap();
+    assert!(!out.status.success(), "{cmd:?} succeeded");
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}

@@ -223,23 +223,12 @@ fn a_data_set_is_read_with_the_map_it_was_recorded_at() {
         maip::dataset::build(&common::sumo(), &s, "default", 1.0, &root, 2, |_, _, _| {}).unwrap();
     assert_eq!(manifest.scenario, "osm-example");
 
-    let maip = |args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
-            .arg("dataset")
-            .arg("stats")
-            .arg("--data")
-            .arg(&root)
-            .args(args)
-            .output()
-            .unwrap()
+    let stats = || {
+        let mut cmd = common::maip();
+        cmd.args(["dataset", "stats", "--data"]).arg(&root);
+        cmd
     };
-    let own = maip(&[]);
-    let stdout = String::from_utf8_lossy(&own.stdout);
-    assert!(
-        own.status.success(),
-        "{}",
-        String::from_utf8_lossy(&own.stderr)
-    );
+    let stdout = common::succeeds(&mut stats());
     // Situations are found on the map's own lanes: on another map's, where none of the
     // recorded lanes is, there would be none.
     let count = |label: &str| -> u32 {
@@ -256,25 +245,17 @@ fn a_data_set_is_read_with_the_map_it_was_recorded_at() {
 
     // `maip render` finds the map of an episode of the data set the same way.
     let pictures = dir.path().join("pictures");
-    let render = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
-        .arg("render")
-        .arg("--episode")
-        .arg(root.join("test/seed-9001"))
-        .args(["--frame", "100", "--out"])
-        .arg(&pictures)
-        .output()
-        .unwrap();
-    assert!(
-        render.status.success(),
-        "{}",
-        String::from_utf8_lossy(&render.stderr)
+    common::succeeds(
+        common::maip()
+            .args(["render", "--episode"])
+            .arg(root.join("test/seed-9001"))
+            .args(["--frame", "100", "--out"])
+            .arg(&pictures),
     );
     assert!(pictures.join("x1.png").is_file());
 
     let other = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
-    let refused = maip(&["--scenario", other.to_str().unwrap()]);
-    let stderr = String::from_utf8_lossy(&refused.stderr);
-    assert!(!refused.status.success());
+    let stderr = common::fails(stats().arg("--scenario").arg(&other));
     assert!(
         stderr.contains("recorded at map \"osm-example\"")
             && stderr.contains("is map \"intersection\""),
@@ -292,20 +273,14 @@ fn a_scenario_written_around_a_net_records_every_movement() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("mine");
     let init = || {
-        std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
-            .args(["scenario", "init", "--net"])
+        let mut cmd = common::maip();
+        cmd.args(["scenario", "init", "--net"])
             .arg(example().join("osm.net.xml"))
             .arg("--out")
-            .arg(&out)
-            .output()
-            .unwrap()
+            .arg(&out);
+        cmd
     };
-    let first = init();
-    assert!(
-        first.status.success(),
-        "{}",
-        String::from_utf8_lossy(&first.stderr)
-    );
+    common::succeeds(&mut init());
     let s = Scenario::load(&out).unwrap();
     assert_eq!((s.id.as_str(), s.junction.as_str()), ("mine", "1"));
     let net = maip::map::Net::from_file(&s.net).unwrap();
@@ -358,24 +333,10 @@ fn a_scenario_written_around_a_net_records_every_movement() {
         episode.meta
     );
 
-    let again = init();
-    assert!(!again.status.success());
-    assert!(
-        String::from_utf8_lossy(&again.stderr).contains("exists"),
-        "{}",
-        String::from_utf8_lossy(&again.stderr)
-    );
-    let rebuild = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
-        .args(["build-net", "--scenario"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(!rebuild.status.success());
-    assert!(
-        String::from_utf8_lossy(&rebuild.stderr).contains("has no netccfg"),
-        "{}",
-        String::from_utf8_lossy(&rebuild.stderr)
-    );
+    let again = common::fails(&mut init());
+    assert!(again.contains("exists"), "{again}");
+    let rebuild = common::fails(common::maip().args(["build-net", "--scenario"]).arg(&out));
+    assert!(rebuild.contains("has no netccfg"), "{rebuild}");
 }
 
 /// A divided road from OpenStreetMap (`docs/examples/osm-divided/`): two one-way carriageways,
@@ -472,7 +433,7 @@ fn a_scenario_from_an_openstreetmap_extract_has_its_sources() {
         ),
     ] {
         let out = dir.path().join(want);
-        let mut init = std::process::Command::new(env!("CARGO_BIN_EXE_maip"));
+        let mut init = common::maip();
         init.args(["scenario", "init", "--osm"])
             .arg(root.join(extract))
             .arg("--out")
@@ -480,12 +441,7 @@ fn a_scenario_from_an_openstreetmap_extract_has_its_sources() {
         if let Some(j) = junction {
             init.args(["--junction", j]);
         }
-        let done = init.output().unwrap();
-        assert!(
-            done.status.success(),
-            "{extract}: {}",
-            String::from_utf8_lossy(&done.stderr)
-        );
+        common::succeeds(&mut init);
         let s = Scenario::load(&out).unwrap();
         assert_eq!(s.junction, want);
         let same = |net: &Path| {
@@ -494,29 +450,18 @@ fn a_scenario_from_an_openstreetmap_extract_has_its_sources() {
         };
         assert!(same(&s.net), "{extract}: not the committed {committed}");
         std::fs::remove_file(&s.net).unwrap();
-        let rebuilt = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
-            .args(["build-net", "--scenario"])
-            .arg(&out)
-            .output()
-            .unwrap();
-        assert!(
-            rebuilt.status.success(),
-            "{}",
-            String::from_utf8_lossy(&rebuilt.stderr)
-        );
+        common::succeeds(common::maip().args(["build-net", "--scenario"]).arg(&out));
         assert!(same(&s.net), "{extract}: build-net built another net");
     }
     // A junction the net does not have is refused after netconvert ran, and nothing is left:
     // no directory, no staging directory beside it.
-    let refused = std::process::Command::new(env!("CARGO_BIN_EXE_maip"))
-        .args(["scenario", "init", "--junction", "99", "--osm"])
-        .arg(root.join("docs/examples/osm-divided/divided.osm"))
-        .arg("--out")
-        .arg(dir.path().join("refused"))
-        .output()
-        .unwrap();
-    let stderr = String::from_utf8_lossy(&refused.stderr);
-    assert!(!refused.status.success());
+    let stderr = common::fails(
+        common::maip()
+            .args(["scenario", "init", "--junction", "99", "--osm"])
+            .arg(root.join("docs/examples/osm-divided/divided.osm"))
+            .arg("--out")
+            .arg(dir.path().join("refused")),
+    );
     assert!(
         stderr.contains("no junction \"99\"")
             && stderr.contains("cluster_1_2 (4 approaches, signalised)"),
