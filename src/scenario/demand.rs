@@ -40,6 +40,8 @@ pub enum DemandError {
         junction: String,
         candidates: String,
     },
+    #[error("no junction named, and the net has {0}: name one with --junction ({1})")]
+    NoDefaultJunction(&'static str, String),
     #[error(
         "junction {0:?} has no vehicle movement: no connection between car lanes of two road edges passes it"
     )]
@@ -120,8 +122,9 @@ pub fn default_junction(net: &Net) -> Result<String, DemandError> {
         .filter(|j| j.kind == "traffic_light")
         .map(|j| j.id.as_str())
         .collect();
-    let picked = match signalised.as_slice() {
-        [one] => Some(*one),
+    let none = |why| Err(DemandError::NoDefaultJunction(why, net.crossroads()));
+    match signalised.as_slice() {
+        [one] => Ok((*one).to_owned()),
         [] => {
             let crossroads: Vec<&str> = net
                 .junctions
@@ -129,16 +132,14 @@ pub fn default_junction(net: &Net) -> Result<String, DemandError> {
                 .filter(|j| j.kind != "internal" && approaches(&j.id) >= 3)
                 .map(|j| j.id.as_str())
                 .collect();
-            (crossroads.len() == 1).then(|| crossroads[0])
+            match crossroads.as_slice() {
+                [one] => Ok((*one).to_owned()),
+                [] => none("no signalised junction and none of three or more approaches"),
+                _ => none("no signalised junction and several of three or more approaches"),
+            }
         }
-        _ => None,
-    };
-    picked
-        .map(str::to_owned)
-        .ok_or_else(|| DemandError::UnknownJunction {
-            junction: String::new(),
-            candidates: format!("name one with --junction: {}", net.crossroads()),
-        })
+        _ => none("several signalised junctions"),
+    }
 }
 
 /// The junction `name` names ([`Net::junction_named`]): its id, or the `cluster_…` an
@@ -539,6 +540,17 @@ mod tests {
             "{err}"
         );
         assert_eq!(default_junction(&net).unwrap(), "C");
+        // Two signalised junctions: which to centre on is the user's to say.
+        let mut two = net.clone();
+        let mut other = two.junctions["C"].clone();
+        other.id = "D".into();
+        two.junctions.insert("D".into(), other);
+        let err = default_junction(&two).unwrap_err().to_string();
+        assert!(
+            err.starts_with("no junction named, and the net has several signalised junctions")
+                && err.contains("name one with --junction (junctions of three or more"),
+            "{err}"
+        );
         assert_eq!(find_junction(&net, "C").unwrap(), "C");
         assert!(
             find_junction(&net, ":C_0_0").is_err(),
