@@ -284,9 +284,13 @@ fn attr(s: &str) -> String {
         .replace('>', "&gt;")
 }
 
-/// `--` is not allowed inside an XML comment.
+/// `--` is not allowed inside an XML comment (`---` needs two passes).
 fn comment(s: &str) -> String {
-    s.replace("--", "- -")
+    let mut out = s.to_owned();
+    while out.contains("--") {
+        out = out.replace("--", "- -");
+    }
+    out
 }
 
 /// `<id>.rou.xml`: one flow per movement, two walker flows per crosswalk.
@@ -544,6 +548,14 @@ mod tests {
             body(&osm_netccfg("junction.osm", "osm.net.xml")),
             body(&example)
         );
+    }
+
+    #[test]
+    fn ids_are_escaped_in_attributes_and_comments() {
+        assert_eq!(attr(r#"a"<b>&c"#), "a&quot;&lt;b&gt;&amp;c");
+        for id in ["J--1", "J---1", "----"] {
+            assert!(!comment(id).contains("--"), "{id}: {}", comment(id));
+        }
     }
 
     #[test]
