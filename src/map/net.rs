@@ -303,23 +303,23 @@ impl Net {
             .map(String::as_str)
     }
 
+    /// The junctions (not internal ones) of three or more approaches, with their number of
+    /// approaches, in id order.
+    pub fn crossroads_ids(&self) -> impl Iterator<Item = (&Junction, usize)> {
+        self.junctions
+            .values()
+            .filter(|j| j.kind != "internal")
+            .map(|j| (j, self.incoming_edges(&j.id).count()))
+            .filter(|(_, n)| *n >= 3)
+    }
+
     /// The junctions of three or more approaches, signalised first, then by approaches (at most
     /// ten named), for a message that asks for one.
     pub fn crossroads(&self) -> String {
         use std::cmp::Reverse;
         let mut all: Vec<(bool, Reverse<usize>, &str)> = self
-            .junctions
-            .values()
-            .filter(|j| j.kind != "internal")
-            .map(|j| {
-                let approaches = self.incoming_edges(&j.id).count();
-                (
-                    j.kind != "traffic_light",
-                    Reverse(approaches),
-                    j.id.as_str(),
-                )
-            })
-            .filter(|(_, Reverse(n), _)| *n >= 3)
+            .crossroads_ids()
+            .map(|(j, n)| (j.kind != "traffic_light", Reverse(n), j.id.as_str()))
             .collect();
         all.sort();
         if all.is_empty() {

@@ -115,7 +115,6 @@ pub struct Demand {
 /// else its one junction of three or more approaches; an error listing the candidates when
 /// there are several or none.
 pub fn default_junction(net: &Net) -> Result<String, DemandError> {
-    let approaches = |j: &str| net.incoming_edges(j).count();
     let signalised: Vec<&str> = net
         .junctions
         .values()
@@ -126,12 +125,7 @@ pub fn default_junction(net: &Net) -> Result<String, DemandError> {
     match signalised.as_slice() {
         [one] => Ok((*one).to_owned()),
         [] => {
-            let crossroads: Vec<&str> = net
-                .junctions
-                .values()
-                .filter(|j| j.kind != "internal" && approaches(&j.id) >= 3)
-                .map(|j| j.id.as_str())
-                .collect();
+            let crossroads: Vec<&str> = net.crossroads_ids().map(|(j, _)| j.id.as_str()).collect();
             match crossroads.as_slice() {
                 [one] => Ok((*one).to_owned()),
                 [] => none("no signalised junction and none of three or more approaches"),
