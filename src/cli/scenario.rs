@@ -9,8 +9,9 @@ use maip::scenario::init;
 pub enum Command {
     /// Write a scenario directory around a junction one has a map of — a SUMO net (a city's
     /// own, an import) or an OpenStreetMap extract, which netconvert turns into one: demand over
-    /// every movement at the junction and over its crosswalks, the simulation settings and
-    /// scenario.toml, ready for `maip simulate`, `dataset build`, `eval` and `serve --map`.
+    /// every movement at the junction and over its crosswalks, and into and out of the side
+    /// streets of the area's other junctions, the simulation settings and scenario.toml, ready
+    /// for `maip simulate`, `dataset build`, `eval` and `serve --map`.
     Init(InitArgs),
 }
 
@@ -83,24 +84,29 @@ fn run_init(a: InitArgs) -> anyhow::Result<()> {
         (None, None) => unreachable!("clap requires --net or --osm"),
     };
     let w = init::write(source, &a.out, &options)?;
+    let centre = |f: &&maip::scenario::demand::Flow| f.junction == w.scenario.junction;
     let per_hour = |turn: Turn| -> f64 {
         w.demand
             .flows
             .iter()
+            .filter(centre)
             .filter(|f| f.turn == turn)
             .map(|f| f.per_hour)
             .fold(0.0, |a, b| a + b)
     };
+    let side: Vec<_> = w.demand.flows.iter().filter(|f| !centre(f)).collect();
     tracing::info!(
         dir = %a.out.display(),
         id = %w.scenario.id,
         junction = %w.scenario.junction,
         signal_groups = %w.signal_groups.join(", "),
-        movements = w.demand.flows.len(),
+        movements = w.demand.flows.len() - side.len(),
         straight_veh_h = format!("{:.0}", per_hour(Turn::Straight)),
         left_veh_h = format!("{:.0}", per_hour(Turn::Left)),
         right_veh_h = format!("{:.0}", per_hour(Turn::Right)),
         uturn_veh_h = format!("{:.0}", per_hour(Turn::UTurn)),
+        side_street_movements = side.len(),
+        side_street_veh_h = format!("{:.0}", side.iter().map(|f| f.per_hour).fold(0.0, |a, b| a + b)),
         walker_flows = w.demand.walks.len(),
         "scenario written"
     );

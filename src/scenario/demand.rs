@@ -6,8 +6,11 @@
 //! Rates, at density scale 1: per approach lane with a connection of that direction, 100 veh/h
 //! straight, 45 left, 75 right (the family's), shared among the exits it reaches that way; a
 //! U-turn 10 veh/h per approach that has one (netconvert builds turnarounds by default; few take
-//! them). Pedestrians 36 per hour each way over each crosswalk (a divided road's two one-way
-//! crosswalks, either side of its median, walked as one). Each vehicle route starts up to
+//! them). At every other junction inside the area of interest (a side street's, a neighbouring
+//! junction's), 30 veh/h over each movement that no flow through the junction takes — into and
+//! out of the side streets, the family's side-road rate. Pedestrians 36 per hour each way over
+//! each crosswalk (a divided road's two one-way crosswalks, either side of its median, walked as
+//! one). Each vehicle route starts up to
 //! [`REACH_M`] before the junction and ends up to as far after it, following the net's
 //! connections (straight on where there is a choice), so vehicles enter and leave the area of
 //! interest at speed rather than appear in it.
@@ -22,6 +25,9 @@ const LEFT_PER_LANE_H: f64 = 45.0;
 const RIGHT_PER_LANE_H: f64 = 75.0;
 /// Vehicles per hour per approach with a turnaround.
 const UTURN_PER_APPROACH_H: f64 = 10.0;
+/// Vehicles per hour over a movement at another junction of the area that no flow through the
+/// junction takes (the family's side-road flows, `exp(0.00833)` per second).
+const SIDE_PER_MOVEMENT_H: f64 = 30.0;
 /// Pedestrians per hour, each way over one crosswalk (the family's `exp(0.01)` per second).
 const WALKERS_PER_H: f64 = 36.0;
 /// How far a route reaches before and after the junction, m: beyond the default area's corner
@@ -78,9 +84,11 @@ impl Turn {
     }
 }
 
-/// Vehicles over one movement: from `approach` to `exit` through the junction, on `route`.
+/// Vehicles over one movement: from `approach` to `exit` through `junction` (the scenario's, or
+/// another inside the area), on `route`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Flow {
+    pub junction: String,
     pub approach: String,
     pub exit: String,
     pub turn: Turn,
@@ -147,31 +155,21 @@ pub fn find_junction(net: &Net, name: &str) -> Result<String, DemandError> {
         })
 }
 
-/// The demand at `junction` of `net`.
-pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
-    if !net.junctions.contains_key(junction) {
+/// The demand at `junction` of `net`, with an area of interest of `area_half_size_m` around it
+/// (the other junctions inside it get their side streets' traffic).
+pub fn at_junction(
+    net: &Net,
+    junction: &str,
+    area_half_size_m: f64,
+) -> Result<Demand, DemandError> {
+    let Some(centre) = net.junctions.get(junction) else {
         return Err(DemandError::UnknownJunction {
             junction: junction.to_owned(),
             candidates: net.crossroads(),
         });
-    }
+    };
     let roads = Roads::new(net);
-    // (approach, turn) → exit → approach lanes with a connection to it.
-    let mut movements: BTreeMap<(&str, Turn), BTreeMap<&str, BTreeSet<usize>>> = BTreeMap::new();
-    for c in roads.links() {
-        if net.edges[&c.from].to.as_deref() != Some(junction) {
-            continue;
-        }
-        let Some(turn) = Turn::from_sumo_dir(&c.dir) else {
-            continue;
-        };
-        movements
-            .entry((c.from.as_str(), turn))
-            .or_default()
-            .entry(c.to.as_str())
-            .or_default()
-            .insert(c.from_lane);
-    }
+    let movements = roads.movements(junction);
     if movements.is_empty() {
         return Err(DemandError::NoMovement(junction.to_owned()));
     }
@@ -189,6 +187,7 @@ pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
             let mut route = roads.upstream(approach);
             route.extend(roads.downstream(exit));
             flows.push(Flow {
+                junction: junction.to_owned(),
                 approach: (*approach).to_owned(),
                 exit: (*exit).to_owned(),
                 turn: *turn,
@@ -197,6 +196,40 @@ pub fn at_junction(net: &Net, junction: &str) -> Result<Demand, DemandError> {
             });
         }
     }
+    // The other junctions inside the area: the movements the flows above pass straight
+    // through are theirs already; each other one (into or out of a side street, a turn at the
+    // neighbouring junction) gets the side-road rate. No U-turns there.
+    let taken: BTreeSet<(&str, &str)> = flows
+        .iter()
+        .flat_map(|f| f.route.windows(2))
+        .map(|pair| (pair[0].as_str(), pair[1].as_str()))
+        .collect();
+    let mut side = Vec::new();
+    for other in net.junctions.values().filter(|o| {
+        o.id != junction
+            && o.kind != "internal"
+            && (o.x - centre.x).abs() <= area_half_size_m
+            && (o.y - centre.y).abs() <= area_half_size_m
+    }) {
+        for ((approach, turn), exits) in roads.movements(&other.id) {
+            if turn == Turn::UTurn {
+                continue;
+            }
+            for exit in exits.keys().filter(|e| !taken.contains(&(approach, **e))) {
+                let mut route = roads.upstream(approach);
+                route.extend(roads.downstream(exit));
+                side.push(Flow {
+                    junction: other.id.clone(),
+                    approach: approach.to_owned(),
+                    exit: (*exit).to_owned(),
+                    turn,
+                    route,
+                    per_hour: SIDE_PER_MOVEMENT_H,
+                });
+            }
+        }
+    }
+    flows.extend(side);
 
     let (walks, skipped_crossings) = walks(net, &roads, junction);
     Ok(Demand {
@@ -284,6 +317,9 @@ fn walks(net: &Net, roads: &Roads<'_>, junction: &str) -> (Vec<Walk>, Vec<String
     (walks, skipped_crossings)
 }
 
+/// (approach, turn) → exit → approach lanes.
+type Movements<'a> = BTreeMap<(&'a str, Turn), BTreeMap<&'a str, BTreeSet<usize>>>;
+
 /// The net's road edges and the connections between their car lanes.
 struct Roads<'a> {
     net: &'a Net,
@@ -308,6 +344,27 @@ impl<'a> Roads<'a> {
             .and_then(|e| e.lanes.get(index))
             .and_then(|id| self.net.lanes.get(id))
             .is_some_and(|l| l.vehicle)
+    }
+
+    /// The vehicle movements through `junction`: (approach, turn) → exit → the approach lanes
+    /// with a connection to it.
+    fn movements(&self, junction: &str) -> Movements<'a> {
+        let mut movements = Movements::new();
+        for c in self.links() {
+            if self.net.edges[&c.from].to.as_deref() != Some(junction) {
+                continue;
+            }
+            let Some(turn) = Turn::from_sumo_dir(&c.dir) else {
+                continue;
+            };
+            movements
+                .entry((c.from.as_str(), turn))
+                .or_default()
+                .entry(c.to.as_str())
+                .or_default()
+                .insert(c.from_lane);
+        }
+        movements
     }
 
     /// Connections from a car lane of one road edge to a car lane of another.
@@ -436,7 +493,7 @@ mod tests {
     #[test]
     fn every_movement_of_the_shipped_intersection_gets_a_flow() {
         let net = net("scenarios/intersection");
-        let d = at_junction(&net, "C").unwrap();
+        let d = at_junction(&net, "C", 50.0).unwrap();
         // Four arms, each with straight, left and right exits.
         let mut turns = BTreeMap::new();
         for f in &d.flows {
@@ -471,7 +528,7 @@ mod tests {
     #[test]
     fn rates_follow_the_approach_lanes() {
         let net = net("scenarios/intersection");
-        let d = at_junction(&net, "C").unwrap();
+        let d = at_junction(&net, "C", 50.0).unwrap();
         // Connections between car lanes (not a sidewalk's into a walking area).
         let car = |edge: &str, index: usize| {
             net.edges[edge]
@@ -517,7 +574,7 @@ mod tests {
         )
         .unwrap();
         let net = Net::from_file(&s.net).unwrap();
-        let d = at_junction(&net, &s.junction).unwrap();
+        let d = at_junction(&net, &s.junction, s.aoi_half_size_m).unwrap();
         assert!(
             d.flows.iter().any(|f| f.route.len() > 2),
             "{:?}",
@@ -526,9 +583,49 @@ mod tests {
     }
 
     #[test]
+    fn a_side_street_inside_the_area_gets_traffic() {
+        // side-road: side road D joins the east arm at K, 32 m from the centre J.
+        let net = net("scenarios/side-road");
+        let d = at_junction(&net, "J", 50.0).unwrap();
+        let side: BTreeSet<(&str, &str)> = d
+            .flows
+            .iter()
+            .filter(|f| f.junction == "K")
+            .map(|f| (f.approach.as_str(), f.exit.as_str()))
+            .collect();
+        // Into and out of the side road from both sides; the main road's movements at K are
+        // the flows through J's already.
+        let want = BTreeSet::from([
+            ("D2K", "K2J"),
+            ("D2K", "K2E"),
+            ("E2K", "K2D"),
+            ("J2K", "K2D"),
+        ]);
+        assert_eq!(side, want);
+        for f in d.flows.iter().filter(|f| f.junction == "K") {
+            assert_eq!(f.per_hour, SIDE_PER_MOVEMENT_H);
+            // Left out of the side road towards J, and on through J.
+            if f.exit == "K2J" {
+                assert_eq!(f.route, ["D2K", "K2J", "J2W"]);
+            }
+        }
+        // Nothing through J but the movements of its own approaches.
+        assert!(
+            d.flows
+                .iter()
+                .filter(|f| f.junction == "J")
+                .all(|f| net.edges[&f.approach].to.as_deref() == Some("J"))
+        );
+        // A smaller area leaves K (32 m away) outside, and its side road without traffic.
+        let small = at_junction(&net, "J", 30.0).unwrap();
+        assert!(small.flows.iter().all(|f| f.junction == "J"));
+        assert_eq!(small.flows.len(), d.flows.len() - 4);
+    }
+
+    #[test]
     fn an_unknown_junction_is_answered_with_candidates() {
         let net = net("scenarios/intersection");
-        let err = at_junction(&net, "X").unwrap_err().to_string();
+        let err = at_junction(&net, "X", 50.0).unwrap_err().to_string();
         assert!(
             err.contains("no junction \"X\"") && err.contains("C (4 approaches, signalised)"),
             "{err}"

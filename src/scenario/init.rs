@@ -165,7 +165,7 @@ pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Writte
         Some(j) => demand::find_junction(&parsed, j)?,
         None => demand::default_junction(&parsed)?,
     };
-    let demand = demand::at_junction(&parsed, &junction)?;
+    let demand = demand::at_junction(&parsed, &junction, options.area_half_size_m)?;
     // The map as a server builds it: refuses an area without vehicle lanes, a program whose
     // links disagree, and the like, before anything is put in place.
     let (groups, _) = map::build(
@@ -293,13 +293,15 @@ fn comment(s: &str) -> String {
     out
 }
 
-/// `<id>.rou.xml`: one flow per movement, two walker flows per crosswalk.
+/// `<id>.rou.xml`: one flow per movement (the junction's, then the side streets'), two walker
+/// flows per crosswalk.
 fn routes(d: &Demand) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         out,
         "<!-- Written by `maip scenario init` (its command in scenario.toml): Poisson demand over\n     \
-         every movement at junction {} and over its crosswalks (src/scenario/demand.rs gives\n     \
+         every movement at junction {} and over its crosswalks, and over the movements of the\n     \
+         area's other junctions that no flow through it takes (src/scenario/demand.rs gives\n     \
          the rates; maip simulate's density scale multiplies them). Flows are named\n     \
          approach__exit. -->",
         comment(&d.junction)
@@ -307,9 +309,14 @@ fn routes(d: &Demand) -> String {
     out.push_str("<routes>\n");
     out.push_str(TYPES);
     for f in &d.flows {
+        let at = if f.junction == d.junction {
+            String::new()
+        } else {
+            format!(" at junction {}", comment(&f.junction))
+        };
         let _ = writeln!(
             out,
-            "    <!-- {}, {:.1} veh/h -->\n    <flow id=\"{}\" type=\"cars\" begin=\"0\" end=\"1e6\" \
+            "    <!-- {}{at}, {:.1} veh/h -->\n    <flow id=\"{}\" type=\"cars\" begin=\"0\" end=\"1e6\" \
              period=\"exp({:.6})\" departLane=\"best\" departSpeed=\"max\" departPos=\"base\">\
              <route edges=\"{}\"/></flow>",
             f.turn.name(),
@@ -506,6 +513,21 @@ mod tests {
         // Nothing left beside it.
         let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(left.len(), 1);
+    }
+
+    #[test]
+    fn the_side_streets_flows_are_written_and_named_by_their_junction() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("side");
+        let w = write(Source::Net(&shipped("side-road")), &out, &options("side")).unwrap();
+        let routes = std::fs::read_to_string(out.join("side.rou.xml")).unwrap();
+        // Side road D at junction K, 32 m east of J: four flows, each commented with K.
+        assert_eq!(routes.matches(" at junction K, 30.0 veh/h -->").count(), 4);
+        for f in w.demand.flows.iter().filter(|f| f.junction == "K") {
+            let id = format!("<flow id=\"{}__{}\"", f.approach, f.exit);
+            assert!(routes.contains(&id), "{id}");
+        }
+        assert_eq!(routes.matches("<flow ").count(), w.demand.flows.len());
     }
 
     #[test]

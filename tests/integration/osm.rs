@@ -284,7 +284,7 @@ fn a_scenario_written_around_a_net_records_every_movement() {
     let s = Scenario::load(&out).unwrap();
     assert_eq!((s.id.as_str(), s.junction.as_str()), ("mine", "1"));
     let net = maip::map::Net::from_file(&s.net).unwrap();
-    let demand = maip::scenario::demand::at_junction(&net, "1").unwrap();
+    let demand = maip::scenario::demand::at_junction(&net, "1", s.aoi_half_size_m).unwrap();
 
     let five_minutes = RecordSettings {
         seed: 1,
@@ -297,14 +297,14 @@ fn a_scenario_written_around_a_net_records_every_movement() {
         let flow = v.id.rsplit_once('.').map_or(v.id.as_str(), |(f, _)| f);
         seen.insert((flow.to_owned(), v.movement));
     }
-    use maip::scenario::demand::Turn;
     for f in &demand.flows {
-        let want = match f.turn {
-            Turn::Straight => Some(Movement::Straight),
-            Turn::Left => Some(Movement::Left),
-            Turn::Right => Some(Movement::Right),
-            Turn::UTurn => None,
-        };
+        // The movement through the junction on the flow's route: its own for the junction's
+        // flows, straight on or none for the side street's (junction 6, 34 m west).
+        let want = f
+            .route
+            .windows(2)
+            .find(|p| net.edges[&p[0]].to.as_deref() == Some("1"))
+            .and_then(|p| net.movement(&p[0], &p[1]));
         let id = format!("{}__{}", f.approach, f.exit);
         let recorded: Vec<_> = seen.iter().filter(|(flow, _)| *flow == id).collect();
         assert!(
@@ -315,6 +315,19 @@ fn a_scenario_written_around_a_net_records_every_movement() {
             assert!(!recorded.is_empty(), "{id} ({} veh/h) not seen", f.per_hour);
         }
     }
+    // Into and out of the side street: its turns at junction 6, and with them vehicles that
+    // take no movement through the junction.
+    let side: Vec<String> = demand
+        .flows
+        .iter()
+        .filter(|f| f.junction == "6")
+        .map(|f| format!("{}__{}", f.approach, f.exit))
+        .collect();
+    assert_eq!(side.len(), 4, "{:?}", demand.flows);
+    assert!(
+        seen.iter().any(|(flow, _)| side.contains(flow)),
+        "no side-street vehicle: {seen:?}"
+    );
     for want in [
         Some(Movement::Straight),
         Some(Movement::Left),
