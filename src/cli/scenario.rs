@@ -9,9 +9,9 @@ use maip::scenario::init;
 pub enum Command {
     /// Write a scenario directory around a junction one has a map of — a SUMO net (a city's
     /// own, an import) or an OpenStreetMap extract, which netconvert turns into one: demand over
-    /// every movement at the junction and over its crosswalks, and into and out of the side
-    /// streets of the area's other junctions, the simulation settings and scenario.toml, ready
-    /// for `maip simulate`, `dataset build`, `eval` and `serve --map`.
+    /// every movement at the junction, over its crosswalks and bicycle lanes, and into and out
+    /// of the side streets of the area's other junctions, the simulation settings and
+    /// scenario.toml, ready for `maip simulate`, `dataset build`, `eval` and `serve --map`.
     Init(InitArgs),
 }
 
@@ -107,6 +107,7 @@ fn run_init(a: InitArgs) -> anyhow::Result<()> {
         uturn_veh_h = format!("{:.0}", per_hour(Turn::UTurn)),
         side_street_movements = side.len(),
         side_street_veh_h = format!("{:.0}", side.iter().map(|f| f.per_hour).fold(0.0, |a, b| a + b)),
+        bicycle_flows = w.demand.bicycles.len(),
         walker_flows = w.demand.walks.len(),
         "scenario written"
     );

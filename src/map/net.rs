@@ -65,6 +65,8 @@ pub struct Lane {
     pub shape: Vec<[f64; 2]>,
     /// Only pedestrians may use it (a sidewalk).
     pub pedestrian_only: bool,
+    /// Only bicycles may use it (a bicycle lane or a cycleway).
+    pub bicycle_only: bool,
     /// Cars may use it (SUMO's `passenger` class is allowed): a road lane, not a sidewalk,
     /// bicycle, bus, tram or rail lane.
     pub vehicle: bool,
@@ -158,6 +160,7 @@ impl Net {
                     shape: l.shape.clone(),
                 })?;
                 let pedestrian_only = l.allow.as_deref() == Some("pedestrian");
+                let bicycle_only = l.allow.as_deref() == Some("bicycle");
                 let vehicle = allows_cars(l.allow.as_deref(), l.disallow.as_deref());
                 lane_ids.push(l.id.clone());
                 lanes.insert(
@@ -170,6 +173,7 @@ impl Net {
                         width: l.width.unwrap_or(3.2),
                         shape,
                         pedestrian_only,
+                        bicycle_only,
                         vehicle,
                     },
                 );

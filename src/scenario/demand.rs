@@ -10,10 +10,11 @@
 //! junction's), 30 veh/h over each movement that no flow through the junction takes — into and
 //! out of the side streets, the family's side-road rate. Pedestrians 36 per hour each way over
 //! each crosswalk (a divided road's two one-way crosswalks, either side of its median, walked as
-//! one). Each vehicle route starts up to
+//! one). Bicycles, where the junction's approaches have bicycle lanes: 30 an hour straight on
+//! per approach, shared among the exits (the family's bicycle flows). Each route starts up to
 //! [`REACH_M`] before the junction and ends up to as far after it, following the net's
-//! connections (straight on where there is a choice), so vehicles enter and leave the area of
-//! interest at speed rather than appear in it.
+//! connections between lanes of its mode (straight on where there is a choice), so vehicles
+//! enter and leave the area of interest at speed rather than appear in it.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -28,6 +29,9 @@ const UTURN_PER_APPROACH_H: f64 = 10.0;
 /// Vehicles per hour over a movement at another junction of the area that no flow through the
 /// junction takes (the family's side-road flows, `exp(0.00833)` per second).
 const SIDE_PER_MOVEMENT_H: f64 = 30.0;
+/// Bicycles per hour straight on, per approach with a bicycle lane (the family's
+/// `exp(0.00833)`).
+const BICYCLES_STRAIGHT_PER_APPROACH_H: f64 = 30.0;
 /// Pedestrians per hour, each way over one crosswalk (the family's `exp(0.01)` per second).
 const WALKERS_PER_H: f64 = 36.0;
 /// How far a route reaches before and after the junction, m: beyond the default area's corner
@@ -113,6 +117,8 @@ pub struct Walk {
 pub struct Demand {
     pub junction: String,
     pub flows: Vec<Flow>,
+    /// Over bicycle lanes, straight on through the junction.
+    pub bicycles: Vec<Flow>,
     pub walks: Vec<Walk>,
     /// Crosswalks no walk is written over: one over a one-way road with no crosswalk over a
     /// second carriageway near it, or between edges without sidewalks.
@@ -168,7 +174,7 @@ pub fn at_junction(
             candidates: net.crossroads(),
         });
     };
-    let roads = Roads::new(net);
+    let roads = Roads::new(net, Mode::Car);
     let movements = roads.movements(junction);
     if movements.is_empty() {
         return Err(DemandError::NoMovement(junction.to_owned()));
@@ -231,10 +237,31 @@ pub fn at_junction(
     }
     flows.extend(side);
 
+    let cycleways = Roads::new(net, Mode::Bicycle);
+    let mut bicycles = Vec::new();
+    for ((approach, turn), exits) in cycleways.movements(junction) {
+        if turn != Turn::Straight {
+            continue;
+        }
+        for exit in exits.keys() {
+            let mut route = cycleways.upstream(approach);
+            route.extend(cycleways.downstream(exit));
+            bicycles.push(Flow {
+                junction: junction.to_owned(),
+                approach: approach.to_owned(),
+                exit: (*exit).to_owned(),
+                turn,
+                route,
+                per_hour: BICYCLES_STRAIGHT_PER_APPROACH_H / exits.len() as f64,
+            });
+        }
+    }
+
     let (walks, skipped_crossings) = walks(net, &roads, junction);
     Ok(Demand {
         junction: junction.to_owned(),
         flows,
+        bicycles,
         walks,
         skipped_crossings,
     })
@@ -320,14 +347,24 @@ fn walks(net: &Net, roads: &Roads<'_>, junction: &str) -> (Vec<Walk>, Vec<String
 /// (approach, turn) → exit → approach lanes.
 type Movements<'a> = BTreeMap<(&'a str, Turn), BTreeMap<&'a str, BTreeSet<usize>>>;
 
-/// The net's road edges and the connections between their car lanes.
+/// Whose lanes a route takes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Lanes that take passenger cars.
+    Car,
+    /// Bicycle lanes and cycleways (not the car lanes a bicycle may share).
+    Bicycle,
+}
+
+/// The net's road edges and the connections between their lanes of one mode.
 struct Roads<'a> {
     net: &'a Net,
+    mode: Mode,
 }
 
 impl<'a> Roads<'a> {
-    fn new(net: &'a Net) -> Self {
-        Self { net }
+    fn new(net: &'a Net, mode: Mode) -> Self {
+        Self { net, mode }
     }
 
     fn is_road(&self, edge: &str) -> bool {
@@ -337,16 +374,19 @@ impl<'a> Roads<'a> {
             .is_some_and(|e| e.function == EdgeFunction::Normal)
     }
 
-    fn car_lane(&self, edge: &str, index: usize) -> bool {
+    fn mode_lane(&self, edge: &str, index: usize) -> bool {
         self.net
             .edges
             .get(edge)
             .and_then(|e| e.lanes.get(index))
             .and_then(|id| self.net.lanes.get(id))
-            .is_some_and(|l| l.vehicle)
+            .is_some_and(|l| match self.mode {
+                Mode::Car => l.vehicle,
+                Mode::Bicycle => l.bicycle_only,
+            })
     }
 
-    /// The vehicle movements through `junction`: (approach, turn) → exit → the approach lanes
+    /// The movements of the mode through `junction`: (approach, turn) → exit → the approach lanes
     /// with a connection to it.
     fn movements(&self, junction: &str) -> Movements<'a> {
         let mut movements = Movements::new();
@@ -367,13 +407,13 @@ impl<'a> Roads<'a> {
         movements
     }
 
-    /// Connections from a car lane of one road edge to a car lane of another.
+    /// Connections from a lane of the mode on one road edge to one on another.
     fn links(&self) -> impl Iterator<Item = &'a crate::map::net::Connection> + '_ {
         self.net.connections.iter().filter(|c| {
             self.is_road(&c.from)
                 && self.is_road(&c.to)
-                && self.car_lane(&c.from, c.from_lane)
-                && self.car_lane(&c.to, c.to_lane)
+                && self.mode_lane(&c.from, c.from_lane)
+                && self.mode_lane(&c.to, c.to_lane)
         })
     }
 
@@ -623,6 +663,43 @@ mod tests {
     }
 
     #[test]
+    fn bicycles_go_straight_on_along_the_bicycle_lanes() {
+        // bike-lanes: a bicycle lane on every arm, the family's flows straight on over each.
+        let plain = net("scenarios/intersection");
+        let net = net("scenarios/bike-lanes");
+        let d = at_junction(&net, "J", 50.0).unwrap();
+        let pairs: BTreeSet<(&str, &str)> = d
+            .bicycles
+            .iter()
+            .map(|f| (f.approach.as_str(), f.exit.as_str()))
+            .collect();
+        let want = BTreeSet::from([
+            ("E2J", "J2W"),
+            ("N2J", "J2S"),
+            ("S2J", "J2N"),
+            ("W2J", "J2E"),
+        ]);
+        assert_eq!(pairs, want);
+        for f in &d.bicycles {
+            assert_eq!(f.per_hour, BICYCLES_STRAIGHT_PER_APPROACH_H);
+            // Bicycle lane to bicycle lane, and not the car lanes' flows.
+            assert!(net.connections.iter().any(|c| {
+                c.from == f.approach
+                    && c.to == f.exit
+                    && net.lanes[&net.edges[&c.from].lanes[c.from_lane]].bicycle_only
+                    && net.lanes[&net.edges[&c.to].lanes[c.to_lane]].bicycle_only
+            }));
+        }
+        // The cars keep their flow straight on; a map without bicycle lanes has no bicycles.
+        assert!(
+            d.flows
+                .iter()
+                .any(|f| f.approach == "E2J" && f.exit == "J2W")
+        );
+        assert!(at_junction(&plain, "C", 50.0).unwrap().bicycles.is_empty());
+    }
+
+    #[test]
     fn an_unknown_junction_is_answered_with_candidates() {
         let net = net("scenarios/intersection");
         let err = at_junction(&net, "X", 50.0).unwrap_err().to_string();
@@ -660,6 +737,10 @@ mod tests {
         assert!(
             script.contains(crate::scenario::init::TYPES),
             "init::TYPES differs from the script's CARS"
+        );
+        assert!(
+            script.contains(crate::scenario::init::BIKES),
+            "init::BIKES differs from the script's BIKES"
         );
         // And the simulation settings: the script's f-string names the files `{name}.…`.
         let settings = crate::scenario::init::sumocfg("{name}");

@@ -37,6 +37,14 @@ pub const TYPES: &str = r#"    <vTypeDistribution id="cars">
     </vTypeDistribution>
 "#;
 
+/// The family's bicycle types (`scripts/gen-scenarios.py`'s `BIKES`, which a test holds this
+/// to), written where there are bicycle flows.
+pub const BIKES: &str = r#"    <vTypeDistribution id="bikes">
+        <vType id="bike_slow" probability="0.5" vClass="bicycle" length="1.7" width="0.65" maxSpeed="4.5" speedFactor="normc(1.0,0.10,0.7,1.3)"/>
+        <vType id="bike_fast" probability="0.5" vClass="bicycle" length="1.8" width="0.65" maxSpeed="6.5" speedFactor="normc(1.0,0.10,0.7,1.3)"/>
+    </vTypeDistribution>
+"#;
+
 /// A net or an extract larger than this is refused (a district's net is a few MB; the
 /// server's limit is 16 MiB).
 pub const MAX_NET_BYTES: u64 = 256 << 20;
@@ -293,21 +301,24 @@ fn comment(s: &str) -> String {
     out
 }
 
-/// `<id>.rou.xml`: one flow per movement (the junction's, then the side streets'), two walker
-/// flows per crosswalk.
+/// `<id>.rou.xml`: one flow per movement (the junction's, then the side streets'), one per
+/// bicycle movement, two walker flows per crosswalk.
 fn routes(d: &Demand) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         out,
         "<!-- Written by `maip scenario init` (its command in scenario.toml): Poisson demand over\n     \
-         every movement at junction {} and over its crosswalks, and over the movements of the\n     \
-         area's other junctions that no flow through it takes (src/scenario/demand.rs gives\n     \
-         the rates; maip simulate's density scale multiplies them). Flows are named\n     \
-         approach__exit. -->",
+         every movement at junction {} and over its crosswalks and bicycle lanes, and over the\n     \
+         movements of the area's other junctions that no flow through it takes\n     \
+         (src/scenario/demand.rs gives the rates; maip simulate's density scale multiplies\n     \
+         them). Flows are named approach__exit (bicycles' bike_approach__exit). -->",
         comment(&d.junction)
     );
     out.push_str("<routes>\n");
     out.push_str(TYPES);
+    if !d.bicycles.is_empty() {
+        out.push_str(BIKES);
+    }
     for f in &d.flows {
         let at = if f.junction == d.junction {
             String::new()
@@ -318,6 +329,19 @@ fn routes(d: &Demand) -> String {
             out,
             "    <!-- {}{at}, {:.1} veh/h -->\n    <flow id=\"{}\" type=\"cars\" begin=\"0\" end=\"1e6\" \
              period=\"exp({:.6})\" departLane=\"best\" departSpeed=\"max\" departPos=\"base\">\
+             <route edges=\"{}\"/></flow>",
+            f.turn.name(),
+            f.per_hour,
+            attr(&format!("{}__{}", f.approach, f.exit)),
+            f.per_hour / 3600.0,
+            attr(&f.route.join(" "))
+        );
+    }
+    for f in &d.bicycles {
+        let _ = writeln!(
+            out,
+            "    <!-- bicycles {}, {:.1} /h -->\n    <flow id=\"bike_{}\" type=\"bikes\" begin=\"0\" \
+             end=\"1e6\" period=\"exp({:.6})\" departLane=\"best\" departSpeed=\"max\">\
              <route edges=\"{}\"/></flow>",
             f.turn.name(),
             f.per_hour,
@@ -528,6 +552,30 @@ mod tests {
             assert!(routes.contains(&id), "{id}");
         }
         assert_eq!(routes.matches("<flow ").count(), w.demand.flows.len());
+    }
+
+    #[test]
+    fn bicycles_ride_the_bicycle_lanes() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("bikes");
+        let w = write(Source::Net(&shipped("bike-lanes")), &out, &options("bikes")).unwrap();
+        let routes = std::fs::read_to_string(out.join("bikes.rou.xml")).unwrap();
+        assert!(routes.contains(BIKES));
+        assert_eq!(
+            routes.matches("type=\"bikes\"").count(),
+            w.demand.bicycles.len()
+        );
+        // None at a map without bicycle lanes.
+        let out = dir.path().join("none");
+        let w = write(
+            Source::Net(&shipped("intersection")),
+            &out,
+            &options("none"),
+        )
+        .unwrap();
+        assert!(w.demand.bicycles.is_empty());
+        let routes = std::fs::read_to_string(out.join("none.rou.xml")).unwrap();
+        assert!(!routes.contains("bikes"));
     }
 
     #[test]

@@ -99,6 +99,83 @@ fn every_scenario_simulates_and_records() {
     }
 }
 
+/// `maip scenario init` at two of the family's nets, recorded: at the side-road map the side
+/// street's flows (turns at the junction 32 m east) are driven, and at the bicycle-lane map
+/// cyclists ride the bicycle lanes straight through the junction (recorded among the
+/// pedestrians, as the family's are).
+#[test]
+fn scenario_init_drives_side_streets_and_bicycle_lanes() {
+    use maip::scenario::init::{Options, Source, write};
+    let sumo = common::sumo();
+    let dir = tempfile::tempdir().unwrap();
+    let settings = maip::sim::RecordSettings {
+        seed: 1,
+        duration_s: 300.0,
+        scale: 1.0,
+    };
+    let init = |name: &str| {
+        let family = common::family();
+        let theirs = family.iter().find(|s| s.id == name).unwrap();
+        let options = Options {
+            id: format!("init-{name}"),
+            junction: None,
+            area_half_size_m: theirs.aoi_half_size_m,
+            command: "test".into(),
+        };
+        write(Source::Net(&theirs.net), &dir.path().join(name), &options).unwrap()
+    };
+
+    let w = init("side-road");
+    let side: BTreeSet<String> = w
+        .demand
+        .flows
+        .iter()
+        .filter(|f| f.junction == "K")
+        .map(|f| format!("{}__{}", f.approach, f.exit))
+        .collect();
+    assert_eq!(side.len(), 4);
+    let e = maip::sim::record(&sumo, &w.scenario, &settings).unwrap();
+    let driven: BTreeSet<&str> = e
+        .frames
+        .iter()
+        .flat_map(|f| &f.vehicles)
+        .filter_map(|v| v.id.rsplit_once('.').map(|(flow, _)| flow))
+        .filter(|flow| side.contains(*flow))
+        .collect();
+    assert!(driven.len() >= 2, "side-street flows driven: {driven:?}");
+
+    let w = init("bike-lanes");
+    assert_eq!(w.demand.bicycles.len(), 4);
+    let e = maip::sim::record(&sumo, &w.scenario, &settings).unwrap();
+    let net = Net::from_file(&w.scenario.net).unwrap();
+    let mut cyclists = BTreeSet::new();
+    for p in e.frames.iter().flat_map(|f| &f.pedestrians) {
+        if !p.id.starts_with("bike_") {
+            continue;
+        }
+        cyclists.insert(p.id.as_str());
+        // On a bicycle lane's edge, or inside the junction.
+        assert!(
+            p.edge.starts_with(':')
+                || net.edges[&p.edge]
+                    .lanes
+                    .iter()
+                    .any(|l| net.lanes[l].bicycle_only),
+            "{} on {}",
+            p.id,
+            p.edge
+        );
+    }
+    assert!(cyclists.len() >= 5, "cyclists: {cyclists:?}");
+    assert!(
+        e.frames
+            .iter()
+            .flat_map(|f| &f.vehicles)
+            .all(|v| !v.id.starts_with("bike_")),
+        "a cyclist recorded as a vehicle"
+    );
+}
+
 fn net() -> Net {
     Net::from_file(&common::scenario().net).unwrap()
 }
