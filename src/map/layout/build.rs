@@ -112,6 +112,15 @@ fn strip(grid: &Grid, lane: &crate::map::net::Lane) -> Strip {
 /// The vehicle lanes of the area and their roles (the junction's internal lanes come with its
 /// links).
 fn vehicle_lanes(net: &Net, junction: &str, grid: &Grid) -> Lanes {
+    // Each lane's movements, from one pass over the connections: a city net has some 10⁵ of
+    // them and as many lanes, so a scan per lane would take a minute.
+    let mut movements: BTreeMap<(&str, usize), BTreeSet<Movement>> = BTreeMap::new();
+    for c in &net.connections {
+        let at = movements.entry((c.from.as_str(), c.from_lane)).or_default();
+        at.extend(Movement::from_sumo_dir(&c.dir));
+    }
+    let movements_of =
+        |edge: &str, lane: usize| movements.get(&(edge, lane)).cloned().unwrap_or_default();
     let mut strips = BTreeMap::new();
     let mut roles = BTreeMap::new();
     for e in net
@@ -125,30 +134,25 @@ fn vehicle_lanes(net: &Net, junction: &str, grid: &Grid) -> Lanes {
             .filter_map(|l| net.lanes.get(l))
             .filter(|l| l.vehicle)
         {
-            let movements = || {
-                net.connections
-                    .iter()
-                    .filter(|c| c.from == e.id && c.from_lane == l.index)
-                    .filter_map(|c| Movement::from_sumo_dir(&c.dir))
-                    .collect()
-            };
-            let role = if e.to.as_deref() == Some(junction) {
+            let incoming = e.to.as_deref() == Some(junction);
+            let outgoing = e.from.as_deref() == Some(junction);
+            let s = strip(grid, l);
+            // Lanes wholly outside the area are not the map's (a city net has thousands).
+            if s.cells.is_empty() && !incoming && !outgoing {
+                continue;
+            }
+            let role = if incoming {
                 Role::Incoming {
                     edge: e.id.clone(),
-                    movements: movements(),
+                    movements: movements_of(&e.id, l.index),
                 }
-            } else if e.from.as_deref() == Some(junction) {
+            } else if outgoing {
                 Role::Outgoing
             } else {
                 Role::Other {
-                    movements: movements(),
+                    movements: movements_of(&e.id, l.index),
                 }
             };
-            let s = strip(grid, l);
-            // Lanes wholly outside the area are not the map's (a city net has thousands).
-            if s.cells.is_empty() && !matches!(role, Role::Incoming { .. } | Role::Outgoing) {
-                continue;
-            }
             roles.insert(l.id.clone(), role);
             strips.insert(l.id.clone(), s);
         }
