@@ -18,7 +18,7 @@
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use crate::map::net::{EdgeFunction, Net};
+use crate::map::net::{Connection, EdgeFunction, Net};
 
 /// Vehicles per hour, per approach lane with a connection of the direction.
 const STRAIGHT_PER_LANE_H: f64 = 100.0;
@@ -356,44 +356,56 @@ enum Mode {
     Bicycle,
 }
 
-/// The net's road edges and the connections between their lanes of one mode.
+/// The net's road edges and the connections between their lanes of one mode, indexed by the
+/// edge they leave and the edge they enter (a city net has some 10⁵ connections, and every
+/// step of every route looks one up).
 struct Roads<'a> {
     net: &'a Net,
-    mode: Mode,
+    leaving: BTreeMap<&'a str, Vec<&'a Connection>>,
+    entering: BTreeMap<&'a str, Vec<&'a Connection>>,
 }
 
 impl<'a> Roads<'a> {
     fn new(net: &'a Net, mode: Mode) -> Self {
-        Self { net, mode }
-    }
-
-    fn is_road(&self, edge: &str) -> bool {
-        self.net
-            .edges
-            .get(edge)
-            .is_some_and(|e| e.function == EdgeFunction::Normal)
-    }
-
-    fn mode_lane(&self, edge: &str, index: usize) -> bool {
-        self.net
-            .edges
-            .get(edge)
-            .and_then(|e| e.lanes.get(index))
-            .and_then(|id| self.net.lanes.get(id))
-            .is_some_and(|l| match self.mode {
-                Mode::Car => l.vehicle,
-                Mode::Bicycle => l.bicycle_only,
-            })
+        let road = |edge: &str| {
+            net.edges
+                .get(edge)
+                .is_some_and(|e| e.function == EdgeFunction::Normal)
+        };
+        let of_mode = |edge: &str, index: usize| {
+            net.edges
+                .get(edge)
+                .and_then(|e| e.lanes.get(index))
+                .and_then(|id| net.lanes.get(id))
+                .is_some_and(|l| match mode {
+                    Mode::Car => l.vehicle,
+                    Mode::Bicycle => l.bicycle_only,
+                })
+        };
+        let mut leaving: BTreeMap<&str, Vec<&Connection>> = BTreeMap::new();
+        let mut entering: BTreeMap<&str, Vec<&Connection>> = BTreeMap::new();
+        for c in net.connections.iter().filter(|c| {
+            road(&c.from)
+                && road(&c.to)
+                && of_mode(&c.from, c.from_lane)
+                && of_mode(&c.to, c.to_lane)
+        }) {
+            leaving.entry(c.from.as_str()).or_default().push(c);
+            entering.entry(c.to.as_str()).or_default().push(c);
+        }
+        Self {
+            net,
+            leaving,
+            entering,
+        }
     }
 
     /// The movements of the mode through `junction`: (approach, turn) → exit → the approach lanes
     /// with a connection to it.
     fn movements(&self, junction: &str) -> Movements<'a> {
         let mut movements = Movements::new();
-        for c in self.links() {
-            if self.net.edges[&c.from].to.as_deref() != Some(junction) {
-                continue;
-            }
+        let approaches = self.net.incoming_edges(junction);
+        for c in approaches.flat_map(|e| self.leaving.get(e.id.as_str()).into_iter().flatten()) {
             let Some(turn) = Turn::from_sumo_dir(&c.dir) else {
                 continue;
             };
@@ -405,16 +417,6 @@ impl<'a> Roads<'a> {
                 .insert(c.from_lane);
         }
         movements
-    }
-
-    /// Connections from a lane of the mode on one road edge to one on another.
-    fn links(&self) -> impl Iterator<Item = &'a crate::map::net::Connection> + '_ {
-        self.net.connections.iter().filter(|c| {
-            self.is_road(&c.from)
-                && self.is_road(&c.to)
-                && self.mode_lane(&c.from, c.from_lane)
-                && self.mode_lane(&c.to, c.to_lane)
-        })
     }
 
     /// m.
@@ -429,14 +431,20 @@ impl<'a> Roads<'a> {
     /// The next edge on from `edge` (forward) or before it (backward): straight on where there
     /// is a choice, else the first by id; never a U-turn.
     fn neighbour(&self, edge: &str, forward: bool) -> Option<&'a str> {
+        let index = if forward {
+            &self.leaving
+        } else {
+            &self.entering
+        };
         let mut best: Option<(bool, &'a str)> = None;
-        for c in self.links().filter(|c| c.dir != "t") {
-            let (here, there) = if forward {
-                (&c.from, &c.to)
-            } else {
-                (&c.to, &c.from)
-            };
-            if here != edge || there == edge {
+        for c in index
+            .get(edge)
+            .into_iter()
+            .flatten()
+            .filter(|c| c.dir != "t")
+        {
+            let there = if forward { &c.to } else { &c.from };
+            if there == edge {
                 continue;
             }
             let candidate = (c.dir != "s", there.as_str());
