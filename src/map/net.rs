@@ -122,6 +122,8 @@ pub struct Net {
     pub junctions: BTreeMap<String, Junction>,
     pub connections: Vec<Connection>,
     pub tl_logics: Vec<TlLogic>,
+    /// Vehicles drive on the left (SUMO's `lefthand`, netconvert's `--lefthand`).
+    pub left_hand: bool,
 }
 
 impl Net {
@@ -247,6 +249,7 @@ impl Net {
             junctions,
             connections,
             tl_logics,
+            left_hand: raw.lefthand.as_deref() == Some("true"),
         })
     }
 
@@ -414,6 +417,8 @@ mod raw {
 
     #[derive(Deserialize)]
     pub struct Net {
+        #[serde(rename = "@lefthand")]
+        pub lefthand: Option<String>,
         #[serde(rename = "edge", default)]
         pub edges: Vec<Edge>,
         #[serde(rename = "tlLogic", default)]
@@ -564,6 +569,14 @@ mod tests {
     <connection from="N2C" to="C2W" fromLane="1" toLane="1" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="o"/>
     <connection from=":C_0" to="C2W" fromLane="0" toLane="1" dir="r" state="M"/>
 </net>"#;
+
+    #[test]
+    fn a_left_hand_net_says_so() {
+        assert!(!Net::from_xml(TINY_NET).unwrap().left_hand);
+        let left = TINY_NET.replacen("<net ", "<net lefthand=\"true\" ", 1);
+        assert_ne!(left, TINY_NET);
+        assert!(Net::from_xml(&left).unwrap().left_hand);
+    }
 
     #[test]
     fn parses_edges_lanes_connections_and_programs() {

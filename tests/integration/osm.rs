@@ -65,7 +65,8 @@ fn scene(frames: &[Frame], t: usize, id: &str, (dx, dy): (f64, f64)) -> pb::Pred
 /// SUMO records the junction's traffic, the vehicles that take no movement through it
 /// included; the net in its UTM frame and the net moved to the origin are one map (the same
 /// X1 version and signal groups), and a scene recorded on it gets the same futures in either
-/// frame, to 1e-6 m, each vehicle's within the map.
+/// frame, to 1e-6 m, each vehicle's within the map. Built for left-hand traffic, the map says
+/// so.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_junction_from_openstreetmap_is_recorded_and_served_in_its_own_frame() {
     let s = Scenario::load(&example()).unwrap();
@@ -158,6 +159,27 @@ async fn a_junction_from_openstreetmap_is_recorded_and_served_in_its_own_frame()
     assert_eq!(near_info.signal_groups, utm_info.signal_groups);
     assert_eq!(near_info.signal_groups.len(), 2, "{near_info:?}");
     assert!((utm_info.origin_y - near_info.origin_y + oy).abs() < 1e-6);
+    // Built for left-hand traffic, the extract is a map that says so.
+    assert!(!utm_info.left_hand_traffic);
+    let left = dir.path().join("left.net.xml");
+    let mut cmd = sumo.command("netconvert");
+    cmd.arg("-c")
+        .arg(s.netccfg.as_ref().unwrap())
+        .arg("--output-file")
+        .arg(&left)
+        .args(["--lefthand", "true"])
+        .current_dir(&s.dir);
+    sumo.run("netconvert", &mut cmd).unwrap();
+    let left_info = running
+        .engine
+        .register_map(registration(&s, "osm-left", &left))
+        .await
+        .unwrap()
+        .map
+        .unwrap();
+    assert!(left_info.left_hand_traffic, "{left_info:?}");
+    assert_eq!(left_info.signal_groups.len(), 2, "{left_info:?}");
+    assert_ne!(left_info.version, utm_info.version, "another X1");
 
     let f = &episode.frames;
     let busiest = (9..f.len()).max_by_key(|&t| f[t].vehicles.len()).unwrap();

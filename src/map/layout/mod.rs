@@ -88,6 +88,9 @@ pub struct Layout {
     pub other_junctions: Vec<Vec<[f64; 2]>>,
     /// X1: `[H, W]`, `code / MAX_CODE`.
     pub x1: Vec<f32>,
+    /// Vehicles drive on the left (the net's `lefthand`); the shipped models saw right-hand
+    /// traffic only.
+    pub left_hand: bool,
     /// Lane indices by SUMO id.
     by_id: HashMap<String, usize>,
     pub(crate) matcher: Matcher,
