@@ -135,6 +135,38 @@ impl Frame {
         self.vehicles.iter().find(|v| v.id == id)
     }
 
+    /// The frame mirrored about the line x = `axis`, as a left-hand map's scenes are read
+    /// ([`crate::map::layout::Mirrored`]): x → 2·axis − x, yaw θ → π − θ, a movement's left
+    /// and right swapped; speeds, footprints, lanes and signals as they are.
+    pub fn mirrored(&self, axis: f64) -> Frame {
+        let x = |x: f64| 2.0 * axis - x;
+        Frame {
+            vehicles: self
+                .vehicles
+                .iter()
+                .map(|v| Vehicle {
+                    x: x(v.x),
+                    yaw: mirrored_yaw(v.yaw),
+                    movement: v.movement.map(|m| match m {
+                        Movement::Left => Movement::Right,
+                        Movement::Right => Movement::Left,
+                        Movement::Straight => Movement::Straight,
+                    }),
+                    ..v.clone()
+                })
+                .collect(),
+            pedestrians: self
+                .pedestrians
+                .iter()
+                .map(|p| Pedestrian {
+                    x: x(p.x),
+                    ..p.clone()
+                })
+                .collect(),
+            ..self.clone()
+        }
+    }
+
     /// This recorded frame as a client sends it: what SUMO knew and a sensor would not (lanes,
     /// routes, movements) is left out.
     pub fn to_wire(&self) -> pb::Frame {
@@ -200,6 +232,11 @@ pub struct EpisodeMeta {
 pub struct Episode {
     pub meta: EpisodeMeta,
     pub frames: Vec<Frame>,
+}
+
+/// A heading mirrored about a line of constant x: θ → π − θ, in (−π, π].
+pub fn mirrored_yaw(yaw: f64) -> f64 {
+    wrap_angle(PI - yaw)
 }
 
 /// Wraps an angle in radians to (-π, π].

@@ -11,10 +11,15 @@ use super::state::{Normalizer, STATE_FEATURES, state_row};
 use crate::map::Layout;
 use crate::scene::Frame;
 
+use std::borrow::Cow;
+
 /// Builds the inputs of a batch of vehicles of one scene on one map.
 #[derive(Debug, Clone)]
 pub struct FeatureBuilder<'a> {
+    /// The layout the model reads ([`Layout::for_model`]): a left-hand map's mirror image.
     layout: &'a Layout,
+    /// For a left-hand map, the line x = axis its scenes are mirrored about first.
+    mirror: Option<f64>,
     history: usize,
     norm: Normalizer,
     frame: InputFrame,
@@ -38,8 +43,11 @@ pub struct Batch {
     /// has one X1 per map, cached).
     pub x1: Option<SparseRasters>,
     /// Each vehicle's current yaw, rad: what its predicted yaw changes are added to (X4's
-    /// yaw is relative to it in egocentric input).
+    /// yaw is relative to it in egocentric input). Mirrored where `mirrored` says so.
     pub headings: Vec<f32>,
+    /// Per vehicle, whether its scene was mirrored (a left-hand map): its predicted headings
+    /// are then mirrored back ([`crate::scene::mirrored_yaw`]).
+    pub mirrored: Vec<bool>,
 }
 
 /// A batch on a device.
@@ -81,6 +89,7 @@ impl Batch {
             a.extend(b);
         }
         self.headings.extend(other.headings);
+        self.mirrored.extend(other.mirrored);
         self.x2.extend(&other.x2);
         self.x3.extend(&other.x3);
         self.x4.extend(other.x4);
@@ -99,10 +108,12 @@ impl Batch {
 }
 
 impl<'a> FeatureBuilder<'a> {
+    /// Inputs on map `layout` (for a left-hand map, read mirrored: [`Layout::mirrored`]).
     pub fn new(layout: &'a Layout, history: usize, norm: Normalizer) -> Result<Self, FeatureError> {
         norm.check()?;
         Ok(Self {
-            layout,
+            layout: layout.for_model(),
+            mirror: layout.mirror_axis(),
             history: history.max(1),
             norm,
             frame: InputFrame::Allocentric,
@@ -127,8 +138,14 @@ impl<'a> FeatureBuilder<'a> {
         })
     }
 
+    /// The layout the model reads (a left-hand map's mirror image).
     pub fn layout(&self) -> &Layout {
         self.layout
+    }
+
+    /// Whether scenes are mirrored before they are read (a left-hand map).
+    pub fn mirrors(&self) -> bool {
+        self.mirror.is_some()
     }
 
     /// X1 as a tensor: `[1, 1, H, W]`.
@@ -166,6 +183,7 @@ impl<'a> FeatureBuilder<'a> {
         id: &str,
     ) -> Result<Vec<[f32; STATE_FEATURES]>, FeatureError> {
         let window = self.window(frames)?;
+        let window = &window[..];
         let seen = presence(window, id);
         let sources = self.sources(id, &seen)?;
         let last = window.len() - 1;
@@ -205,17 +223,23 @@ impl<'a> FeatureBuilder<'a> {
         Ok(Normalizer::fit(rows.iter()))
     }
 
-    fn window<'f>(&self, frames: &'f [Frame]) -> Result<&'f [Frame], FeatureError> {
+    /// The last T_h frames, mirrored for a left-hand map.
+    fn window<'f>(&self, frames: &'f [Frame]) -> Result<Cow<'f, [Frame]>, FeatureError> {
         if frames.is_empty() {
             return Err(FeatureError::NoFrames);
         }
-        Ok(&frames[frames.len().saturating_sub(self.history)..])
+        let window = &frames[frames.len().saturating_sub(self.history)..];
+        Ok(match self.mirror {
+            Some(axis) => Cow::Owned(window.iter().map(|f| f.mirrored(axis)).collect()),
+            None => Cow::Borrowed(window),
+        })
     }
 
     /// Inputs for `targets` in the scene `frames` (oldest first; the last is the current frame
     /// t; only the last T_h are used).
     pub fn build(&self, frames: &[Frame], targets: &[&str]) -> Result<Batch, FeatureError> {
         let window = self.window(frames)?;
+        let window = &window[..];
         let (t, cells) = (self.history, self.layout.grid.cells);
         let plane = cells * cells;
         for (i, id) in targets.iter().enumerate() {
@@ -292,6 +316,7 @@ impl<'a> FeatureBuilder<'a> {
             x4,
             x1,
             headings,
+            mirrored: vec![self.mirror.is_some(); b],
         })
     }
 }

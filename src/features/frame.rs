@@ -318,4 +318,85 @@ mod tests {
             }
         }
     }
+
+    /// A left-hand map is read as its right-hand mirror image: a map mirrored about its
+    /// junction's x (a left-hand junction, turns swapped) and its scene mirrored give the
+    /// unmirrored map's inputs and, through the shipped model, its speeds and its headings
+    /// mirrored (θ → π − θ).
+    #[test]
+    fn a_left_hand_map_and_its_scene_read_as_their_mirror_image() {
+        #[allow(deprecated)]
+        let device = burn::tensor::Device::ndarray();
+        let art = Artifact::load(
+            &Path::new(env!("CARGO_MANIFEST_DIR")).join("models/maip-family"),
+            &device,
+        )
+        .unwrap();
+        let sampler = crate::infer::Sampler::new(&art, crate::infer::Convolver::host(&art));
+        for (name, shift) in [("intersection", [0.0, 0.0]), ("skewed", [391_779.25, 0.0])] {
+            let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("scenarios")
+                .join(name);
+            let s = crate::scenario::Scenario::load(&dir).unwrap();
+            let mut right = Net::from_file(&s.net).unwrap();
+            right.translate(shift[0], shift[1]);
+            let axis = right.junctions[&s.junction].x;
+            let left = right.mirrored(axis);
+            assert!(left.left_hand && !right.left_hand);
+            let source = crate::map::Source {
+                junction: &s.junction,
+                names: &s.signal_groups,
+                area_half_size_m: s.aoi_half_size_m,
+            };
+            let (groups, a) = crate::map::build(&s.id, &right, &source, 1.0).unwrap();
+            let (left_groups, b) = crate::map::build(&s.id, &left, &source, 1.0).unwrap();
+            assert!(b.left_hand() && !a.left_hand());
+            assert_eq!(b.mirror_axis(), Some(axis));
+            // As many groups (named by the left-hand net's own turns, so a left there is the
+            // mirror's right); the left-hand map's own X1 is another.
+            assert_eq!(groups.ids().count(), left_groups.ids().count(), "{name}");
+            assert_eq!(b.for_model().x1, a.x1, "{name}: the X1 the model reads");
+            assert_ne!(b.x1, a.x1, "{name}: the left-hand map's own X1");
+            let (frames, ids) = scene(&a, &groups);
+            let ids: Vec<&str> = ids.iter().map(String::as_str).collect();
+            // Colours by the left-hand map's group names (the same links' groups).
+            let rename: std::collections::BTreeMap<&str, &str> = (0..1024)
+                .filter_map(|i| Some((groups.group_of_link(i)?, left_groups.group_of_link(i)?)))
+                .collect();
+            let mirrored: Vec<Frame> = frames
+                .iter()
+                .map(|f| {
+                    let mut m = f.mirrored(axis);
+                    m.signals = f
+                        .signals
+                        .iter()
+                        .map(|(g, c)| (rename[g.as_str()].to_owned(), *c))
+                        .collect();
+                    m
+                })
+                .collect();
+            let fa = art.feature_builder(&a).unwrap();
+            let fb = art.feature_builder(&b).unwrap();
+            let ba = fa.build(&frames, &ids).unwrap();
+            let bb = fb.build(&mirrored, &ids).unwrap();
+            assert_eq!(ba.x2, bb.x2, "{name}: X̂2");
+            assert_eq!(ba.x3, bb.x3, "{name}: X3");
+            for (p, q) in ba.x4.iter().zip(&bb.x4) {
+                assert!((p - q).abs() < 1e-4, "{name}: X4 {p} vs {q}");
+            }
+            assert!(bb.mirrored.iter().all(|m| *m) && ba.mirrored.iter().all(|m| !*m));
+            let st = |fb: &FeatureBuilder<'_>| art.model.static_features(fb.x1_tensor(&device));
+            let rng = || rand::rngs::StdRng::seed_from_u64(7);
+            let pa = sampler.sample(&st(&fa), ba, 4, &mut rng(), &device);
+            let pb = sampler.sample(&st(&fb), bb, 4, &mut rng(), &device);
+            for (p, q) in pa.speed.iter().zip(&pb.speed) {
+                assert!((p - q).abs() < 1e-4, "{name}: speed {p} vs {q}");
+            }
+            for (p, q) in pa.yaw.iter().zip(&pb.yaw) {
+                let back = crate::scene::mirrored_yaw(f64::from(*q));
+                let d = crate::scene::wrap_angle(back - f64::from(*p));
+                assert!(d.abs() < 1e-4, "{name}: yaw {p} vs {q} mirrored");
+            }
+        }
+    }
 }

@@ -72,6 +72,7 @@ impl Convolver {
             x4,
             x1,
             headings,
+            mirrored,
         } = batch;
         let vehicles = ids.len();
         let maps = match self {
@@ -91,6 +92,7 @@ impl Convolver {
             history,
             x4,
             headings,
+            mirrored,
             runs: vec![maps],
         }
     }
@@ -107,6 +109,8 @@ pub struct Prepared {
     x4: Vec<f32>,
     /// Each vehicle's current yaw, rad.
     headings: Vec<f32>,
+    /// Per vehicle, whether it was read mirrored ([`Batch::mirrored`]).
+    mirrored: Vec<bool>,
     /// What the map branches take, in runs of consecutive vehicles prepared alike. A batch
     /// joined from parts prepared by different convolvers is two runs, each computed its own
     /// way: there is no mix to refuse. One convolver (the service's case) gives one run.
@@ -201,6 +205,7 @@ impl Prepared {
         self.vehicles += other.vehicles;
         self.x4.extend(other.x4);
         self.headings.extend(other.headings);
+        self.mirrored.extend(other.mirrored);
         for run in other.runs {
             let left = match self.runs.last_mut() {
                 Some(last) => last.absorb(run),
@@ -213,6 +218,11 @@ impl Prepared {
     /// Each vehicle's current yaw, rad.
     pub fn headings(&self) -> &[f32] {
         &self.headings
+    }
+
+    /// Per vehicle, whether it was read mirrored (a left-hand map's).
+    pub fn mirrored(&self) -> &[bool] {
+        &self.mirrored
     }
 
     /// X4 on `device`: `[B, T_h, F]`.

@@ -163,6 +163,7 @@ impl<'a> Sampler<'a> {
         device: &Device,
     ) -> Prediction {
         let (b, t) = (prepared.len(), prepared.history());
+        let mirrored = prepared.mirrored().to_vec();
         let k = k.max(1);
         let mut pred = Prediction {
             vehicles: b,
@@ -294,6 +295,13 @@ impl<'a> Sampler<'a> {
                     last.copy_from_slice(&s.to_array());
                     self.normalizer.apply(last);
                 }
+            }
+        }
+        // A left-hand map's vehicles were read mirrored: their headings back into its frame.
+        let per = k * self.horizon;
+        for (vb, _) in mirrored.iter().enumerate().filter(|(_, m)| **m) {
+            for y in &mut pred.yaw[vb * per..(vb + 1) * per] {
+                *y = crate::scene::mirrored_yaw(f64::from(*y)) as f32;
             }
         }
         pred

@@ -125,14 +125,26 @@ pub fn build(
     resolution: f64,
 ) -> Result<(SignalGroups, Layout), MapError> {
     let groups = SignalGroups::new(net, source.junction, source.names)?;
-    let layout = Layout::new(
-        id,
-        net,
-        source.junction,
-        &groups,
-        2.0 * source.area_half_size_m,
-        resolution,
-    )?;
+    let size = 2.0 * source.area_half_size_m;
+    let mut layout = Layout::new(id, net, source.junction, &groups, size, resolution)?;
+    if net.left_hand {
+        // The models saw right-hand traffic only: they read the map mirrored about the
+        // junction's x (the grid's centre, so the grid is the same), with the groups — named
+        // by the net as it is — of the same link indices.
+        let axis = net.junctions[source.junction].x;
+        let twin = Layout::new(
+            id,
+            &net.mirrored(axis),
+            source.junction,
+            &groups,
+            size,
+            resolution,
+        )?;
+        layout.mirrored = Some(layout::Mirrored {
+            axis,
+            layout: Box::new(twin),
+        });
+    }
     Ok((groups, layout))
 }
 

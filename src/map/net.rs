@@ -260,6 +260,27 @@ impl Net {
         self.transform(|x, y| (x + dx, y + dy));
     }
 
+    /// The net mirrored about the line x = `axis`: left-hand traffic as a right-hand driver
+    /// would find it, and the other way round. Its turns swap direction (SUMO's `l` and `r`);
+    /// lanes keep their indices, so lane 0 stays the kerb's (the rightmost in right-hand
+    /// traffic, the leftmost in left-hand); link indices and programs are unchanged.
+    pub fn mirrored(&self, axis: f64) -> Net {
+        let mut m = self.clone();
+        m.transform(|x, y| (2.0 * axis - x, y));
+        for c in &mut m.connections {
+            let swapped = match c.dir.as_str() {
+                "l" => "r",
+                "r" => "l",
+                "L" => "R",
+                "R" => "L",
+                _ => continue,
+            };
+            c.dir = swapped.to_owned();
+        }
+        m.left_hand = !self.left_hand;
+        m
+    }
+
     /// Every point of the net through `f` (a rigid motion keeps lengths and widths valid).
     pub fn transform(&mut self, f: impl Fn(f64, f64) -> (f64, f64)) {
         let shift = |pts: &mut Vec<[f64; 2]>| {

@@ -170,7 +170,14 @@ impl WindowSet {
                 None => inputs = Some(one),
             }
             let (now, future) = self.window(s);
-            labels.extend(encode(&label_rows(now, &future[..steps]), scales));
+            let mut rows = label_rows(now, &future[..steps]);
+            if builders[s.map].mirrors() {
+                // Read mirrored (a left-hand map): its turns are the other way round there.
+                for [_, dyaw] in &mut rows {
+                    *dyaw = -*dyaw;
+                }
+            }
+            labels.extend(encode(&rows, scales));
             floor.extend(floors(now, &future[..steps], scales));
         }
         Ok(LabelledBatch {

@@ -95,7 +95,6 @@ impl Layout {
         layout.walking_areas = walking_areas;
         layout.junction_shape = j.shape.clone();
         layout.other_junctions = other_junctions;
-        layout.left_hand = net.left_hand;
         layout.x1 = draw_x1(&layout);
         Ok(layout)
     }
@@ -533,7 +532,7 @@ fn index(
         junction_shape: Vec::new(),
         other_junctions: Vec::new(),
         x1: Vec::new(),
-        left_hand: false,
+        mirrored: None,
         by_id,
         matcher,
         attention,

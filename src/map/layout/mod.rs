@@ -66,6 +66,18 @@ pub struct Position<'a> {
     pub s: f64,
 }
 
+/// A left-hand map as the models read it: mirrored about the line x = `axis` (the junction's
+/// x, so the grid stays the same square) into right-hand traffic
+/// ([`Net::mirrored`](crate::map::Net::mirrored)) — the models were trained on right-hand
+/// traffic only. Lanes and links keep their ids and indices; scenes are mirrored about the
+/// same line before they are read ([`crate::scene::Frame::mirrored`]), and predicted headings
+/// mirrored back.
+#[derive(Debug, Clone)]
+pub struct Mirrored {
+    pub axis: f64,
+    pub layout: Box<Layout>,
+}
+
 #[derive(Debug, Clone)]
 pub struct Layout {
     pub id: String,
@@ -88,9 +100,9 @@ pub struct Layout {
     pub other_junctions: Vec<Vec<[f64; 2]>>,
     /// X1: `[H, W]`, `code / MAX_CODE`.
     pub x1: Vec<f32>,
-    /// Vehicles drive on the left (the net's `lefthand`); the shipped models saw right-hand
-    /// traffic only.
-    pub left_hand: bool,
+    /// Left-hand traffic only (the net's `lefthand`): this map mirrored into right-hand
+    /// traffic, which is what the models read ([`Self::for_model`]).
+    pub mirrored: Option<Mirrored>,
     /// Lane indices by SUMO id.
     by_id: HashMap<String, usize>,
     pub(crate) matcher: Matcher,
@@ -99,6 +111,21 @@ pub struct Layout {
 }
 
 impl Layout {
+    /// Vehicles drive on the left here.
+    pub fn left_hand(&self) -> bool {
+        self.mirrored.is_some()
+    }
+
+    /// The layout the models read: this one, or for left-hand traffic its mirror image.
+    pub fn for_model(&self) -> &Layout {
+        self.mirrored.as_ref().map_or(self, |m| &m.layout)
+    }
+
+    /// For left-hand traffic, the line x = axis the model's layout mirrors scenes about.
+    pub fn mirror_axis(&self) -> Option<f64> {
+        self.mirrored.as_ref().map(|m| m.axis)
+    }
+
     /// Map matching: the vehicle lane whose strip holds `(x, y)` and whose direction there is
     /// within 45° of `yaw`; the closest such lane (lateral offset plus 2 m per radian of
     /// heading error). Uses only what a sensor sees — position and heading.

@@ -56,9 +56,9 @@ impl MapEntry {
     ) -> Self {
         let info = MapInfo::of(id, &layout);
         let trained = meta.maps.contains(&info);
-        if layout.left_hand {
-            tracing::warn!(map = %id, "vehicles drive on the left here; the model was trained on \
-                right-hand traffic only (docs/service.md, \"Left-hand traffic\")");
+        if layout.left_hand() {
+            tracing::info!(map = %id, "vehicles drive on the left here: the model, trained on \
+                right-hand traffic, reads the map and its scenes mirrored");
         }
         Self {
             id: id.to_owned(),
@@ -97,7 +97,7 @@ impl MapEntry {
             registered_at,
             origin_x: g.x0,
             origin_y: g.y0,
-            left_hand_traffic: self.layout.left_hand,
+            left_hand_traffic: self.layout.left_hand(),
         }
     }
 }
