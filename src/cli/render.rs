@@ -48,9 +48,15 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         &episode.meta.scenario,
         a.scenario.as_deref(),
     )?;
-    let (_, _, layout) = maip::map::load(&scenario, a.resolution)?;
-    let frame = episode
-        .frames
+    let (_, _, map) = maip::map::load(&scenario, a.resolution)?;
+    // The rasters as the model reads them: a left-hand map and its scene mirrored
+    // (docs/service.md, "Left-hand traffic"); `--model`'s futures are drawn in the map's frame.
+    let layout = map.for_model();
+    let frames: Vec<maip::scene::Frame> = match map.mirror_axis() {
+        Some(axis) => episode.frames.iter().map(|f| f.mirrored(axis)).collect(),
+        None => episode.frames.clone(),
+    };
+    let frame = frames
         .get(a.frame)
         .with_context(|| format!("the episode has {} frames", episode.frames.len()))?;
     let vehicle = match &a.vehicle {
@@ -61,7 +67,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             .vehicles
             .iter()
             .max_by_key(|v| {
-                attended(&layout, v, &frame.signals)
+                attended(layout, v, &frame.signals)
                     .iter()
                     .filter(|m| **m > 0.0)
                     .count()
@@ -69,17 +75,17 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             .context("the frame has no vehicles")?,
     };
     // Exactly what the model is fed: the batch builder's X̂2 and X3 of the current slot.
-    let builder = FeatureBuilder::new(&layout, a.history, Normalizer::identity())?;
-    let batch = builder.build(&episode.frames[..=a.frame], &[vehicle.id.as_str()])?;
+    let builder = FeatureBuilder::new(layout, a.history, Normalizer::identity())?;
+    let batch = builder.build(&frames[..=a.frame], &[vehicle.id.as_str()])?;
     let current = a.history - 1;
-    let x2 = maip::features::dynamic::draw_x2(&layout, frame);
-    let m = attended(&layout, vehicle, &frame.signals);
+    let x2 = maip::features::dynamic::draw_x2(layout, frame);
+    let m = attended(layout, vehicle, &frame.signals);
     // The same inputs in the vehicle's own frame (`maip train --input egocentric`): its
     // windows, centred on it with its heading up, X̂2 over the window's X1.
     let ego = builder
         .clone()
         .with_frame(InputFrame::Egocentric)
-        .build(&episode.frames[..=a.frame], &[vehicle.id.as_str()])?;
+        .build(&frames[..=a.frame], &[vehicle.id.as_str()])?;
     let ego_x1 = ego
         .x1
         .as_ref()
@@ -102,7 +108,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         ),
         (
             "scene.png",
-            scene::scene_view(&layout, frame, Some(&vehicle.id))?,
+            scene::scene_view(layout, frame, Some(&vehicle.id))?,
         ),
         ("ego-x1.png", grid::static_map(g, &ego_x1)?),
         (
