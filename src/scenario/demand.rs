@@ -4,11 +4,12 @@
 //! of from a geometry's description.
 //!
 //! Rates, at density scale 1: per approach lane with a connection of that direction, 100 veh/h
-//! straight, 45 left, 75 right (the family's), shared among the exits it reaches that way; a
-//! U-turn 10 veh/h per approach that has one (netconvert builds turnarounds by default; few take
-//! them). At every other junction inside the area of interest (a side street's, a neighbouring
-//! junction's), 30 veh/h over each movement that no flow through the junction takes — into and
-//! out of the side streets, the family's side-road rate. Pedestrians 36 per hour each way over
+//! straight, 45 left, 75 right (the family's; in left-hand traffic 75 left and 45 right), shared
+//! among the exits it reaches that way; a U-turn 10 veh/h per approach that has one (netconvert
+//! builds turnarounds by default; few take them). At every other junction inside the area of
+//! interest (a side street's, a neighbouring junction's), 30 veh/h over each movement that no
+//! flow through the junction takes — into and out of the side streets, the family's side-road
+//! rate. Pedestrians 36 per hour each way over
 //! each crosswalk (a divided road's two one-way crosswalks, either side of its median, walked as
 //! one). Bicycles, where the junction's approaches have bicycle lanes: 30 an hour straight on
 //! per approach, shared among the exits (the family's bicycle flows). Each route starts up to
@@ -174,6 +175,12 @@ pub fn at_junction(
             candidates: net.crossroads(),
         });
     };
+    // The rates are the family's, whose traffic keeps right: in left-hand traffic the left
+    // turn is the near-side one and takes the right turn's rate, and the other way round.
+    let near_far = |right_hand: f64, left_hand: f64| match net.left_hand {
+        true => left_hand,
+        false => right_hand,
+    };
     let roads = Roads::new(net, Mode::Car);
     let movements = roads.movements(junction);
     if movements.is_empty() {
@@ -185,8 +192,8 @@ pub fn at_junction(
         let lanes: BTreeSet<usize> = exits.values().flatten().copied().collect();
         let total = match turn {
             Turn::Straight => STRAIGHT_PER_LANE_H * lanes.len() as f64,
-            Turn::Left => LEFT_PER_LANE_H * lanes.len() as f64,
-            Turn::Right => RIGHT_PER_LANE_H * lanes.len() as f64,
+            Turn::Left => near_far(LEFT_PER_LANE_H, RIGHT_PER_LANE_H) * lanes.len() as f64,
+            Turn::Right => near_far(RIGHT_PER_LANE_H, LEFT_PER_LANE_H) * lanes.len() as f64,
             Turn::UTurn => UTURN_PER_APPROACH_H,
         };
         for exit in exits.keys() {
@@ -628,6 +635,32 @@ mod tests {
             "{:?}",
             d.flows.iter().map(|f| &f.route).collect::<Vec<_>>()
         );
+    }
+
+    #[test]
+    fn left_hand_traffic_gets_the_mirror_image_s_demand() {
+        // The shipped intersection mirrored into left-hand traffic: each flow is the
+        // original's, its turn the other way (the near-side left takes the right's rate).
+        let right = net("scenarios/intersection");
+        let left = right.mirrored(right.junctions["C"].x);
+        let (r, l) = (
+            at_junction(&right, "C", 50.0).unwrap(),
+            at_junction(&left, "C", 50.0).unwrap(),
+        );
+        assert_eq!(r.flows.len(), l.flows.len());
+        for f in &r.flows {
+            let g = l
+                .flows
+                .iter()
+                .find(|g| (&g.approach, &g.exit) == (&f.approach, &f.exit))
+                .unwrap();
+            let turn = match f.turn {
+                Turn::Left => Turn::Right,
+                Turn::Right => Turn::Left,
+                t => t,
+            };
+            assert_eq!((g.turn, g.per_hour), (turn, f.per_hour), "{f:?}");
+        }
     }
 
     #[test]
