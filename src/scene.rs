@@ -141,6 +141,8 @@ impl Frame {
     pub fn mirrored(&self, axis: f64) -> Frame {
         let x = |x: f64| 2.0 * axis - x;
         Frame {
+            step: self.step,
+            time: self.time,
             vehicles: self
                 .vehicles
                 .iter()
@@ -163,7 +165,7 @@ impl Frame {
                     ..p.clone()
                 })
                 .collect(),
-            ..self.clone()
+            signals: self.signals.clone(),
         }
     }
 

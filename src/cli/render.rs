@@ -52,9 +52,14 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     // The rasters as the model reads them: a left-hand map and its scene mirrored
     // (docs/service.md, "Left-hand traffic"); `--model`'s futures are drawn in the map's frame.
     let layout = map.for_model();
-    let frames: Vec<maip::scene::Frame> = match map.mirror_axis() {
-        Some(axis) => episode.frames.iter().map(|f| f.mirrored(axis)).collect(),
-        None => episode.frames.clone(),
+    let frames: std::borrow::Cow<[maip::scene::Frame]> = match map.mirror_axis() {
+        Some(axis) => episode
+            .frames
+            .iter()
+            .take(a.frame + 1)
+            .map(|f| f.mirrored(axis))
+            .collect(),
+        None => episode.frames.as_slice().into(),
     };
     let frame = frames
         .get(a.frame)

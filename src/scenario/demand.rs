@@ -9,10 +9,10 @@
 //! builds turnarounds by default; few take them). At every other junction inside the area of
 //! interest (a side street's, a neighbouring junction's), 30 veh/h over each movement that no
 //! flow through the junction takes — into and out of the side streets, the family's side-road
-//! rate. Pedestrians 36 per hour each way over
-//! each crosswalk (a divided road's two one-way crosswalks, either side of its median, walked as
-//! one). Bicycles, where the junction's approaches have bicycle lanes: 30 an hour straight on
-//! per approach, shared among the exits (the family's bicycle flows). Each route starts up to
+//! rate. Pedestrians 36 per hour each way over each crosswalk (a divided road's two one-way
+//! crosswalks, either side of its median, walked as one). Bicycles, where the junction's
+//! approaches have bicycle lanes: 30 an hour straight on per approach, shared among the exits
+//! (the family's bicycle flows). Each route starts up to
 //! [`REACH_M`] before the junction and ends up to as far after it, following the net's
 //! connections between lanes of its mode (straight on where there is a choice), so vehicles
 //! enter and leave the area of interest at speed rather than appear in it.
