@@ -325,30 +325,12 @@ fn routes(d: &Demand) -> String {
         } else {
             format!(" at junction {}", comment(&f.junction))
         };
-        let _ = writeln!(
-            out,
-            "    <!-- {}{at}, {:.1} veh/h -->\n    <flow id=\"{}\" type=\"cars\" begin=\"0\" end=\"1e6\" \
-             period=\"exp({:.6})\" departLane=\"best\" departSpeed=\"max\" departPos=\"base\">\
-             <route edges=\"{}\"/></flow>",
-            f.turn.name(),
-            f.per_hour,
-            attr(&format!("{}__{}", f.approach, f.exit)),
-            f.per_hour / 3600.0,
-            attr(&f.route.join(" "))
-        );
+        let about = format!("{}{at}, {:.1} veh/h", f.turn.name(), f.per_hour);
+        flow(&mut out, f, &about, "", "cars", " departPos=\"base\"");
     }
     for f in &d.bicycles {
-        let _ = writeln!(
-            out,
-            "    <!-- bicycles {}, {:.1} /h -->\n    <flow id=\"bike_{}\" type=\"bikes\" begin=\"0\" \
-             end=\"1e6\" period=\"exp({:.6})\" departLane=\"best\" departSpeed=\"max\">\
-             <route edges=\"{}\"/></flow>",
-            f.turn.name(),
-            f.per_hour,
-            attr(&format!("{}__{}", f.approach, f.exit)),
-            f.per_hour / 3600.0,
-            attr(&f.route.join(" "))
-        );
+        let about = format!("bicycles {}, {:.1} /h", f.turn.name(), f.per_hour);
+        flow(&mut out, f, &about, "bike_", "bikes", "");
     }
     for (i, w) in d.walks.iter().enumerate() {
         let _ = writeln!(
@@ -366,6 +348,19 @@ fn routes(d: &Demand) -> String {
     }
     out.push_str("</routes>\n");
     out
+}
+
+/// One `<flow>` of `types` over `f`'s route, named `<prefix>approach__exit`, after a comment.
+fn flow(out: &mut String, f: &demand::Flow, about: &str, prefix: &str, types: &str, depart: &str) {
+    let _ = writeln!(
+        out,
+        "    <!-- {about} -->\n    <flow id=\"{}\" type=\"{types}\" begin=\"0\" end=\"1e6\" \
+         period=\"exp({:.6})\" departLane=\"best\" departSpeed=\"max\"{depart}>\
+         <route edges=\"{}\"/></flow>",
+        attr(&format!("{prefix}{}__{}", f.approach, f.exit)),
+        f.per_hour / 3600.0,
+        attr(&f.route.join(" "))
+    );
 }
 
 /// `<id>.sumocfg`: the family's settings (`scripts/gen-scenarios.py`'s, which a test holds
