@@ -188,3 +188,85 @@ impl WindowSet {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::path::Path;
+
+    use super::*;
+    use crate::dataset::windows::tests::vehicle;
+    use crate::scene::{EpisodeMeta, Frame};
+
+    /// A left-hand map's windows train the network on their mirror image: a scene on a map
+    /// mirrored into left-hand traffic, itself mirrored, gives the unmirrored scene's inputs and
+    /// labels (its yaw changes, of the other sign there, negated back).
+    #[test]
+    fn a_left_hand_map_s_windows_are_labelled_as_their_mirror_image() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
+        let s = crate::scenario::Scenario::load(&dir).unwrap();
+        let right = crate::map::Net::from_file(&s.net).unwrap();
+        let axis = right.junctions[&s.junction].x;
+        let left = right.mirrored(axis);
+        let source = crate::map::Source {
+            junction: &s.junction,
+            names: &s.signal_groups,
+            area_half_size_m: s.aoi_half_size_m,
+        };
+        let (_, a) = crate::map::build(&s.id, &right, &source, 1.0).unwrap();
+        let (_, b) = crate::map::build(&s.id, &left, &source, 1.0).unwrap();
+        // One vehicle turning left across the junction, 0.02 rad a frame.
+        let frames: Vec<Frame> = (0..30u32)
+            .map(|t| Frame {
+                step: t,
+                time: f64::from(t) * 0.2,
+                vehicles: vec![Vehicle {
+                    x: -20.0 + f64::from(t),
+                    y: -2.0,
+                    yaw: 0.02 * f64::from(t),
+                    ..vehicle("v")
+                }],
+                pedestrians: vec![],
+                signals: Default::default(),
+            })
+            .collect();
+        let meta = EpisodeMeta {
+            scenario: s.id.clone(),
+            seed: 1,
+            scale: 1.0,
+            warmup_s: 0.0,
+            duration_s: 6.0,
+            dt: 0.2,
+            sumo_version: String::new(),
+            flagged_vehicles: vec![],
+            teleports: 0,
+            collisions: 0,
+        };
+        let episode = |frames| Episode {
+            meta: meta.clone(),
+            frames,
+        };
+        let spec = WindowSpec::new(10, 15).unwrap();
+        let mirrored = frames.iter().map(|f| f.mirrored(axis)).collect();
+        let on_right = WindowSet::new(vec![episode(frames)], spec, 1, None);
+        let on_left = WindowSet::new(vec![episode(mirrored)], spec, 1, None);
+        assert!(!on_right.is_empty());
+        assert_eq!(on_right.len(), on_left.len());
+        let norm = Normalizer::identity();
+        let fa = FeatureBuilder::new(&a, 10, norm.clone()).unwrap();
+        let fb = FeatureBuilder::new(&b, 10, norm).unwrap();
+        let scales = vec![TargetScale::IDENTITY; 15];
+        let all: Vec<usize> = (0..on_right.len()).collect();
+        let x = on_right.batch(&[fa], &scales, 15, &all).unwrap();
+        let y = on_left.batch(&[fb], &scales, 15, &all).unwrap();
+        assert_eq!(x.inputs.x2, y.inputs.x2);
+        assert_eq!(x.inputs.x3, y.inputs.x3);
+        for (p, q) in x.inputs.x4.iter().zip(&y.inputs.x4) {
+            assert!((p - q).abs() < 1e-4, "X4 {p} vs {q}");
+        }
+        for (p, q) in x.labels.iter().zip(&y.labels) {
+            assert!((p - q).abs() < 1e-5, "label {p} vs {q}");
+        }
+        // There is a turn to negate: the yaw labels (odd entries) are not all zero.
+        assert!(x.labels.iter().skip(1).step_by(2).any(|d| d.abs() > 0.01));
+    }
+}
