@@ -334,22 +334,11 @@ mod tests {
         .unwrap();
         let sampler = crate::infer::Sampler::new(&art, crate::infer::Convolver::host(&art));
         for (name, shift) in [("intersection", [0.0, 0.0]), ("skewed", [391_779.25, 0.0])] {
-            let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("scenarios")
-                .join(name);
-            let s = crate::scenario::Scenario::load(&dir).unwrap();
-            let mut right = Net::from_file(&s.net).unwrap();
-            right.translate(shift[0], shift[1]);
-            let axis = right.junctions[&s.junction].x;
-            let left = right.mirrored(axis);
-            assert!(left.left_hand && !right.left_hand);
-            let source = crate::map::Source {
-                junction: &s.junction,
-                names: &s.signal_groups,
-                area_half_size_m: s.aoi_half_size_m,
-            };
-            let (groups, a) = crate::map::build(&s.id, &right, &source, 1.0).unwrap();
-            let (left_groups, b) = crate::map::build(&s.id, &left, &source, 1.0).unwrap();
+            let crate::map::mirror_tests::Pair {
+                axis,
+                right: (groups, a),
+                left: (left_groups, b),
+            } = crate::map::mirror_tests::pair(name, shift);
             assert!(b.left_hand() && !a.left_hand());
             assert_eq!(b.mirror_axis(), Some(axis));
             // As many groups (named by the left-hand net's own turns, so a left there is the

@@ -177,3 +177,39 @@ pub fn check_id(id: &str) -> Result<(), String> {
 
 /// The default grid resolution, m per cell (see [`grid`]).
 pub const DEFAULT_RESOLUTION: f64 = 1.0;
+
+/// Shared by tests of left-hand traffic.
+#[cfg(test)]
+pub(crate) mod mirror_tests {
+    use super::*;
+
+    /// A shipped map moved by `shift` (`right`) and the same mirrored about its junction's x
+    /// into left-hand traffic (`left`), each with its groups, and the axis.
+    pub(crate) struct Pair {
+        pub axis: f64,
+        pub right: (SignalGroups, Layout),
+        pub left: (SignalGroups, Layout),
+    }
+
+    pub(crate) fn pair(name: &str, shift: [f64; 2]) -> Pair {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(name);
+        let s = crate::scenario::Scenario::load(&dir).unwrap();
+        let mut right = Net::from_file(&s.net).unwrap();
+        right.translate(shift[0], shift[1]);
+        let axis = right.junctions[&s.junction].x;
+        let left = right.mirrored(axis);
+        assert!(left.left_hand && !right.left_hand);
+        let source = Source {
+            junction: &s.junction,
+            names: &s.signal_groups,
+            area_half_size_m: s.aoi_half_size_m,
+        };
+        Pair {
+            axis,
+            right: build(&s.id, &right, &source, 1.0).unwrap(),
+            left: build(&s.id, &left, &source, 1.0).unwrap(),
+        }
+    }
+}

@@ -191,8 +191,6 @@ impl WindowSet {
 
 #[cfg(test)]
 mod tests {
-    use std::path::Path;
-
     use super::*;
     use crate::dataset::windows::tests::vehicle;
     use crate::scene::{EpisodeMeta, Frame};
@@ -202,18 +200,11 @@ mod tests {
     /// labels (its yaw changes, of the other sign there, negated back).
     #[test]
     fn a_left_hand_map_s_windows_are_labelled_as_their_mirror_image() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/intersection");
-        let s = crate::scenario::Scenario::load(&dir).unwrap();
-        let right = crate::map::Net::from_file(&s.net).unwrap();
-        let axis = right.junctions[&s.junction].x;
-        let left = right.mirrored(axis);
-        let source = crate::map::Source {
-            junction: &s.junction,
-            names: &s.signal_groups,
-            area_half_size_m: s.aoi_half_size_m,
-        };
-        let (_, a) = crate::map::build(&s.id, &right, &source, 1.0).unwrap();
-        let (_, b) = crate::map::build(&s.id, &left, &source, 1.0).unwrap();
+        let crate::map::mirror_tests::Pair {
+            axis,
+            right: (_, a),
+            left: (_, b),
+        } = crate::map::mirror_tests::pair("intersection", [0.0, 0.0]);
         // One vehicle turning left across the junction, 0.02 rad a frame.
         let frames: Vec<Frame> = (0..30u32)
             .map(|t| Frame {
@@ -230,7 +221,7 @@ mod tests {
             })
             .collect();
         let meta = EpisodeMeta {
-            scenario: s.id.clone(),
+            scenario: a.id.clone(),
             seed: 1,
             scale: 1.0,
             warmup_s: 0.0,
