@@ -2,9 +2,9 @@
 //! 29-vehicle scene (decoder only, static branch cached, inputs already built), on NdArray (the
 //! service's CPU backend) and flex; one Adam step on a batch of 64 (training samples/s =
 //! 64 / time); and the service's model-worker pass after the host convolutions by batch size,
-//! which is what batching several requests into one pass can amortise. Sizes are the paper's
-//! at the default 1 m grid (100 × 100 cells); the weights are fresh (the cost does not depend
-//! on their values).
+//! which is what batching several requests into one pass can amortise; and the latent noise
+//! such a pass draws. Sizes are the paper's at the default 1 m grid (100 × 100 cells); the
+//! weights are fresh (the cost does not depend on their values).
 
 mod common;
 
@@ -152,7 +152,7 @@ fn worker_pass(c: &mut Criterion) {
             b.iter_batched(
                 || prepared.clone(),
                 |p| {
-                    let mut noise = maip::infer::FromRng(&mut rng);
+                    let mut noise = maip::infer::FromRng::new(&mut rng);
                     pool.install(|| {
                         black_box(sampler.sample_prepared(&st, p, 20, &mut noise, &device))
                     })
@@ -164,9 +164,23 @@ fn worker_pass(c: &mut Criterion) {
     group.finish();
 }
 
+/// The latent noise of a 29-vehicle pass, K = 20, 2-d latent (the shipped models'): the
+/// quasi-random set against independent draws.
+fn latent_draws(c: &mut Criterion) {
+    use maip::infer::{Draws, FromRng, Noise};
+    let mut group = c.benchmark_group("latent draws");
+    for draws in [Draws::Quasi, Draws::Independent] {
+        let mut rng = StdRng::seed_from_u64(1);
+        group.bench_function(format!("{draws:?}, 29 vehicles, K=20"), |b| {
+            b.iter(|| black_box(FromRng::with(&mut rng, draws).draw(29, 20, 2)))
+        });
+    }
+    group.finish();
+}
+
 #[cfg(feature = "train")]
-criterion_group!(benches, inference, training, worker_pass);
+criterion_group!(benches, inference, training, worker_pass, latent_draws);
 // The training step needs the `train` feature (`cargo bench --features train --bench model`).
 #[cfg(not(feature = "train"))]
-criterion_group!(benches, inference, worker_pass);
+criterion_group!(benches, inference, worker_pass, latent_draws);
 bench_main!(benches);

@@ -7,6 +7,7 @@ use maip::baselines::idm::IdmParams;
 use maip::dataset::Manifest;
 use maip::dataset::situations::Classifier;
 use maip::eval::{EvalSettings, Group, Method, MethodScores, evaluate, report};
+use maip::infer::Draws;
 use maip::model::Artifact;
 use maip::scenario::Split;
 
@@ -46,6 +47,10 @@ pub struct Args {
     frame_stride: usize,
     #[arg(long, default_value_t = 9001)]
     seed: u64,
+    /// How each vehicle's K latent draws are made: a quasi-random set, as the service draws
+    /// them, or independently.
+    #[arg(long, value_enum, default_value_t = Draws::Quasi)]
+    latent_draws: Draws,
     /// Also write the scores as JSON here.
     #[arg(long)]
     json: Option<PathBuf>,
@@ -120,6 +125,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         horizon: a.horizon,
         frame_stride: a.frame_stride,
         seed: a.seed,
+        draws: a.latent_draws,
     };
     for m in &methods {
         let res = resolution(m);
@@ -292,6 +298,7 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
         horizon: a.horizon,
         frame_stride: a.frame_stride,
         seed: a.seed,
+        draws: a.latent_draws,
     };
     let started = std::time::Instant::now();
     let mut scores = evaluate_family(
@@ -429,11 +436,13 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
             };
             let head = format!(
                 "# Results across the family of intersections\n\nWritten by `{}` ({:.0} s on this \
-                 machine). Every {}-th test frame of each map, K = {}, seed {}. Models: {}.{}\n\n",
+                 machine). Every {}-th test frame of each map, K = {} ({} latent draws), seed {}. Models: \
+                 {}.{}\n\n",
                 std::env::args().collect::<Vec<_>>().join(" "),
                 started.elapsed().as_secs_f64(),
                 a.frame_stride,
                 a.k,
+                draws_name(a.latent_draws),
                 a.seed,
                 models,
                 turned
@@ -504,7 +513,7 @@ fn document(
          Written by `maip eval` (do not edit by hand):\n\n\
          ```\n{command}\n```\n\n\
          The {} split of `{}`: {} episodes, {windows} windows (a vehicle at a frame with T_p = {}\n\
-         recorded future frames), every {} frame(s); K = {} samples per vehicle, seed {}.\n\
+         recorded future frames), every {} frame(s); K = {} samples per vehicle ({} latent draws), seed {}.\n\
          RMSE is per sample index over all windows, then mean ± std over the K sample indices\n\
          (over the ensemble members for CNN-LSTM; none for the deterministic methods). Yaw\n\
          errors are wrapped into (−180°, 180°]. Positions are integrated from (speed, yaw) at\n\
@@ -517,6 +526,7 @@ fn document(
         a.horizon,
         a.frame_stride,
         a.k,
+        draws_name(a.latent_draws),
         a.seed,
         took.as_secs_f64(),
     );
@@ -565,4 +575,12 @@ fn document(
         }
     }
     d
+}
+
+/// How the reports name the latent draws.
+fn draws_name(d: Draws) -> &'static str {
+    match d {
+        Draws::Quasi => "quasi-random",
+        Draws::Independent => "independent",
+    }
 }

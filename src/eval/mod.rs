@@ -18,7 +18,7 @@ use crate::baselines::{Future, constant_velocity, ctra, idm};
 use crate::dataset::situations::{Classifier, Situation};
 use crate::features::FeatureError;
 use crate::infer::trajectory::integrate;
-use crate::infer::{Convolver, Sampler};
+use crate::infer::{Convolver, Draws, FromRng, Sampler};
 use crate::map::Layout;
 use crate::model::{Artifact, ModelKind};
 use crate::scene::{Episode, Frame, Vehicle};
@@ -200,6 +200,8 @@ pub struct EvalSettings {
     /// Evaluate every n-th frame of the test episodes.
     pub frame_stride: usize,
     pub seed: u64,
+    /// How each vehicle's K latent draws are made (the service's default: quasi-random).
+    pub draws: Draws,
 }
 
 /// Gives every method of `results` (in `methods`' order, as the evaluations return them) a
@@ -296,7 +298,9 @@ fn predict(
             let fb = a.feature_builder(layout)?;
             let batch = fb.build(&frames[..=t], &names)?;
             let st = a.model.static_features(fb.x1_tensor(device));
-            let p = Sampler::new(a, Convolver::host(a)).sample(&st, batch, k, rng, device);
+            let mut noise = FromRng::with(rng, s.draws);
+            let p =
+                Sampler::new(a, Convolver::host(a)).sample_with(&st, batch, k, &mut noise, device);
             Ok(ids
                 .iter()
                 .enumerate()

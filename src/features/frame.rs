@@ -246,7 +246,7 @@ mod tests {
                 let st = model.static_features(fb.x1_tensor(&device));
                 let mut rng = rand::rngs::StdRng::seed_from_u64(11);
                 let batch = fb.build(frames, &ids).unwrap();
-                sampler.sample_with(&st, batch, 3, &mut FromRng(&mut rng), &device)
+                sampler.sample_with(&st, batch, 3, &mut FromRng::new(&mut rng), &device)
             };
             let (p, q) = (predict(&a, &frames), predict(&b, &turned));
             let i = usize::from(frame == InputFrame::Allocentric);

@@ -343,7 +343,7 @@ mod tests {
                 &st,
                 p,
                 4,
-                &mut FromRng(&mut rng),
+                &mut FromRng::new(&mut rng),
                 &device,
             )
         };
@@ -398,7 +398,7 @@ mod tests {
                 max_curvature: None,
             };
             let mut rng = rand::rngs::StdRng::seed_from_u64(3);
-            sampler.sample_with(st, batch.clone(), 4, &mut FromRng(&mut rng), &device)
+            sampler.sample_with(st, batch.clone(), 4, &mut FromRng::new(&mut rng), &device)
         };
         let (a, b) = (sample(&host, &map_row), sample(&Convolver::Device, &zero));
         same_futures(&a, &b);

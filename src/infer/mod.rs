@@ -5,7 +5,8 @@
 //!
 //! - [`convolver`]: where CNN2's and CNN3's convolutions run, one value ([`Convolver`]), and
 //!   the batch it prepares ([`Prepared`]).
-//! - [`noise`]: where the latent z comes from ([`Noise`]).
+//! - [`noise`]: where the latent z comes from ([`Noise`]), and how a vehicle's K draws
+//!   cover the latent space ([`Draws`]).
 //! - [`sampler`]: the forward pass and the decoding of its outputs ([`Sampler`]), one frame
 //!   at a time for the recursive variant, feeding each prediction back into X4.
 //! - [`trajectory`]: positions from predicted speed and yaw.
@@ -16,5 +17,5 @@ pub mod sampler;
 pub mod trajectory;
 
 pub use convolver::{Convolutions, Convolver, Prepared};
-pub use noise::{FromRng, Noise, PerPart};
+pub use noise::{Draws, FromRng, Noise, PerPart};
 pub use sampler::{Prediction, Sampler};

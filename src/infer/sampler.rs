@@ -128,7 +128,8 @@ impl<'a> Sampler<'a> {
         }
     }
 
-    /// K futures for every vehicle of `batch`, the static branch `st` cached. The
+    /// K futures for every vehicle of `batch`, the static branch `st` cached, the latent
+    /// draws of each vehicle a quasi-random set ([`Draws::Quasi`](super::Draws)). The
     /// deterministic variant computes one future and repeats it K times.
     pub fn sample(
         &self,
@@ -138,7 +139,7 @@ impl<'a> Sampler<'a> {
         rng: &mut impl Rng,
         device: &Device,
     ) -> Prediction {
-        self.sample_with(st, batch, k, &mut FromRng(rng), device)
+        self.sample_with(st, batch, k, &mut FromRng::new(rng), device)
     }
 
     /// [`Self::sample`] with the latent noise from `noise`.
@@ -215,7 +216,7 @@ impl<'a> Sampler<'a> {
             (latent > 0).then(|| {
                 let rows = b * kc;
                 Tensor::from_data(
-                    TensorData::new(noise.draw(rows, latent), [rows, latent]),
+                    TensorData::new(noise.draw(b, kc, latent), [rows, latent]),
                     device,
                 )
             })

@@ -86,6 +86,7 @@ fn a_family_is_scored_alike_by_the_baselines_when_every_map_and_its_scenes_are_t
         horizon: 15,
         frame_stride: 10,
         seed: 1,
+        draws: Default::default(),
     };
     let score = |rotate: Option<f64>| {
         let data = FamilySplit {

@@ -289,6 +289,7 @@ fn evaluation_of_a_tiny_model_end_to_end() {
         horizon: 5,
         frame_stride: 10,
         seed: 1,
+        draws: Default::default(),
     };
     let methods = [
         Method::ConstantVelocity,
