@@ -23,7 +23,7 @@ for t in "$frame" $((frame + 5)) $((frame + 10)); do
     figures+=(--figure "img/fig6/predictions-$t.png")
 done
 # Only the pictures of predictions are part of the document.
-rm -f docs/img/fig6/{x1,x2,x2_masked,x3,scene}.png
+rm -f docs/img/fig6/{x1,x2,x2_masked,x3,scene,ego-x1,ego-x2_masked,ego-x3}.png
 members=()
 for seed in 1 2 3 4 5; do
     members+=(--ensemble-member "models/table/cnn-lstm-$seed")
@@ -45,4 +45,8 @@ if [[ ! -f data/family/family.json ]]; then
     "$bin" dataset build --family scenarios/family.toml --out data/family --future 15
 fi
 "$bin" eval --data data/family --horizon 15 --frame-stride 5 --model models/maip-family \
-    --out docs/family-results.md --chart docs/img/family-horizon.svg
+    --model models/cnn-lstm-family --out docs/family-results.md --chart docs/img/family-horizon.svg
+# The held-out junction of README and docs/data.md, with its 3 s futures.
+"$bin" render --episode data/family/far-origin/test/seed-9001 --frame 400 --model models/maip-family \
+    --out out/render-far-origin
+cp out/render-far-origin/predictions-400.png docs/img/family-far-origin.png
