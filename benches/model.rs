@@ -1,10 +1,10 @@
 //! The network's cost on the CPU: K = 20 sampled futures for every vehicle of a 6- and a
 //! 29-vehicle scene (decoder only, static branch cached, inputs already built), on NdArray (the
-//! service's CPU backend) and flex; one Adam step on a batch of 64 (training samples/s =
-//! 64 / time); and the service's model-worker pass after the host convolutions by batch size,
-//! which is what batching several requests into one pass can amortise; and the latent noise
-//! such a pass draws. Sizes are the paper's at the default 1 m grid (100 × 100 cells); the
-//! weights are fresh (the cost does not depend on their values).
+//! service's CPU backend) and flex (with `--features flex`); one Adam step on a batch of 64
+//! (training samples/s = 64 / time); the service's model-worker pass after the host
+//! convolutions by batch size, which is what batching several requests into one pass can
+//! amortise; and the latent noise such a pass draws. Sizes are the paper's at the default 1 m
+//! grid (100 × 100 cells); the weights are fresh (the cost does not depend on their values).
 
 mod common;
 
@@ -25,9 +25,17 @@ use maip::model::{ModelConfig, ModelKind};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
 
+/// NdArray, and flex in a build with it (`--features flex`, or `train`).
 #[allow(deprecated)] // NdArray is the design's serving backend; burn 0.22 deprecates it
-fn backends() -> [(&'static str, Device); 2] {
-    [("ndarray", Device::ndarray()), ("flex", Device::flex())]
+fn backends() -> Vec<(&'static str, Device)> {
+    [
+        Some(("ndarray", Device::ndarray())),
+        #[cfg(feature = "flex")]
+        Some(("flex", Device::flex())),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
 }
 
 fn inference(c: &mut Criterion) {

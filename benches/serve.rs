@@ -5,7 +5,7 @@
 //! closed loop with batching on (their requests share forward passes) and off
 //! (`max_batch_vehicles` 1: one request per pass). Their ratio drifts with the machine between
 //! the two measurements; `benches/batching.rs` measures it in alternating windows.
-//! `MAIP_BENCH_BACKEND=flex` (or `wgpu`, in a build with that feature) runs the network on
+//! `MAIP_BENCH_BACKEND=flex` or `wgpu` (in a build with that feature) runs the network on
 //! another backend than NdArray; `MAIP_BENCH_CONVOLUTIONS=dense` runs CNN2's and CNN3's
 //! convolutions densely in burn instead of sparsely on the host.
 

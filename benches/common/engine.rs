@@ -1,5 +1,5 @@
 //! An engine on the shipped model and map, as `maip serve` builds it, and a request for it.
-//! `MAIP_BENCH_BACKEND=flex` (or `wgpu`, in a build with that feature) runs the network on
+//! `MAIP_BENCH_BACKEND=flex` or `wgpu` (in a build with that feature) runs the network on
 //! another backend than NdArray; `MAIP_BENCH_CONVOLUTIONS=dense` runs CNN2's and CNN3's
 //! convolutions densely in burn instead of sparsely on the host. `MAIP_BENCH_MODEL` names
 //! another artifact than the default (`models/maip-family`, 3 s), e.g. `models/maip` (1 s).

@@ -17,7 +17,7 @@ pub use crate::infer::Convolutions;
 pub enum Backend {
     /// burn-ndarray on the CPU.
     Cpu,
-    /// burn's flex CPU backend.
+    /// burn's flex CPU backend. Needs a build with `--features flex` (or `train`).
     Flex,
     /// burn-wgpu (WGSL shaders) on the best adapter wgpu finds: a GPU, or a software Vulkan
     /// such as Mesa's lavapipe. Needs a build with `--features wgpu`.
@@ -27,8 +27,8 @@ pub enum Backend {
 /// Why a backend's device could not be had.
 #[derive(Debug, thiserror::Error)]
 pub enum BackendError {
-    #[error("this build has no wgpu backend: build with `cargo build --release --features wgpu`")]
-    NotBuilt,
+    #[error("this build has no {0} backend: build with `cargo build --release --features {0}`")]
+    NotBuilt(&'static str),
     #[error("no wgpu adapter: {0}")]
     Wgpu(String),
 }
@@ -48,13 +48,16 @@ impl Backend {
     pub fn device(self) -> Result<Device, BackendError> {
         match self {
             Self::Cpu => Ok(Device::ndarray()),
+            #[cfg(feature = "flex")]
             Self::Flex => Ok(Device::flex()),
+            #[cfg(not(feature = "flex"))]
+            Self::Flex => Err(BackendError::NotBuilt("flex")),
             #[cfg(feature = "wgpu")]
             Self::Wgpu => Device::wgpu_options()
                 .init()
                 .map_err(|e| BackendError::Wgpu(e.to_string())),
             #[cfg(not(feature = "wgpu"))]
-            Self::Wgpu => Err(BackendError::NotBuilt),
+            Self::Wgpu => Err(BackendError::NotBuilt("wgpu")),
         }
     }
 }
