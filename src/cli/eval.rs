@@ -51,7 +51,8 @@ pub struct Args {
     /// them, or independently.
     #[arg(long, value_enum, default_value_t = Draws::Quasi)]
     latent_draws: Draws,
-    /// Also write the scores as JSON here.
+    /// Also write the scores as JSON here (for a family: per map and per map group, and the
+    /// bars' verdicts).
     #[arg(long)]
     json: Option<PathBuf>,
     /// Write the whole report (how it was made, every table, the bar's verdict) as a Markdown
@@ -411,11 +412,17 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
             }
         }
     }
+    let checks = bars(&scores);
     let _ = writeln!(
         doc,
         "\n## The bars (issue 18)\n\n{}",
-        report::bar_markdown(&bars(&scores))
+        report::bar_markdown(&checks)
     );
+    if let Some(p) = &a.json {
+        let json = serde_json::json!({"scores": &scores, "bars": &checks});
+        std::fs::write(p, serde_json::to_string_pretty(&json)?)
+            .with_context(|| format!("writing {}", p.display()))?;
+    }
     tracing::info!(secs = started.elapsed().as_secs_f64(), "family evaluated");
     match &a.out {
         None => println!("{doc}"),

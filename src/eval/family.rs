@@ -8,6 +8,7 @@
 use std::path::Path;
 
 use burn::tensor::Device;
+use serde::{Deserialize, Serialize};
 
 use super::report::Check;
 use super::{EvalSettings, Group, Method, MethodScores, Tally, tally};
@@ -25,7 +26,7 @@ pub enum FamilyEvalError {
 }
 
 /// One map's scores, every method.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct MapScores {
     pub map: String,
     pub group: MapGroup,
@@ -33,7 +34,7 @@ pub struct MapScores {
 }
 
 /// Per map, and per map group (their windows together).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct FamilyScores {
     pub maps: Vec<MapScores>,
     pub groups: Vec<(MapGroup, Vec<MethodScores>)>,

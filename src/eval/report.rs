@@ -216,7 +216,7 @@ pub fn multimodality(results: &[MethodScores]) -> String {
 pub const BAR_HORIZONS_S: [f64; 3] = [0.6, 0.8, 1.0];
 
 /// One check of issue 5's bar: what was compared, and whether it held.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Check {
     pub claim: String,
     pub holds: bool,

@@ -105,6 +105,68 @@ fn a_family_is_scored_alike_by_the_baselines_when_every_map_and_its_scenes_are_t
         .unwrap()
     };
     let (plain, turned) = (score(None), score(Some(100f64.to_radians())));
+
+    // `maip eval --json` on a family writes what it scored: per map, per map group, the bars.
+    let json = tmp.path().join("scores.json");
+    common::succeeds(
+        common::maip()
+            .arg("eval")
+            .args(["--data".as_ref(), root.as_os_str()])
+            .args([
+                "--model",
+                concat!(env!("CARGO_MANIFEST_DIR"), "/models/maip-family"),
+            ])
+            .args([
+                "--k",
+                "4",
+                "--horizon",
+                "15",
+                "--frame-stride",
+                "10",
+                "--seed",
+                "1",
+            ])
+            .args(["--json".as_ref(), json.as_os_str()])
+            .args(["--out".as_ref(), tmp.path().join("scores.md").as_os_str()]),
+    );
+    let written: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let maps: Vec<&str> = written["scores"]["maps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["map"].as_str().unwrap())
+        .collect();
+    assert_eq!(maps, ["t-junction", "y-junction"]);
+    // The model's held-out minADE as the library scored it (same seed, K, frames and draws).
+    let cli_test = &written["scores"]["groups"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|g| g[0] == "test")
+        .unwrap()[1];
+    let cli_maip = cli_test
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["kind"] == "maip")
+        .unwrap();
+    let lib_maip = &group(&plain, MapGroup::Test)[2].groups[&Group::All];
+    let cli_ade = cli_maip["groups"]["all"]["min_ade"].as_f64().unwrap();
+    assert!(
+        (cli_ade - lib_maip.min_ade).abs() < 1e-9,
+        "{cli_ade} against {}",
+        lib_maip.min_ade
+    );
+    assert!(
+        written["bars"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|b| b["claim"].as_str().unwrap().contains("held-out") && b["holds"].is_boolean()),
+        "{}",
+        written["bars"]
+    );
     for g in [MapGroup::Train, MapGroup::Test] {
         let (a, b) = (group(&plain, g), group(&turned, g));
         for (ma, mb) in a.iter().zip(b) {
