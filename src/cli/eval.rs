@@ -449,7 +449,7 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
                 started.elapsed().as_secs_f64(),
                 a.frame_stride,
                 a.k,
-                draws_name(a.latent_draws),
+                a.latent_draws.label(),
                 a.seed,
                 models,
                 turned
@@ -533,7 +533,7 @@ fn document(
         a.horizon,
         a.frame_stride,
         a.k,
-        draws_name(a.latent_draws),
+        a.latent_draws.label(),
         a.seed,
         took.as_secs_f64(),
     );
@@ -582,12 +582,4 @@ fn document(
         }
     }
     d
-}
-
-/// How the reports name the latent draws.
-fn draws_name(d: Draws) -> &'static str {
-    match d {
-        Draws::Quasi => "quasi-random",
-        Draws::Independent => "independent",
-    }
 }

@@ -34,6 +34,16 @@ pub enum Draws {
     Independent,
 }
 
+impl Draws {
+    /// How reports name them.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Quasi => "quasi-random",
+            Self::Independent => "independent",
+        }
+    }
+}
+
 /// Noise from one random generator.
 pub struct FromRng<'a, R: Rng + ?Sized> {
     pub rng: &'a mut R,
@@ -108,8 +118,9 @@ pub struct PerPart<'a, R: Rng> {
 }
 
 impl<R: Rng> Noise for PerPart<'_, R> {
-    fn draw(&mut self, _vehicles: usize, samples: usize, latent: usize) -> Vec<f32> {
-        let mut out = Vec::new();
+    fn draw(&mut self, vehicles: usize, samples: usize, latent: usize) -> Vec<f32> {
+        debug_assert_eq!(vehicles, self.parts.iter().map(|(_, b)| b).sum::<usize>());
+        let mut out = Vec::with_capacity(vehicles * samples * latent);
         for (rng, b) in &mut self.parts {
             out.extend(FromRng::new(&mut **rng).draw(*b, samples, latent));
         }
