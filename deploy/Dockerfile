@@ -11,6 +11,9 @@
 #     docker build -f deploy/Dockerfile --build-arg FEATURES=wgpu -t maip:wgpu .
 #     docker run --rm --device /dev/dri -e MAIP_BACKEND=wgpu -p 8080:8080 -p 50051:50051 maip:wgpu
 #
+# FEATURES is a comma-separated list of maip's features: `--build-arg FEATURES=wgpu,flex`
+# builds both GPU and flex backends in.
+#
 # Rebuilds: the crates.io registry and cargo's target directory are BuildKit cache mounts, so
 # a change in src/ recompiles the workspace's own crates only, never the ~500 dependencies.
 # Base images are pinned by digest (the index's, so every platform): the Rust toolchain this
@@ -30,17 +33,19 @@ COPY . .
 # binaries (Cargo.toml); they are copied out of the cache mount in the same step.
 RUN --mount=type=cache,target=/usr/local/cargo/registry,sharing=locked \
     --mount=type=cache,target=/src/target,sharing=locked \
-    cargo build --profile dist --locked -p maip -p maip-client --bin maip --bin maip-client \
-        ${FEATURES:+--features maip/${FEATURES}} \
+    features="" \
+    && for f in $(echo "${FEATURES}" | tr ',' ' '); do features="${features:+${features},}maip/${f}"; done \
+    && cargo build --profile dist --locked -p maip -p maip-client --bin maip --bin maip-client \
+        ${features:+--features "${features}"} \
     && cp target/dist/maip target/dist/maip-client /usr/local/bin/
 
 FROM ${RUNTIME_IMAGE} AS runtime
 ARG FEATURES=""
-RUN if [ "${FEATURES}" = "wgpu" ]; then \
+RUN case ",$(echo "${FEATURES}" | tr -d ' ')," in *,wgpu,*) \
         apt-get update \
         && apt-get install -y --no-install-recommends mesa-vulkan-drivers libvulkan1 \
-        && rm -rf /var/lib/apt/lists/*; \
-    fi \
+        && rm -rf /var/lib/apt/lists/*;; \
+    esac \
     && groupadd --system --gid 10001 maip \
     && useradd --system --uid 10001 --gid 10001 --no-create-home --home-dir /opt/maip maip \
     && mkdir -p /var/lib/maip/maps && chown 10001:10001 /var/lib/maip/maps

@@ -157,6 +157,92 @@ fn every_stage_of_the_image_starts_from_a_base_pinned_by_digest() {
     assert!(version(rust) >= version(needed), "{rust} < {needed}");
 }
 
+/// A stage's `RUN` commands as the shell gets them (BuildKit's `--mount=` flags dropped).
+fn runs(lines: &[String]) -> Vec<String> {
+    lines
+        .iter()
+        .filter_map(|l| l.strip_prefix("RUN "))
+        .map(|cmd| {
+            cmd.split_whitespace()
+                .skip_while(|w| w.starts_with("--mount="))
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+        .collect()
+}
+
+/// The build arg FEATURES through both stages' `RUN` commands, run by `sh` (the shell Docker
+/// runs them with) with every command they call but `tr` replaced by one that writes its
+/// arguments to a log: what cargo is asked to build and whether the runtime installs Vulkan.
+#[test]
+fn the_features_build_arg_takes_a_list() {
+    let text = std::fs::read_to_string(root().join("deploy/Dockerfile")).unwrap();
+    let lines = instructions(&text);
+    let runtime = lines.iter().rposition(|l| l.starts_with("FROM ")).unwrap();
+    let (build, run) = (runs(&lines[..runtime]), runs(&lines[runtime..]));
+    assert_eq!((build.len(), run.len()), (1, 1), "{build:?} {run:?}");
+    let stubs = tempfile::tempdir().unwrap();
+    let log = stubs.path().join("log");
+    for cmd in [
+        "cargo", "cp", "apt-get", "rm", "groupadd", "useradd", "mkdir", "chown",
+    ] {
+        let path = stubs.path().join(cmd);
+        std::fs::write(
+            &path,
+            format!("#!/bin/sh\necho \"{cmd} $*\" >> '{}'\n", log.display()),
+        )
+        .unwrap();
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755)).unwrap();
+    }
+    let path = format!(
+        "{}:{}",
+        stubs.path().display(),
+        std::env::var("PATH").unwrap()
+    );
+    let called = |features: &str| -> Vec<String> {
+        let _ = std::fs::remove_file(&log);
+        for cmd in build.iter().chain(&run) {
+            let status = Command::new("sh")
+                .args(["-c", cmd])
+                .env("FEATURES", features)
+                .env("PATH", &path)
+                .status()
+                .unwrap();
+            assert!(status.success(), "FEATURES={features}: {cmd}");
+        }
+        std::fs::read_to_string(&log)
+            .unwrap()
+            .lines()
+            .map(String::from)
+            .collect()
+    };
+    let cargo = |calls: &[String]| -> String {
+        let c: Vec<_> = calls.iter().filter(|c| c.starts_with("cargo ")).collect();
+        assert_eq!(c.len(), 1, "{calls:?}");
+        c[0].clone()
+    };
+    let vulkan = |calls: &[String]| calls.iter().any(|c| c.contains("mesa-vulkan-drivers"));
+
+    let plain = called("");
+    assert!(!cargo(&plain).contains("--features"), "{plain:?}");
+    assert!(!vulkan(&plain));
+    let gpu = called("wgpu");
+    assert!(cargo(&gpu).ends_with("--features maip/wgpu"), "{gpu:?}");
+    assert!(vulkan(&gpu));
+    let both = called("wgpu,flex");
+    assert!(
+        cargo(&both).ends_with("--features maip/wgpu,maip/flex"),
+        "{both:?}"
+    );
+    assert!(vulkan(&both));
+    let flex = called("flex");
+    assert!(cargo(&flex).ends_with("--features maip/flex"), "{flex:?}");
+    assert!(!vulkan(&flex), "{flex:?}");
+    // The user is made whatever the features.
+    assert!(flex.iter().any(|c| c.starts_with("useradd ")), "{flex:?}");
+}
+
 #[test]
 fn the_image_is_non_root_and_serves_the_shipped_defaults() {
     let img = image();
