@@ -181,7 +181,8 @@ fn the_features_build_arg_takes_a_list() {
     let runtime = lines.iter().rposition(|l| l.starts_with("FROM ")).unwrap();
     let (build, run) = (runs(&lines[..runtime]), runs(&lines[runtime..]));
     assert_eq!((build.len(), run.len()), (1, 1), "{build:?} {run:?}");
-    let stubs = tempfile::tempdir().unwrap();
+    // Under target/ (where cargo runs what it builds), not /tmp, which may be mounted noexec.
+    let stubs = tempfile::tempdir_in(env!("CARGO_TARGET_TMPDIR")).unwrap();
     let log = stubs.path().join("log");
     for cmd in [
         "cargo", "cp", "apt-get", "rm", "groupadd", "useradd", "mkdir", "chown",
