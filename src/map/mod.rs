@@ -7,6 +7,7 @@ pub mod lanes;
 pub mod layout;
 pub mod matching;
 pub mod net;
+pub mod signal_names;
 pub mod signals;
 
 pub use grid::Grid;

@@ -202,6 +202,11 @@ impl SignalGroups {
         self.links.is_empty()
     }
 
+    /// The link indices of group `id`, sorted.
+    pub fn links_of(&self, id: &str) -> Option<&[usize]> {
+        self.links.get(id).map(Vec::as_slice)
+    }
+
     /// The group of a link index; `None` for links no phase holds and for non-vehicle links.
     pub fn group_of_link(&self, index: usize) -> Option<&str> {
         self.of_link.get(&index).map(String::as_str)

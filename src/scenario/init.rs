@@ -10,6 +10,7 @@
 //! — the scenario loads and its map builds as a server would build it — flushed to disk and
 //! renamed into place, so a refusal or a crash leaves nothing half-written.
 
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::io::Read as _;
 
@@ -17,7 +18,7 @@ use std::path::{Path, PathBuf};
 
 use super::demand::{self, Demand, DemandError};
 use super::{Scenario, ScenarioError};
-use crate::map::{self, MapError, Net};
+use crate::map::{self, MapError, Net, signal_names};
 use crate::sim::{SimError, Sumo};
 
 /// The family's vehicle and pedestrian types (`scripts/gen-scenarios.py`'s `CARS`, which a test
@@ -100,7 +101,8 @@ pub struct Options {
 pub struct Written {
     pub scenario: Scenario,
     pub demand: Demand,
-    /// The signal groups the map's program gives (empty for an unsignalised junction).
+    /// The map's signal groups, as `scenario.toml` names them (empty for an unsignalised
+    /// junction).
     pub signal_groups: Vec<String>,
 }
 
@@ -186,12 +188,23 @@ pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Writte
         },
         map::DEFAULT_RESOLUTION,
     )?;
+    // Names a client can read (`N.slr+S.slr`, not an OSM net's way ids); checked to give the
+    // same groups, else empty and the derived names stay.
+    let names = signal_names::by_compass(&parsed, &junction, &groups);
     let files = [
         (format!("{id}.rou.xml"), routes(&demand)),
         (format!("{id}.sumocfg"), sumocfg(id)),
         (
             "scenario.toml".to_owned(),
-            scenario_toml(id, &junction, netccfg.as_deref(), options, given),
+            scenario_toml(
+                id,
+                &junction,
+                netccfg.as_deref(),
+                !groups.is_empty(),
+                &names,
+                options,
+                given,
+            ),
         ),
     ];
     for (name, body) in &files {
@@ -210,7 +223,10 @@ pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Writte
     Ok(Written {
         scenario: Scenario::load(out)?,
         demand,
-        signal_groups: groups.ids().map(str::to_owned).collect(),
+        signal_groups: match names.is_empty() {
+            true => groups.ids().map(str::to_owned).collect(),
+            false => names.into_keys().collect(),
+        },
     })
 }
 
@@ -402,9 +418,36 @@ fn scenario_toml(
     id: &str,
     junction: &str,
     netccfg: Option<&str>,
+    signalised: bool,
+    names: &BTreeMap<String, Vec<String>>,
     options: &Options,
     given: &Path,
 ) -> String {
+    let (about_groups, groups) = if !signalised {
+        (
+            "# The junction has no traffic light, so the map has no signal groups.",
+            String::new(),
+        )
+    } else if names.is_empty() {
+        (
+            "# Signal groups are derived from the program (src/map/signals.rs); name them in a\n\
+             # [signal_groups] table.",
+            String::new(),
+        )
+    } else {
+        let mut table = String::from("\n[signal_groups]\n");
+        for (name, entries) in names {
+            let entries: Vec<String> = entries.iter().map(|e| toml_string(e)).collect();
+            let _ = writeln!(table, "{} = [{}]", toml_string(name), entries.join(", "));
+        }
+        (
+            "# Signal groups are derived from the program (src/map/signals.rs), named below by the\n\
+             # compass points their approaches come from and their movements (\"N.sl\": from the\n\
+             # north, straight and left; src/map/signal_names.rs). Rename them at will: a name\n\
+             # lists the group's incoming edges, or `edge:s|l|r` where the edge has others.",
+            table,
+        )
+    };
     let sources = match netccfg {
         Some(cfg) => format!(
             "# `maip build-net --scenario <this directory>` rebuilds the net from the extract.\n\
@@ -415,9 +458,8 @@ fn scenario_toml(
     };
     format!(
         "# Written by `{command}`, from {given}.\n\
-         # Signal groups are derived from the program (src/map/signals.rs); name them in a\n\
-         # [signal_groups] table. Seeds: every split needs one; the test seeds are what\n\
-         # `maip eval` scores.\n\
+         {about_groups}\n\
+         # Seeds: every split needs one; the test seeds are what `maip eval` scores.\n\
          id = {id}\n\
          sumocfg = {sumocfg}\n\
          {sources}\
@@ -434,7 +476,8 @@ fn scenario_toml(
          episode_s = 1000.0\n\
          train = [1]\n\
          validation = [101]\n\
-         test = [9001, 9002]\n",
+         test = [9001, 9002]\n\
+         {groups}",
         command = options.command.replace('\n', " "),
         given = given.display().to_string().replace('\n', " "),
         id = toml_string(id),
@@ -512,11 +555,17 @@ mod tests {
             std::fs::read(&w.scenario.net).unwrap(),
             std::fs::read(shipped("t-junction")).unwrap()
         );
-        // The same map as the shipped scenario's: the same groups and X1.
+        // The same map as the shipped scenario's: the same groups — named by compass, where
+        // the shipped net's edge ids name the arms by hand (`E2J` comes from the east) — and X1.
         let (_, groups, layout) = map::load(&w.scenario, 1.0).unwrap();
         let theirs = Scenario::load(shipped("t-junction").parent().unwrap()).unwrap();
         let (_, their_groups, their_layout) = map::load(&theirs, 1.0).unwrap();
-        assert!(groups.ids().eq(their_groups.ids()));
+        assert_eq!(w.signal_groups, ["E.sl+W.sr", "S.lr"]);
+        assert!(groups.ids().eq(w.signal_groups.iter().map(String::as_str)));
+        for (ours, theirs) in groups.ids().zip(their_groups.ids()) {
+            assert_eq!(ours, theirs.replace("2J", ""));
+            assert_eq!(groups.links_of(ours), their_groups.links_of(theirs));
+        }
         assert_eq!(layout.x1, their_layout.x1);
         // A T-junction's stem has no straight movement: four flows are turns, two straight.
         let straight = w
@@ -621,6 +670,48 @@ mod tests {
         for id in ["J--1", "J---1", "----"] {
             assert!(!comment(id).contains("--"), "{id}: {}", comment(id));
         }
+    }
+
+    /// An OpenStreetMap net's edges are way ids: the groups are named by where their
+    /// approaches come from, in a table `scenario.toml` holds and a user may rename.
+    #[test]
+    fn names_an_osm_net_s_groups_by_compass() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("osm");
+        let net = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/examples/osm/osm.net.xml");
+        let w = write(Source::Net(&net), &out, &options("osm")).unwrap();
+        assert_eq!(w.signal_groups, ["E.slr+W.slr", "N.slr+S.slr"]);
+        let toml = std::fs::read_to_string(out.join("scenario.toml")).unwrap();
+        assert!(
+            toml.contains("[signal_groups]\n\"E.slr+W.slr\" = [\"-11\", \"10#1\"]\n"),
+            "{toml}"
+        );
+        assert_eq!(w.scenario.signal_groups["N.slr+S.slr"], ["12", "-13"]);
+        // Served under those names; the derived ones are the way ids'.
+        let (_, groups, _) = map::load(&w.scenario, 1.0).unwrap();
+        assert!(groups.ids().eq(["E.slr+W.slr", "N.slr+S.slr"]));
+        let derived = map::SignalGroups::new(
+            &Net::from_xml(&read_net(&net).unwrap()).unwrap(),
+            "1",
+            &Default::default(),
+        );
+        let derived = derived.unwrap();
+        assert!(derived.ids().eq(["-11.slr+10#1.slr", "-13.slr+12.slr"]));
+        assert_eq!(
+            groups.links_of("E.slr+W.slr"),
+            derived.links_of("-11.slr+10#1.slr")
+        );
+    }
+
+    #[test]
+    fn an_unsignalised_junction_gets_no_group_table() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("prio");
+        let w = write(Source::Net(&shipped("priority")), &out, &options("prio")).unwrap();
+        assert!(w.signal_groups.is_empty());
+        let toml = std::fs::read_to_string(out.join("scenario.toml")).unwrap();
+        assert!(!toml.contains("[signal_groups]"), "{toml}");
+        assert!(toml.contains("has no traffic light"), "{toml}");
     }
 
     #[test]

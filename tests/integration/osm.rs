@@ -403,7 +403,8 @@ fn a_divided_road_is_one_junction_walked_across_its_median() {
     };
     let w = maip::scenario::init::write(Source::Net(&committed), &out, &options).unwrap();
     assert_eq!(w.scenario.junction, "cluster_1_2");
-    assert_eq!(w.signal_groups.len(), 2, "{:?}", w.signal_groups);
+    // Named by where the approaches come from: each carriageway is one approach.
+    assert_eq!(w.signal_groups, ["E.slr+W.slr", "N.slr+S.slr"]);
     // Both roads' crosswalks are walked: the secondary road's two, and the divided road's two
     // pairs of one-way crosswalks, east and west of the secondary road.
     assert_eq!(w.demand.walks.len(), 8, "{:?}", w.demand.walks);
