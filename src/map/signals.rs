@@ -12,7 +12,7 @@
 //!
 //! A group is named by `scenario.toml`'s `[signal_groups]` where the scenario names it — the
 //! name lists incoming edges (`"N2C"`: every held link of the edge) or movements of one
-//! (`"N2C:l"`), which must all lie in one derived group — and otherwise by its links:
+//! (`"N2C:s"`, `:l`, `:r`), which must all lie in one derived group — and otherwise by its links:
 //! `"N2C.sl+S2C.sl"` (each incoming edge with the movements, `s` `l` `r`, of its links in the
 //! group). A junction without a traffic light has no groups.
 
@@ -31,6 +31,10 @@ pub enum SignalError {
         entry: String,
         tl: String,
     },
+    #[error(
+        "signal group {group:?}: {entry:?} is neither an incoming edge nor `edge:s`, `edge:l` or `edge:r`"
+    )]
+    BadEntry { group: String, entry: String },
     #[error("signal group {group:?}: its links disagree in phase {phase} ({state:?})")]
     Inconsistent {
         group: String,
@@ -43,6 +47,32 @@ pub enum SignalError {
         "traffic-light state {state:?} is too short for link {index} or has an unknown character"
     )]
     BadState { state: String, index: usize },
+}
+
+/// The longest signal-group name one may give.
+pub const MAX_GROUP_NAME_CHARS: usize = 128;
+
+/// Checks a signal-group name a scenario or a registration gives: 1..128 of
+/// `[A-Za-z0-9._+#:-]` — the characters of the names maip derives (`N2J.sl+S2J.sl`, an OSM
+/// net's `-11.slr+10#1.slr`) and writes (`N.slr+S.slr`), so any of them can be declared. A name
+/// travels in JSON and protobuf strings and is shown in the viewer; no quotes, spaces or
+/// markup. The message says what is wrong.
+pub fn check_group_name(name: &str) -> Result<(), String> {
+    if name.is_empty() {
+        return Err("must not be empty".into());
+    }
+    if name.chars().count() > MAX_GROUP_NAME_CHARS {
+        return Err(format!("longer than {MAX_GROUP_NAME_CHARS} characters"));
+    }
+    if let Some(c) = name
+        .chars()
+        .find(|c| !(c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '+' | '#' | ':' | '-')))
+    {
+        return Err(format!(
+            "{c:?} is not allowed: use letters, digits, \".\", \"_\", \"+\", \"#\", \":\" and \"-\""
+        ));
+    }
+    Ok(())
 }
 
 /// The signal groups of one traffic light (none for an unsignalised junction).
@@ -132,7 +162,14 @@ impl SignalGroups {
             let mut members = BTreeSet::new();
             for entry in entries {
                 let (edge, dir) = match entry.split_once(':') {
-                    Some((e, d)) => (e, Movement::from_sumo_dir(d)),
+                    // Only the three letters: anything else would silently name the whole edge.
+                    Some((e, d @ ("s" | "l" | "r"))) => (e, Movement::from_sumo_dir(d)),
+                    Some(_) => {
+                        return Err(SignalError::BadEntry {
+                            group: group.clone(),
+                            entry: entry.clone(),
+                        });
+                    }
                     None => (entry.as_str(), None),
                 };
                 let found: Vec<usize> = vehicle_links
@@ -359,6 +396,19 @@ mod tests {
             SignalGroups::new(&net(&states), "C", &bad),
             Err(SignalError::SameGroup { .. })
         ));
+        // "E2C:left" is no movement: refused, not read as the whole edge (which would span
+        // two groups here, or silently name one where it did not).
+        for entry in ["E2C:left", "E2C:", "E2C:t"] {
+            let mut bad = names();
+            bad.insert("ew".into(), vec![entry.into()]);
+            assert!(
+                matches!(
+                    SignalGroups::new(&net(&states), "C", &bad),
+                    Err(SignalError::BadEntry { .. })
+                ),
+                "{entry}"
+            );
+        }
         assert!(matches!(
             SignalGroups::new(&net(&states), "Z", &names()),
             Err(SignalError::NoTrafficLight(_))

@@ -198,6 +198,11 @@ impl Scenario {
         if self.density.values().any(|&d| !positive(d)) {
             return bad("every density scale must be > 0".into());
         }
+        for name in self.signal_groups.keys() {
+            if let Err(why) = crate::map::signals::check_group_name(name) {
+                return bad(format!("signal group {name:?}: {why}"));
+            }
+        }
         let mut seen = BTreeMap::new();
         for split in Split::ALL {
             for &seed in self.splits.seeds(split) {
@@ -271,5 +276,27 @@ mod tests {
         std::fs::write(dir.path().join("scenario.toml"), text).unwrap();
         let err = Scenario::load(dir.path()).unwrap_err().to_string();
         assert!(err.contains("seed 1 is in both"), "{err}");
+    }
+
+    /// A group name a registration would refuse is refused here too: a scenario loads at
+    /// start-up exactly when it registers at run time.
+    #[test]
+    fn rejects_a_group_name_registration_would() {
+        let dir = tempfile::tempdir().unwrap();
+        let text = std::fs::read_to_string(repo_scenario().join("scenario.toml")).unwrap();
+        for (name, ok) in [("\"N.s+S.s\"", true), ("\"north south\"", false)] {
+            std::fs::write(
+                dir.path().join("scenario.toml"),
+                text.replace("\nns = ", &format!("\n{name} = ")),
+            )
+            .unwrap();
+            let loaded = Scenario::load(dir.path());
+            assert_eq!(loaded.is_ok(), ok, "{name}: {loaded:?}");
+        }
+        let err = Scenario::load(dir.path()).unwrap_err().to_string();
+        assert!(
+            err.contains("\"north south\"") && err.contains("' ' is not allowed"),
+            "{err}"
+        );
     }
 }

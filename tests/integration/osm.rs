@@ -374,6 +374,57 @@ fn a_scenario_written_around_a_net_records_every_movement() {
     assert!(rebuild.contains("has no netccfg"), "{rebuild}");
 }
 
+/// `maip scenario init` names the groups by compass; the scenario it writes registers on a
+/// running server (as `maip-client map register --scenario` sends it) under those names, and
+/// its traffic is recorded with them.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_written_scenario_registers_with_its_compass_named_groups() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("mine");
+    let options = maip::scenario::init::Options {
+        id: "mine".into(),
+        junction: None,
+        area_half_size_m: 50.0,
+        command: "test".into(),
+    };
+    let w =
+        maip::scenario::init::write(Source::Net(&example().join("osm.net.xml")), &out, &options)
+            .unwrap();
+    let names = ["E.slr+W.slr", "N.slr+S.slr"];
+    assert_eq!(w.signal_groups, names);
+
+    let store = tempfile::tempdir().unwrap();
+    let mut admin = settings();
+    admin.admin_token = Some("token".into());
+    admin.map_store = store.path().to_owned();
+    let running = start(&admin).await;
+    let info = running
+        .engine
+        .register_map(w.scenario.registration(None).unwrap())
+        .await
+        .unwrap()
+        .map
+        .unwrap();
+    assert_eq!(info.signal_groups, names);
+
+    let episode = record(
+        &common::sumo(),
+        &w.scenario,
+        &RecordSettings {
+            seed: 3,
+            duration_s: 60.0,
+            scale: 1.0,
+        },
+    )
+    .unwrap();
+    let recorded: BTreeSet<&str> = episode
+        .frames
+        .iter()
+        .flat_map(|f| f.signals.keys().map(String::as_str))
+        .collect();
+    assert_eq!(recorded, names.into_iter().collect());
+}
+
 /// A divided road from OpenStreetMap (`docs/examples/osm-divided/`): two one-way carriageways,
 /// each crossing node tagged as a signal, are one junction (`cluster_1_2`) with one program of
 /// two groups once netconvert joins them; `maip scenario init` finds it, and its walkers cross

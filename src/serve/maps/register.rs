@@ -210,7 +210,8 @@ fn group_names(groups: &[pb::SignalGroupName]) -> Result<BTreeMap<String, Vec<St
     }
     let mut names = BTreeMap::new();
     for (i, g) in groups.iter().enumerate() {
-        map_id(&format!("signalGroups[{i}].id"), &g.id)?;
+        crate::map::signals::check_group_name(&g.id)
+            .map_err(|message| refuse(format!("signalGroups[{i}].id"), message))?;
         if g.links.is_empty() || g.links.len() > MAX_GROUP_LINKS {
             return Err(refuse(
                 format!("signalGroups[{i}].links"),
@@ -315,6 +316,30 @@ mod tests {
             &"x".repeat(65),
         ] {
             assert!(map_id("mapId", bad).is_err(), "{bad:?}");
+        }
+    }
+
+    /// Names as maip derives them (an OSM net's way ids) and as `scenario init` writes them
+    /// can be declared; what would break a JSON consumer or the viewer cannot.
+    #[test]
+    fn group_names_take_the_derived_and_compass_names() {
+        let group = |id: &str| pb::SignalGroupName {
+            id: id.into(),
+            links: vec!["E2J".into()],
+        };
+        for ok in [
+            "ns",
+            "N.slr+S.slr",
+            "E.l+W.l",
+            "-11.slr+10#1.slr",
+            "NNE.s",
+            "E2J:l",
+        ] {
+            assert!(group_names(&[group(ok)]).is_ok(), "{ok}");
+        }
+        for bad in ["", "n s", "a\"b", "<b>", "é", &"x".repeat(129)] {
+            let refused = group_names(&[group(bad)]).unwrap_err();
+            assert_eq!(refused.field, "signalGroups[0].id", "{bad:?}");
         }
     }
 
