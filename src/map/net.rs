@@ -67,6 +67,10 @@ pub struct Lane {
     pub pedestrian_only: bool,
     /// Only bicycles may use it (a bicycle lane or a cycleway).
     pub bicycle_only: bool,
+    /// Bicycles may use it: a bicycle lane, or a road lane that does not disallow them (a
+    /// city street's, where no bicycle lane runs beside it: netconvert disallows bicycles on
+    /// the car lanes of an edge that has one).
+    pub bicycle: bool,
     /// Cars may use it (SUMO's `passenger` class is allowed): a road lane, not a sidewalk,
     /// bicycle, bus, tram or rail lane.
     pub vehicle: bool,
@@ -164,6 +168,7 @@ impl Net {
                 let pedestrian_only = l.allow.as_deref() == Some("pedestrian");
                 let bicycle_only = l.allow.as_deref() == Some("bicycle");
                 let vehicle = allows_cars(l.allow.as_deref(), l.disallow.as_deref());
+                let bicycle = allows(&BICYCLE, l.allow.as_deref(), l.disallow.as_deref());
                 lane_ids.push(l.id.clone());
                 lanes.insert(
                     l.id.clone(),
@@ -176,6 +181,7 @@ impl Net {
                         shape,
                         pedestrian_only,
                         bicycle_only,
+                        bicycle,
                         vehicle,
                     },
                 );
@@ -401,10 +407,17 @@ impl Net {
 /// Whether a lane with these `allow` / `disallow` lists (SUMO's vehicle classes, space
 /// separated; neither means every class) takes passenger cars.
 fn allows_cars(allow: Option<&str>, disallow: Option<&str>) -> bool {
-    const CAR: [&str; 3] = ["passenger", "all", "private"];
+    allows(&["passenger", "all", "private"], allow, disallow)
+}
+
+/// The names that admit a bicycle in an `allow` / `disallow` list.
+const BICYCLE: [&str; 2] = ["bicycle", "all"];
+
+/// Whether a lane with these lists takes a class any of `names` stands for.
+fn allows(names: &[&str], allow: Option<&str>, disallow: Option<&str>) -> bool {
     match (allow, disallow) {
-        (Some(a), _) => a.split_whitespace().any(|c| CAR.contains(&c)),
-        (None, Some(d)) => !d.split_whitespace().any(|c| CAR.contains(&c)),
+        (Some(a), _) => a.split_whitespace().any(|c| names.contains(&c)),
+        (None, Some(d)) => !d.split_whitespace().any(|c| names.contains(&c)),
         (None, None) => true,
     }
 }
@@ -560,6 +573,17 @@ mod tests {
         assert!(!allows_cars(Some("pedestrian"), None));
         assert!(!allows_cars(Some("bus tram"), None));
         assert!(!allows_cars(None, Some("passenger private")));
+    }
+
+    #[test]
+    fn lanes_for_bicycles_by_their_classes() {
+        let bike = |a, d| allows(&BICYCLE, a, d);
+        assert!(bike(None, None));
+        assert!(bike(Some("bicycle"), None));
+        assert!(bike(None, Some("pedestrian tram rail")));
+        assert!(!bike(None, Some("pedestrian bicycle")));
+        assert!(!bike(Some("pedestrian"), None));
+        assert!(!bike(Some("bus"), None));
     }
 
     /// A cut-down net in netconvert's layout: one approach, one crossing, one signal.

@@ -10,9 +10,10 @@
 //! interest (a side street's, a neighbouring junction's), 30 veh/h over each movement that no
 //! flow through the junction takes — into and out of the side streets, the family's side-road
 //! rate. Pedestrians 36 per hour each way over each crosswalk (a divided road's two one-way
-//! crosswalks, either side of its median, walked as one). Bicycles, where the junction's
-//! approaches have bicycle lanes: 30 an hour straight on per approach, shared among the exits
-//! (the family's bicycle flows). Each route starts up to
+//! crosswalks, either side of its median, walked as one). Bicycles over every approach they
+//! may ride — along its bicycle lane, else sharing its car lanes (as in a city street): 30 an
+//! hour straight on per approach (the family's bicycle flows), 10 left and 10 right where
+//! their lanes connect that way, each shared among the exits. Each route starts up to
 //! [`REACH_M`] before the junction and ends up to as far after it, following the net's
 //! connections between lanes of its mode (straight on where there is a choice), so vehicles
 //! enter and leave the area of interest at speed rather than appear in it.
@@ -30,9 +31,13 @@ const UTURN_PER_APPROACH_H: f64 = 10.0;
 /// Vehicles per hour over a movement at another junction of the area that no flow through the
 /// junction takes (the family's side-road flows, `exp(0.00833)` per second).
 const SIDE_PER_MOVEMENT_H: f64 = 30.0;
-/// Bicycles per hour straight on, per approach with a bicycle lane (the family's
-/// `exp(0.00833)`).
+/// Bicycles per hour straight on, per approach bicycles may ride (the family's `exp(0.00833)`
+/// over its bicycle lanes).
 const BICYCLES_STRAIGHT_PER_APPROACH_H: f64 = 30.0;
+/// Bicycles per hour turning left, and as many right, per approach with such a connection for
+/// them: a third of the straight rate (the family's bicycles only go straight on; this is
+/// ours, not a measured split).
+const BICYCLES_TURNING_PER_APPROACH_H: f64 = 10.0;
 /// Pedestrians per hour, each way over one crosswalk (the family's `exp(0.01)` per second).
 const WALKERS_PER_H: f64 = 36.0;
 /// How far a route reaches before and after the junction, m: beyond the default area's corner
@@ -118,7 +123,7 @@ pub struct Walk {
 pub struct Demand {
     pub junction: String,
     pub flows: Vec<Flow>,
-    /// Over bicycle lanes, straight on through the junction.
+    /// Bicycles: along the bicycle lanes, or sharing the car lanes where an approach has none.
     pub bicycles: Vec<Flow>,
     pub walks: Vec<Walk>,
     /// Crosswalks no walk is written over: one over a one-way road with no crosswalk over a
@@ -244,12 +249,16 @@ pub fn at_junction(
     }
     flows.extend(side);
 
+    // Bicycles over every approach they may ride, on its bicycle lane where it has one (its
+    // car lanes then disallow them), else sharing its car lanes.
     let cycleways = Roads::new(net, Mode::Bicycle);
     let mut bicycles = Vec::new();
     for ((approach, turn), exits) in cycleways.movements(junction) {
-        if turn != Turn::Straight {
-            continue;
-        }
+        let total = match turn {
+            Turn::Straight => BICYCLES_STRAIGHT_PER_APPROACH_H,
+            Turn::Left | Turn::Right => BICYCLES_TURNING_PER_APPROACH_H,
+            Turn::UTurn => continue,
+        };
         for exit in exits.keys() {
             let mut route = cycleways.upstream(approach);
             route.extend(cycleways.downstream(exit));
@@ -259,7 +268,7 @@ pub fn at_junction(
                 exit: (*exit).to_owned(),
                 turn,
                 route,
-                per_hour: BICYCLES_STRAIGHT_PER_APPROACH_H / exits.len() as f64,
+                per_hour: total / exits.len() as f64,
             });
         }
     }
@@ -359,7 +368,8 @@ type Movements<'a> = BTreeMap<(&'a str, Turn), BTreeMap<&'a str, BTreeSet<usize>
 enum Mode {
     /// Lanes that take passenger cars.
     Car,
-    /// Bicycle lanes and cycleways (not the car lanes a bicycle may share).
+    /// Lanes bicycles may use: bicycle lanes and cycleways, and the car lanes of a road
+    /// without one.
     Bicycle,
 }
 
@@ -386,7 +396,7 @@ impl<'a> Roads<'a> {
                 .and_then(|id| net.lanes.get(id))
                 .is_some_and(|l| match mode {
                     Mode::Car => l.vehicle,
-                    Mode::Bicycle => l.bicycle_only,
+                    Mode::Bicycle => l.bicycle,
                 })
         };
         let mut leaving: BTreeMap<&str, Vec<&Connection>> = BTreeMap::new();
@@ -704,14 +714,14 @@ mod tests {
     }
 
     #[test]
-    fn bicycles_go_straight_on_along_the_bicycle_lanes() {
-        // bike-lanes: a bicycle lane on every arm, the family's flows straight on over each.
-        let plain = net("scenarios/intersection");
+    fn bicycles_ride_the_bicycle_lanes_and_turn() {
+        // bike-lanes: a bicycle lane on every arm; its car lanes disallow bicycles.
         let net = net("scenarios/bike-lanes");
         let d = at_junction(&net, "J", 50.0).unwrap();
-        let pairs: BTreeSet<(&str, &str)> = d
+        let straight: BTreeSet<(&str, &str)> = d
             .bicycles
             .iter()
+            .filter(|f| f.turn == Turn::Straight)
             .map(|f| (f.approach.as_str(), f.exit.as_str()))
             .collect();
         let want = BTreeSet::from([
@@ -720,10 +730,15 @@ mod tests {
             ("S2J", "J2N"),
             ("W2J", "J2E"),
         ]);
-        assert_eq!(pairs, want);
+        assert_eq!(straight, want);
         for f in &d.bicycles {
-            assert_eq!(f.per_hour, BICYCLES_STRAIGHT_PER_APPROACH_H);
-            // Bicycle lane to bicycle lane, and not the car lanes' flows.
+            let rate = match f.turn {
+                Turn::Straight => BICYCLES_STRAIGHT_PER_APPROACH_H,
+                _ => BICYCLES_TURNING_PER_APPROACH_H,
+            };
+            assert_eq!(f.per_hour, rate, "{f:?}");
+            assert_ne!(f.turn, Turn::UTurn);
+            // Bicycle lane to bicycle lane, never over a car lane.
             assert!(net.connections.iter().any(|c| {
                 c.from == f.approach
                     && c.to == f.exit
@@ -731,13 +746,48 @@ mod tests {
                     && net.lanes[&net.edges[&c.to].lanes[c.to_lane]].bicycle_only
             }));
         }
-        // The cars keep their flow straight on; a map without bicycle lanes has no bicycles.
+        // The cars keep their flow straight on.
         assert!(
             d.flows
                 .iter()
                 .any(|f| f.approach == "E2J" && f.exit == "J2W")
         );
-        assert!(at_junction(&plain, "C", 50.0).unwrap().bicycles.is_empty());
+    }
+
+    /// Where no bicycle lane runs, bicycles share the car lanes, as on a city street: every
+    /// movement but the U-turns, at the bicycles' rates, on the cars' routes.
+    #[test]
+    fn bicycles_share_the_car_lanes_of_roads_without_a_bicycle_lane() {
+        let net = net("scenarios/intersection");
+        let d = at_junction(&net, "C", 50.0).unwrap();
+        let car_movements: BTreeSet<(&str, &str, Turn)> = d
+            .flows
+            .iter()
+            .filter(|f| f.turn != Turn::UTurn)
+            .map(|f| (f.approach.as_str(), f.exit.as_str(), f.turn))
+            .collect();
+        let bike_movements: BTreeSet<(&str, &str, Turn)> = d
+            .bicycles
+            .iter()
+            .map(|f| (f.approach.as_str(), f.exit.as_str(), f.turn))
+            .collect();
+        assert_eq!(bike_movements, car_movements);
+        assert_eq!(d.bicycles.len(), 12, "{:?}", d.bicycles);
+        for b in &d.bicycles {
+            let car = d
+                .flows
+                .iter()
+                .find(|f| {
+                    (f.approach.as_str(), f.exit.as_str()) == (b.approach.as_str(), b.exit.as_str())
+                })
+                .unwrap();
+            assert_eq!(b.route, car.route);
+        }
+        let per_hour: f64 = d.bicycles.iter().map(|f| f.per_hour).sum();
+        assert_eq!(
+            per_hour,
+            4.0 * (BICYCLES_STRAIGHT_PER_APPROACH_H + 2.0 * BICYCLES_TURNING_PER_APPROACH_H)
+        );
     }
 
     #[test]

@@ -324,8 +324,9 @@ fn routes(d: &Demand) -> String {
     let _ = writeln!(
         out,
         "<!-- Written by `maip scenario init` (its command in scenario.toml): Poisson demand over\n     \
-         every movement at junction {} and over its crosswalks and bicycle lanes, and over the\n     \
-         movements of the area's other junctions that no flow through it takes\n     \
+         every movement at junction {} (cars, and bicycles where they may ride) and over its\n     \
+         crosswalks, and over the movements of the area's other junctions that no flow through\n     \
+         it takes\n     \
          (src/scenario/demand.rs gives the rates; maip simulate's density scale multiplies\n     \
          them). Flows are named approach__exit (bicycles' bike_approach__exit). -->",
         comment(&d.junction)
@@ -576,7 +577,10 @@ mod tests {
             .count();
         assert_eq!(straight, 2, "{:?}", w.demand.flows);
         let routes = std::fs::read_to_string(out.join("mine.rou.xml")).unwrap();
-        assert_eq!(routes.matches("<flow ").count(), w.demand.flows.len());
+        assert_eq!(
+            routes.matches("<flow ").count(),
+            w.demand.flows.len() + w.demand.bicycles.len()
+        );
         assert_eq!(routes.matches("<personFlow ").count(), w.demand.walks.len());
         // Nothing left beside it.
         let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
@@ -595,11 +599,14 @@ mod tests {
             let id = format!("<flow id=\"{}__{}\"", f.approach, f.exit);
             assert!(routes.contains(&id), "{id}");
         }
-        assert_eq!(routes.matches("<flow ").count(), w.demand.flows.len());
+        assert_eq!(
+            routes.matches("<flow ").count(),
+            w.demand.flows.len() + w.demand.bicycles.len()
+        );
     }
 
     #[test]
-    fn bicycles_ride_the_bicycle_lanes() {
+    fn bicycles_ride_the_bicycle_lanes_or_share_the_car_lanes() {
         let dir = tempfile::tempdir().unwrap();
         let out = dir.path().join("bikes");
         let w = write(Source::Net(&shipped("bike-lanes")), &out, &options("bikes")).unwrap();
@@ -609,14 +616,29 @@ mod tests {
             routes.matches("type=\"bikes\"").count(),
             w.demand.bicycles.len()
         );
-        // None at a map without bicycle lanes.
-        let out = dir.path().join("none");
+        // A map without bicycle lanes: they share the car lanes, named apart from the cars.
+        let out = dir.path().join("shared");
         let w = write(
             Source::Net(&shipped("intersection")),
             &out,
-            &options("none"),
+            &options("shared"),
         )
         .unwrap();
+        assert!(!w.demand.bicycles.is_empty());
+        let routes = std::fs::read_to_string(out.join("shared.rou.xml")).unwrap();
+        assert!(routes.contains(BIKES));
+        assert_eq!(
+            routes.matches("<flow id=\"bike_").count(),
+            w.demand.bicycles.len()
+        );
+        // Nowhere to ride: a net whose every road lane disallows bicycles has none.
+        let text = std::fs::read_to_string(shipped("intersection"))
+            .unwrap()
+            .replace("disallow=\"pedestrian\"", "disallow=\"pedestrian bicycle\"");
+        let net = dir.path().join("nobikes.net.xml");
+        std::fs::write(&net, text).unwrap();
+        let out = dir.path().join("none");
+        let w = write(Source::Net(&net), &out, &options("none")).unwrap();
         assert!(w.demand.bicycles.is_empty());
         let routes = std::fs::read_to_string(out.join("none.rou.xml")).unwrap();
         assert!(!routes.contains("bikes"));

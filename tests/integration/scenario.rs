@@ -99,12 +99,13 @@ fn every_scenario_simulates_and_records() {
     }
 }
 
-/// `maip scenario init` at two of the family's nets, recorded: at the side-road map the side
-/// street's flows (turns at the junction 32 m east) are driven, and at the bicycle-lane map
+/// `maip scenario init` at three of the family's nets, recorded: at the side-road map the side
+/// street's flows (turns at the junction 32 m east) are driven, at the bicycle-lane map
 /// cyclists ride the bicycle lanes straight through the junction (recorded among the
-/// pedestrians, as the family's are).
+/// pedestrians, as the family's are), and at the shipped intersection, which has none, they
+/// share the car lanes and turn, with no teleport or collision.
 #[test]
-fn scenario_init_drives_side_streets_and_bicycle_lanes() {
+fn scenario_init_drives_side_streets_and_bicycles() {
     use maip::scenario::init::{Options, Source, write};
     let sumo = common::sumo();
     let dir = tempfile::tempdir().unwrap();
@@ -173,6 +174,47 @@ fn scenario_init_drives_side_streets_and_bicycle_lanes() {
             .flat_map(|f| &f.vehicles)
             .all(|v| !v.id.starts_with("bike_")),
         "a cyclist recorded as a vehicle"
+    );
+
+    // No bicycle lanes: they share the car lanes, and turn as well as go straight on.
+    let w = init("intersection");
+    let turning: BTreeSet<String> = w
+        .demand
+        .bicycles
+        .iter()
+        .filter(|f| f.turn != maip::scenario::demand::Turn::Straight)
+        .map(|f| format!("bike_{}__{}", f.approach, f.exit))
+        .collect();
+    assert_eq!(turning.len(), 8, "{:?}", w.demand.bicycles);
+    let e = maip::sim::record(&sumo, &w.scenario, &settings).unwrap();
+    let net = Net::from_file(&w.scenario.net).unwrap();
+    let mut flows = BTreeSet::new();
+    for p in e.frames.iter().flat_map(|f| &f.pedestrians) {
+        let Some((flow, _)) = p.id.rsplit_once('.').filter(|_| p.id.starts_with("bike_")) else {
+            continue;
+        };
+        flows.insert(flow.to_owned());
+        // On a car lane's edge (the net has no other for them), or inside the junction.
+        assert!(
+            p.edge.starts_with(':')
+                || net.edges[&p.edge]
+                    .lanes
+                    .iter()
+                    .any(|l| net.lanes[l].vehicle && net.lanes[l].bicycle),
+            "{} on {}",
+            p.id,
+            p.edge
+        );
+    }
+    assert!(flows.len() >= 4, "bicycle flows seen: {flows:?}");
+    assert!(
+        flows.iter().any(|f| turning.contains(f)),
+        "no turning bicycle in five minutes: {flows:?}"
+    );
+    assert!(
+        e.meta.flagged_vehicles.is_empty(),
+        "teleports or collisions: {:?}",
+        e.meta
     );
 }
 
