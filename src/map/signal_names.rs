@@ -95,7 +95,13 @@ pub fn by_compass(net: &Net, tl: &str, groups: &SignalGroups) -> BTreeMap<String
             };
             parts.push((*bearing, format!("{label}.{letters}"), entries));
         }
-        parts.sort_by(|a, b| a.0.total_cmp(&b.0).then_with(|| a.1.cmp(&b.1)));
+        // By 16-point sector, so an approach from 355° (N) comes before one from 175° (S).
+        let sector = |b: f64| (b / 22.5).round().rem_euclid(16.0);
+        parts.sort_by(|a, b| {
+            sector(a.0)
+                .total_cmp(&sector(b.0))
+                .then_with(|| a.1.cmp(&b.1))
+        });
         let name = parts
             .iter()
             .map(|p| p.1.as_str())
@@ -226,6 +232,7 @@ mod tests {
             "offset",
             "protected-t",
             "t-junction",
+            "far-origin",
         ] {
             let (net, groups, tl) = shipped(map);
             let names = by_compass(&net, &tl, &groups);
