@@ -140,6 +140,17 @@ fn approach_labels<'a>(
     let bearings: BTreeMap<&str, f64> = edges
         .map(|e| (e, from_bearing(net, e).unwrap_or(f64::NAN)))
         .collect();
+    let labels = labels(&bearings);
+    bearings
+        .into_iter()
+        .map(|(e, b)| (e, (b, labels[e].clone())))
+        .collect()
+}
+
+/// Each approach's label from the bearings (NaN: none known): its 8-point compass point, or
+/// every approach's 16-point one where two share an 8-point one; an approach that shares even
+/// that one, or whose bearing is not known, keeps its edge id.
+fn labels<'a>(bearings: &BTreeMap<&'a str, f64>) -> BTreeMap<&'a str, String> {
     let point = |b: f64, n: usize| -> Option<&'static str> {
         if !b.is_finite() {
             return None;
@@ -156,17 +167,17 @@ fn approach_labels<'a>(
             .count();
         (shared == 0).then_some(p)
     };
-    let clash_at_8 = bearings.keys().any(|e| unique(8, e).is_none());
-    bearings
+    let clash_at_8 = bearings
         .iter()
-        .map(|(e, b)| {
-            let label = if clash_at_8 {
-                unique(16, e)
-            } else {
-                unique(8, e)
-            };
-            let label = label.map_or_else(|| (*e).to_owned(), str::to_owned);
-            (*e, (*b, label))
+        .any(|(e, b)| b.is_finite() && unique(8, e).is_none());
+    let n = if clash_at_8 { 16 } else { 8 };
+    bearings
+        .keys()
+        .map(|e| {
+            (
+                *e,
+                unique(n, e).map_or_else(|| (*e).to_owned(), str::to_owned),
+            )
         })
         .collect()
 }
@@ -306,5 +317,33 @@ mod tests {
             let off = (b - want + 180.0).rem_euclid(360.0) - 180.0;
             assert!(off.abs() < 5.0, "{edge}: {b}°");
         }
+    }
+
+    #[test]
+    fn labels_go_finer_where_points_are_shared_and_fall_back_to_the_edge() {
+        let of = |b: &[(&'static str, f64)]| -> Vec<String> {
+            labels(&b.iter().copied().collect()).into_values().collect()
+        };
+        assert_eq!(
+            of(&[("a", 2.0), ("b", 93.0), ("c", 181.0), ("d", 268.0)]),
+            ["N", "E", "S", "W"]
+        );
+        // 30° is NE on the 8-point compass: no clash.
+        assert_eq!(
+            of(&[("a", 0.0), ("b", 30.0), ("c", 180.0)]),
+            ["N", "NE", "S"]
+        );
+        // 20° is N there too: every approach gets its 16-point name.
+        assert_eq!(
+            of(&[("a", 0.0), ("b", 20.0), ("c", 180.0)]),
+            ["N", "NNE", "S"]
+        );
+        // 5° is N even so: those two keep their edge ids.
+        assert_eq!(of(&[("a", 0.0), ("b", 5.0), ("c", 180.0)]), ["a", "b", "S"]);
+        // An approach of unknown bearing keeps its id and makes nobody else's finer.
+        assert_eq!(
+            of(&[("a", f64::NAN), ("b", 90.0), ("c", 270.0)]),
+            ["a", "E", "W"]
+        );
     }
 }
