@@ -1,6 +1,7 @@
 //! Map registrations as a client builds them: from a scenario directory (its net,
 //! junction, area and group names, as the server would load it at start-up), or from a net
-//! file and its junction.
+//! file and its junction, its signal groups named by compass as `maip scenario init` names
+//! them (`N.slr+S.slr`) or left to the server, which names them by their links.
 
 use std::path::Path;
 
@@ -15,6 +16,20 @@ pub enum RegistrationError {
         path: String,
         source: std::io::Error,
     },
+    #[error(transparent)]
+    NetText(#[from] maip::scenario::init::InitError),
+}
+
+/// How a registration from a net names the junction's signal groups.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum GroupNames {
+    /// By the compass points their approaches come from (`E.slr+W.slr`), as `maip scenario
+    /// init` writes them; the server's own names where the net's cannot be worked out here.
+    #[default]
+    Compass,
+    /// As the server derives them, by the net's edge ids (`-11.slr+10#1.slr` for an
+    /// OpenStreetMap net's way ids).
+    Links,
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, RegistrationError> {
@@ -38,12 +53,23 @@ pub fn from_net(
     id: &str,
     junction: &str,
     area_half_size_m: f64,
+    names: GroupNames,
 ) -> Result<api::RegisterMapRequest, RegistrationError> {
+    let signal_groups = match names {
+        GroupNames::Links => Vec::new(),
+        // A net that does not parse here is sent as it is: the server says what is wrong.
+        GroupNames::Compass => maip::map::Net::from_xml(&maip::scenario::init::read_net(net)?)
+            .map(|parsed| maip::map::signal_names::by_compass_derived(&parsed, junction))
+            .unwrap_or_default()
+            .into_iter()
+            .map(|(id, links)| api::SignalGroupName { id, links })
+            .collect(),
+    };
     Ok(api::RegisterMapRequest {
         map_id: id.to_owned(),
         net: read(net)?,
         junction: junction.to_owned(),
         area_half_size_m,
-        signal_groups: Vec::new(),
+        signal_groups,
     })
 }

@@ -9,6 +9,7 @@ use std::time::Duration;
 use maip::scene::Episode;
 use maip::serve::{Settings, server};
 use maip_client::load::{self, LoadConfig, Mode, Transport, Workload};
+use maip_client::maps::GroupNames;
 use maip_client::{Client, GrpcClient, HttpClient, Target, api, replay, scenes};
 use tonic::Code;
 
@@ -438,9 +439,21 @@ async fn maps_are_registered_listed_and_deleted_over_both_transports() {
     let r = g.register_map(&tee, "t0ken").await.unwrap();
     assert!(!r.replaced);
     let net = root().join("scenarios/y-junction/y-junction.net.xml");
-    let why = maip_client::maps::from_net(&net, "why", "J", 0.0).unwrap();
+    let why = maip_client::maps::from_net(&net, "why", "J", 0.0, GroupNames::Compass).unwrap();
+    assert!(why.signal_groups.is_empty(), "an unsignalised junction");
     let r = h.register_map(&why, "t0ken").await.unwrap();
     assert_eq!(r.map.unwrap().source(), api::MapSource::Registered);
+    // A net from OpenStreetMap: its groups named by compass, or by its way ids.
+    let osm = root().join("docs/examples/osm/osm.net.xml");
+    for (names, want) in [
+        (GroupNames::Compass, ["E.slr+W.slr", "N.slr+S.slr"]),
+        (GroupNames::Links, ["-11.slr+10#1.slr", "-13.slr+12.slr"]),
+    ] {
+        let req = maip_client::maps::from_net(&osm, "osm", "1", 0.0, names).unwrap();
+        let info = g.register_map(&req, "t0ken").await.unwrap().map.unwrap();
+        assert_eq!(info.signal_groups, want, "{names:?}");
+    }
+    g.delete_map("osm", "t0ken").await.unwrap();
     let e = h.register_map(&why, "wrong").await.unwrap_err();
     assert_eq!(e.code(), Some(Code::PermissionDenied));
     let ids: Vec<String> = g
@@ -493,6 +506,19 @@ async fn maps_are_registered_listed_and_deleted_over_both_transports() {
     let (code, _) =
         tokio::task::block_in_place(|| cli(&["--http", &http, "map", "delete", "five-arm"]));
     assert_eq!(code, Some(1));
+    // A net through the CLI: compass names unless asked for the server's.
+    let osm = osm.to_str().unwrap();
+    for (flag, want) in [(None, "E.slr+W.slr"), (Some("links"), "-11.slr+10#1.slr")] {
+        let mut args = vec!["--http", &http, "map", "register", "--net", osm];
+        args.extend(["--junction", "1", "--id", "osm"]);
+        if let Some(f) = flag {
+            args.extend(["--group-names", f]);
+        }
+        let (code, out) = tokio::task::block_in_place(|| cli(&args));
+        assert_eq!(code, Some(0), "{out}");
+        let r: api::RegisterMapResponse = serde_json::from_str(&out).unwrap();
+        assert_eq!(r.map.unwrap().signal_groups[0], want, "{flag:?}");
+    }
     running.shutdown().await;
 }
 

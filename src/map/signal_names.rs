@@ -124,6 +124,14 @@ pub fn by_compass(net: &Net, tl: &str, groups: &SignalGroups) -> BTreeMap<String
     if same { names } else { BTreeMap::new() }
 }
 
+/// [`by_compass`] for the groups junction `tl`'s program gives; empty where it has none or
+/// they cannot be derived (a registration of the net is then refused with the reason).
+pub fn by_compass_derived(net: &Net, tl: &str) -> BTreeMap<String, Vec<String>> {
+    SignalGroups::new(net, tl, &BTreeMap::new())
+        .map(|groups| by_compass(net, tl, &groups))
+        .unwrap_or_default()
+}
+
 fn movement_letter(m: Movement) -> char {
     match m {
         Movement::Straight => 's',

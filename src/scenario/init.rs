@@ -279,7 +279,8 @@ fn read_error(path: &Path, source: std::io::Error) -> InitError {
 }
 
 /// The net's text: gzip inflated (by its magic number), at most [`MAX_NET_BYTES`] either way.
-fn read_net(path: &Path) -> Result<String, InitError> {
+/// A net file's text: inflated if gzipped (by its magic number), at most [`MAX_NET_BYTES`].
+pub fn read_net(path: &Path) -> Result<String, InitError> {
     let mut bytes = read_bounded(path)?;
     if bytes.starts_with(&GZIP) {
         let mut inflated = Vec::new();

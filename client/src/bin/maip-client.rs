@@ -128,6 +128,9 @@ enum MapCommand {
         /// Half the area's side, m (0: the model's).
         #[arg(long, default_value_t = 0.0)]
         area_half_size_m: f64,
+        /// How a net's signal groups are named (a scenario's are as its scenario.toml says).
+        #[arg(long, value_enum, default_value_t, requires = "net")]
+        group_names: maps::GroupNames,
         #[command(flatten)]
         token: Token,
     },
@@ -294,6 +297,7 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                     net,
                     junction,
                     area_half_size_m,
+                    group_names,
                     token,
                 } => {
                     let req = match (scenario, net) {
@@ -303,6 +307,7 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                             id.as_deref().unwrap_or_default(),
                             junction.as_deref().unwrap_or_default(),
                             area_half_size_m,
+                            group_names,
                         )?,
                         (None, None) => anyhow::bail!("give --scenario, or --net with --junction"),
                     };
