@@ -9,9 +9,11 @@ use maip::scenario::init;
 pub enum Command {
     /// Write a scenario directory around a junction one has a map of — a SUMO net (a city's
     /// own, an import) or an OpenStreetMap extract, which netconvert turns into one: demand over
-    /// every movement at the junction, over its crosswalks and bicycle lanes, and into and out
-    /// of the side streets of the area's other junctions, the simulation settings and
-    /// scenario.toml, ready for `maip simulate`, `dataset build`, `eval` and `serve --map`.
+    /// every movement at the junction (cars, and bicycles on their lanes or sharing the car
+    /// lanes), over its crosswalks, and into and out of the side streets of the area's other
+    /// junctions, the simulation settings and scenario.toml with the signal groups named by
+    /// compass (`N.slr+S.slr`), ready for `maip simulate`, `dataset build`, `eval` and
+    /// `serve --map`.
     Init(InitArgs),
 }
 
