@@ -14,7 +14,8 @@
 //! name lists incoming edges (`"N2C"`: every held link of the edge) or movements of one
 //! (`"N2C:s"`, `:l`, `:r`), which must all lie in one derived group — and otherwise by its links:
 //! `"N2C.sl+S2C.sl"` (each incoming edge with the movements, `s` `l` `r`, of its links in the
-//! group). A junction without a traffic light has no groups.
+//! group; `_2`, `_3`, … after a name another group already has). A junction without a traffic
+//! light has no groups.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -210,11 +211,25 @@ impl SignalGroups {
         }
 
         let mut this = Self::default();
+        // Two classes can derive one name (two straight lanes of an approach on signals of
+        // their own), or derive a declared one: the later gets `_2`, `_3`, … rather than
+        // merging with it.
+        let mut taken: BTreeSet<String> = named.values().cloned().collect();
         for (k, members) in classes.values().enumerate() {
-            let id = named
-                .get(&k)
-                .cloned()
-                .unwrap_or_else(|| derived_name(&vehicle_links, members));
+            let id = match named.get(&k) {
+                Some(id) => id.clone(),
+                None => {
+                    let base = derived_name(&vehicle_links, members);
+                    let mut id = base.clone();
+                    let mut n = 2;
+                    while taken.contains(&id) {
+                        id = format!("{base}_{n}");
+                        n += 1;
+                    }
+                    taken.insert(id.clone());
+                    id
+                }
+            };
             for &i in members {
                 this.of_link.insert(i, id.clone());
             }
@@ -373,6 +388,25 @@ mod tests {
         // Without names every group is named by its links.
         let g = SignalGroups::new(&net(&states), "C", &BTreeMap::new()).unwrap();
         assert_eq!(g.ids().collect::<Vec<_>>(), ["E2C.l", "E2C.s", "N2C.s"]);
+    }
+
+    /// N2C's two straight links (0, 1) on signals of their own: two groups, not one.
+    #[test]
+    fn classes_that_derive_one_name_stay_apart() {
+        let states = ["GrgrrrG", "rGgrrrr", "rrgGGrr"];
+        let g = SignalGroups::new(&net(&states), "C", &BTreeMap::new()).unwrap();
+        // Link 2 (N2C's right) is green throughout, so free; E2C's two share their colours.
+        assert!(g.ids().eq(["E2C.sl", "N2C.s", "N2C.s_2"]));
+        assert_ne!(g.group_of_link(0), g.group_of_link(1));
+        let c = g.colours(states[0]).unwrap();
+        assert_eq!(c[g.group_of_link(0).unwrap()], SignalColour::Green);
+        assert_eq!(c[g.group_of_link(1).unwrap()], SignalColour::Red);
+        // A declared name that a class would derive: the derived one steps aside.
+        let named = BTreeMap::from([("N2C.s".to_owned(), vec!["E2C:s".to_owned()])]);
+        let g = SignalGroups::new(&net(&states), "C", &named).unwrap();
+        assert_eq!(g.group_of_link(3), Some("N2C.s"));
+        assert_ne!(g.group_of_link(0), Some("N2C.s"));
+        assert_ne!(g.group_of_link(1), Some("N2C.s"));
     }
 
     #[test]
