@@ -35,6 +35,18 @@ impl Movement {
             _ => None,
         }
     }
+
+    /// Its letter in SUMO's `dir` (and in group names and `edge:s|l|r` entries).
+    pub fn letter(self) -> char {
+        match self {
+            Self::Straight => 's',
+            Self::Left => 'l',
+            Self::Right => 'r',
+        }
+    }
+
+    /// In the order group names list them.
+    pub const ALL: [Movement; 3] = [Self::Straight, Self::Left, Self::Right];
 }
 
 /// Colour of a signal group.

@@ -64,15 +64,11 @@ pub fn by_compass(net: &Net, tl: &str, groups: &SignalGroups) -> BTreeMap<String
         let mut parts: Vec<(f64, String, Vec<String>)> = Vec::new();
         for (edge, movements) in edges {
             let (bearing, label) = &labels[edge];
-            let letters: String = [
-                (Movement::Straight, 's'),
-                (Movement::Left, 'l'),
-                (Movement::Right, 'r'),
-            ]
-            .iter()
-            .filter(|(m, _)| movements.contains(&Some(*m)))
-            .map(|(_, c)| *c)
-            .collect();
+            let letters: String = Movement::ALL
+                .into_iter()
+                .filter(|m| movements.contains(&Some(*m)))
+                .map(Movement::letter)
+                .collect();
             let letters = if letters.is_empty() {
                 "u".to_owned()
             } else {
@@ -90,7 +86,7 @@ pub fn by_compass(net: &Net, tl: &str, groups: &SignalGroups) -> BTreeMap<String
                     .iter()
                     .flatten()
                     .filter(|m| of_edge[edge][&Some(**m)].len() == 1)
-                    .map(|m| format!("{edge}:{}", movement_letter(*m)))
+                    .map(|m| format!("{edge}:{}", m.letter()))
                     .collect()
             };
             parts.push((*bearing, format!("{label}.{letters}"), entries));
@@ -130,14 +126,6 @@ pub fn by_compass_derived(net: &Net, tl: &str) -> BTreeMap<String, Vec<String>> 
     SignalGroups::new(net, tl, &BTreeMap::new())
         .map(|groups| by_compass(net, tl, &groups))
         .unwrap_or_default()
-}
-
-fn movement_letter(m: Movement) -> char {
-    match m {
-        Movement::Straight => 's',
-        Movement::Left => 'l',
-        Movement::Right => 'r',
-    }
 }
 
 /// Incoming edge → (the bearing it comes from, degrees clockwise from north; its label).

@@ -300,15 +300,11 @@ fn derived_name(links: &[VehicleLink<'_>], members: &BTreeSet<usize>) -> String 
     per_edge
         .iter()
         .map(|(edge, ms)| {
-            let letters: String = [
-                (Movement::Straight, 's'),
-                (Movement::Left, 'l'),
-                (Movement::Right, 'r'),
-            ]
-            .iter()
-            .filter(|(m, _)| ms.contains(m))
-            .map(|(_, c)| *c)
-            .collect();
+            let letters: String = Movement::ALL
+                .into_iter()
+                .filter(|m| ms.contains(m))
+                .map(Movement::letter)
+                .collect();
             format!("{edge}.{letters}")
         })
         .collect::<Vec<_>>()
