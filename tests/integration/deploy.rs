@@ -385,7 +385,24 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
         .unwrap();
     assert!(status.success(), "{status:?}");
     // MAIP_LOG_JSON: every log line is JSON (ServerLog fails on one that is not).
-    assert!(log.lines().await.len() > 2);
+    let lines = log.lines().await;
+    assert!(lines.len() > 2);
+    // A clean start, serve and drain of the shipped service warns of nothing (an operator's
+    // alert on WARN stays quiet); the held-out maps, unseen by design, are named at info.
+    let warnings: Vec<_> = lines.iter().filter(|l| l["level"] != "INFO").collect();
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let unseen = lines
+        .iter()
+        .find(|l| {
+            l["fields"]["message"]
+                .as_str()
+                .is_some_and(|m| m.starts_with("maps the model was not trained on"))
+        })
+        .expect("the unseen maps named");
+    assert_eq!(
+        unseen["fields"]["maps"],
+        r#"["far-origin", "offset", "protected-t", "wide-y", "y-junction"]"#
+    );
     // And once it is gone, the health check fails.
     assert!(
         !tokio::task::block_in_place(|| health(&img))

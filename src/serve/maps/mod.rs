@@ -160,10 +160,13 @@ pub struct MapRegistry {
 impl MapRegistry {
     /// Loads every scenario directory on the model's grid. A map the model was trained on must
     /// rasterise exactly as it did then (its X1 fingerprint); another map of the same grid is
-    /// served with a warning, since the network has not seen it.
+    /// served as an unseen geometry, as the held-out maps are (one log line names them all: a
+    /// clean start of the shipped service, whose 5 validation and test maps are unseen by
+    /// design, logs no warning).
     pub fn load(dirs: &[impl AsRef<Path>], meta: &ArtifactMeta) -> Result<Self, MapLoadError> {
         let mut maps = BTreeMap::new();
         let mut examples = BTreeMap::new();
+        let mut unseen = Vec::new();
         for dir in scenario_dirs(dirs)? {
             let dir = dir.as_path();
             let err = |e: Box<dyn std::error::Error + Send + Sync>| MapLoadError::Scenario {
@@ -185,7 +188,7 @@ impl MapRegistry {
                         )
                         .into()));
                     }
-                    tracing::warn!(map = %scenario.id, "the model was not trained on this map");
+                    unseen.push(scenario.id.clone());
                 }
             }
             let groups = groups.ids().map(str::to_owned).collect();
@@ -201,6 +204,12 @@ impl MapRegistry {
         }
         if maps.is_empty() {
             return Err(MapLoadError::Empty);
+        }
+        if !unseen.is_empty() {
+            tracing::info!(
+                maps = ?unseen,
+                "maps the model was not trained on, served as unseen geometries (ListMaps: trained false)"
+            );
         }
         Ok(Self {
             maps: RwLock::new(maps),
