@@ -55,19 +55,23 @@ pub fn from_net(
     area_half_size_m: f64,
     names: GroupNames,
 ) -> Result<api::RegisterMapRequest, RegistrationError> {
+    let bytes = read(net)?;
     let signal_groups = match names {
         GroupNames::Links => Vec::new(),
         // A net that does not parse here is sent as it is: the server says what is wrong.
-        GroupNames::Compass => maip::map::Net::from_xml(&maip::scenario::init::read_net(net)?)
-            .map(|parsed| maip::map::signal_names::by_compass_derived(&parsed, junction))
-            .unwrap_or_default()
-            .into_iter()
-            .map(|(id, links)| api::SignalGroupName { id, links })
-            .collect(),
+        GroupNames::Compass => {
+            let text = maip::scenario::init::net_text(bytes.clone(), net)?;
+            maip::map::Net::from_xml(&text)
+                .map(|parsed| maip::map::signal_names::by_compass_derived(&parsed, junction))
+                .unwrap_or_default()
+                .into_iter()
+                .map(|(id, links)| api::SignalGroupName { id, links })
+                .collect()
+        }
     };
     Ok(api::RegisterMapRequest {
         map_id: id.to_owned(),
-        net: read(net)?,
+        net: bytes,
         junction: junction.to_owned(),
         area_half_size_m,
         signal_groups,

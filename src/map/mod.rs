@@ -156,21 +156,34 @@ pub const MAX_MAP_ID_CHARS: usize = 64;
 /// directory's files, a map store's file (hidden files being the store's temporaries), a URL
 /// segment and a metric label. The message says what is wrong.
 pub fn check_id(id: &str) -> Result<(), String> {
-    if id.is_empty() {
-        return Err("must not be empty".into());
-    }
-    if id.chars().count() > MAX_MAP_ID_CHARS {
-        return Err(format!("longer than {MAX_MAP_ID_CHARS} characters"));
-    }
+    check_name(id, MAX_MAP_ID_CHARS, &['.', '_', '-'])?;
     if id.starts_with('.') {
         return Err("must not start with \".\"".into());
     }
-    if let Some(c) = id
+    Ok(())
+}
+
+/// Checks a name of 1..`max` ASCII letters, digits and the `extra` characters; the message
+/// says what is wrong and lists what is allowed.
+pub(crate) fn check_name(name: &str, max: usize, extra: &[char]) -> Result<(), String> {
+    if name.is_empty() {
+        return Err("must not be empty".into());
+    }
+    if name.chars().count() > max {
+        return Err(format!("longer than {max} characters"));
+    }
+    if let Some(c) = name
         .chars()
-        .find(|c| !(c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '-')))
+        .find(|c| !(c.is_ascii_alphanumeric() || extra.contains(c)))
     {
+        let allowed: Vec<String> = extra
+            .iter()
+            .map(|e| format!("{:?}", e.to_string()))
+            .collect();
+        let (last, rest) = allowed.split_last().expect("extra characters");
         return Err(format!(
-            "{c:?} is not allowed: use letters, digits, \".\", \"_\" and \"-\""
+            "{c:?} is not allowed: use letters, digits, {} and {last}",
+            rest.join(", ")
         ));
     }
     Ok(())

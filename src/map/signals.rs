@@ -59,21 +59,7 @@ pub const MAX_GROUP_NAME_CHARS: usize = 128;
 /// travels in JSON and protobuf strings and is shown in the viewer; no quotes, spaces or
 /// markup. The message says what is wrong.
 pub fn check_group_name(name: &str) -> Result<(), String> {
-    if name.is_empty() {
-        return Err("must not be empty".into());
-    }
-    if name.chars().count() > MAX_GROUP_NAME_CHARS {
-        return Err(format!("longer than {MAX_GROUP_NAME_CHARS} characters"));
-    }
-    if let Some(c) = name
-        .chars()
-        .find(|c| !(c.is_ascii_alphanumeric() || matches!(c, '.' | '_' | '+' | '#' | ':' | '-')))
-    {
-        return Err(format!(
-            "{c:?} is not allowed: use letters, digits, \".\", \"_\", \"+\", \"#\", \":\" and \"-\""
-        ));
-    }
-    Ok(())
+    super::check_name(name, MAX_GROUP_NAME_CHARS, &['.', '_', '+', '#', ':', '-'])
 }
 
 /// The signal groups of one traffic light (none for an unsignalised junction).

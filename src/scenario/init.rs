@@ -278,10 +278,14 @@ fn read_error(path: &Path, source: std::io::Error) -> InitError {
     }
 }
 
-/// The net's text: gzip inflated (by its magic number), at most [`MAX_NET_BYTES`] either way.
-/// A net file's text: inflated if gzipped (by its magic number), at most [`MAX_NET_BYTES`].
+/// A net file's text: gzip inflated (by its magic number), at most [`MAX_NET_BYTES`] either way.
 pub fn read_net(path: &Path) -> Result<String, InitError> {
-    let mut bytes = read_bounded(path)?;
+    net_text(read_bounded(path)?, path)
+}
+
+/// A net's text from its bytes as `path` held them: gzip inflated (by its magic number), at
+/// most [`MAX_NET_BYTES`].
+pub fn net_text(mut bytes: Vec<u8>, path: &Path) -> Result<String, InitError> {
     if bytes.starts_with(&GZIP) {
         let mut inflated = Vec::new();
         flate2::read::GzDecoder::new(bytes.as_slice())
