@@ -9,8 +9,12 @@ use super::network::{Maip, Posterior};
 /// Standard normal noise `[n, l]` from `rng` (so a seed makes training reproducible): the ε of
 /// the reparameterisation trick.
 pub fn normal(rng: &mut (impl Rng + ?Sized), n: usize, l: usize, device: &Device) -> Tensor<2> {
-    let values: Vec<f32> = (0..n * l).map(|_| rng.sample(StandardNormal)).collect();
-    Tensor::from_data(TensorData::new(values, [n, l]), device)
+    Tensor::from_data(TensorData::new(draw_normal(rng, n * l), [n, l]), device)
+}
+
+/// `n` standard normal draws from `rng`, as [`normal`] draws them.
+pub fn draw_normal(rng: &mut (impl Rng + ?Sized), n: usize) -> Vec<f32> {
+    (0..n).map(|_| rng.sample(StandardNormal)).collect()
 }
 
 /// The loss of a batch and its two terms (each a mean over the batch, `[1]`).

@@ -7,12 +7,17 @@
 //! - [`network`]: CNN1..3 + LSTM → X_out (eq. 4), the CVAE encoder and decoder.
 //! - [`loss`]: eq. 5 with the reparameterisation trick.
 //! - [`sparse`]: CNN2's and CNN3's convolutions from the rasters' non-zero cells, on the host.
+//! - [`active`]: the same convolutions over a batch's active cells as tensor ops, for
+//!   training (autodiff through them).
 //! - [`artifact`]: the shipped model directory (config + weights + feature statistics).
+//! - [`runlog`]: the log a training run writes as it goes (`training.jsonl`).
 
+pub mod active;
 pub mod artifact;
 pub mod config;
 pub mod loss;
 pub mod network;
+pub mod runlog;
 pub mod sparse;
 
 pub use artifact::{Artifact, ArtifactError, ArtifactMeta, MapInfo, TrainingSummary};

@@ -19,11 +19,12 @@ use burn::nn::{Linear, LinearConfig, Lstm, LstmConfig, PaddingConfig2d};
 use burn::tensor::activation::relu;
 use burn::tensor::{Device, Tensor};
 
+use super::active::ActivePlan;
 use super::config::ModelConfig;
 use super::sparse::{Convolved, SparseBranches, SparseStack};
 
 /// Every convolution's stride; padding is kernel / 2.
-const STRIDE: usize = 2;
+pub(crate) const STRIDE: usize = 2;
 
 /// A 3×3 convolution stack (stride 2, ReLU) followed by its fully connected layer:
 /// `g(W_i f_i(X_i) + b_i)`.
@@ -65,6 +66,12 @@ impl ConvBranch {
     /// convolutions).
     pub fn sparse_stack(&self, cells: usize) -> Option<SparseStack> {
         SparseStack::new(&self.convs, STRIDE, cells)
+    }
+
+    /// [`Self::forward`] over a batch's active cells ([`super::active`]): the same values
+    /// and gradients, without convolving the rasters' zeros.
+    pub fn forward_active(&self, plan: &ActivePlan, device: &Device) -> Tensor<2> {
+        self.forward_after_convs(super::active::forward(&self.convs, plan, device))
     }
 
     /// [`Self::forward`] after the convolutions and their ReLUs: `[N, C, H', W']` →
@@ -263,6 +270,12 @@ impl Maip {
         StaticFeatures(self.cnn1.forward(x1))
     }
 
+    /// [`Self::static_features`] over the active cells of `plan`, the maps' X1 `[M, 1, H, W]`
+    /// ([`super::active`]): `[M, units]`, for training.
+    pub fn static_features_active(&self, plan: &ActivePlan, device: &Device) -> StaticFeatures {
+        StaticFeatures(self.cnn1.forward_active(plan, device))
+    }
+
     /// The dynamic maps' part of eq. 4's sum, FC1 (cached) + FC2 + FC3: `[B, branch_units]`.
     /// It does not depend on X4, so a recursive rollout computes it once.
     pub fn map_features(&self, st: &StaticFeatures, x2: Tensor<4>, x3: Tensor<4>) -> Tensor<2> {
@@ -322,6 +335,22 @@ impl Maip {
         x4: Tensor<3>,
     ) -> Tensor<2> {
         self.fuse(self.map_features(st, x2, x3), x4)
+    }
+
+    /// [`Self::encode`] with CNN2 and CNN3 over the batch's active cells (the training path):
+    /// `x2`, `x3` are the plans of X̂2 and X3.
+    pub fn encode_active(
+        &self,
+        st: &StaticFeatures,
+        x2: &ActivePlan,
+        x3: &ActivePlan,
+        x4: Tensor<3>,
+        device: &Device,
+    ) -> Tensor<2> {
+        let b = x2.vehicles();
+        let s1 = st.0.clone().expand([b as i64, -1]);
+        let maps = s1 + self.cnn2.forward_active(x2, device) + self.cnn3.forward_active(x3, device);
+        self.fuse(maps, x4)
     }
 
     /// X_out running CNN1 on a per-vehicle X1 `[B, 1, H, W]` (the uncached pass).
