@@ -3,6 +3,7 @@ use std::path::PathBuf;
 use anyhow::Context;
 use maip::eval::{Group, MethodScores, chart};
 use maip::model::ArtifactMeta;
+use maip::model::runlog::RunLog;
 
 #[derive(Debug, clap::Subcommand)]
 pub enum Command {
@@ -12,6 +13,16 @@ pub enum Command {
         #[arg(long = "model", required = true)]
         models: Vec<PathBuf>,
         #[arg(long, default_value = "training and validation loss")]
+        title: String,
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// One run's training and validation loss against the windows it trained, from its run
+    /// log (`training.jsonl` in `maip train`'s checkpoint directory), all its sittings.
+    Run {
+        #[arg(long)]
+        log: PathBuf,
+        #[arg(long, default_value = "training run")]
         title: String,
         #[arg(long)]
         out: PathBuf,
@@ -65,6 +76,11 @@ pub fn run(c: Command) -> anyhow::Result<()> {
             }
             let runs: Vec<_> = metas.iter().map(|(l, t)| (l.clone(), t)).collect();
             (chart::training_svg(&runs, &title)?, out)
+        }
+        Command::Run { log, title, out } => {
+            let entries =
+                RunLog::read(&log).with_context(|| format!("reading {}", log.display()))?;
+            (chart::run_log_svg(&entries, &title)?, out)
         }
         Command::Scores {
             json,

@@ -1,10 +1,15 @@
+// `--bench` prints its measurement on stdout.
+#![allow(clippy::print_stdout)]
 use std::io::IsTerminal;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Duration;
 
 use anyhow::Context;
 use maip::features::InputFrame;
 use maip::model::ModelKind;
-use maip::train::{TrainConfig, TrainJob, train};
+use maip::serve::settings::Backend;
+use maip::train::{ConvPath, TrainConfig, TrainJob, train};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -74,9 +79,70 @@ pub struct Args {
     /// much as 3 s) instead of one scale for all frames.
     #[arg(long)]
     step_scales: bool,
+    /// How the convolutions run: over the rasters' active cells (the same values and
+    /// gradients as `dense`, burn's convolutions over the densified rasters, without
+    /// convolving zeros).
+    #[arg(long, value_enum, default_value_t = ConvPath::Active)]
+    convs: ConvPath,
+    /// Write the checkpoint at least this often during an epoch (minutes), besides at each
+    /// epoch's end. SIGTERM or Ctrl-C also checkpoints, after the batch in hand, and stops:
+    /// `--resume` then continues the run exactly where it stopped.
+    #[arg(long, default_value_t = 10.0)]
+    checkpoint_minutes: f64,
+    /// Measure training throughput instead of training a model: one epoch over
+    /// `--train-limit` windows (12 800 unless given) and 256 validation windows, into a
+    /// temporary directory that is then removed; prints the training passes' windows/s.
+    #[arg(long)]
+    bench: bool,
+    /// Batches between two lines of the run log (`training.jsonl` in --checkpoint-dir).
+    #[arg(long, default_value_t = 50)]
+    log_every: usize,
+    /// Where to train: burn's flex CPU backend, NdArray (`cpu`), or wgpu (a GPU, or Mesa's
+    /// software Vulkan; a build with `--features wgpu`).
+    #[arg(long, value_enum, default_value_t = Backend::Flex)]
+    backend: Backend,
+}
+
+/// Set when SIGTERM or SIGINT arrives: the run checkpoints and stops after its batch.
+static STOP: AtomicBool = AtomicBool::new(false);
+
+/// Listens for SIGTERM and SIGINT on a thread of its own and sets [`STOP`] at the first; a
+/// second SIGINT ends the process at once.
+fn stop_on_signals() -> anyhow::Result<()> {
+    let rt = tokio::runtime::Builder::new_current_thread()
+        .enable_io()
+        .build()
+        .context("starting the signal listener")?;
+    std::thread::Builder::new()
+        .name("signals".into())
+        .spawn(move || {
+            rt.block_on(async {
+                use tokio::signal::unix::{SignalKind, signal};
+                let (Ok(mut term), Ok(mut int)) = (
+                    signal(SignalKind::terminate()),
+                    signal(SignalKind::interrupt()),
+                ) else {
+                    tracing::warn!("no signal handlers: SIGTERM ends training without a checkpoint");
+                    return;
+                };
+                tokio::select! {
+                    _ = term.recv() => tracing::info!("SIGTERM: checkpointing after this batch"),
+                    _ = int.recv() => tracing::info!("interrupted: checkpointing after this batch (again to quit now)"),
+                }
+                STOP.store(true, Ordering::Relaxed);
+                int.recv().await;
+                std::process::exit(130);
+            })
+        })
+        .context("starting the signal listener")?;
+    Ok(())
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        a.checkpoint_minutes.is_finite() && a.checkpoint_minutes >= 0.0,
+        "--checkpoint-minutes must be a non-negative number of minutes (0: only at epoch ends)"
+    );
     // The settings are checked before any file is read.
     let mut config = TrainConfig::preset(&a.preset, a.model)?.with_seed(a.seed);
     if let Some(e) = a.epochs {
@@ -102,12 +168,27 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     config.init = a.init.map(|p| p.display().to_string());
     // Allocentric stays `None`, as models and checkpoints written before the option have it.
     config.model.input_frame = (a.input == InputFrame::Egocentric).then_some(a.input);
-    let out = a
-        .out
-        .unwrap_or_else(|| PathBuf::from("models").join(a.model.name()));
-    let checkpoint = a.checkpoint_dir.unwrap_or_else(|| {
-        PathBuf::from("data/checkpoints").join(format!("{}-{}-seed{}", a.model, a.preset, a.seed))
-    });
+    // A benchmark writes nothing that outlives it.
+    let scratch = match a.bench {
+        true => {
+            config.max_epochs = 1;
+            config.train_limit = Some(a.train_limit.unwrap_or(12_800));
+            config.val_limit = Some(a.val_limit.unwrap_or(256));
+            Some(tempfile::tempdir().context("a directory for the benchmark's files")?)
+        }
+        false => None,
+    };
+    let (out, checkpoint) = match &scratch {
+        Some(dir) => (dir.path().join("model"), dir.path().join("checkpoint")),
+        None => (
+            a.out
+                .unwrap_or_else(|| PathBuf::from("models").join(a.model.name())),
+            a.checkpoint_dir.unwrap_or_else(|| {
+                PathBuf::from("data/checkpoints")
+                    .join(format!("{}-{}-seed{}", a.model, a.preset, a.seed))
+            }),
+        ),
+    };
     let scenario = match maip::dataset::FamilyManifest::exists(&a.data) {
         true => None,
         false => Some(super::data_map::scenario_of(
@@ -127,8 +208,34 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         max_curvature: a.max_curvature,
         progress: std::io::stderr().is_terminal(),
         command,
+        convs: a.convs,
+        checkpoint_every: (a.checkpoint_minutes > 0.0)
+            .then(|| Duration::from_secs_f64(a.checkpoint_minutes * 60.0)),
+        stop: Some(&STOP),
+        log_every: a.log_every,
+        backend: a.backend,
     };
+    stop_on_signals()?;
     let summary = train(&job).with_context(|| format!("training {}", a.model))?;
+    if a.bench {
+        println!(
+            "{:.1} windows/s ({} windows, batch {}, {} convolutions, {}, {} threads)",
+            summary.samples_per_s,
+            summary.train_windows,
+            summary.batch_size,
+            a.convs.name(),
+            summary.backend,
+            rayon::current_num_threads(),
+        );
+        if let Some(t) = summary.stages {
+            let [f, p, w, fw, bw, o] = t.per_batch_ms();
+            println!(
+                "ms per batch: batch thread: features {f:.2}, plans {p:.2}; training thread: \
+                 waiting {w:.2}, forward {fw:.2}, backward {bw:.2}, optimizer {o:.2}"
+            );
+        }
+        return Ok(());
+    }
     let best = &summary.history[summary.best_epoch.max(1) - 1];
     tracing::info!(
         out = %out.display(),

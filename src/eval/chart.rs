@@ -467,6 +467,127 @@ pub fn training_svg(
     Ok(svg)
 }
 
+/// Training lines drawn at most: longer logs are averaged in runs of consecutive lines.
+const RUN_LOG_POINTS: usize = 200;
+
+/// An SVG of one run's log (`training.jsonl`): the training loss as it was logged (averaged
+/// down to at most 200 points) and each epoch's validation loss, against the
+/// windows trained, the loss on a log scale; the caption gives the run's wall-clock time, all its
+/// sittings.
+pub fn run_log_svg(
+    entries: &[crate::model::runlog::Entry],
+    title: &str,
+) -> Result<String, ChartError> {
+    use crate::model::runlog::Entry;
+    let train: Vec<(f64, f64)> = entries
+        .iter()
+        .filter_map(|e| match e {
+            Entry::Train { windows, loss, .. } => Some((*windows as f64, *loss)),
+            Entry::Validation { .. } => None,
+        })
+        .filter(|p| p.1.is_finite())
+        .collect();
+    let per = train.len().div_ceil(RUN_LOG_POINTS).max(1);
+    let train: Vec<(f64, f64)> = train
+        .chunks(per)
+        .map(|c| {
+            let n = c.len() as f64;
+            (c[c.len() - 1].0, c.iter().map(|p| p.1).sum::<f64>() / n)
+        })
+        .collect();
+    let val: Vec<(f64, f64)> = entries
+        .iter()
+        .filter_map(|e| match e {
+            Entry::Validation {
+                windows, val_loss, ..
+            } => Some((*windows as f64, *val_loss)),
+            Entry::Train { .. } => None,
+        })
+        .filter(|p| p.1.is_finite())
+        .collect();
+    if train.is_empty() && val.is_empty() {
+        return Err(ChartError::Empty);
+    }
+    let seconds = entries
+        .iter()
+        .map(|e| match e {
+            Entry::Train { elapsed_s, .. } | Entry::Validation { elapsed_s, .. } => *elapsed_s,
+        })
+        .fold(0.0, f64::max);
+    let took = match seconds < 3600.0 {
+        true => format!("{:.0} min", seconds / 60.0),
+        false => format!("{:.1} h", seconds / 3600.0),
+    };
+    let all = || train.iter().chain(&val);
+    let x_max = all().map(|p| p.0).fold(1.0, f64::max);
+    // A log scale: the first batches' loss is ten times the later epochs'.
+    let y_max = all().map(|p| p.1).fold(f64::MIN_POSITIVE, f64::max);
+    let y_min = all()
+        .map(|p| p.1)
+        .filter(|y| *y > 0.0)
+        .fold(y_max, f64::min);
+    // Millions of windows where a run gets there, thousands below.
+    let (unit, scale) = match x_max >= 2e6 {
+        true => ("millions", 1e-6),
+        false => ("thousands", 1e-3),
+    };
+    let caption = format!("{title} ({took} of training)");
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (760, 440)).into_drawing_area();
+        root.fill(&WHITE).map_err(draw)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(caption, ("sans-serif", 18))
+            .margin(14)
+            .x_label_area_size(40)
+            .y_label_area_size(50)
+            .build_cartesian_2d(
+                0.0..x_max * scale * 1.02,
+                (y_min * 0.95..y_max * 1.05).log_scale(),
+            )
+            .map_err(draw)?;
+        chart
+            .configure_mesh()
+            .x_desc(format!("windows trained ({unit})"))
+            .x_label_formatter(&|x| format!("{x:.0}"))
+            .y_label_formatter(&|y| format!("{y:.1}"))
+            .y_desc("loss (eq. 5: reconstruction + KL)")
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(draw)?;
+        let (tc, vc) = (colour(0, true), colour(1, false));
+        let at = move |p: &(f64, f64)| (p.0 * scale, p.1);
+        chart
+            .draw_series(LineSeries::new(train.iter().map(at), tc.stroke_width(2)))
+            .map_err(draw)?
+            .label("training (as logged)")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], tc.stroke_width(2)));
+        chart
+            .draw_series(DashedLineSeries::new(
+                val.iter().map(at),
+                6,
+                4,
+                vc.stroke_width(2),
+            ))
+            .map_err(draw)?
+            .label("validation (at the end of each epoch)")
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], vc.stroke_width(2)));
+        chart
+            .draw_series(val.iter().map(|p| Circle::new(at(p), 3, vc.filled())))
+            .map_err(draw)?;
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK.mix(0.3))
+            .label_font(("sans-serif", 13))
+            .draw()
+            .map_err(draw)?;
+        root.present().map_err(draw)?;
+    }
+    Ok(svg)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -564,6 +685,8 @@ mod tests {
             wall_s: 3.0,
             samples_per_s: 1.0,
             backend: String::new(),
+            convolutions: None,
+            stages: None,
             stopped: String::new(),
             init: None,
         };
@@ -614,5 +737,51 @@ mod tests {
         // Two maps' markers and one legend key per method.
         assert_eq!(svg.matches("fill=\"#787878\"").count(), 3);
         assert_eq!(svg.matches("fill=\"#D62728\"").count(), 3);
+    }
+
+    #[test]
+    fn a_run_log_chart_has_both_losses_and_the_runs_hours() {
+        use crate::model::runlog::Entry;
+        let mut log: Vec<Entry> = (1..=1000)
+            .map(|step| Entry::Train {
+                epoch: 1 + step / 500,
+                step,
+                windows: step * 64,
+                loss: 10.0 / step as f64,
+                windows_per_s: 3000.0,
+                elapsed_s: step as f64 * 7.2,
+            })
+            .collect();
+        for epoch in [1, 2] {
+            log.push(Entry::Validation {
+                epoch,
+                step: epoch * 500,
+                windows: epoch * 500 * 64,
+                train_loss: 1.0,
+                val_loss: 1.5 / epoch as f64,
+                val_recon: 1.0,
+                val_kl: 0.1,
+                elapsed_s: epoch as f64 * 3600.0,
+            });
+        }
+        let svg = run_log_svg(&log, "a run").unwrap();
+        let texts: Vec<&str> = svg.lines().map(str::trim).collect();
+        for label in [
+            "a run (2.0 h of training)",
+            "training (as logged)",
+            "validation (at the end of each epoch)",
+            "windows trained (thousands)",
+        ] {
+            assert!(texts.contains(&label), "{label} missing");
+        }
+        // 1000 lines averaged down to 200 points: one polyline of 200 points.
+        let line = svg
+            .lines()
+            .find(|l| l.contains("<polyline") && l.contains("#D62728"))
+            .unwrap();
+        let points = line.split("points=\"").nth(1).unwrap();
+        let points = points.split('"').next().unwrap();
+        assert_eq!(points.split_whitespace().count(), 200, "{points}");
+        assert!(matches!(run_log_svg(&[], "x"), Err(ChartError::Empty)));
     }
 }

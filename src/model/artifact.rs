@@ -112,11 +112,51 @@ pub struct TrainingSummary {
     pub wall_s: f64,
     pub samples_per_s: f64,
     pub backend: String,
+    /// How CNN2 and CNN3 ran (`active-cell` or `dense`; absent in runs before the choice).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub convolutions: Option<String>,
+    /// Where the training passes spent their time (absent in runs before it was measured).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stages: Option<StageTimes>,
     pub stopped: String,
     /// The artifact this run started from (`maip train --init`), when it did not start from
     /// random weights.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub init: Option<InitSummary>,
+}
+
+/// Where a run's training passes spent their time, in seconds summed over its batches (this
+/// sitting's, for a resumed run). The batch thread's two stages run beside the other four.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct StageTimes {
+    pub batches: usize,
+    /// Batch thread: the windows' features and labels ([`crate::train::data::WindowSet::batch`]).
+    pub features_s: f64,
+    /// Batch thread: the active-cell plans of X̂2 and X3 ([`super::active::ActivePlan`]).
+    pub plans_s: f64,
+    /// Training thread: waiting for the next batch.
+    pub waiting_s: f64,
+    /// Training thread: the batch onto the device and forward through the loss.
+    pub forward_s: f64,
+    /// Training thread: autodiff's backward pass and the gradients gathered by parameter.
+    pub backward_s: f64,
+    /// Training thread: gradient clipping and Adam's step.
+    pub optimizer_s: f64,
+}
+
+impl StageTimes {
+    /// Milliseconds per batch of each stage, in the fields' order after `batches`.
+    pub fn per_batch_ms(&self) -> [f64; 6] {
+        let n = self.batches.max(1) as f64 / 1e3;
+        [
+            self.features_s / n,
+            self.plans_s / n,
+            self.waiting_s / n,
+            self.forward_s / n,
+            self.backward_s / n,
+            self.optimizer_s / n,
+        ]
+    }
 }
 
 /// Where a fine-tuning run's weights came from.

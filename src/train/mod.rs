@@ -21,8 +21,9 @@ mod checkpoint;
 pub mod data;
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use burn::config::Config;
 use burn::module::Module;
@@ -35,15 +36,18 @@ use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 
 use crate::dataset::{FamilyManifest, Manifest, MapGroup, WindowSpec};
+use crate::features::STATE_FEATURES;
 use crate::features::{FeatureBuilder, FeatureError, Normalizer, TARGET_CHANNELS, TargetScale};
-use crate::model::artifact::{ArtifactMeta, EpochSummary, FORMAT_VERSION, InitSummary};
-use crate::model::loss::loss;
-use crate::model::loss::normal;
+use crate::model::active::{ActivePlan, LayerShape, stack_shapes};
+use crate::model::artifact::{ArtifactMeta, EpochSummary, FORMAT_VERSION, InitSummary, StageTimes};
+use crate::model::loss::{Loss, draw_normal, loss, normal};
+use crate::model::runlog::{Entry, RunLog};
 use crate::model::{
     Artifact, ArtifactError, Maip, MapInfo, ModelConfig, ModelKind, StaticFeatures, TrainingSummary,
 };
 use crate::scenario::{Scenario, Split};
 use crate::scene::DT;
+use crate::serve::settings::Backend;
 use checkpoint::{Checkpoint, State};
 use data::{LabelledBatch, WindowSet};
 
@@ -63,8 +67,20 @@ pub enum TrainError {
     Settings(String),
     #[error("the {0} split has no windows")]
     Empty(&'static str),
+    #[error(transparent)]
+    Backend(#[from] crate::serve::settings::BackendError),
     #[error("the training loss is not finite at epoch {epoch}, batch {batch}")]
     Diverged { epoch: usize, batch: usize },
+    #[error(
+        "stopped as asked after batch {batch} of epoch {epoch}; checkpoint in {}: the same \
+         command with --resume continues from there",
+        checkpoint.display()
+    )]
+    Stopped {
+        epoch: usize,
+        batch: usize,
+        checkpoint: PathBuf,
+    },
 }
 
 /// Everything that decides a training run.
@@ -169,11 +185,30 @@ pub struct TrainJob<'a> {
     pub progress: bool,
     /// Recorded in the artifact.
     pub command: String,
+    /// How the convolutions run (not a setting of the run: both give the same weights up
+    /// to float summation order).
+    pub convs: ConvPath,
+    /// Checkpoint at least this often during an epoch, besides at each epoch's end.
+    pub checkpoint_every: Option<Duration>,
+    /// Set (by a signal handler, say) to stop after the batch in hand: the run checkpoints and
+    /// returns [`TrainError::Stopped`]; `--resume` continues it exactly.
+    pub stop: Option<&'a AtomicBool>,
+    /// Batches between two lines of the run log (`training.jsonl`).
+    pub log_every: usize,
+    /// Where to train (the run adds autodiff): flex on the CPU, or wgpu.
+    pub backend: Backend,
 }
 
-/// The training device: flex on the CPU, with autodiff.
-pub fn training_device() -> Device {
-    Device::flex().autodiff()
+/// A stopwatch from `start`: each call gives the seconds since the call before (or since
+/// `start`).
+fn stopwatch(start: Instant) -> impl FnMut() -> f64 {
+    let mut last = start;
+    move || {
+        let now = Instant::now();
+        let secs = (now - last).as_secs_f64();
+        last = now;
+        secs
+    }
 }
 
 /// An epoch's RNG for the batch order and the noise, from the run's seed.
@@ -207,8 +242,125 @@ struct Eval {
     kl: f64,
 }
 
+/// How the convolutions (CNN1..3) run in training: burn's over the densified rasters, or
+/// over the active cells only ([`crate::model::active`]; the same values and gradients).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum ConvPath {
+    #[default]
+    Active,
+    Dense,
+}
+
+impl ConvPath {
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Active => "active-cell",
+            Self::Dense => "dense",
+        }
+    }
+}
+
+/// How [`Run::epoch`] ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum EpochEnd {
+    Done,
+    /// Stopped at a request, checkpointed after its last batch.
+    Stopped,
+}
+
+/// One sitting of a run: where it stands, where it checkpoints and logs, and when it must
+/// stop.
+struct Session<'a> {
+    ckpt: &'a Checkpoint,
+    state: State,
+    log: RunLog,
+    /// Where this sitting's training passes spent their time.
+    stages: StageTimes,
+    /// Batches between two `train` lines of the log.
+    log_every: usize,
+    progress: bool,
+    /// Checkpoint at least this often during an epoch (besides each epoch's end).
+    every: Option<Duration>,
+    last_save: Instant,
+    stop: Option<&'a AtomicBool>,
+    /// Wall-clock seconds of the run's earlier sittings, and when this one started.
+    wall_before: f64,
+    started: Instant,
+}
+
+impl Session<'_> {
+    /// Wall-clock seconds of the run, all its sittings.
+    fn elapsed(&self) -> f64 {
+        self.wall_before + self.started.elapsed().as_secs_f64()
+    }
+
+    fn stop_requested(&self) -> bool {
+        self.stop.is_some_and(|s| s.load(Ordering::Relaxed))
+    }
+
+    fn checkpoint_due(&self) -> bool {
+        self.every.is_some_and(|d| self.last_save.elapsed() >= d)
+    }
+
+    fn save(&mut self, model: &Maip, optim: &ModuleOptimizer) -> Result<(), TrainError> {
+        self.state.wall_s = self.elapsed();
+        self.ckpt.save(model, optim, &mut self.state)?;
+        self.last_save = Instant::now();
+        tracing::debug!(
+            epoch = self.state.epoch,
+            batch = self.state.batch,
+            "checkpoint written"
+        );
+        Ok(())
+    }
+
+    fn write_log(&mut self, entry: &Entry) -> Result<(), TrainError> {
+        self.log.write(entry).map_err(|e| TrainError::Checkpoint {
+            path: self.log.path().to_owned(),
+            detail: e.to_string(),
+        })
+    }
+
+    /// A `train` line for the batches since the last: their summed loss, windows and seconds.
+    fn log_training(
+        &mut self,
+        epoch: usize,
+        (loss, windows, secs): (f64, usize, f64),
+    ) -> Result<(), TrainError> {
+        let entry = Entry::Train {
+            epoch,
+            step: self.state.step,
+            windows: self.state.train_samples,
+            loss: loss / windows.max(1) as f64,
+            windows_per_s: windows as f64 / secs.max(1e-9),
+            elapsed_s: self.elapsed(),
+        };
+        self.write_log(&entry)
+    }
+}
+
+/// Every map's X1, `[M, 1, H, W]`, as CNN1 reads it: dense, and on the active path its plan
+/// (the same every batch, so made once).
+struct MapRasters {
+    dense: Tensor<4>,
+    plan: Option<ActivePlan>,
+}
+
+/// A batch ready for the network ([`Run::prepare`]).
+struct Prepared {
+    batch: LabelledBatch,
+    /// The active path's plans of X̂2 and X3.
+    plans: Option<[ActivePlan; 2]>,
+    /// Seconds spent building the batch and its plans.
+    features_s: f64,
+    plans_s: f64,
+}
+
 struct Run<'a> {
     config: &'a TrainConfig,
+    convs: ConvPath,
+    /// CNN2's and CNN3's layer shapes (both read T_h planes).
+    shapes: Vec<LayerShape>,
     /// One per map, in the maps' order (the samples' `map` indices).
     builders: Vec<FeatureBuilder<'a>>,
     /// Each output frame's target scale.
@@ -217,12 +369,27 @@ struct Run<'a> {
 }
 
 impl Run<'_> {
-    /// Every map's X1: `[M, 1, H, W]`.
-    fn x1s(&self, device: &Device) -> Tensor<4> {
-        Tensor::cat(
+    /// Every map's X1 (`[M, 1, H, W]`) as CNN1 reads it.
+    fn x1s(&self, device: &Device) -> MapRasters {
+        let dense = Tensor::cat(
             self.builders.iter().map(|b| b.x1_tensor(device)).collect(),
             0,
-        )
+        );
+        let plan = (self.convs == ConvPath::Active).then(|| {
+            let cells = self.config.model.grid_cells;
+            let x1: Vec<f32> = self
+                .builders
+                .iter()
+                .flat_map(|b| b.layout().x1.iter().copied())
+                .collect();
+            let x1 = crate::features::SparseRasters::from_dense(&x1, cells * cells);
+            ActivePlan::new(
+                &x1,
+                self.builders.len(),
+                &stack_shapes(&self.config.model, 1),
+            )
+        });
+        MapRasters { dense, plan }
     }
 
     /// The static branch for a batch's vehicles `[B, units]`: CNN1 → FC1 over every map's X1
@@ -230,7 +397,7 @@ impl Run<'_> {
     /// input, over each vehicle's own window `own` `[B, 1, H, W]`.
     fn static_features(
         model: &Maip,
-        x1s: &Tensor<4>,
+        x1s: &MapRasters,
         own: Option<Tensor<4>>,
         maps: &[usize],
         device: &Device,
@@ -238,33 +405,99 @@ impl Run<'_> {
         if let Some(own) = own {
             return model.static_features(own);
         }
-        let all = model.static_features(x1s.clone()).0;
+        let all = match &x1s.plan {
+            Some(plan) => model.static_features_active(plan, device),
+            None => model.static_features(x1s.dense.clone()),
+        }
+        .0;
         let idx: Vec<i64> = maps.iter().map(|&m| m as i64).collect();
         let n = idx.len();
         let idx = Tensor::<1, Int>::from_data(TensorData::new(idx, [n]), device);
         StaticFeatures(all.select(0, idx))
     }
 
-    /// One epoch over `train_set` in a shuffled order (seeded by the epoch): the updated
-    /// model, the summed loss and the windows seen.
-    #[allow(clippy::too_many_arguments)] // the loop's state, passed once per epoch
+    /// A batch of `set` ready for the network: its inputs and labels and, on the active path,
+    /// where X̂2 and X3 are non-zero (the host's part of the work, done beside the compute).
+    fn prepare(&self, set: &WindowSet, chunk: &[usize]) -> Result<Prepared, FeatureError> {
+        let started = Instant::now();
+        let batch = set.batch(&self.builders, &self.scales, self.steps, chunk)?;
+        let features_s = started.elapsed().as_secs_f64();
+        let started = Instant::now();
+        let plans = (self.convs == ConvPath::Active).then(|| {
+            let (b, shapes) = (batch.inputs.len(), &self.shapes);
+            [
+                ActivePlan::new(&batch.inputs.x2, b, shapes),
+                ActivePlan::new(&batch.inputs.x3, b, shapes),
+            ]
+        });
+        Ok(Prepared {
+            batch,
+            plans,
+            features_s,
+            plans_s: started.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// The loss of a prepared batch (`eps`: the reparameterisation noise `[B, L]`).
+    fn loss(
+        &self,
+        model: &Maip,
+        x1s: &MapRasters,
+        p: Prepared,
+        eps: Tensor<2>,
+        device: &Device,
+    ) -> Loss {
+        let Prepared {
+            batch: b, plans, ..
+        } = p;
+        let (y, floors) = labels_tensor(&b, self.steps, self.config.censor_standing, device);
+        let x_out = match plans {
+            Some([x2, x3]) => {
+                let n = b.inputs.len();
+                let x4 = TensorData::new(b.inputs.x4, [n, b.inputs.history, STATE_FEATURES]);
+                let x1 = b.inputs.x1.map(|x1| {
+                    let c = b.inputs.cells;
+                    x1.to_tensor([n, 1, c, c], device)
+                });
+                let st = Run::static_features(model, x1s, x1, &b.maps, device);
+                model.encode_active(&st, &x2, &x3, Tensor::from_data(x4, device), device)
+            }
+            None => {
+                let t = b.inputs.into_tensors(device);
+                let st = Run::static_features(model, x1s, t.x1, &b.maps, device);
+                model.encode(&st, t.x2, t.x3, t.x4)
+            }
+        };
+        loss(model, x_out, y, floors, eps, self.config.model.beta)
+    }
+
+    /// Epoch `session.state.epoch + 1` over `train_set` in a shuffled order (seeded by the
+    /// epoch), from the batch the state says onwards: the updated model, and whether it ran to
+    /// the epoch's end or stopped at a request (after checkpointing). Checkpoints on the way
+    /// as often as the session asks.
     fn epoch(
         &self,
         model: Maip,
         optim: &mut ModuleOptimizer,
         train_set: &WindowSet,
-        x1s: &Tensor<4>,
-        epoch: usize,
-        progress: bool,
+        x1s: &MapRasters,
+        session: &mut Session<'_>,
         device: &Device,
-    ) -> Result<(Maip, f64, usize), TrainError> {
-        let (config, steps) = (self.config, self.steps);
-        let epoch_start = Instant::now();
+    ) -> Result<(Maip, EpochEnd), TrainError> {
+        let config = self.config;
+        let epoch = session.state.epoch + 1;
         let n_batches = train_set.len().div_ceil(config.batch_size);
         let mut order: Vec<usize> = (0..train_set.len()).collect();
         order.shuffle(&mut epoch_rng(config.seed, epoch, 0));
         let mut noise = epoch_rng(config.seed, epoch, 1);
-        let bar = if progress {
+        let latent = model.latent().max(1);
+        // A resumed epoch: the noise of the batches already trained is drawn and dropped, so
+        // the rest get what they would have got straight through.
+        let done = session.state.batch;
+        for chunk in order.chunks(config.batch_size).take(done) {
+            draw_normal(&mut noise, chunk.len() * latent);
+        }
+        let bar = if session.progress {
             ProgressBar::new(n_batches as u64)
         } else {
             ProgressBar::hidden()
@@ -276,55 +509,86 @@ impl Run<'_> {
             .expect("a valid template"),
         );
         bar.set_prefix(format!("epoch {epoch}/{}", config.max_epochs));
-        let (mut loss_sum, mut seen) = (0f64, 0usize);
+        bar.set_position(done as u64);
+        // Since the last log line: summed loss, windows, seconds in training passes.
+        let mut interval = (0f64, 0usize, 0f64);
+        let mut end = EpochEnd::Done;
         // Batches are rasterised on a second thread while the model trains on this one.
         // The model moves into the scope and back out, updated.
         let current = model;
         let result = std::thread::scope(|scope| -> Result<Maip, TrainError> {
             let mut model = current;
-            let (tx, rx) = mpsc::sync_channel::<Result<LabelledBatch, FeatureError>>(4);
+            let (tx, rx) = mpsc::sync_channel::<Result<Prepared, FeatureError>>(4);
             let (run, order) = (self, &order);
             scope.spawn(move || {
-                for chunk in order.chunks(run.config.batch_size) {
-                    let b = train_set.batch(&run.builders, &run.scales, run.steps, chunk);
+                for chunk in order.chunks(run.config.batch_size).skip(done) {
+                    let b = run.prepare(train_set, chunk);
                     if tx.send(b).is_err() {
                         return;
                     }
                 }
             });
-            for (i, b) in rx.into_iter().enumerate() {
+            let mut pass = Instant::now();
+            for (i, b) in (done..).zip(rx) {
                 let b = b?;
-                let n = b.inputs.len();
-                let (y, floors) = labels_tensor(&b, steps, config.censor_standing, device);
-                let t = b.inputs.into_tensors(device);
-                let st = Run::static_features(&model, x1s, t.x1, &b.maps, device);
-                let x_out = model.encode(&st, t.x2, t.x3, t.x4);
-                let eps = normal(&mut noise, n, model.latent().max(1), device);
-                let l = loss(&model, x_out, y, floors, eps, config.model.beta);
+                let t = &mut session.stages;
+                t.batches += 1;
+                (t.features_s, t.plans_s) = (t.features_s + b.features_s, t.plans_s + b.plans_s);
+                let mut lap = stopwatch(pass);
+                t.waiting_s += lap();
+                let n = b.batch.inputs.len();
+                let eps = normal(&mut noise, n, latent, device);
+                let l = self.loss(&model, x1s, b, eps, device);
                 let value = scalar(l.total.clone());
+                t.forward_s += lap();
                 if !value.is_finite() {
                     return Err(TrainError::Diverged { epoch, batch: i });
                 }
                 let grads = GradientsParams::from_grads(l.total.backward(), &model);
+                t.backward_s += lap();
                 model = optim.step(config.learning_rate, model, grads);
-                loss_sum += value * n as f64;
-                seen += n;
-                let secs = epoch_start.elapsed().as_secs_f64();
+                t.optimizer_s += lap();
+                let secs = pass.elapsed().as_secs_f64();
+                let state = &mut session.state;
+                state.batch = i + 1;
+                state.step += 1;
+                state.epoch_loss += value * n as f64;
+                state.epoch_windows += n;
+                state.train_s += secs;
+                state.train_samples += n;
+                interval = (
+                    interval.0 + value * n as f64,
+                    interval.1 + n,
+                    interval.2 + secs,
+                );
                 bar.set_message(format!(
-                    "loss {:.4} · {:.0} samples/s",
-                    loss_sum / seen as f64,
-                    seen as f64 / secs
+                    "loss {:.4} · {:.0} windows/s",
+                    state.epoch_loss / state.epoch_windows as f64,
+                    interval.1 as f64 / interval.2.max(1e-9)
                 ));
                 bar.inc(1);
-                if !progress && (i + 1) % (n_batches / 10).max(1) == 0 {
-                    // No terminal (CI, a log file): a line per tenth of the epoch instead.
-                    tracing::info!(epoch, batch = i + 1, of = n_batches, "{}", bar.message());
+                if state.step.is_multiple_of(session.log_every) || i + 1 == n_batches {
+                    session.log_training(epoch, interval)?;
+                    if !session.progress {
+                        // No terminal (CI, a log file): the line as a log event too.
+                        tracing::info!(epoch, batch = i + 1, of = n_batches, "{}", bar.message());
+                    }
+                    interval = (0.0, 0, 0.0);
                 }
+                let stop = session.stop_requested();
+                if stop || (i + 1 < n_batches && session.checkpoint_due()) {
+                    session.save(&model, optim)?;
+                    if stop {
+                        end = EpochEnd::Stopped;
+                        return Ok(model);
+                    }
+                }
+                pass = Instant::now();
             }
             Ok(model)
         });
         bar.finish_and_clear();
-        Ok((result?, loss_sum, seen))
+        Ok((result?, end))
     }
 
     /// Validation loss, with fixed noise so epochs compare.
@@ -334,13 +598,9 @@ impl Run<'_> {
         let (mut sum, mut n) = (Eval::default(), 0usize);
         let idx: Vec<usize> = (0..set.len()).collect();
         for chunk in idx.chunks(256) {
-            let b = set.batch(&self.builders, &self.scales, self.steps, chunk)?;
-            let (y, floors) = labels_tensor(&b, self.steps, self.config.censor_standing, device);
-            let t = b.inputs.into_tensors(device);
-            let st = Self::static_features(model, &x1s, t.x1, &b.maps, device);
-            let x_out = model.encode(&st, t.x2, t.x3, t.x4);
+            let b = self.prepare(set, chunk)?;
             let eps = normal(&mut rng, chunk.len(), model.latent().max(1), device);
-            let l = loss(model, x_out, y, floors, eps, self.config.model.beta);
+            let l = self.loss(model, &x1s, b, eps, device);
             let w = chunk.len() as f64;
             sum.total += scalar(l.total) * w;
             sum.recon += scalar(l.recon) * w;
@@ -361,6 +621,9 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     let started = Instant::now();
     let mut config = job.config.clone();
     config.check()?;
+    // The device weights are trained on: the backend's under autodiff.
+    let plain = job.backend.device()?;
+    let device = plain.clone().autodiff();
     let (data, train_set, val_set) = datasets(job, &mut config)?;
     let (grid, steps) = (config.model.grid_cells, config.model.net_steps());
     let layouts = &data.layouts;
@@ -375,7 +638,9 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
             .collect::<Result<Vec<_>, _>>()
     };
     let init_dir = config.init.as_deref().map(Path::new);
-    let parent = init_dir.map(|dir| load_init(dir, &config)).transpose()?;
+    let parent = init_dir
+        .map(|dir| load_init(dir, &config, &device))
+        .transpose()?;
     let (normalizer, scale) = match &parent {
         // Fine-tuning keeps the inputs and outputs the weights were trained in.
         Some(p) => (p.meta.normalizer.clone(), p.meta.target_scale),
@@ -405,6 +670,8 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     });
     let run = Run {
         config: &config,
+        convs: job.convs,
+        shapes: stack_shapes(&config.model, config.model.history),
         builders: builders(&normalizer)?,
         scales: scales.clone(),
         steps,
@@ -419,7 +686,6 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
         "training"
     );
 
-    let device = training_device();
     let ckpt = Checkpoint::new(job.checkpoint);
     let (mut model, mut optim, mut state) =
         start_or_resume(job, &ckpt, &config, parent.as_ref(), &device)?;
@@ -465,32 +731,52 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
         step_scales: config.step_scales.then(|| scales.clone()),
     };
     let x1s = run.x1s(&device);
+    let resume_at = job.resume.then_some(state.step);
+    let log = RunLog::open(job.checkpoint, resume_at).map_err(|e| TrainError::Checkpoint {
+        path: job.checkpoint.join("training.jsonl"),
+        detail: e.to_string(),
+    })?;
+    let mut session = Session {
+        ckpt: &ckpt,
+        state,
+        log,
+        stages: StageTimes::default(),
+        log_every: job.log_every.max(1),
+        progress: job.progress,
+        every: job.checkpoint_every,
+        last_save: Instant::now(),
+        stop: job.stop,
+        wall_before,
+        started,
+    };
     let mut stopped = format!("max_epochs {} reached", config.max_epochs);
-    while state.epoch < config.max_epochs {
-        let epoch = state.epoch + 1;
-        let epoch_start = Instant::now();
-        let (trained, loss_sum, seen) = run.epoch(
-            model,
-            &mut optim,
-            &train_set,
-            &x1s,
-            epoch,
-            job.progress,
-            &device,
-        )?;
+    while session.state.epoch < config.max_epochs {
+        let epoch = session.state.epoch + 1;
+        if session.state.batch == 0 {
+            session.state.epoch_started_s = session.elapsed();
+        }
+        let (trained, end) =
+            run.epoch(model, &mut optim, &train_set, &x1s, &mut session, &device)?;
         model = trained;
-        let train_s = epoch_start.elapsed().as_secs_f64();
-        state.train_s += train_s;
-        state.train_samples += seen;
+        if end == EpochEnd::Stopped {
+            let state = &session.state;
+            return Err(TrainError::Stopped {
+                epoch,
+                batch: state.batch,
+                checkpoint: job.checkpoint.to_owned(),
+            });
+        }
         let valid = model.valid();
         let eval = run.evaluate(&valid, &val_set, &valid_device(&device))?;
+        let elapsed = session.elapsed();
+        let state = &mut session.state;
         let summary = EpochSummary {
             epoch,
-            train_loss: loss_sum / seen.max(1) as f64,
+            train_loss: state.epoch_loss / state.epoch_windows.max(1) as f64,
             val_loss: eval.total,
             val_recon: eval.recon,
             val_kl: eval.kl,
-            wall_s: epoch_start.elapsed().as_secs_f64(),
+            wall_s: elapsed - state.epoch_started_s,
         };
         tracing::info!(
             epoch,
@@ -498,11 +784,25 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
             val_loss = format!("{:.4}", eval.total),
             val_recon = format!("{:.4}", eval.recon),
             val_kl = format!("{:.4}", eval.kl),
-            samples_per_s = format!("{:.0}", seen as f64 / train_s),
+            windows_per_s = format!(
+                "{:.0}",
+                state.train_samples as f64 / state.train_s.max(1e-9)
+            ),
             "epoch done"
         );
+        let line = Entry::Validation {
+            epoch,
+            step: state.step,
+            windows: state.train_samples,
+            train_loss: summary.train_loss,
+            val_loss: eval.total,
+            val_recon: eval.recon,
+            val_kl: eval.kl,
+            elapsed_s: elapsed,
+        };
         state.history.push(summary);
         state.epoch = epoch;
+        (state.batch, state.epoch_loss, state.epoch_windows) = (0, 0.0, 0);
         if eval.total < state.best_val - 1e-5 {
             state.best_val = eval.total;
             state.best_epoch = epoch;
@@ -511,9 +811,9 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
         } else {
             state.bad_epochs += 1;
         }
-        state.wall_s = wall_before + started.elapsed().as_secs_f64();
-        ckpt.save(&model, &optim, &state)?;
-        if state.bad_epochs >= config.patience {
+        session.write_log(&line)?;
+        session.save(&model, &optim)?;
+        if session.state.bad_epochs >= config.patience {
             stopped = format!(
                 "early stop: no better validation loss for {} epochs",
                 config.patience
@@ -521,6 +821,7 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
             break;
         }
     }
+    let (state, stages) = (session.state, session.stages);
     let summary = TrainingSummary {
         command: job.command.clone(),
         preset: job.preset.clone(),
@@ -535,7 +836,9 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
         history: state.history.clone(),
         wall_s: wall_before + started.elapsed().as_secs_f64(),
         samples_per_s: state.train_samples as f64 / state.train_s.max(1e-9),
-        backend: "flex (autodiff), CPU".into(),
+        backend: format!("{} (autodiff)", job.backend.name()),
+        convolutions: Some(job.convs.name().into()),
+        stages: Some(stages),
         stopped,
         init,
     };
@@ -550,7 +853,7 @@ pub fn train(job: &TrainJob<'_>) -> Result<TrainingSummary, TrainError> {
     let mut best = Artifact::read_meta(job.out)?;
     best.training = Some(summary.clone());
     best.version = meta(None, state.best_epoch).version;
-    let weights = Artifact::load(job.out, &Device::flex())?.model;
+    let weights = Artifact::load(job.out, &plain)?.model;
     Artifact::save(&best, weights, job.out)?;
     Ok(summary)
 }
@@ -628,9 +931,9 @@ fn start_or_resume(
                 .into(),
         });
     }
-    let model = ckpt.load_model(model)?;
-    let optim = ckpt.load_optim(optim)?;
-    tracing::info!(epoch = saved.epoch, "resuming");
+    let model = ckpt.load_model(&saved, model)?;
+    let optim = ckpt.load_optim(&saved, optim)?;
+    tracing::info!(epoch = saved.epoch, batch = saved.batch, "resuming");
     let state = State {
         config: config.clone(),
         ..saved
@@ -640,8 +943,8 @@ fn start_or_resume(
 
 /// The artifact a fine-tuning run starts from, on the training device; its network must be the
 /// run's.
-fn load_init(dir: &Path, config: &TrainConfig) -> Result<Artifact, TrainError> {
-    let parent = Artifact::load(dir, &training_device())?;
+fn load_init(dir: &Path, config: &TrainConfig, device: &Device) -> Result<Artifact, TrainError> {
+    let parent = Artifact::load(dir, device)?;
     if parent.meta.model != config.model {
         return Err(TrainError::Settings(format!(
             "--init {}: its network ({:?}) is not this run's ({:?})",
@@ -738,4 +1041,121 @@ impl TrainingData {
 /// The plain device under an autodiff one (validation runs without the tape).
 fn valid_device(device: &Device) -> Device {
     device.clone().inner()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use burn::module::{ModuleVisitor, Param, ParamId};
+    use std::collections::BTreeMap;
+
+    /// Every parameter's gradient, by id, as host values.
+    fn gradients(model: &Maip, grads: &GradientsParams) -> BTreeMap<ParamId, Vec<f32>> {
+        struct Collect<'g> {
+            grads: &'g GradientsParams,
+            out: BTreeMap<ParamId, Vec<f32>>,
+        }
+        impl ModuleVisitor for Collect<'_> {
+            fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<D>>) {
+                if let Some(g) = self.grads.get::<D>(param.id) {
+                    self.out
+                        .insert(param.id, g.into_data().try_to_vec::<f32>().unwrap());
+                }
+            }
+        }
+        let mut c = Collect {
+            grads,
+            out: BTreeMap::new(),
+        };
+        model.visit(&mut c);
+        c.out
+    }
+
+    /// The bar of the training path: on one batch of recorded windows (the shipped
+    /// intersection's example episode, the full 1 m grid), the loss and every parameter's
+    /// gradient through the active cells of CNN1, CNN2 and CNN3 equal burn's dense autodiff
+    /// within 1e-4 (relative to each tensor's largest gradient).
+    #[test]
+    fn the_active_path_has_the_dense_loss_and_gradients() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+        let scenario = Scenario::load(&root.join("scenarios/intersection")).unwrap();
+        let (_, _, layout) = crate::map::load(&scenario, 1.0).unwrap();
+        let episode = crate::dataset::format::read_episode(
+            &root.join("scenarios/intersection/examples/seed-7001"),
+        )
+        .unwrap();
+        let config =
+            TrainConfig::new(ModelConfig::new().with_horizon(15)).with_censor_standing(true);
+        let spec = WindowSpec::new(config.model.history, config.model.horizon).unwrap();
+        let set = WindowSet::new(vec![episode], spec, 7, Some(48));
+        assert!(set.len() >= 32, "{} windows", set.len());
+        let builders = vec![
+            FeatureBuilder::new(&layout, config.model.history, Normalizer::identity()).unwrap(),
+        ];
+        let steps = config.model.net_steps();
+        let run = |convs| Run {
+            config: &config,
+            convs,
+            shapes: stack_shapes(&config.model, config.model.history),
+            builders: builders.clone(),
+            scales: vec![TargetScale::IDENTITY; steps],
+            steps,
+        };
+        let device = Device::flex().autodiff();
+        let model = config.model.init_seeded(&device, 11);
+        let chunk: Vec<usize> = (0..set.len()).collect();
+        let pass = |convs| {
+            let r = run(convs);
+            let x1s = r.x1s(&device);
+            let prepared = r.prepare(&set, &chunk).unwrap();
+            let n = prepared.batch.inputs.len();
+            let mut rng = epoch_rng(1, 1, 1);
+            let eps = normal(&mut rng, n, model.latent(), &device);
+            let l = r.loss(&model, &x1s, prepared, eps, &device);
+            let value = scalar(l.total.clone());
+            let grads = GradientsParams::from_grads(l.total.backward(), &model);
+            (value, gradients(&model, &grads))
+        };
+        // The batch has something to convolve: others in the masks, and every footprint.
+        let prepared = run(ConvPath::Active).prepare(&set, &chunk).unwrap();
+        assert!(prepared.batch.inputs.x2.nonzeros() > 0);
+        let [x2, x3] = prepared.plans.unwrap();
+        for plan in [&x2, &x3] {
+            let (active, all) = (plan.active_cells(), plan.all_cells());
+            assert!(
+                active[0] > 0 && active[0] < all[0] / 2,
+                "{active:?} of {all:?}"
+            );
+        }
+        let (dense_loss, dense) = pass(ConvPath::Dense);
+        let (active_loss, active) = pass(ConvPath::Active);
+        let e = ((active_loss - dense_loss) / dense_loss).abs();
+        assert!(e <= 1e-4, "loss {active_loss} against {dense_loss}");
+        assert_eq!(
+            dense.keys().collect::<Vec<_>>(),
+            active.keys().collect::<Vec<_>>()
+        );
+        assert!(
+            dense.len() > 20,
+            "{} parameters with gradients",
+            dense.len()
+        );
+        let mut with_gradient = 0;
+        for (id, d) in &dense {
+            let a = &active[id];
+            let scale = d.iter().fold(0f32, |m, v| m.max(v.abs()));
+            with_gradient += usize::from(scale > 0.0);
+            let worst = a.iter().zip(d).fold(0f32, |m, (x, y)| m.max((x - y).abs()));
+            assert!(
+                worst <= 1e-4 * scale,
+                "parameter {id}: gradients differ by {worst} (largest {scale})"
+            );
+        }
+        // A unit dead for the whole batch has none; all but a few must have one.
+        assert!(
+            with_gradient + 2 >= dense.len(),
+            "{with_gradient} of {}",
+            dense.len()
+        );
+    }
 }

@@ -1,5 +1,6 @@
 //! `maip::train` end to end on a small SUMO data set: the smoke preset trains, saves and
-//! reloads; training is deterministic for a seed; a resumed run equals an uninterrupted one.
+//! reloads; training is deterministic for a seed; a resumed run equals an uninterrupted one,
+//! whether it stopped at an epoch's end, at SIGTERM mid-epoch or killed after a checkpoint.
 
 use crate::common;
 
@@ -11,7 +12,8 @@ use maip::dataset::{Manifest, WindowSpec, build, windows};
 use maip::infer::{Convolver, Sampler};
 use maip::model::{Artifact, ModelKind};
 use maip::scenario::{Scenario, Split};
-use maip::train::{TrainConfig, TrainJob, train};
+use maip::serve::Backend;
+use maip::train::{ConvPath, TrainConfig, TrainJob, train};
 use rand::SeedableRng;
 
 /// One small data set for every test of this file: 150 s per split.
@@ -52,6 +54,11 @@ fn job<'a>(config: TrainConfig, out: &'a Path, checkpoint: &'a Path, resume: boo
         max_curvature: None,
         progress: false,
         command: "cargo test".into(),
+        convs: ConvPath::Active,
+        checkpoint_every: None,
+        stop: None,
+        log_every: 50,
+        backend: Backend::Flex,
     }
 }
 
@@ -428,4 +435,230 @@ fn eval_writes_the_results_document() {
             json!("cnn-lstm")
         ]
     );
+}
+
+/// `maip train` on the small data set, its model in `dir/<name>` and its checkpoint and run
+/// log in `dir/<name>.ckpt`, a log line per batch.
+fn train_command(dir: &Path, name: &str, extra: &[&str]) -> std::process::Command {
+    let (root, scenario) = dataset();
+    let mut cmd = common::maip();
+    cmd.args([
+        "train",
+        "--preset",
+        "smoke",
+        "--epochs",
+        "2",
+        "--log-every",
+        "1",
+    ])
+    .args(["--data", &root.display().to_string()])
+    .args(["--scenario", &scenario.dir.display().to_string()])
+    .args(["--out", &dir.join(name).display().to_string()])
+    .args([
+        "--checkpoint-dir",
+        &dir.join(format!("{name}.ckpt")).display().to_string(),
+    ])
+    .args(extra);
+    cmd
+}
+
+/// Every parameter's values of the model in `dir`, in the network's order: what a resumed run
+/// must repeat bit for bit. (Not `weights.bpk`'s bytes: the file also holds each parameter's
+/// id, drawn afresh by every process.)
+fn weights(dir: &Path) -> Vec<Vec<f32>> {
+    use burn::module::{Module, ModuleVisitor, Param};
+    struct Collect(Vec<Vec<f32>>);
+    impl ModuleVisitor for Collect {
+        fn visit_float<const D: usize>(&mut self, p: &Param<burn::tensor::Tensor<D>>) {
+            self.0
+                .push(p.val().into_data().try_to_vec::<f32>().unwrap());
+        }
+    }
+    let mut c = Collect(Vec::new());
+    Artifact::load(dir, &Device::flex())
+        .unwrap()
+        .model
+        .visit(&mut c);
+    c.0
+}
+
+/// The run log's lines without their clocks: what must repeat exactly.
+fn logged_losses(checkpoint: &Path) -> Vec<maip::model::runlog::Entry> {
+    use maip::model::runlog::{Entry, RunLog};
+    let mut lines = RunLog::read(&checkpoint.join("training.jsonl")).unwrap();
+    for e in &mut lines {
+        match e {
+            Entry::Train {
+                windows_per_s,
+                elapsed_s,
+                ..
+            } => (*windows_per_s, *elapsed_s) = (0.0, 0.0),
+            Entry::Validation { elapsed_s, .. } => *elapsed_s = 0.0,
+        }
+    }
+    lines
+}
+
+/// Starts `cmd`, waits until its run log has `steps` training lines, stops it there with
+/// `signal` (the process frozen while the signal is sent, so that it cannot run on far), and
+/// returns its exit status and stderr.
+fn interrupt(
+    mut cmd: std::process::Command,
+    checkpoint: &Path,
+    steps: usize,
+    signal: rustix::process::Signal,
+) -> (std::process::ExitStatus, String) {
+    use rustix::process::{Pid, Signal, kill_process};
+    let child = cmd.stderr(std::process::Stdio::piped()).spawn().unwrap();
+    let pid = Pid::from_child(&child);
+    let log = checkpoint.join("training.jsonl");
+    let started = std::time::Instant::now();
+    loop {
+        let text = std::fs::read_to_string(&log).unwrap_or_default();
+        if text.matches(r#""kind":"train""#).count() >= steps {
+            break;
+        }
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(300),
+            "no {steps} training lines in {}",
+            log.display()
+        );
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    kill_process(pid, Signal::STOP).unwrap();
+    kill_process(pid, signal).unwrap();
+    kill_process(pid, Signal::CONT).unwrap();
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status,
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// A run stopped by SIGTERM in the middle of an epoch checkpoints after its batch and says
+/// so; `--resume` then trains the same weights, and logs the same losses, as a run straight
+/// through. So does a run killed outright (SIGKILL) after a periodic checkpoint.
+#[test]
+fn a_run_stopped_by_sigterm_or_killed_resumes_to_the_same_weights() {
+    use rustix::process::Signal;
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    common::succeeds(&mut train_command(d, "straight", &[]));
+    let straight = weights(&d.join("straight"));
+    let straight_log = logged_losses(&d.join("straight.ckpt"));
+    // Two epochs of 10 batches (the small data set has under 384 windows; batches of 32).
+    let steps = straight_log
+        .iter()
+        .filter(|e| matches!(e, maip::model::runlog::Entry::Train { .. }))
+        .count();
+    assert_eq!(steps, 20);
+
+    let ckpt = d.join("term.ckpt");
+    let (status, stderr) = interrupt(train_command(d, "term", &[]), &ckpt, 3, Signal::TERM);
+    assert!(!status.success(), "{stderr}");
+    assert!(stderr.contains("stopped as asked after batch"), "{stderr}");
+    assert!(stderr.contains("--resume"), "{stderr}");
+    let state: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(ckpt.join("state.json")).unwrap()).unwrap();
+    let at = state["step"].as_u64().unwrap();
+    assert!((3..steps as u64).contains(&at), "stopped at step {at}");
+    assert_ne!(state["batch"], 0, "stopped at an epoch's end: {state}");
+    common::succeeds(&mut train_command(d, "term", &["--resume"]));
+    assert!(
+        weights(&d.join("term")) == straight,
+        "the resumed run's weights differ from the straight run's"
+    );
+    assert_eq!(logged_losses(&ckpt), straight_log);
+
+    // A checkpoint after every batch (every 0.6 ms), killed with no warning: it resumes from
+    // the last one.
+    let ckpt = d.join("kill.ckpt");
+    let every = ["--checkpoint-minutes", "0.00001"];
+    let (status, _) = interrupt(train_command(d, "kill", &every), &ckpt, 5, Signal::KILL);
+    assert!(!status.success());
+    let state: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(ckpt.join("state.json")).unwrap()).unwrap();
+    assert_ne!(
+        state["step"], 0,
+        "no periodic checkpoint before the kill: {state}"
+    );
+    common::succeeds(&mut train_command(
+        d,
+        "kill",
+        &["--resume", every[0], every[1]],
+    ));
+    assert!(
+        weights(&d.join("kill")) == straight,
+        "the run resumed after a kill differs from the straight run"
+    );
+    assert_eq!(logged_losses(&ckpt), straight_log);
+}
+
+/// Training runs on wgpu too (autodiff over burn-wgpu; on CI Mesa's software Vulkan): from the
+/// same weights (fine-tuning one flex-trained artifact on both), a small epoch's losses on wgpu
+/// are flex's up to float rounding, batch by batch. (Fresh weights would differ: each backend
+/// draws them from its own generator.)
+#[cfg(feature = "wgpu")]
+#[test]
+fn a_small_epoch_trains_on_wgpu_as_on_the_cpu() {
+    use maip::model::runlog::{Entry, RunLog};
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let config = smoke(ModelKind::Maip)
+        .with_max_epochs(1)
+        .with_train_limit(Some(96))
+        .with_val_limit(Some(32));
+    train(&job(
+        config.clone(),
+        &d.join("init"),
+        &d.join("init.ckpt"),
+        false,
+    ))
+    .unwrap();
+    let tune = config.with_init(Some(d.join("init").display().to_string()));
+    let run = |backend: Backend| {
+        let (out, ckpt) = (
+            d.join(backend.name()),
+            d.join(format!("{}.ckpt", backend.name())),
+        );
+        let mut j = job(tune.clone(), &out, &ckpt, false);
+        (j.backend, j.log_every) = (backend, 1);
+        // An epoch that does not beat the starting weights writes no model: the losses are
+        // what is compared, so either ending will do.
+        let summary = match train(&j) {
+            Ok(s) => Some(s),
+            Err(e) if e.to_string().contains("no epoch improved") => None,
+            Err(e) => panic!("{}: {e}", backend.name()),
+        };
+        let losses: Vec<f64> = RunLog::read(&ckpt.join("training.jsonl"))
+            .unwrap()
+            .iter()
+            .map(|e| match e {
+                Entry::Train { loss, .. } => *loss,
+                Entry::Validation { val_loss, .. } => *val_loss,
+            })
+            .collect();
+        (summary, losses)
+    };
+    let (gpu, on_gpu) = run(Backend::Wgpu);
+    let (cpu, on_cpu) = run(Backend::Flex);
+    if let Some(s) = &gpu {
+        assert_eq!(s.backend, "wgpu (autodiff)");
+        let a = Artifact::load(&d.join("wgpu"), &ndarray()).unwrap();
+        assert!(predict(&a, &ndarray()).speed.iter().all(|v| v.is_finite()));
+    }
+    assert_eq!(gpu.is_some(), cpu.is_some());
+    // Three batches and the validation: the first batch's loss is the starting weights'.
+    assert_eq!(
+        (on_gpu.len(), on_cpu.len()),
+        (4, 4),
+        "{on_gpu:?} {on_cpu:?}"
+    );
+    for (i, (g, c)) in on_gpu.iter().zip(&on_cpu).enumerate() {
+        let bound = if i == 0 { 1e-5 } else { 1e-3 };
+        assert!(
+            (g - c).abs() <= bound * c.abs(),
+            "line {i} of the run log: wgpu {g}, flex {c} ({on_gpu:?}, {on_cpu:?})"
+        );
+    }
 }
