@@ -1,7 +1,7 @@
 //! The network's cost on the CPU: K = 20 sampled futures for every vehicle of a 6- and a
 //! 29-vehicle scene (decoder only, static branch cached, inputs already built), on NdArray (the
 //! service's CPU backend) and flex (with `--features flex`); one Adam step on a batch of 64
-//! (training samples/s = 64 / time); the service's model-worker pass after the host
+//! (training samples/s = 64 / time), with burn's dense convolutions and over the active cells; the service's model-worker pass after the host
 //! convolutions by batch size, which is what batching several requests into one pass can
 //! amortise; and the latent noise such a pass draws. Sizes are the paper's at the default 1 m
 //! grid (100 × 100 cells); the weights are fresh (the cost does not depend on their values).
@@ -24,6 +24,12 @@ use maip::model::loss::normal;
 use maip::model::{ModelConfig, ModelKind};
 use rand::SeedableRng;
 use rand::rngs::StdRng;
+#[cfg(feature = "train")]
+use {
+    burn::tensor::{Tensor, TensorData},
+    maip::features::{STATE_FEATURES, SparseRasters},
+    maip::model::active::{ActivePlan, stack_shapes},
+};
 
 /// NdArray, and flex in a build with it (`--features flex`, or `train`).
 #[allow(deprecated)] // NdArray is the design's serving backend; burn 0.22 deprecates it
@@ -103,6 +109,35 @@ fn training(c: &mut Criterion) {
                     let t = batch.into_tensors(&device);
                     let st = model.static_features(x1.clone());
                     let x_out = model.encode(&st, t.x2, t.x3, t.x4);
+                    let l = loss(&model, x_out, y, None, eps, 1.0);
+                    let grads = GradientsParams::from_grads(l.total.backward(), &model);
+                    model = optim.step(1e-3, model.clone(), grads);
+                },
+                BatchSize::LargeInput,
+            )
+        });
+        // The same step over the rasters' active cells (`maip train`'s default), the plans
+        // built inside the timing (training builds them on its batch thread).
+        let cells = layout.grid.cells;
+        let x1_plan = ActivePlan::new(
+            &SparseRasters::from_dense(&layout.x1, cells * cells),
+            1,
+            &stack_shapes(&config, 1),
+        );
+        let shapes = stack_shapes(&config, config.history);
+        group.bench_function(format!("maip/{name}/batch 64/active cells"), |b| {
+            b.iter_batched(
+                || batch.clone(),
+                |batch| {
+                    let n = batch.len();
+                    let y = normal(&mut rng, n, config.horizon * 2, &device);
+                    let eps = normal(&mut rng, n, config.latent, &device);
+                    let x2 = ActivePlan::new(&batch.x2, n, &shapes);
+                    let x3 = ActivePlan::new(&batch.x3, n, &shapes);
+                    let x4 = TensorData::new(batch.x4, [n, batch.history, STATE_FEATURES]);
+                    let st = model.static_features_active(&x1_plan, &device);
+                    let x_out =
+                        model.encode_active(&st, &x2, &x3, Tensor::from_data(x4, &device), &device);
                     let l = loss(&model, x_out, y, None, eps, 1.0);
                     let grads = GradientsParams::from_grads(l.total.backward(), &model);
                     model = optim.step(1e-3, model.clone(), grads);

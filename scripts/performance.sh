@@ -36,6 +36,7 @@ serve 18080 15051                        # batching on (the default)
 serve 18081 15052 --max-batch-vehicles 1 # batching off: one request per forward pass
 
 doc=docs/performance.md
+training="$(sed -n '/^## Training/,$p' "$doc" 2>/dev/null || true)"
 n=0
 rows=""
 commands=""
@@ -148,5 +149,10 @@ sweep="$(sed '1,2d' "$out/sweep.md")"
     echo "\`maip-load ${on[*]} --transport grpc --vehicles 6 --episode $default --sweep-p99-ms 25 --sweep-start 20 --duration-s 6 --warmup-s 1\`"
     echo
     echo "$sweep"
+    # The training sections (scripts/train-bench.sh and the profile) are kept as they are.
+    if [[ -n "$training" ]]; then
+        echo
+        echo "$training"
+    fi
 } >"$doc"
 echo "wrote $doc" >&2
