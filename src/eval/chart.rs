@@ -472,8 +472,8 @@ const RUN_LOG_POINTS: usize = 200;
 
 /// An SVG of one run's log (`training.jsonl`): the training loss as it was logged (averaged
 /// down to at most 200 points) and each epoch's validation loss, against the
-/// windows trained, the loss on a log scale; the caption gives the run's wall-clock time, all its
-/// sittings.
+/// windows trained (the axis stops at 2.5 times the last loss: the first batches' run off the
+/// top); the caption gives the run's wall-clock time, all its sittings.
 pub fn run_log_svg(
     entries: &[crate::model::runlog::Entry],
     title: &str,
@@ -520,12 +520,13 @@ pub fn run_log_svg(
     };
     let all = || train.iter().chain(&val);
     let x_max = all().map(|p| p.0).fold(1.0, f64::max);
-    // A log scale: the first batches' loss is ten times the later epochs'.
-    let y_max = all().map(|p| p.1).fold(f64::MIN_POSITIVE, f64::max);
-    let y_min = all()
+    // The first batches' loss is ten times the later epochs': the axis stops at 2.5 times the
+    // run's last loss (validation, or training without one), and what is above runs off it.
+    let last = val.last().or(train.last()).map_or(1.0, |p| p.1);
+    let y_max = all()
         .map(|p| p.1)
-        .filter(|y| *y > 0.0)
-        .fold(y_max, f64::min);
+        .fold(f64::MIN_POSITIVE, f64::max)
+        .min(2.5 * last);
     // Millions of windows where a run gets there, thousands below.
     let (unit, scale) = match x_max >= 2e6 {
         true => ("millions", 1e-6),
@@ -541,16 +542,12 @@ pub fn run_log_svg(
             .margin(14)
             .x_label_area_size(40)
             .y_label_area_size(50)
-            .build_cartesian_2d(
-                0.0..x_max * scale * 1.02,
-                (y_min * 0.95..y_max * 1.05).log_scale(),
-            )
+            .build_cartesian_2d(0.0..x_max * scale * 1.02, 0.0..y_max * 1.05)
             .map_err(draw)?;
         chart
             .configure_mesh()
             .x_desc(format!("windows trained ({unit})"))
             .x_label_formatter(&|x| format!("{x:.0}"))
-            .y_label_formatter(&|y| format!("{y:.1}"))
             .y_desc("loss (eq. 5: reconstruction + KL)")
             .light_line_style(WHITE.mix(0.0))
             .draw()
