@@ -42,8 +42,9 @@ impl Backend {
         }
     }
 
-    /// The backend's device. wgpu is initialised here, so that a machine without an adapter
-    /// fails at start-up with wgpu's reason rather than at the first request.
+    /// The backend's device. wgpu is initialised here (once per process), so that a machine
+    /// without an adapter fails at start-up with wgpu's reason rather than at the first
+    /// request.
     #[allow(deprecated)] // burn 0.22 deprecates NdArray in favour of flex; we serve and measure both
     pub fn device(self) -> Result<Device, BackendError> {
         match self {
@@ -53,9 +54,15 @@ impl Backend {
             #[cfg(not(feature = "flex"))]
             Self::Flex => Err(BackendError::NotBuilt("flex")),
             #[cfg(feature = "wgpu")]
-            Self::Wgpu => Device::wgpu_options()
-                .init()
-                .map_err(|e| BackendError::Wgpu(e.to_string())),
+            Self::Wgpu => {
+                // burn registers the wgpu runtime once per process (a second `init` fails
+                // with "Service already initialized"): later calls get the first's device.
+                static WGPU: std::sync::OnceLock<Result<Device, String>> =
+                    std::sync::OnceLock::new();
+                WGPU.get_or_init(|| Device::wgpu_options().init().map_err(|e| e.to_string()))
+                    .clone()
+                    .map_err(BackendError::Wgpu)
+            }
             #[cfg(not(feature = "wgpu"))]
             Self::Wgpu => Err(BackendError::NotBuilt("wgpu")),
         }
