@@ -1675,15 +1675,19 @@ async fn compute_threads_run_below_the_transports() {
         "{threads:?}"
     );
     assert!(threads.iter().all(|(_, nice)| *nice == 19), "{threads:?}");
-    // This test's runtime threads, on which the server's transports run here.
-    let me = std::fs::read_to_string("/proc/thread-self/stat").unwrap();
-    let me: i32 = me[me.rfind(')').unwrap() + 2..]
-        .split(' ')
-        .nth(16)
-        .unwrap()
-        .parse()
-        .unwrap();
-    assert_eq!(me, 0);
+    // This test's runtime threads, on which the server's transports run here, keep the
+    // niceness the process started with (the suite may run under `nice`): its main thread's.
+    let nice = |stat: &str| -> i32 {
+        let stat = std::fs::read_to_string(stat).unwrap();
+        stat[stat.rfind(')').unwrap() + 2..]
+            .split(' ')
+            .nth(16)
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let (me, process) = (nice("/proc/thread-self/stat"), nice("/proc/self/stat"));
+    assert_eq!(me, process);
     running.shutdown().await;
 }
 
