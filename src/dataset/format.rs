@@ -45,12 +45,17 @@ fn io(path: &Path) -> impl FnOnce(std::io::Error) -> FormatError + '_ {
     }
 }
 
-/// The two files of the episode stored under `base` (a path without extension).
+/// The two files of the episode stored under `base`: a path without extension, or either
+/// file's own path (`<base>.frames.ndjson.gz` as `maip simulate` prints it, `<base>.meta.json`).
 pub fn paths(base: &Path) -> (PathBuf, PathBuf) {
     let name = base
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
+    let name = [".frames.ndjson.gz", ".meta.json"]
+        .iter()
+        .find_map(|ext| name.strip_suffix(ext))
+        .map_or_else(|| name.clone(), str::to_owned);
     (
         base.with_file_name(format!("{name}.frames.ndjson.gz")),
         base.with_file_name(format!("{name}.meta.json")),
@@ -125,4 +130,24 @@ pub fn read_episode(base: &Path) -> Result<Episode, FormatError> {
         frames.push(frame);
     }
     Ok(Episode { meta, frames })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_episode_is_named_by_its_base_or_either_file() {
+        let want = (
+            PathBuf::from("data/t/seed-9001.frames.ndjson.gz"),
+            PathBuf::from("data/t/seed-9001.meta.json"),
+        );
+        for given in [
+            "data/t/seed-9001",
+            "data/t/seed-9001.frames.ndjson.gz",
+            "data/t/seed-9001.meta.json",
+        ] {
+            assert_eq!(paths(Path::new(given)), want, "{given}");
+        }
+    }
 }

@@ -70,7 +70,8 @@ enum Command {
     },
     /// Streams a recorded episode through PredictStream (gRPC) and draws the predictions.
     Replay {
-        /// Episode base path (`<base>.frames.ndjson.gz`, `<base>.meta.json`).
+        /// The episode: its base path, or either file's (`<base>.frames.ndjson.gz`,
+        /// `<base>.meta.json`).
         #[arg(long)]
         episode: PathBuf,
         /// The scenario directory of the episode's map, for drawing.

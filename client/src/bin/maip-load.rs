@@ -72,7 +72,8 @@ struct Args {
     /// vehicle's 5 Hz each).
     #[arg(long)]
     streams: Option<usize>,
-    /// Recorded episodes to cut scenes from (base paths; repeat the flag).
+    /// Recorded episodes to cut scenes from (each a base path or either of its files' paths,
+    /// as `maip simulate` prints them; repeat the flag).
     #[arg(long = "episode", required = true)]
     episodes: Vec<PathBuf>,
     /// Vehicles per scene wanted (windows with about this many are used).
