@@ -20,6 +20,21 @@ fn draw<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> Chart
     ChartError::Draw(e.to_string())
 }
 
+/// The series' key, in the one style of every chart here, at `position`.
+fn series_key<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), ChartError> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.3))
+        .label_font(("sans-serif", 13))
+        .draw()
+        .map_err(draw)
+}
+
 /// The colour of a method, the same in every chart: baselines in muted tones, learned
 /// methods in strong ones.
 fn colour(i: usize, learned: bool) -> RGBColor {
@@ -352,14 +367,7 @@ pub fn per_map_svg(
                 .label(label.as_str())
                 .legend(move |(x, y)| Circle::new((x + 10, y), 5, c.filled()));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(draw)?;
+        series_key(&mut chart, SeriesLabelPosition::LowerRight)?;
         root.present().map_err(draw)?;
     }
     Ok(svg)
@@ -454,14 +462,7 @@ pub fn training_svg(
             .map_err(draw)?
             .label("the epoch kept (lowest validation loss)")
             .legend(|(x, y)| Circle::new((x + 10, y), 6, BLACK.stroke_width(2)));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(draw)?;
+        series_key(&mut chart, SeriesLabelPosition::UpperRight)?;
         root.present().map_err(draw)?;
     }
     Ok(svg)
@@ -572,14 +573,7 @@ pub fn run_log_svg(
         chart
             .draw_series(val.iter().map(|p| Circle::new(at(p), 3, vc.filled())))
             .map_err(draw)?;
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.3))
-            .label_font(("sans-serif", 13))
-            .draw()
-            .map_err(draw)?;
+        series_key(&mut chart, SeriesLabelPosition::UpperRight)?;
         root.present().map_err(draw)?;
     }
     Ok(svg)
