@@ -15,6 +15,41 @@ pub enum Command {
     /// compass (`N.slr+S.slr`), ready for `maip simulate`, `dataset build`, `eval` and
     /// `serve --map`.
     Init(InitArgs),
+    /// Write a scenario directory of an intersection drawn at random from a seed: 3–5 arms at
+    /// any angles, curved and divided approaches, 1–4 lanes of 2.8–3.75 m with dedicated and
+    /// shared turn lanes, a fixed-time signal or a priority, right-before-left or all-way-stop
+    /// junction, drivers of drawn car-following models and parameters in a drawn vehicle mix,
+    /// a drawn density (src/scenario/generate.rs says what a seed draws). The same seed
+    /// always writes the same scenario.
+    Generate(GenerateArgs),
+}
+
+#[derive(Debug, clap::Args)]
+pub struct GenerateArgs {
+    /// The seed.
+    #[arg(long)]
+    seed: u64,
+    /// The directory to write; must not exist.
+    #[arg(long)]
+    out: PathBuf,
+    /// The scenario's id; by default `gen-<seed>`.
+    #[arg(long)]
+    id: Option<String>,
+    /// Training seeds of the scenario (its episodes' simulation seeds).
+    #[arg(long, value_delimiter = ',', default_value = "1,2")]
+    train_seeds: Vec<u64>,
+    /// Validation seeds.
+    #[arg(long, value_delimiter = ',', default_value = "101")]
+    validation_seeds: Vec<u64>,
+    /// Test seeds.
+    #[arg(long, value_delimiter = ',', default_value = "9001")]
+    test_seeds: Vec<u64>,
+    /// Recorded seconds per episode.
+    #[arg(long, default_value_t = 600.0)]
+    episode_s: f64,
+    /// SUMO installation directory (netconvert); defaults to $SUMO_HOME.
+    #[arg(long, env = "SUMO_HOME")]
+    sumo_home: Option<PathBuf>,
 }
 
 #[derive(Debug, clap::Args)]
@@ -51,7 +86,33 @@ pub struct InitArgs {
 pub fn run(c: Command) -> anyhow::Result<()> {
     match c {
         Command::Init(a) => run_init(a),
+        Command::Generate(a) => run_generate(a),
     }
+}
+
+fn run_generate(a: GenerateArgs) -> anyhow::Result<()> {
+    let sumo = maip::sim::Sumo::locate(a.sumo_home.as_deref())?;
+    let id = a.id.clone().unwrap_or_else(|| format!("gen-{}", a.seed));
+    let seeds = init::Seeds {
+        episode_s: a.episode_s,
+        train: a.train_seeds.clone(),
+        validation: a.validation_seeds.clone(),
+        test: a.test_seeds.clone(),
+    };
+    let command: Vec<String> = std::env::args().collect();
+    let (design, w) =
+        maip::scenario::generate::write(&sumo, a.seed, &a.out, &id, seeds, &command.join(" "))?;
+    tracing::info!(
+        dir = %a.out.display(),
+        id = %w.scenario.id,
+        arms = design.arms.len(),
+        control = ?design.control,
+        density = format!("{:.2}", design.density),
+        signal_groups = %w.signal_groups.join(", "),
+        movements = w.demand.flows.len(),
+        "scenario written"
+    );
+    Ok(())
 }
 
 fn run_init(a: InitArgs) -> anyhow::Result<()> {
@@ -75,6 +136,7 @@ fn run_init(a: InitArgs) -> anyhow::Result<()> {
         junction: a.junction.clone(),
         area_half_size_m: a.area_half_size_m,
         command: command.join(" "),
+        ..Default::default()
     };
     let sumo;
     let source = match (&a.net, &a.osm) {

@@ -94,6 +94,56 @@ pub struct Options {
     pub area_half_size_m: f64,
     /// The command line, for the files' headers.
     pub command: String,
+    /// The vehicle, walker and bicycle types; `None`: the family's ([`TYPES`], [`BIKES`]).
+    pub population: Option<Population>,
+    /// The `default` density preset's scale (`dense` is three times it).
+    pub density: f64,
+    /// The seeds of each split and the recorded seconds per episode.
+    pub seeds: Seeds,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            id: String::new(),
+            junction: None,
+            area_half_size_m: 50.0,
+            command: String::new(),
+            population: None,
+            density: 1.0,
+            seeds: Seeds::default(),
+        }
+    }
+}
+
+/// The `<vTypeDistribution>`s a scenario's demand draws from: `cars` and `walkers` in `types`,
+/// `bikes` in `bikes` (written only where there are bicycle flows).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Population {
+    pub types: String,
+    pub bikes: String,
+}
+
+/// `scenario.toml`'s `[splits]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Seeds {
+    pub episode_s: f64,
+    pub train: Vec<u64>,
+    pub validation: Vec<u64>,
+    pub test: Vec<u64>,
+}
+
+impl Default for Seeds {
+    /// One training and one validation episode, two test episodes of 1 000 s: enough to score
+    /// a model at a junction of one's own.
+    fn default() -> Self {
+        Self {
+            episode_s: 1000.0,
+            train: vec![1],
+            validation: vec![101],
+            test: vec![9001, 9002],
+        }
+    }
 }
 
 /// What was written.
@@ -115,6 +165,13 @@ pub enum Source<'a> {
     /// configuration of [`OSM_OPTIONS`]; netconvert builds the net from them, so the scenario
     /// has sources (`maip build-net` rebuilds it).
     Osm { sumo: &'a Sumo, osm: &'a Path },
+    /// SUMO plain-XML sources (`(file name, text)`, with the netconvert configuration
+    /// `netccfg` among them), from which netconvert builds the net (`maip scenario generate`).
+    Plain {
+        sumo: &'a Sumo,
+        files: &'a [(String, String)],
+        netccfg: &'a str,
+    },
 }
 
 /// Writes the scenario directory `out` (which must not exist) around the net of `source`.
@@ -160,6 +217,18 @@ pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Writte
             let text = read_net(&net_file)?;
             (text, Some(cfg), osm)
         }
+        Source::Plain {
+            sumo,
+            files,
+            netccfg,
+        } => {
+            for (name, body) in files {
+                put(&staging.path().join(name), body.as_bytes())?;
+            }
+            sumo.build_net(&staging.path().join(netccfg), &net_file)?;
+            let text = read_net(&net_file)?;
+            (text, Some(netccfg.to_owned()), Path::new(netccfg))
+        }
     };
     let parsed = Net::from_xml(&text).map_err(|e| {
         let named = match e {
@@ -192,7 +261,10 @@ pub fn write(source: Source<'_>, out: &Path, options: &Options) -> Result<Writte
     // same groups, else empty and the derived names stay.
     let names = signal_names::by_compass(&parsed, &junction, &groups);
     let files = [
-        (format!("{id}.rou.xml"), routes(&demand)),
+        (
+            format!("{id}.rou.xml"),
+            routes(&demand, options.population.as_ref()),
+        ),
         (format!("{id}.sumocfg"), sumocfg(id)),
         (
             "scenario.toml".to_owned(),
@@ -324,7 +396,7 @@ fn comment(s: &str) -> String {
 
 /// `<id>.rou.xml`: one flow per movement (the junction's, then the side streets'), one per
 /// bicycle movement, two walker flows per crosswalk.
-fn routes(d: &Demand) -> String {
+fn routes(d: &Demand, population: Option<&Population>) -> String {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         out,
@@ -337,9 +409,9 @@ fn routes(d: &Demand) -> String {
         comment(&d.junction)
     );
     out.push_str("<routes>\n");
-    out.push_str(TYPES);
+    out.push_str(population.map_or(TYPES, |p| &p.types));
     if !d.bicycles.is_empty() {
-        out.push_str(BIKES);
+        out.push_str(population.map_or(BIKES, |p| &p.bikes));
     }
     for f in &d.flows {
         let at = if f.junction == d.junction {
@@ -475,14 +547,14 @@ fn scenario_toml(
          warmup_s = 120.0\n\
          \n\
          [density]\n\
-         default = 1.0\n\
-         dense = 3.0\n\
+         default = {default:?}\n\
+         dense = {dense:?}\n\
          \n\
          [splits]\n\
-         episode_s = 1000.0\n\
-         train = [1]\n\
-         validation = [101]\n\
-         test = [9001, 9002]\n\
+         episode_s = {episode:?}\n\
+         train = {train:?}\n\
+         validation = {validation:?}\n\
+         test = {test:?}\n\
          {groups}",
         command = options.command.replace('\n', " "),
         given = given.display().to_string().replace('\n', " "),
@@ -491,6 +563,12 @@ fn scenario_toml(
         netfile = toml_string(&format!("{id}.net.xml")),
         junction = toml_string(junction),
         area = options.area_half_size_m,
+        default = options.density,
+        dense = options.density * 3.0,
+        episode = options.seeds.episode_s,
+        train = options.seeds.train,
+        validation = options.seeds.validation,
+        test = options.seeds.test,
     )
 }
 
@@ -546,6 +624,7 @@ mod tests {
             junction: None,
             area_half_size_m: 50.0,
             command: "maip scenario init --test".into(),
+            ..Options::default()
         }
     }
 

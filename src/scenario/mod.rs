@@ -4,6 +4,7 @@
 //! already has, with demand derived from the net's connections ([`demand`]).
 
 pub mod demand;
+pub mod generate;
 pub mod init;
 
 use std::collections::BTreeMap;

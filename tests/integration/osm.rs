@@ -386,6 +386,7 @@ async fn a_written_scenario_registers_with_its_compass_named_groups() {
         junction: None,
         area_half_size_m: 50.0,
         command: "test".into(),
+        ..Default::default()
     };
     let w =
         maip::scenario::init::write(Source::Net(&example().join("osm.net.xml")), &out, &options)
@@ -451,6 +452,7 @@ fn a_divided_road_is_one_junction_walked_across_its_median() {
         junction: None,
         area_half_size_m: 50.0,
         command: "test".into(),
+        ..Default::default()
     };
     let w = maip::scenario::init::write(Source::Net(&committed), &out, &options).unwrap();
     assert_eq!(w.scenario.junction, "cluster_1_2");

@@ -122,6 +122,7 @@ fn scenario_init_drives_side_streets_and_bicycles() {
             junction: None,
             area_half_size_m: theirs.aoi_half_size_m,
             command: "test".into(),
+            ..Options::default()
         };
         write(Source::Net(&theirs.net), &dir.path().join(name), &options).unwrap()
     };
@@ -310,4 +311,75 @@ fn signal_program_has_two_groups_permissive_lefts_and_free_rights() {
     assert!(!seen.contains(&(Green, Green)));
     let cycle: f64 = logic.phases.iter().map(|p| p.duration).sum();
     assert!((60.0..=120.0).contains(&cycle), "cycle {cycle} s");
+}
+
+/// `maip scenario generate`: a seed names one scenario (written twice, the same files); each
+/// generated net is what its own sources give, its map builds as a server builds it, and it
+/// simulates with vehicles of several car-following models in the area.
+#[test]
+fn generated_scenarios_are_one_per_seed_rebuild_and_simulate() {
+    let sumo = common::sumo();
+    let dir = tempfile::tempdir().unwrap();
+    let seeds = maip::scenario::init::Seeds {
+        episode_s: 60.0,
+        train: vec![1],
+        validation: vec![101],
+        test: vec![9001],
+    };
+    let mut models = BTreeSet::new();
+    for seed in 1..=6u64 {
+        let id = format!("gen-{seed}");
+        let out = dir.path().join(&id);
+        let (design, w) =
+            maip::scenario::generate::write(&sumo, seed, &out, &id, seeds.clone(), "test").unwrap();
+        assert!((3..=5).contains(&design.arms.len()));
+        let (_, groups, _) = maip::map::load(&w.scenario, 1.0).unwrap();
+        let signalised = matches!(
+            design.control,
+            maip::scenario::generate::Control::Signal { .. }
+        );
+        assert_eq!(!groups.is_empty(), signalised, "seed {seed}");
+        // The net is what the sources give.
+        let fresh = dir.path().join(format!("{id}.rebuilt.net.xml"));
+        sumo.build_net(w.scenario.netccfg.as_ref().unwrap(), &fresh)
+            .unwrap();
+        assert_eq!(
+            common::without_header(&std::fs::read_to_string(&fresh).unwrap()),
+            common::without_header(&std::fs::read_to_string(&w.scenario.net).unwrap()),
+            "seed {seed}"
+        );
+        let routes = std::fs::read_to_string(out.join(format!("{id}.rou.xml"))).unwrap();
+        for m in ["Krauss", "IDM", "EIDM"] {
+            if routes.contains(&format!("carFollowModel=\"{m}\"")) {
+                models.insert(m);
+            }
+        }
+        if seed == 1 {
+            // The same seed again: the same files.
+            let again = dir.path().join("again");
+            maip::scenario::generate::write(&sumo, seed, &again, &id, seeds.clone(), "test")
+                .unwrap();
+            for name in ["nod.xml", "edg.xml", "con.xml", "rou.xml", "netccfg"] {
+                let f = format!("{id}.{name}");
+                assert_eq!(
+                    std::fs::read(out.join(&f)).unwrap(),
+                    std::fs::read(again.join(&f)).unwrap(),
+                    "{f}"
+                );
+            }
+            let settings = maip::sim::RecordSettings {
+                seed: 1,
+                duration_s: 60.0,
+                scale: 2.0,
+            };
+            let e = maip::sim::record(&sumo, &w.scenario, &settings).unwrap();
+            let seen: BTreeSet<&str> = e
+                .frames
+                .iter()
+                .flat_map(|f| f.vehicles.iter().map(|v| v.id.as_str()))
+                .collect();
+            assert!(seen.len() >= 5, "{} vehicles", seen.len());
+        }
+    }
+    assert!(models.len() >= 2, "{models:?}");
 }
