@@ -28,6 +28,8 @@ pub enum FamilyError {
         map: String,
         source: Box<crate::scenario::ScenarioError>,
     },
+    #[error("generated map {map}: {detail}")]
+    Generate { map: String, detail: String },
     #[error(transparent)]
     Build(#[from] BuildError),
 }
@@ -60,13 +62,59 @@ impl MapGroup {
     }
 }
 
-/// `scenarios/family.toml`: map ids (scenario directories beside the file) per group.
+/// `scenarios/family.toml`: map ids (scenario directories beside the file) per group, and
+/// maps drawn by `maip scenario generate` per group.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct FamilySpec {
     pub train: Vec<String>,
     pub validation: Vec<String>,
     pub test: Vec<String>,
+    #[serde(default)]
+    pub generated: Option<Generated>,
+}
+
+/// Maps drawn by [`crate::scenario::generate`], named `gen-<seed>`: inclusive ranges of
+/// generator seeds per group, written into the data set's `scenarios/` as it is built (a seed
+/// always draws the same map, so the data set's manifest and the ranges say which is which).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Generated {
+    pub train: [u64; 2],
+    pub validation: [u64; 2],
+    pub test: [u64; 2],
+    /// Simulation seeds of each generated map's episodes, per split.
+    pub train_seeds: Vec<u64>,
+    pub validation_seeds: Vec<u64>,
+    pub test_seeds: Vec<u64>,
+    /// Recorded seconds per episode.
+    pub episode_s: f64,
+}
+
+impl Generated {
+    /// The id of the map generator seed `seed` draws.
+    pub fn id(seed: u64) -> String {
+        format!("gen-{seed}")
+    }
+
+    fn seeds(&self, group: MapGroup) -> std::ops::RangeInclusive<u64> {
+        let [a, b] = match group {
+            MapGroup::Train => self.train,
+            MapGroup::Validation => self.validation,
+            MapGroup::Test => self.test,
+        };
+        a..=b
+    }
+
+    /// `scenario.toml`'s seeds for a generated map.
+    pub fn episode_seeds(&self) -> crate::scenario::init::Seeds {
+        crate::scenario::init::Seeds {
+            episode_s: self.episode_s,
+            train: self.train_seeds.clone(),
+            validation: self.validation_seeds.clone(),
+            test: self.test_seeds.clone(),
+        }
+    }
 }
 
 impl FamilySpec {
@@ -84,7 +132,7 @@ impl FamilySpec {
     fn check(&self) -> Result<(), String> {
         let mut seen = std::collections::BTreeMap::new();
         for (group, id) in self.maps() {
-            if let Some(other) = seen.insert(id, group) {
+            if let Some(other) = seen.insert(id.clone(), group) {
                 return Err(format!(
                     "map {id:?} is in both the {} and the {} group",
                     other.name(),
@@ -92,21 +140,30 @@ impl FamilySpec {
                 ));
             }
         }
-        if self.train.is_empty() || self.validation.is_empty() || self.test.is_empty() {
+        let maps = self.maps();
+        if [MapGroup::Train, MapGroup::Validation, MapGroup::Test]
+            .iter()
+            .any(|g| !maps.iter().any(|(group, _)| group == g))
+        {
             return Err("every group needs at least one map".into());
         }
         Ok(())
     }
 
-    /// Every map with its group, train maps first.
-    pub fn maps(&self) -> impl Iterator<Item = (MapGroup, &str)> {
-        [
+    /// Every map with its group, train maps first: the named ones, then the generated ones.
+    pub fn maps(&self) -> Vec<(MapGroup, String)> {
+        let mut out = Vec::new();
+        for (group, ids) in [
             (MapGroup::Train, &self.train),
             (MapGroup::Validation, &self.validation),
             (MapGroup::Test, &self.test),
-        ]
-        .into_iter()
-        .flat_map(|(group, ids)| ids.iter().map(move |id| (group, id.as_str())))
+        ] {
+            out.extend(ids.iter().map(|id| (group, id.clone())));
+            if let Some(g) = &self.generated {
+                out.extend(g.seeds(group).map(|s| (group, Generated::id(s))));
+            }
+        }
+        out
     }
 }
 
@@ -181,7 +238,13 @@ pub fn build_family(
 ) -> Result<FamilyManifest, FamilyError> {
     let mut maps = Vec::new();
     for (group, id) in spec.maps() {
-        let dir = scenarios.join(id);
+        let id = id.as_str();
+        let dir = match (&spec.generated, id.strip_prefix("gen-")) {
+            (Some(g), Some(seed)) if !scenarios.join(id).exists() => {
+                generated(sumo, g, seed, &root.join("scenarios").join(id))?
+            }
+            _ => scenarios.join(id),
+        };
         let err = |source| FamilyError::Scenario {
             map: id.to_owned(),
             source: Box::new(source),
@@ -214,6 +277,34 @@ pub fn build_family(
     Ok(manifest)
 }
 
+/// The scenario directory `dir` of generated map seed `seed` (written there unless it is).
+fn generated(
+    sumo: &Sumo,
+    spec: &Generated,
+    seed: &str,
+    dir: &Path,
+) -> Result<std::path::PathBuf, FamilyError> {
+    let err = |detail: String| FamilyError::Generate {
+        map: Generated::id(seed.parse().unwrap_or_default()),
+        detail,
+    };
+    let seed: u64 = seed
+        .parse()
+        .map_err(|_| err(format!("gen-{seed} does not name a generator seed")))?;
+    if !dir.exists() {
+        crate::scenario::generate::write(
+            sumo,
+            seed,
+            dir,
+            &Generated::id(seed),
+            spec.episode_seeds(),
+            &format!("maip dataset build (generator seed {seed})"),
+        )
+        .map_err(|e| err(e.to_string()))?;
+    }
+    Ok(dir.to_owned())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -225,7 +316,7 @@ mod tests {
         assert!(spec.train.len() >= 8, "{:?}", spec.train);
         assert!(spec.validation.len() >= 2 && spec.test.len() >= 2);
         for (_, id) in spec.maps() {
-            let dir = path.parent().unwrap().join(id);
+            let dir = path.parent().unwrap().join(&id);
             Scenario::load(&dir).unwrap_or_else(|e| panic!("{id}: {e}"));
         }
         let dir = tempfile::tempdir().unwrap();

@@ -49,6 +49,54 @@ fn group(scores: &FamilyScores, g: MapGroup) -> &[MethodScores] {
     &scores.groups.iter().find(|(x, _)| *x == g).unwrap().1
 }
 
+/// A family's generated maps are drawn into the data set's `scenarios/` as it is built, named
+/// by their generator seed, in their group, with the seeds the spec gives them.
+#[test]
+fn a_family_draws_its_generated_maps_into_the_data_set() {
+    let tmp = tempfile::tempdir().unwrap();
+    let root = tmp.path().join("data");
+    let spec = FamilySpec {
+        train: Vec::new(),
+        validation: Vec::new(),
+        test: Vec::new(),
+        generated: Some(maip::dataset::family::Generated {
+            train: [4, 4],
+            validation: [1, 0],
+            test: [7, 7],
+            train_seeds: vec![1],
+            validation_seeds: vec![101],
+            test_seeds: vec![9001],
+            episode_s: 20.0,
+        }),
+    };
+    let built = build_family(
+        &common::sumo(),
+        &spec,
+        &tmp.path().join("scenarios"),
+        "default",
+        &root,
+        2,
+        |_, _, _, _| {},
+    )
+    .unwrap();
+    let ids: Vec<(&str, MapGroup)> = built
+        .maps
+        .iter()
+        .map(|m| (m.id.as_str(), m.group))
+        .collect();
+    assert_eq!(ids, [("gen-4", MapGroup::Train), ("gen-7", MapGroup::Test)]);
+    for m in &built.maps {
+        let s = maip::scenario::Scenario::load(Path::new(&m.scenario)).unwrap();
+        assert_eq!(s.id, m.id);
+        assert_eq!(Path::new(&m.scenario), root.join("scenarios").join(&m.id));
+        assert_eq!(s.splits.test, [9001]);
+    }
+    assert_eq!(
+        built.maps[0].splits,
+        [maip::scenario::Split::Train, maip::scenario::Split::Test]
+    );
+}
+
 #[test]
 fn a_family_is_scored_alike_by_the_baselines_when_every_map_and_its_scenes_are_turned() {
     let tmp = tempfile::tempdir().unwrap();
@@ -58,6 +106,7 @@ fn a_family_is_scored_alike_by_the_baselines_when_every_map_and_its_scenes_are_t
         train: vec!["t-junction".into()],
         validation: Vec::new(),
         test: vec!["y-junction".into()],
+        generated: None,
     };
     let built = build_family(
         &common::sumo(),
@@ -87,6 +136,7 @@ fn a_family_is_scored_alike_by_the_baselines_when_every_map_and_its_scenes_are_t
         frame_stride: 10,
         seed: 1,
         draws: Default::default(),
+        noise: None,
     };
     let score = |rotate: Option<f64>| {
         let data = FamilySplit {
