@@ -79,6 +79,11 @@ pub struct Args {
     /// much as 3 s) instead of one scale for all frames.
     #[arg(long)]
     step_scales: bool,
+    /// Train on histories perturbed as a tracker reports them: half the windows clean, the
+    /// others with position, yaw, speed and acceleration noise, dropped frames and late tracks
+    /// at up to 1.5× the evaluation's tracker level (src/dataset/tracker.rs).
+    #[arg(long)]
+    sensor_noise: bool,
     /// How the convolutions run: over the rasters' active cells (the same values and
     /// gradients as `dense`, burn's convolutions over the densified rasters, without
     /// convolving zeros).
@@ -165,6 +170,9 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     }
     config.censor_standing = a.censor_standing;
     config.step_scales = a.step_scales;
+    config.sensor_noise = a
+        .sensor_noise
+        .then_some(maip::dataset::tracker::SensorSchedule::DEFAULT);
     config.init = a.init.map(|p| p.display().to_string());
     // Allocentric stays `None`, as models and checkpoints written before the option have it.
     config.model.input_frame = (a.input == InputFrame::Egocentric).then_some(a.input);

@@ -5,6 +5,7 @@ pub mod family;
 pub mod format;
 pub mod situations;
 pub mod stats;
+pub mod tracker;
 pub mod windows;
 
 pub use build::{Manifest, build, build_splits};

@@ -139,6 +139,11 @@ impl<'a> FeatureBuilder<'a> {
     }
 
     /// The layout the model reads (a left-hand map's mirror image).
+    /// T_h: the frames of history it reads.
+    pub fn history(&self) -> usize {
+        self.history
+    }
+
     pub fn layout(&self) -> &Layout {
         self.layout
     }

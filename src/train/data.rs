@@ -3,6 +3,10 @@
 //! maps (a family data set): each episode belongs to one, and each sample is built with its
 //! map's builder.
 
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+
+use crate::dataset::tracker::SensorSchedule;
 use crate::dataset::{WindowSpec, windows};
 use crate::features::target::{TARGET_CHANNELS, TargetScale, encode, floors, label_rows};
 use crate::features::{Batch, FeatureBuilder, FeatureError, Normalizer};
@@ -149,12 +153,19 @@ impl WindowSet {
 
     /// The batch of the samples at `indices`, labelled with their first `steps` future frames
     /// (T_p, or 1 for the recursive variant), frame k in units of `scales[k]`.
+    ///
+    /// With `sensor` `(schedule, salt)`, each sample's history is perturbed as a tracker's
+    /// output ([`SensorSchedule::draw`], from a generator seeded by the salt and the sample's
+    /// index, so a batch is the same however often it is built): its inputs come from the
+    /// perturbed history and its labels are the recorded future relative to the perturbed
+    /// current state — what a decoder starting from the tracker's report must output.
     pub fn batch(
         &self,
         builders: &[FeatureBuilder<'_>],
         scales: &[TargetScale],
         steps: usize,
         indices: &[usize],
+        sensor: Option<(&SensorSchedule, u64)>,
     ) -> Result<LabelledBatch, FeatureError> {
         let mut inputs: Option<Batch> = None;
         let mut labels = Vec::with_capacity(indices.len() * steps * TARGET_CHANNELS);
@@ -163,13 +174,26 @@ impl WindowSet {
         for &i in indices {
             let s = &self.samples[i];
             let frames = &self.episodes[s.episode].frames[..=s.current];
-            let one = builders[s.map].build(frames, &[&s.vehicle])?;
+            let noisy = sensor.and_then(|(schedule, salt)| {
+                let mut rng =
+                    StdRng::seed_from_u64(salt ^ (i as u64).wrapping_mul(0x2545_f491_4f6c_dd1d));
+                let noise = schedule.draw(&mut rng)?;
+                // The history the builder reads (T_h frames), plus one for a yaw rate.
+                let from = frames.len().saturating_sub(builders[s.map].history() + 1);
+                Some(noise.perturb(&frames[from..], &mut rng))
+            });
+            let one = builders[s.map].build(noisy.as_deref().unwrap_or(frames), &[&s.vehicle])?;
             maps.push(s.map);
             match &mut inputs {
                 Some(b) => b.extend(one),
                 None => inputs = Some(one),
             }
-            let (now, future) = self.window(s);
+            let (clean_now, future) = self.window(s);
+            let now = noisy
+                .as_ref()
+                .and_then(|h| h.last())
+                .and_then(|f| f.vehicle(&s.vehicle))
+                .unwrap_or(clean_now);
             let mut rows = label_rows(now, &future[..steps]);
             if builders[s.map].mirrors() {
                 // Read mirrored (a left-hand map): its turns are the other way round there.
@@ -247,8 +271,8 @@ mod tests {
         let fb = FeatureBuilder::new(&b, 10, norm).unwrap();
         let scales = vec![TargetScale::IDENTITY; 15];
         let all: Vec<usize> = (0..on_right.len()).collect();
-        let x = on_right.batch(&[fa], &scales, 15, &all).unwrap();
-        let y = on_left.batch(&[fb], &scales, 15, &all).unwrap();
+        let x = on_right.batch(&[fa], &scales, 15, &all, None).unwrap();
+        let y = on_left.batch(&[fb], &scales, 15, &all, None).unwrap();
         assert_eq!(x.inputs.x2, y.inputs.x2);
         assert_eq!(x.inputs.x3, y.inputs.x3);
         for (p, q) in x.inputs.x4.iter().zip(&y.inputs.x4) {

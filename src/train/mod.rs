@@ -31,9 +31,9 @@ use burn::optim::grad_clipping::GradientClippingConfig;
 use burn::optim::{AdamConfig, GradientsParams, ModuleOptimizer};
 use burn::tensor::{Device, Int, Tensor, TensorData};
 use indicatif::{ProgressBar, ProgressStyle};
-use rand::SeedableRng;
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
+use rand::{RngExt, SeedableRng};
 
 use crate::dataset::{FamilyManifest, Manifest, MapGroup, WindowSpec};
 use crate::features::STATE_FEATURES;
@@ -122,6 +122,9 @@ pub struct TrainConfig {
     /// instead of one scale for all frames.
     #[config(default = false)]
     pub step_scales: bool,
+    /// Train on histories perturbed as a tracker reports them (part of the windows, at drawn
+    /// levels); `None`: the recorded histories as they are.
+    pub sensor_noise: Option<crate::dataset::tracker::SensorSchedule>,
 }
 
 impl TrainConfig {
@@ -418,9 +421,15 @@ impl Run<'_> {
 
     /// A batch of `set` ready for the network: its inputs and labels and, on the active path,
     /// where X̂2 and X3 are non-zero (the host's part of the work, done beside the compute).
-    fn prepare(&self, set: &WindowSet, chunk: &[usize]) -> Result<Prepared, FeatureError> {
+    fn prepare(
+        &self,
+        set: &WindowSet,
+        chunk: &[usize],
+        salt: u64,
+    ) -> Result<Prepared, FeatureError> {
         let started = Instant::now();
-        let batch = set.batch(&self.builders, &self.scales, self.steps, chunk)?;
+        let sensor = self.config.sensor_noise.as_ref().map(|s| (s, salt));
+        let batch = set.batch(&self.builders, &self.scales, self.steps, chunk, sensor)?;
         let features_s = started.elapsed().as_secs_f64();
         let started = Instant::now();
         let plans = (self.convs == ConvPath::Active).then(|| {
@@ -521,8 +530,9 @@ impl Run<'_> {
             let (tx, rx) = mpsc::sync_channel::<Result<Prepared, FeatureError>>(4);
             let (run, order) = (self, &order);
             scope.spawn(move || {
+                let salt = epoch_rng(run.config.seed, epoch, 3).random::<u64>();
                 for chunk in order.chunks(run.config.batch_size).skip(done) {
-                    let b = run.prepare(train_set, chunk);
+                    let b = run.prepare(train_set, chunk, salt);
                     if tx.send(b).is_err() {
                         return;
                     }
@@ -598,7 +608,8 @@ impl Run<'_> {
         let (mut sum, mut n) = (Eval::default(), 0usize);
         let idx: Vec<usize> = (0..set.len()).collect();
         for chunk in idx.chunks(256) {
-            let b = self.prepare(set, chunk)?;
+            // Validation windows get the same mix of clean and perturbed histories every epoch.
+            let b = self.prepare(set, chunk, self.config.seed ^ 0x5eed)?;
             let eps = normal(&mut rng, chunk.len(), model.latent().max(1), device);
             let l = self.loss(model, &x1s, b, eps, device);
             let w = chunk.len() as f64;
@@ -1107,7 +1118,7 @@ mod tests {
         let pass = |convs| {
             let r = run(convs);
             let x1s = r.x1s(&device);
-            let prepared = r.prepare(&set, &chunk).unwrap();
+            let prepared = r.prepare(&set, &chunk, 0).unwrap();
             let n = prepared.batch.inputs.len();
             let mut rng = epoch_rng(1, 1, 1);
             let eps = normal(&mut rng, n, model.latent(), &device);
@@ -1117,7 +1128,7 @@ mod tests {
             (value, gradients(&model, &grads))
         };
         // The batch has something to convolve: others in the masks, and every footprint.
-        let prepared = run(ConvPath::Active).prepare(&set, &chunk).unwrap();
+        let prepared = run(ConvPath::Active).prepare(&set, &chunk, 0).unwrap();
         assert!(prepared.batch.inputs.x2.nonzeros() > 0);
         let [x2, x3] = prepared.plans.unwrap();
         for plan in [&x2, &x3] {
