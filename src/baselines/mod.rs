@@ -37,9 +37,101 @@ pub fn ctra(v: &Vehicle, previous: Option<&Vehicle>, steps: usize) -> Future {
     Future { speed, yaw }
 }
 
+/// Frames of history [`ctra_fitted`] fits over (2 s).
+pub const FIT_FRAMES: usize = 10;
+/// Time constants (s) with which [`ctra_fitted`]'s turn rate and acceleration fade: a turn
+/// ends, a car stops accelerating — held for 3 s, they overshoot.
+pub const TURN_FADE_S: f64 = 1.0;
+pub const ACCEL_FADE_S: f64 = 1.5;
+
+/// CTRA fitted to the history instead of read off the last frame: speed and (unwrapped) yaw
+/// each a least-squares line over the vehicle's last [`FIT_FRAMES`] states `history` (oldest
+/// first, `(seconds before now ≤ 0, state)`, the last now), the lines' values now as the
+/// start and their slopes as acceleration and turn rate, which then fade exponentially
+/// ([`TURN_FADE_S`], [`ACCEL_FADE_S`]). A single noisy frame moves it little; with one state
+/// it is constant velocity.
+pub fn ctra_fitted(history: &[(f64, &Vehicle)], steps: usize) -> Future {
+    let now = history.last().expect("the vehicle now").1;
+    let h = &history[history.len().saturating_sub(FIT_FRAMES)..];
+    // Unwrap the yaws relative to now so a heading across ±π fits as one line.
+    let yaws: Vec<f64> = h
+        .iter()
+        .map(|(_, v)| now.yaw + wrap_angle(v.yaw - now.yaw))
+        .collect();
+    let speeds: Vec<f64> = h.iter().map(|(_, v)| v.speed).collect();
+    let times: Vec<f64> = h.iter().map(|(t, _)| *t).collect();
+    let (v0, accel) = line_at_zero(&times, &speeds);
+    let (yaw0, rate) = line_at_zero(&times, &yaws);
+    let (mut speed, mut yaw) = (Vec::with_capacity(steps), Vec::with_capacity(steps));
+    for k in 1..=steps {
+        let t = k as f64 * DT;
+        let dv = accel * ACCEL_FADE_S * (1.0 - (-t / ACCEL_FADE_S).exp());
+        let dyaw = rate * TURN_FADE_S * (1.0 - (-t / TURN_FADE_S).exp());
+        speed.push((v0 + dv).max(0.0) as f32);
+        yaw.push(wrap_angle(yaw0 + dyaw) as f32);
+    }
+    Future { speed, yaw }
+}
+
+/// The least-squares line through `(t, y)`: its value at t = 0 and its slope; for one point,
+/// the point and 0.
+fn line_at_zero(t: &[f64], y: &[f64]) -> (f64, f64) {
+    let n = t.len() as f64;
+    let (mt, my) = (t.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let stt: f64 = t.iter().map(|a| (a - mt).powi(2)).sum();
+    if stt < 1e-12 {
+        return (*y.last().expect("a point"), 0.0);
+    }
+    let sty: f64 = t.iter().zip(y).map(|(a, b)| (a - mt) * (b - my)).sum();
+    let slope = sty / stt;
+    (my - slope * mt, slope)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// On a clean constant turn the fit finds the rate and fades it; on one state it is
+    /// constant velocity; a single outlier frame moves it far less than the one-frame CTRA.
+    #[test]
+    fn fitted_ctra_reads_the_history_and_fades_its_turn() {
+        let states: Vec<Vehicle> = (0..10)
+            .map(|k| {
+                let mut v = vehicle("a");
+                (v.yaw, v.speed, v.accel) =
+                    (wrap_angle(3.0 + 0.04 * k as f64), 5.0 + 0.2 * k as f64, 0.0);
+                v
+            })
+            .collect();
+        let hist: Vec<(f64, &Vehicle)> = states
+            .iter()
+            .enumerate()
+            .map(|(k, v)| ((k as f64 - 9.0) * DT, v))
+            .collect();
+        let f = ctra_fitted(&hist, 15);
+        // 0.2 rad/s, faded over 1 s: 0.2 · (1 − e^{−3}) after 3 s; across the ±π seam.
+        let want = wrap_angle(3.36 + 0.2 * TURN_FADE_S * (1.0 - (-3.0f64).exp()));
+        assert!(
+            (f.yaw[14] as f64 - want).abs() < 1e-4,
+            "{} vs {want}",
+            f.yaw[14]
+        );
+        let want = 6.8 + 1.0 * ACCEL_FADE_S * (1.0 - (-3.0f64 / ACCEL_FADE_S).exp());
+        assert!((f.speed[14] as f64 - want).abs() < 1e-4);
+        let one = ctra_fitted(&hist[9..], 3);
+        assert_eq!(one, constant_velocity(&states[9], 3));
+        // A 5° outlier in the current frame of a straight drive.
+        let mut straight: Vec<Vehicle> = (0..10).map(|_| vehicle("a")).collect();
+        straight[9].yaw += 5f64.to_radians();
+        let hist: Vec<(f64, &Vehicle)> = straight
+            .iter()
+            .enumerate()
+            .map(|(k, v)| ((k as f64 - 9.0) * DT, v))
+            .collect();
+        let fitted = ctra_fitted(&hist, 15).yaw[14] as f64 - straight[0].yaw;
+        let raw = ctra(&straight[9], Some(&straight[8]), 15).yaw[14] as f64 - straight[0].yaw;
+        assert!(fitted.abs() < raw.abs() / 10.0, "{fitted} vs {raw}");
+    }
     use crate::dataset::windows::tests::vehicle;
 
     #[test]

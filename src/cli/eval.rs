@@ -11,6 +11,19 @@ use maip::infer::Draws;
 use maip::model::Artifact;
 use maip::scenario::Split;
 
+/// `--noise`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Noise {
+    None,
+    Tracker,
+}
+
+impl Noise {
+    fn tracker(self) -> Option<maip::dataset::tracker::TrackerNoise> {
+        (self == Self::Tracker).then_some(maip::dataset::tracker::TrackerNoise::TRACKER)
+    }
+}
+
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Data set directory (IDM's desired speed is fitted on its training split).
@@ -51,6 +64,11 @@ pub struct Args {
     /// them, or independently.
     #[arg(long, value_enum, default_value_t = Draws::Quasi)]
     latent_draws: Draws,
+    /// The input history every method sees: as recorded, or as a tracker reports it (σ 0.3 m
+    /// position, 2° yaw, 0.3 m/s speed, 0.5 m/s² acceleration, 2 % of frames dropped, 5 % of
+    /// tracks late; src/dataset/tracker.rs). The recorded future is scored either way.
+    #[arg(long, value_enum, default_value_t = Noise::None)]
+    noise: Noise,
     /// Also write the scores as JSON here (for a family: per map and per map group, and the
     /// bars' verdicts).
     #[arg(long)]
@@ -105,7 +123,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         Artifact::load(p, &device()).with_context(|| format!("loading {}", p.display()))
     };
     // Each method with the artifact directories it came from.
-    let mut methods = vec![Method::ConstantVelocity, Method::Ctra, Method::Idm(idm)];
+    let mut methods = vec![
+        Method::ConstantVelocity,
+        Method::Ctra,
+        Method::CtraFitted,
+        Method::Idm(idm),
+    ];
     let mut sources: Vec<Vec<PathBuf>> = vec![Vec::new(); methods.len()];
     for p in &a.models {
         methods.push(Method::Model(Box::new(load(p)?)));
@@ -127,6 +150,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         frame_stride: a.frame_stride,
         seed: a.seed,
         draws: a.latent_draws,
+        noise: a.noise.tracker(),
     };
     for m in &methods {
         let res = resolution(m);
@@ -279,7 +303,12 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
     let load = |p: &PathBuf| {
         Artifact::load(p, &device()).with_context(|| format!("loading {}", p.display()))
     };
-    let mut methods = vec![Method::ConstantVelocity, Method::Ctra, Method::Idm(idm)];
+    let mut methods = vec![
+        Method::ConstantVelocity,
+        Method::Ctra,
+        Method::CtraFitted,
+        Method::Idm(idm),
+    ];
     // Each method's model directory, for telling apart methods that share a label: none for
     // the baselines and the ensemble.
     let mut dirs: Vec<Option<&std::path::Path>> = vec![None; methods.len()];
@@ -300,6 +329,7 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
         frame_stride: a.frame_stride,
         seed: a.seed,
         draws: a.latent_draws,
+        noise: a.noise.tracker(),
     };
     let started = std::time::Instant::now();
     let mut scores = evaluate_family(
@@ -486,7 +516,7 @@ fn relative_to_out(path: &std::path::Path, a: &Args) -> String {
 /// Relative cost of evaluating a method: network passes per frame.
 fn cost(m: &Method) -> usize {
     match m {
-        Method::ConstantVelocity | Method::Ctra | Method::Idm(_) => 0,
+        Method::ConstantVelocity | Method::Ctra | Method::CtraFitted | Method::Idm(_) => 0,
         Method::Model(_) => 1,
         Method::Ensemble(v) => v.len(),
     }

@@ -614,6 +614,7 @@ mod tests {
             kde_nll: None,
             min_fde_at: fde.to_vec(),
             mean_fde_at: fde.map(|v| v * 2.0).to_vec(),
+            ..Scores::default()
         };
         MethodScores {
             method: name.into(),

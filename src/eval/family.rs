@@ -313,6 +313,7 @@ mod tests {
             kde_nll: None,
             min_fde_at: vec![fde; 15],
             mean_fde_at: vec![fde; 15],
+            ..Scores::default()
         };
         let groups = [Group::All]
             .into_iter()

@@ -89,7 +89,7 @@ impl MeanStd {
 }
 
 /// The scores of one method on one set of windows.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Scores {
     pub windows: usize,
     pub samples: usize,
@@ -129,6 +129,45 @@ pub struct Scores {
     pub min_fde_at: Vec<f64>,
     #[serde(default)]
     pub mean_fde_at: Vec<f64>,
+    /// minADE / minFDE / miss rate over the first [`FIELD_K`] samples (the field's K = 6);
+    /// `None` for a method with fewer samples.
+    #[serde(default)]
+    pub min_ade_6: Option<f64>,
+    #[serde(default)]
+    pub min_fde_6: Option<f64>,
+    #[serde(default)]
+    pub miss_rate_6: Option<f64>,
+    /// Calibration at the horizon: the share of windows whose recorded final position lies
+    /// inside the samples' 50 % and 90 % highest-density regions (of their KDE, the region's
+    /// level set by the samples' own densities); `None` for one sample.
+    #[serde(default)]
+    pub inside_50: Option<f64>,
+    #[serde(default)]
+    pub inside_90: Option<f64>,
+}
+
+/// The field's K for minADE / minFDE (Argoverse, nuScenes).
+pub const FIELD_K: usize = 6;
+
+/// Whether `at` lies inside the region of highest KDE density of `points` holding a share
+/// `p` of the probability: its density under the KDE at least that of the `⌈p·(n+1)⌉`-th
+/// densest point, each point's density taken under the KDE of the others (leave one out, so
+/// the truth and the samples are ranked alike: were the truth one more draw of the same
+/// distribution, it would be inside with probability ≈ p).
+pub fn inside_hdr(points: &[(f64, f64)], at: (f64, f64), p: f64) -> bool {
+    let n = points.len();
+    if n < 3 {
+        return false;
+    }
+    let mut own: Vec<f64> = (0..n)
+        .map(|i| {
+            let others: Vec<(f64, f64)> = (0..n).filter(|&j| j != i).map(|j| points[j]).collect();
+            kde_log_pdf(&others, points[i])
+        })
+        .collect();
+    own.sort_by(|a, b| b.total_cmp(a));
+    let k = ((p * (n + 1) as f64).ceil() as usize).clamp(1, n);
+    kde_log_pdf(points, at) >= own[k - 1]
 }
 
 /// Accumulates windows; every window must come with the same number of samples.
@@ -155,6 +194,13 @@ pub struct Accumulator {
     /// `[step]` sums over windows: the best sample's displacement, the mean position's.
     min_de: Vec<f64>,
     mean_de: Vec<f64>,
+    /// Sums over windows over the first [`FIELD_K`] samples: best ADE, best FDE, misses.
+    min_ade_6: f64,
+    min_fde_6: f64,
+    misses_6: usize,
+    /// Windows whose final position lies inside the 50 % / 90 % regions.
+    inside_50: usize,
+    inside_90: usize,
 }
 
 fn dist(a: (f64, f64), b: (f64, f64)) -> f64 {
@@ -181,6 +227,11 @@ impl Accumulator {
             kde_nll: 0.0,
             min_de: vec![0.0; steps],
             mean_de: vec![0.0; steps],
+            min_ade_6: 0.0,
+            min_fde_6: 0.0,
+            misses_6: 0,
+            inside_50: 0,
+            inside_90: 0,
         }
     }
 
@@ -197,6 +248,16 @@ impl Accumulator {
             let ade = (0..t).map(|i| dist(s.xy[i], truth.xy[i])).sum::<f64>() / t as f64;
             best_ade = best_ade.min(ade);
             best_fde = best_fde.min(dist(s.xy[t - 1], truth.xy[t - 1]));
+            if k + 1 == FIELD_K {
+                self.min_ade_6 += best_ade;
+                self.min_fde_6 += best_fde;
+                self.misses_6 += usize::from(best_fde > MISS_THRESHOLD_M);
+            }
+        }
+        if samples.len() > 1 {
+            let last: Vec<(f64, f64)> = samples.iter().map(|s| s.xy[t - 1]).collect();
+            self.inside_50 += usize::from(inside_hdr(&last, truth.xy[t - 1], 0.5));
+            self.inside_90 += usize::from(inside_hdr(&last, truth.xy[t - 1], 0.9));
         }
         let n = samples.len() as f64;
         for i in 0..t {
@@ -265,6 +326,11 @@ impl Accumulator {
         self.mean_ade += o.mean_ade;
         self.mean_fde += o.mean_fde;
         self.kde_nll += o.kde_nll;
+        self.min_ade_6 += o.min_ade_6;
+        self.min_fde_6 += o.min_fde_6;
+        self.misses_6 += o.misses_6;
+        self.inside_50 += o.inside_50;
+        self.inside_90 += o.inside_90;
         for i in 0..self.steps {
             self.sq_mean_yaw[i] += o.sq_mean_yaw[i];
             self.sq_mean_speed[i] += o.sq_mean_speed[i];
@@ -303,6 +369,11 @@ impl Accumulator {
             kde_nll: (self.samples > 1).then(|| self.kde_nll / n),
             min_fde_at: self.min_de.iter().map(|x| x / n).collect(),
             mean_fde_at: self.mean_de.iter().map(|x| x / n).collect(),
+            min_ade_6: (self.samples >= FIELD_K).then(|| self.min_ade_6 / n),
+            min_fde_6: (self.samples >= FIELD_K).then(|| self.min_fde_6 / n),
+            miss_rate_6: (self.samples >= FIELD_K).then(|| self.misses_6 as f64 / n),
+            inside_50: (self.samples > 1).then(|| self.inside_50 as f64 / n),
+            inside_90: (self.samples > 1).then(|| self.inside_90 as f64 / n),
         }
     }
 }
@@ -311,6 +382,34 @@ impl Accumulator {
 mod tests {
     use super::*;
     use std::f64::consts::PI;
+
+    /// Truths drawn from the samples' own distribution fall inside the 50 % and 90 % regions
+    /// about half and nine tenths of the time; a far-off truth is outside both.
+    #[test]
+    fn the_density_regions_hold_their_share_of_the_truths() {
+        use rand::SeedableRng;
+        use rand_distr::{Distribution, StandardNormal};
+        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+        let mut draw = || -> (f64, f64) {
+            let (a, b): (f64, f64) = (
+                StandardNormal.sample(&mut rng),
+                StandardNormal.sample(&mut rng),
+            );
+            (3.0 * a, b)
+        };
+        let (mut in50, mut in90, n) = (0, 0, 3000);
+        for _ in 0..n {
+            let pts: Vec<(f64, f64)> = (0..20).map(|_| draw()).collect();
+            let truth = draw();
+            in50 += usize::from(inside_hdr(&pts, truth, 0.5));
+            in90 += usize::from(inside_hdr(&pts, truth, 0.9));
+        }
+        let (a, b) = (in50 as f64 / n as f64, in90 as f64 / n as f64);
+        assert!((a - 0.5).abs() < 0.06, "50 %: {a}");
+        assert!((b - 0.9).abs() < 0.04, "90 %: {b}");
+        let pts: Vec<(f64, f64)> = (0..20).map(|_| draw()).collect();
+        assert!(!inside_hdr(&pts, (40.0, 0.0), 0.9));
+    }
 
     #[test]
     fn kde_log_density_is_a_density_and_is_floored() {

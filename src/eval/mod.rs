@@ -29,6 +29,9 @@ pub enum Method {
     ConstantVelocity,
     /// Constant turn rate and acceleration.
     Ctra,
+    /// CTRA fitted over the history, its turn rate and acceleration fading
+    /// ([`crate::baselines::ctra_fitted`]).
+    CtraFitted,
     Idm(idm::IdmParams),
     /// A trained model sampled K times per vehicle.
     Model(Box<Artifact>),
@@ -54,6 +57,7 @@ impl Method {
         match self {
             Self::ConstantVelocity => "constant velocity".into(),
             Self::Ctra => "CTRA".into(),
+            Self::CtraFitted => "CTRA (fitted, fading)".into(),
             Self::Idm(_) => "IDM".into(),
             Self::Model(a) => trained(a),
             Self::Ensemble(m) => format!(
@@ -67,7 +71,7 @@ impl Method {
     /// The network, for the learned methods.
     pub fn kind(&self) -> Option<ModelKind> {
         match self {
-            Self::ConstantVelocity | Self::Ctra | Self::Idm(_) => None,
+            Self::ConstantVelocity | Self::Ctra | Self::CtraFitted | Self::Idm(_) => None,
             Self::Model(a) => Some(a.meta.model.kind),
             Self::Ensemble(m) => m.first().map(|a| a.meta.model.kind),
         }
@@ -75,7 +79,7 @@ impl Method {
 
     fn samples(&self, k: usize) -> usize {
         match self {
-            Self::ConstantVelocity | Self::Ctra | Self::Idm(_) => 1,
+            Self::ConstantVelocity | Self::Ctra | Self::CtraFitted | Self::Idm(_) => 1,
             Self::Model(a) if a.model.latent() == 0 => 1,
             Self::Model(_) => k,
             Self::Ensemble(m) => m.len(),
@@ -202,7 +206,14 @@ pub struct EvalSettings {
     pub seed: u64,
     /// How each vehicle's K latent draws are made (the service's default: quasi-random).
     pub draws: Draws,
+    /// Perturb every method's input history as a tracker reports it (the recorded future,
+    /// which it is scored against, stays clean); `None`: the recorded history.
+    pub noise: Option<crate::dataset::tracker::TrackerNoise>,
 }
+
+/// Frames of history perturbed before each evaluated frame under [`EvalSettings::noise`]:
+/// more than any model or baseline reads.
+const NOISY_HISTORY: usize = 30;
 
 /// Gives every method of `results` (in `methods`' order, as the evaluations return them) a
 /// row label of its own: where two share one ("MAIP (full)" for two checkpoints of one
@@ -323,6 +334,23 @@ fn predict(
                 vec![from_future(v, &ctra(v, prev, s.horizon))]
             })
             .collect(),
+        Method::CtraFitted => ids
+            .iter()
+            .map(|v| {
+                // The vehicle's states back from now while it was seen without a gap.
+                let mut hist: Vec<(f64, &Vehicle)> = (0..crate::baselines::FIT_FRAMES)
+                    .map_while(|k| {
+                        let f = &frames[t.checked_sub(k)?];
+                        Some((f.time - frames[t].time, f.vehicle(&v.id)?))
+                    })
+                    .collect();
+                hist.reverse();
+                vec![from_future(
+                    v,
+                    &crate::baselines::ctra_fitted(&hist, s.horizon),
+                )]
+            })
+            .collect(),
         Method::Idm(p) => ids
             .iter()
             .map(|v| {
@@ -408,14 +436,33 @@ pub fn tally(
         settings: s,
         device,
     };
-    for ep in episodes {
+    for (e, ep) in episodes.iter().enumerate() {
         let frames = &ep.frames;
         for t in (0..frames.len()).step_by(s.frame_stride.max(1)) {
             let ids = targets(frames, t, s.horizon);
             if ids.is_empty() {
                 continue;
             }
-            let preds = predict(method, &ctx, frames, t, &ids, &mut rng)?;
+            let preds = match &s.noise {
+                None => predict(method, &ctx, frames, t, &ids, &mut rng)?,
+                Some(noise) => {
+                    // The same perturbation for every method: seeded by the window alone.
+                    let mut nrng = StdRng::seed_from_u64(
+                        s.seed ^ ((e as u64) << 32 | t as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15),
+                    );
+                    let from = t.saturating_sub(NOISY_HISTORY);
+                    let window = noise.perturb(&frames[from..=t], &mut nrng);
+                    let now = &window[t - from];
+                    let seen: Vec<&Vehicle> = ids
+                        .iter()
+                        .map(|v| {
+                            now.vehicle(&v.id)
+                                .expect("the current frame keeps every vehicle")
+                        })
+                        .collect();
+                    predict(method, &ctx, &window, t - from, &seen, &mut rng)?
+                }
+            };
             for (v, samples) in ids.iter().zip(&preds) {
                 let tr = truth(frames, t, &v.id, s.horizon);
                 let mut groups = Group::of(&classifier.classify(&frames[t], v));

@@ -42,25 +42,35 @@ pub fn displacement(results: &[MethodScores], group: Group) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "| method | samples | windows | minADE (m) | minFDE (m) | miss rate @2 m | ADE of mean (m) | FDE of mean (m) | KDE NLL |"
+        "| method | samples | windows | minADE₆ (m) | minFDE₆ (m) | minADE (m) | minFDE (m) | miss rate @2 m | ADE of mean (m) | FDE of mean (m) | KDE NLL | truth in 50 % / 90 % region |"
     );
-    let _ = writeln!(out, "|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    let _ = writeln!(
+        out,
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+    );
+    let opt = |v: Option<f64>| v.map_or("–".into(), |v| format!("{v:.3}"));
     for r in results {
         let Some(s) = r.groups.get(&group) else {
             continue;
         };
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} |",
+            "| {} | {} | {} | {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {} | {} |",
             r.method,
             s.samples,
             s.windows,
+            opt(s.min_ade_6),
+            opt(s.min_fde_6),
             s.min_ade,
             s.min_fde,
             s.miss_rate,
             s.mean_ade,
             s.mean_fde,
-            s.kde_nll.map_or("–".into(), |v| format!("{v:.2}"))
+            s.kde_nll.map_or("–".into(), |v| format!("{v:.2}")),
+            match (s.inside_50, s.inside_90) {
+                (Some(a), Some(b)) => format!("{:.0} % / {:.0} %", a * 100.0, b * 100.0),
+                _ => "–".into(),
+            }
         );
     }
     out
@@ -367,6 +377,7 @@ mod tests {
             kde_nll: None,
             min_fde_at: vec![fde; 5],
             mean_fde_at: vec![fde; 5],
+            ..Scores::default()
         };
         MethodScores {
             method: method.into(),

@@ -297,6 +297,7 @@ fn evaluation_of_a_tiny_model_end_to_end() {
         frame_stride: 10,
         seed: 1,
         draws: Default::default(),
+        noise: None,
     };
     let methods = [
         Method::ConstantVelocity,
