@@ -131,11 +131,19 @@ fn main() -> anyhow::Result<ExitCode> {
         .with(plain)
         .with(tracer.map(|t| tracing_opentelemetry::layer().with_tracer(t)))
         .init();
-    let ok = cli::run(args);
+    let ran = cli::run(args);
     drop(otel);
-    Ok(if ok? {
-        ExitCode::SUCCESS
-    } else {
-        ExitCode::FAILURE
+    Ok(match ran {
+        Ok(true) => ExitCode::SUCCESS,
+        Ok(false) => ExitCode::FAILURE,
+        Err(e) => {
+            // What went wrong and why, on one line: a user's mistake (a missing file, a bad
+            // option) is not a crash, so no backtrace, whatever RUST_BACKTRACE says.
+            #[allow(clippy::print_stderr)]
+            {
+                eprintln!("Error: {e:#}");
+            }
+            ExitCode::FAILURE
+        }
     })
 }

@@ -37,9 +37,22 @@ impl Drop for Otel {
     }
 }
 
-/// Starts exporting to `endpoint` (`http://collector:4317`) as service `maip`
-/// (`OTEL_SERVICE_NAME` and `OTEL_RESOURCE_ATTRIBUTES` add to the resource); the tracer
-/// goes to a `tracing_opentelemetry` layer. W3C trace context is the propagator.
+/// Whether the environment names the service: `OTEL_SERVICE_NAME`, or `service.name=` among
+/// `OTEL_RESOURCE_ATTRIBUTES`' comma-separated pairs (either non-empty).
+fn names_service(service_name: Option<&str>, attributes: Option<&str>) -> bool {
+    service_name.is_some_and(|s| !s.trim().is_empty())
+        || attributes.is_some_and(|a| {
+            a.split(',').any(|kv| {
+                kv.split_once('=')
+                    .is_some_and(|(k, v)| k.trim() == "service.name" && !v.trim().is_empty())
+            })
+        })
+}
+
+/// Starts exporting to `endpoint` (`http://collector:4317`) as service `maip`, or as
+/// `OTEL_SERVICE_NAME` (or `service.name` in `OTEL_RESOURCE_ATTRIBUTES`) says (both add to the
+/// resource); the tracer goes to a `tracing_opentelemetry` layer. W3C trace context is the
+/// propagator.
 pub fn start(endpoint: &str) -> Result<(Otel, opentelemetry_sdk::trace::Tracer), OtelError> {
     let runtime = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(1)
@@ -60,11 +73,18 @@ pub fn start(endpoint: &str) -> Result<(Otel, opentelemetry_sdk::trace::Tracer),
     };
     let provider = opentelemetry_sdk::trace::SdkTracerProvider::builder()
         .with_batch_exporter(exporter)
-        .with_resource(
-            opentelemetry_sdk::Resource::builder()
-                .with_service_name("maip")
-                .build(),
-        )
+        .with_resource({
+            // The builder reads both variables; a name of ours would override theirs.
+            let resource = opentelemetry_sdk::Resource::builder();
+            let named = names_service(
+                std::env::var("OTEL_SERVICE_NAME").ok().as_deref(),
+                std::env::var("OTEL_RESOURCE_ATTRIBUTES").ok().as_deref(),
+            );
+            match named {
+                true => resource.build(),
+                false => resource.with_service_name("maip").build(),
+            }
+        })
         .build();
     let tracer = provider.tracer("maip");
     opentelemetry::global::set_text_map_propagator(
@@ -100,4 +120,25 @@ pub fn adopt_remote_parent(headers: &HeaderMap, span: &tracing::Span) {
     let cx = opentelemetry::global::get_text_map_propagator(|p| p.extract(&Headers(headers)));
     // Fails only where no OpenTelemetry layer is installed (no endpoint): nothing to do.
     let _ = span.set_parent(cx);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::names_service;
+
+    /// An operator's service name wins over ours, from either variable.
+    #[test]
+    fn the_environment_names_the_service_when_it_says_so() {
+        assert!(!names_service(None, None));
+        assert!(names_service(Some("maip-eu-1"), None));
+        assert!(!names_service(
+            Some(" "),
+            Some("deployment.environment=prod")
+        ));
+        assert!(names_service(None, Some("team=ml, service.name=predictor")));
+        assert!(!names_service(
+            None,
+            Some("service.namespace=x,service.name=")
+        ));
+    }
 }

@@ -63,9 +63,11 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
             source,
         })?;
     let maps = MapRegistry::load(&settings.maps, &artifact.meta)?;
+    super::telemetry::build_info(artifact.meta.model.kind.name(), &artifact.meta.version);
     tracing::info!(
         model = %artifact.meta.model.kind,
         version = %artifact.meta.version,
+        commit = super::telemetry::COMMIT,
         backend = settings.backend.name(),
         maps = ?maps.ids(),
         "model loaded"

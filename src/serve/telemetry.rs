@@ -36,6 +36,21 @@ pub fn prometheus() -> &'static PrometheusHandle {
     })
 }
 
+/// The commit the binary was built from (build.rs), "unknown" where it could not tell.
+pub const COMMIT: &str = env!("MAIP_COMMIT");
+
+/// `maip_build_info{version, commit, model, model_version} 1`, once the model is loaded.
+pub fn build_info(model: &str, model_version: &str) {
+    metrics::gauge!(
+        "maip_build_info",
+        "version" => env!("CARGO_PKG_VERSION"),
+        "commit" => COMMIT,
+        "model" => model.to_owned(),
+        "model_version" => model_version.to_owned()
+    )
+    .set(1.0);
+}
+
 /// The RPCs each transport counts in `maip_requests_total`.
 const RPCS: [(&str, &[&str]); 2] = [
     ("http", &["Predict", "RegisterMap", "DeleteMap"]),
@@ -177,8 +192,10 @@ fn describe() {
         "maip_vehicles_outside_map_total",
         "Vehicles left out of an answer for standing outside the map's raster square"
     );
-    describe_gauge!("maip_build_info", "1, labelled with the server's version");
-    metrics::gauge!("maip_build_info", "version" => env!("CARGO_PKG_VERSION")).set(1.0);
+    describe_gauge!(
+        "maip_build_info",
+        "1, labelled with the server's version and commit and the model it serves"
+    );
 
     for (transport, rpcs) in RPCS {
         for &rpc in rpcs {

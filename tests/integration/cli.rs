@@ -2,11 +2,14 @@
 
 use crate::common::maip;
 
+/// A user's mistake is an error message, not a crash: no backtrace even under
+/// `RUST_BACKTRACE=1`.
 #[test]
 fn without_sumo_it_says_how_to_install_it() {
     let out = maip()
         .args(["simulate", "--duration", "10"])
         .env_remove("SUMO_HOME")
+        .env("RUST_BACKTRACE", "1")
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
         .unwrap();
@@ -14,6 +17,11 @@ fn without_sumo_it_says_how_to_install_it() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("SUMO_HOME is not set"), "{err}");
     assert!(err.contains("scripts/install-sumo.sh"), "{err}");
+    assert!(err.starts_with("Error: "), "{err}");
+    assert!(
+        !err.contains("backtrace") && !err.contains("main.rs"),
+        "{err}"
+    );
 }
 
 #[test]

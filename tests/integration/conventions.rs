@@ -622,12 +622,21 @@ async fn metrics_have_help_build_info_and_zeros_and_count_what_the_decoder_refus
         assert!(text.contains(&format!("# HELP {n} ")), "no HELP for {n}");
         assert!(text.contains(&format!("# TYPE {n} ")), "no TYPE for {n}");
     }
+    // The version, the commit (this checkout's), the model and its version.
+    #[allow(deprecated)] // NdArray is the service's CPU backend
+    let info = maip::model::Artifact::load(&s.model, &burn::tensor::Device::ndarray())
+        .unwrap()
+        .meta;
+    let commit = maip::serve::telemetry::COMMIT;
+    assert!(commit.len() >= 7 && commit != "unknown", "{commit}");
     assert_eq!(
         sample(
             &text,
             &format!(
-                "maip_build_info{{version=\"{}\"}}",
-                env!("CARGO_PKG_VERSION")
+                "maip_build_info{{version=\"{}\",commit=\"{commit}\",model=\"{}\",model_version=\"{}\"}}",
+                env!("CARGO_PKG_VERSION"),
+                info.model.kind.name(),
+                info.version
             )
         ),
         Some(1.0)
