@@ -178,6 +178,36 @@ async fn the_python_package_calls_a_server_with_tls_and_a_key_and_retries() {
         "the package's unit tests: {}",
         String::from_utf8_lossy(&out.stderr)
     );
+    // Its sdist carries the proto, so it builds away from the repository.
+    let dist = tempfile::tempdir().unwrap();
+    let out = tokio::task::block_in_place(|| {
+        Command::new(python())
+            .current_dir(root().join("client/python"))
+            .args(["setup.py", "-q", "sdist", "--dist-dir"])
+            .arg(dist.path())
+            .output()
+            .unwrap()
+    });
+    assert!(
+        out.status.success(),
+        "sdist: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let _ = std::fs::remove_dir_all(root().join("client/python/src/maip_client.egg-info"));
+    let tarball = std::fs::read_dir(dist.path())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.to_string_lossy().ends_with(".tar.gz"))
+        .expect("an sdist");
+    let listing = Command::new("tar").arg("-tzf").arg(&tarball).output().unwrap();
+    let names: Vec<String> = String::from_utf8_lossy(&listing.stdout)
+        .lines()
+        .map(str::to_owned)
+        .collect();
+    assert!(
+        names.iter().any(|n| n.ends_with("proto/maip/v1/predictor.proto")),
+        "{names:?}"
+    );
     // Installed by scripts/test.sh (`pip install client/python`), stubs generated at build.
     let dir = tempfile::tempdir().unwrap();
     let ca = crate::conventions::test_pki(dir.path());
@@ -201,6 +231,14 @@ async fn the_python_package_calls_a_server_with_tls_and_a_key_and_retries() {
     let got: Value = serde_json::from_str(&ok(out, "live.py")).unwrap();
     let want = reference(&running).await;
     assert_eq!(got["without_key"], "UNAUTHENTICATED");
+    assert_eq!(got["ready"], true);
+    // Past grpc's default 4 MiB receive limit, received whole.
+    assert_eq!(got["big_answer_vehicles"], 70);
+    assert!(
+        got["big_answer_bytes"].as_u64().unwrap() > 4 * 1024 * 1024,
+        "{}",
+        got["big_answer_bytes"]
+    );
     assert_eq!(got["horizon_frames"], 15);
     assert_eq!(got["maps"], serde_json::json!(["intersection"]));
     let ids: Vec<&str> = want

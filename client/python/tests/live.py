@@ -31,6 +31,7 @@ def main() -> None:
         except MaipError as e:
             out["without_key"] = e.code.name
     with Client(a.addr, api_key=a.api_key, ca_cert=a.ca_cert) as maip:
+        out["ready"] = maip.ready(timeout=5.0)
         model = maip.model()
         out["horizon_frames"] = model.horizon_frames
         out["maps"] = [m.id for m in maip.maps()]
@@ -48,6 +49,19 @@ def main() -> None:
         out["stream"] = [
             [i, a.code.name if isinstance(a, MaipError) else len(a.vehicles)] for i, a in answers
         ]
+        # An answer over grpc's default 4 MiB: 70 vehicles (the scene's, copied along the
+        # road a metre apart) at K = 100.
+        crowd = json.loads(json.dumps(scene))
+        for f in crowd["frames"]:
+            base = f["vehicles"]
+            f["vehicles"] = [
+                {**v, "id": f"{v['id']}-{n}", "y": v.get("y", 0.0) + 0.05 * n}
+                for n in range(-(-70 // len(base)))
+                for v in base
+            ][:70]
+        big = maip.predict(crowd, samples=100, seed=1)
+        out["big_answer_bytes"] = big.ByteSize()
+        out["big_answer_vehicles"] = len(big.vehicles)
         try:
             maip.predict({**scene, "mapId": "nowhere"})
         except MaipError as e:

@@ -44,6 +44,35 @@ class Retries(unittest.TestCase):
         self.assertEqual(len(calls), 3)
         self.assertEqual([c.args[0] for c in sleep.call_args_list], [0.02, 0.02])
 
+    def test_a_limit_is_not_retried(self):
+        # grpc's own "Received message larger than max" comes without the server's hint.
+        calls = []
+
+        def method(request, timeout, metadata):
+            calls.append(request)
+            raise FakeError(grpc.StatusCode.RESOURCE_EXHAUSTED)
+
+        with self.assertRaises(MaipError) as e:
+            self.client._call(method, "req", None)
+        self.assertEqual(e.exception.code, grpc.StatusCode.RESOURCE_EXHAUSTED)
+        self.assertEqual(len(calls), 1)
+
+    def test_unreachable_is_retried(self):
+        calls = []
+
+        def method(request, timeout, metadata):
+            calls.append(request)
+            if len(calls) < 2:
+                raise FakeError(grpc.StatusCode.UNAVAILABLE)
+            return "answer"
+
+        with mock.patch("time.sleep"):
+            self.assertEqual(self.client._call(method, "req", None), "answer")
+        self.assertEqual(len(calls), 2)
+
+    def test_nothing_listening_is_not_ready(self):
+        self.assertFalse(self.client.ready(timeout=0.2))
+
     def test_other_errors_raise_at_once_with_the_code(self):
         calls = []
 

@@ -17,10 +17,24 @@ from google.protobuf import json_format
 from maip.v1 import predictor_pb2 as pb
 from maip.v1 import predictor_pb2_grpc as pb_grpc
 
-__all__ = ["Client", "MaipError", "pb"]
+__all__ = ["Client", "MaipError", "pb", "retryable"]
 
-#: Codes a call is tried again after: the server refused it for now.
-RETRYABLE = (grpc.StatusCode.RESOURCE_EXHAUSTED, grpc.StatusCode.UNAVAILABLE)
+#: The largest answer the client takes, bytes: the server's largest (256 vehicles, K = 100,
+#: 3 s: ~18 MB in the point shape) with room to spare. grpc's default is 4 MiB, which a dense
+#: scene at K = 100 passes.
+MAX_RECEIVE_BYTES = 64 * 1024 * 1024
+#: The largest request it sends (the server takes up to 16 MiB).
+MAX_SEND_BYTES = 16 * 1024 * 1024
+
+
+def retryable(err: "MaipError") -> bool:
+    """Whether a failed call may succeed if tried again: the server was unreachable
+    (UNAVAILABLE), or it said it is overloaded (RESOURCE_EXHAUSTED with its retry hint). A
+    RESOURCE_EXHAUSTED without the hint is a limit — an answer over the message size, a
+    request over the server's bounds — that the same call meets again."""
+    if err.code == grpc.StatusCode.UNAVAILABLE:
+        return True
+    return err.code == grpc.StatusCode.RESOURCE_EXHAUSTED and err.retry_after is not None
 
 Scene = Union[pb.PredictRequest, Mapping[str, Any]]
 FrameLike = Union[pb.Frame, Mapping[str, Any]]
@@ -56,8 +70,10 @@ class Client:
       (which implies TLS).
     - `timeout`: the deadline of every call, s (it travels to the server, which drops the work
       past it).
-    - `retries`: tries after the first for RESOURCE_EXHAUSTED / UNAVAILABLE; the wait is the
-      server's hint, else `backoff · 2ⁿ` with full jitter, at most `max_backoff`.
+    - `retries`: tries after the first for what [`retryable`] says may pass when tried again;
+      the wait is the server's hint, else `backoff · 2ⁿ` with full jitter, at most
+      `max_backoff`.
+    - `max_receive_bytes`, `max_send_bytes`: the channel's message limits.
     """
 
     def __init__(
@@ -71,15 +87,25 @@ class Client:
         retries: int = 3,
         backoff: float = 0.05,
         max_backoff: float = 2.0,
+        max_receive_bytes: int = MAX_RECEIVE_BYTES,
+        max_send_bytes: int = MAX_SEND_BYTES,
     ) -> None:
+        options = [
+            ("grpc.max_receive_message_length", max_receive_bytes),
+            ("grpc.max_send_message_length", max_send_bytes),
+        ]
         if tls or ca_cert:
             root = None
             if ca_cert:
                 with open(ca_cert, "rb") as f:
                     root = f.read()
-            self._channel = grpc.secure_channel(target, grpc.ssl_channel_credentials(root))
+            self._channel = grpc.secure_channel(
+                target, grpc.ssl_channel_credentials(root), options=options
+            )
         else:
-            self._channel = grpc.insecure_channel(target)
+            self._channel = grpc.insecure_channel(target, options=options)
+        # grpc.health.v1.Health/Check, as bytes: the health protos are not this package's.
+        self._health = self._channel.unary_unary("/grpc.health.v1.Health/Check")
         self._stub = pb_grpc.PredictorStub(self._channel)
         self._metadata = (("authorization", f"Bearer {api_key}"),) if api_key else ()
         self.timeout = timeout
@@ -103,7 +129,7 @@ class Client:
                 return method(request, timeout=deadline, metadata=self._metadata)
             except grpc.RpcError as e:
                 err = _error(e)
-                if err.code not in RETRYABLE or attempt == self.retries:
+                if not retryable(err) or attempt == self.retries:
                     raise err from None
                 wait = err.retry_after
                 if wait is None:
@@ -181,12 +207,15 @@ class Client:
         return self._call(self._stub.GetModelInfo, pb.GetModelInfoRequest(), None)
 
     def ready(self, timeout: float = 1.0) -> bool:
-        """Whether the channel connects within `timeout`, s."""
+        """Whether the server says it is SERVING within `timeout`, s (its gRPC health service:
+        not before it has loaded the model and cached every map, nor while it drains)."""
         try:
-            grpc.channel_ready_future(self._channel).result(timeout=timeout)
-            return True
-        except grpc.FutureTimeoutError:
+            # HealthCheckRequest{service: ""} is empty; HealthCheckResponse{status: SERVING}
+            # is field 1 = 1.
+            answer = self._health(b"", timeout=timeout, metadata=self._metadata)
+        except grpc.RpcError:
             return False
+        return answer == b"\x08\x01"
 
 
 def _request(scene: Scene) -> pb.PredictRequest:
