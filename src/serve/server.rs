@@ -113,6 +113,7 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
         engine.clone(),
         super::http::HttpOptions {
             limits: super::http::BodyLimits::new(settings.max_body_bytes, settings.max_net_bytes),
+            body_timeout: Duration::from_millis(settings.body_timeout_ms),
             keys: settings.api_keys(),
             cors_allow_origins: settings.cors_allow_origins.clone(),
         },

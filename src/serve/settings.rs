@@ -147,6 +147,10 @@ pub struct Settings {
     /// ms; else the connection is closed (an idle keep-alive connection too).
     #[arg(long, env = "MAIP_HEADER_TIMEOUT_MS", default_value_t = 5000)]
     pub header_timeout_ms: u64,
+    /// An HTTP request's body must have arrived whole within this after its head, ms; else
+    /// the answer is 408 and the connection is closed.
+    #[arg(long, env = "MAIP_BODY_TIMEOUT_MS", default_value_t = 15000)]
+    pub body_timeout_ms: u64,
     /// Largest request body (HTTP) or message (gRPC), bytes.
     #[arg(long, env = "MAIP_MAX_BODY_BYTES", default_value_t = 4 << 20)]
     pub max_body_bytes: usize,
@@ -244,6 +248,7 @@ impl Settings {
             ("max-body-bytes", self.max_body_bytes),
             ("max-connections", self.max_connections),
             ("header-timeout-ms", self.header_timeout_ms as usize),
+            ("body-timeout-ms", self.body_timeout_ms as usize),
             ("max-samples", self.max_samples as usize),
             ("max-cached-maps", self.max_cached_maps),
             ("max-net-bytes", self.max_net_bytes),

@@ -495,6 +495,59 @@ async fn read_until_closed(c: &mut tokio::net::TcpStream, within: Duration) -> (
     }
 }
 
+/// A body that stops arriving does not hold its connection: `--body-timeout-ms` after the head
+/// the answer is 408, naming the option, and the connection is closed; a body that arrives in
+/// time, in pieces, is served.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_body_that_stops_arriving_is_answered_408_and_its_connection_closed() {
+    use tokio::io::AsyncWriteExt;
+    use tokio::net::TcpStream;
+    let mut s = settings();
+    s.body_timeout_ms = 400;
+    let running = start(&s).await;
+    let body = serde_json::to_vec(&scene(busiest(), Some(1))).unwrap();
+    let head = format!(
+        "POST /v1/predict HTTP/1.1\r\nHost: maip\r\nContent-Type: application/json\r\n\
+         Content-Length: {}\r\n\r\n",
+        body.len()
+    );
+    // Half the body, then nothing.
+    let mut stalled = TcpStream::connect(running.http_addr).await.unwrap();
+    stalled.write_all(head.as_bytes()).await.unwrap();
+    stalled.write_all(&body[..body.len() / 2]).await.unwrap();
+    let started = std::time::Instant::now();
+    let (answer, closed) = read_until_closed(&mut stalled, Duration::from_secs(5)).await;
+    assert!(closed, "still open after 5 s: {answer}");
+    assert!(answer.starts_with("HTTP/1.1 408"), "{answer}");
+    assert!(answer.contains("--body-timeout-ms"), "{answer}");
+    assert!(
+        started.elapsed() < Duration::from_secs(3),
+        "{:?}",
+        started.elapsed()
+    );
+    // In two pieces 100 ms apart, well inside the deadline: answered.
+    let mut slow = TcpStream::connect(running.http_addr).await.unwrap();
+    slow.write_all(head.as_bytes()).await.unwrap();
+    slow.write_all(&body[..body.len() / 2]).await.unwrap();
+    tokio::time::sleep(Duration::from_millis(100)).await;
+    slow.write_all(&body[body.len() / 2..]).await.unwrap();
+    let mut got = Vec::new();
+    let mut buf = [0u8; 65536];
+    let until = tokio::time::Instant::now() + Duration::from_secs(10);
+    while !String::from_utf8_lossy(&got).contains("\r\n\r\n") {
+        use tokio::io::AsyncReadExt;
+        let n = tokio::time::timeout_at(until, slow.read(&mut buf))
+            .await
+            .unwrap()
+            .unwrap();
+        assert!(n > 0, "closed: {}", String::from_utf8_lossy(&got));
+        got.extend_from_slice(&buf[..n]);
+    }
+    let text = String::from_utf8_lossy(&got);
+    assert!(text.starts_with("HTTP/1.1 200"), "{text}");
+    running.shutdown().await;
+}
+
 /// A client cannot hold the server's sockets for nothing: a connection that sends nothing,
 /// or half a request head, is closed after `--header-timeout-ms`, and at `--max-connections`
 /// a new one takes the slot of the oldest of them (closed at once) — or, when every open

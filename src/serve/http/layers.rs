@@ -1,6 +1,12 @@
 //! The layers every route passes ([`super::router`] stacks them): CORS, the API key check, JSON
-//! error bodies for the router's and the layers' own errors, 413 from a declared length.
+//! error bodies for the router's and the layers' own errors, 413 from a declared length, 408
+//! for a body that does not arrive in time.
 
+use std::future::Future;
+use std::pin::Pin;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::task::{Context, Poll};
 use std::time::Duration;
 
 use axum::Json;
@@ -146,3 +152,89 @@ pub(super) async fn declared_length(
         _ => next.run(req).await,
     }
 }
+
+/// Every request body must have arrived whole `timeout` after its head: past it the handler's
+/// read fails, the answer is 408 and an HTTP/1 connection is closed after it (a body that
+/// stops arriving would otherwise hold its connection, and its slot under the cap, for as long
+/// as the client likes). The deadline is one for the whole body, not per chunk, so a body
+/// trickled a byte at a time meets it too.
+pub(super) async fn body_deadline(
+    State(timeout): State<Duration>,
+    req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let expired = Arc::new(AtomicBool::new(false));
+    let (parts, body) = req.into_parts();
+    let version = parts.version;
+    let body = Deadlined {
+        inner: body,
+        sleep: Box::pin(tokio::time::sleep(timeout)),
+        expired: expired.clone(),
+    };
+    let req = axum::extract::Request::from_parts(parts, axum::body::Body::new(body));
+    let answer = next.run(req).await;
+    if !expired.load(Ordering::Acquire) {
+        return answer;
+    }
+    let mut refused = (
+        StatusCode::REQUEST_TIMEOUT,
+        Json(pb::ErrorBody {
+            code: "DEADLINE_EXCEEDED".into(),
+            message: format!(
+                "the request body did not arrive within {} ms (--body-timeout-ms)",
+                timeout.as_millis()
+            ),
+            retry_after_ms: None,
+        }),
+    )
+        .into_response();
+    if version <= axum::http::Version::HTTP_11 {
+        refused.headers_mut().insert(
+            axum::http::header::CONNECTION,
+            HeaderValue::from_static("close"),
+        );
+    }
+    refused
+}
+
+/// A request body that fails once its deadline passes (and says so in `expired`).
+struct Deadlined {
+    inner: axum::body::Body,
+    sleep: Pin<Box<tokio::time::Sleep>>,
+    expired: Arc<AtomicBool>,
+}
+
+impl axum::body::HttpBody for Deadlined {
+    type Data = axum::body::Bytes;
+    type Error = axum::Error;
+
+    fn poll_frame(
+        mut self: Pin<&mut Self>,
+        cx: &mut Context<'_>,
+    ) -> Poll<Option<Result<hyper::body::Frame<Self::Data>, Self::Error>>> {
+        if self.expired.load(Ordering::Acquire) {
+            return Poll::Ready(None);
+        }
+        if let Poll::Ready(frame) = Pin::new(&mut self.inner).poll_frame(cx) {
+            return Poll::Ready(frame);
+        }
+        if self.sleep.as_mut().poll(cx).is_ready() {
+            self.expired.store(true, Ordering::Release);
+            return Poll::Ready(Some(Err(axum::Error::new(BodyTimedOut))));
+        }
+        Poll::Pending
+    }
+
+    fn is_end_stream(&self) -> bool {
+        self.inner.is_end_stream()
+    }
+
+    fn size_hint(&self) -> hyper::body::SizeHint {
+        self.inner.size_hint()
+    }
+}
+
+/// The error a body read gets past [`body_deadline`]'s deadline.
+#[derive(Debug, thiserror::Error)]
+#[error("the request body did not arrive in time")]
+struct BodyTimedOut;

@@ -89,6 +89,8 @@ impl BodyLimits {
 #[derive(Debug, Clone)]
 pub struct HttpOptions {
     pub limits: BodyLimits,
+    /// How long a request body may take to arrive after its head.
+    pub body_timeout: std::time::Duration,
     pub keys: ApiKeys,
     /// CORS origins (`*`: any); empty: no CORS.
     pub cors_allow_origins: Vec<String>,
@@ -138,6 +140,10 @@ pub fn router(engine: Engine, options: HttpOptions) -> axum::Router {
         .layer(axum::middleware::from_fn_with_state(
             limits,
             layers::declared_length,
+        ))
+        .layer(axum::middleware::from_fn_with_state(
+            options.body_timeout,
+            layers::body_deadline,
         ))
         .layer(axum::middleware::from_fn(layers::json_errors))
         .layer(CompressionLayer::new());
