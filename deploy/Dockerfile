@@ -2,8 +2,12 @@
 # The MAIP prediction service: a cargo build stage and a slim Debian runtime with the shipped
 # model and maps. From the repository root (BuildKit, the default builder since Docker 23):
 #
-#     docker build -f deploy/Dockerfile -t maip .
-#     docker run --rm -p 8080:8080 -p 50051:50051 maip
+#     docker build -f deploy/Dockerfile -t maip:0.1.0 --build-arg MAIP_COMMIT="$(git rev-parse --short=12 HEAD)" .
+#     docker run --rm -p 8080:8080 -p 50051:50051 maip:0.1.0
+#
+# Tag images with the crate's version (Cargo.toml), not `latest`: the Kubernetes base and the
+# compose file name that tag. MAIP_COMMIT (the build has no .git) goes into
+# `maip_build_info{commit}` and the image's OCI labels.
 #
 # The wgpu variant (`--backend wgpu`; the runtime then carries Mesa's Vulkan drivers, which
 # also serve as a software fallback without a GPU):
@@ -27,6 +31,8 @@ ARG RUNTIME_IMAGE=debian:bookworm-20261123-slim@sha256:e67eeead736ff7bbe258ef088
 
 FROM ${RUST_IMAGE} AS build
 ARG FEATURES=""
+# Read by build.rs (maip_build_info{commit}).
+ARG MAIP_COMMIT=""
 WORKDIR /src
 COPY . .
 # protoc comes from protoc-bin-vendored: nothing to install. The `dist` profile strips the
@@ -41,6 +47,14 @@ RUN --mount=type=cache,target=/usr/local/cargo/registry,sharing=locked \
 
 FROM ${RUNTIME_IMAGE} AS runtime
 ARG FEATURES=""
+ARG MAIP_COMMIT=""
+ARG VERSION=0.1.0
+LABEL org.opencontainers.image.title="maip" \
+      org.opencontainers.image.description="Multi-agent interactive trajectory prediction at urban intersections, as a gRPC and HTTP/JSON service" \
+      org.opencontainers.image.version="${VERSION}" \
+      org.opencontainers.image.revision="${MAIP_COMMIT}" \
+      org.opencontainers.image.licenses="Apache-2.0" \
+      org.opencontainers.image.source="https://github.com/maip/maip"
 RUN case ",$(echo "${FEATURES}" | tr -d ' ')," in *,wgpu,*) \
         apt-get update \
         && apt-get install -y --no-install-recommends mesa-vulkan-drivers libvulkan1 \
@@ -68,7 +82,8 @@ ENV MAIP_HOST=0.0.0.0 \
 # rest of the file system can be read-only.
 VOLUME /var/lib/maip/maps
 EXPOSE 8080 50051
-# gRPC health (SERVING once the model is loaded and every map cached); no curl needed.
+# gRPC health (SERVING once the model is loaded and every map cached); no curl needed. It
+# follows the server's MAIP_GRPC_PORT, and speaks TLS where MAIP_TLS_CERT is set.
 HEALTHCHECK --interval=10s --timeout=3s --start-period=30s --retries=3 \
-    CMD ["maip", "health", "--addr", "127.0.0.1:50051"]
+    CMD ["maip", "health"]
 ENTRYPOINT ["maip", "serve"]

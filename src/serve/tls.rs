@@ -36,7 +36,7 @@ pub enum TlsError {
 /// deprecates it for lacking post-quantum key exchange (X25519MLKEM768); classical ECDHE is
 /// what clients get here.
 #[allow(deprecated)]
-fn provider() -> Arc<CryptoProvider> {
+pub fn provider() -> Arc<CryptoProvider> {
     Arc::new(rustls::crypto::ring::default_provider())
 }
 

@@ -256,12 +256,9 @@ fn the_image_is_non_root_and_serves_the_shipped_defaults() {
     let mut exposed = img.expose.clone();
     exposed.sort();
     assert_eq!(exposed, [defaults.http_port, defaults.grpc_port]);
-    assert_eq!(img.healthcheck[..2], ["maip", "health"]);
-    let addr = &img.healthcheck[img.healthcheck.iter().position(|a| a == "--addr").unwrap() + 1];
-    assert!(
-        addr.ends_with(&format!(":{}", defaults.grpc_port)),
-        "{addr}"
-    );
+    // The check takes its port and TLS from the server's variables, so it has no address of
+    // its own to go stale.
+    assert_eq!(img.healthcheck, ["maip", "health"]);
     // Every setting the image sets is one `maip serve` knows.
     let help = Command::new(env!("CARGO_BIN_EXE_maip"))
         .args(["serve", "--help"])
@@ -277,6 +274,44 @@ fn the_image_is_non_root_and_serves_the_shipped_defaults() {
     for (src, _) in &img.copies {
         assert!(root().join(src).exists(), "COPY {src}");
     }
+}
+
+/// `maip health` speaks TLS to a server with TLS on, where `MAIP_TLS_CERT` says so (as the
+/// container's HEALTHCHECK runs it), and fails a plaintext check against it.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_health_check_follows_the_servers_tls() {
+    let dir = tempfile::tempdir().unwrap();
+    crate::conventions::test_pki(dir.path());
+    let mut s = crate::serve::settings();
+    s.tls_cert = Some(dir.path().join("server.pem"));
+    s.tls_key = Some(dir.path().join("server.key"));
+    let running = crate::serve::start(&s).await;
+    let port = running.grpc_addr.port().to_string();
+    let check = |tls_cert: Option<&std::path::Path>| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_maip"));
+        c.arg("health")
+            .env_remove("MAIP_HEALTH_ADDR")
+            .env_remove("MAIP_TLS_CERT")
+            .env("MAIP_GRPC_PORT", &port);
+        if let Some(cert) = tls_cert {
+            c.env("MAIP_TLS_CERT", cert);
+        }
+        tokio::task::block_in_place(|| c.output().unwrap())
+    };
+    let mut passed = false;
+    for _ in 0..120 {
+        let out = check(s.tls_cert.as_deref());
+        if out.status.success() {
+            assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), "SERVING");
+            passed = true;
+            break;
+        }
+        tokio::time::sleep(Duration::from_millis(250)).await;
+    }
+    assert!(passed, "SERVING over TLS within 30 s");
+    let plain = check(None);
+    assert!(!plain.status.success());
+    running.shutdown().await;
 }
 
 /// The container's process exactly, but on ports the OS picks (read from its log): its entrypoint with its environment
@@ -310,12 +345,13 @@ async fn the_containers_entrypoint_runs_and_its_checks_pass() {
     let mut log = crate::common::ServerLog::follow(&mut child);
     let (http_addr, grpc_addr) = log.listening().await;
 
+    // The HEALTHCHECK as the container runs it: its environment, the port the server got.
     let health = |img: &Image| {
-        let mut args = img.healthcheck[1..].to_vec();
-        let i = args.iter().position(|a| a == "--addr").unwrap() + 1;
-        args[i] = grpc_addr.to_string();
         Command::new(env!("CARGO_BIN_EXE_maip"))
-            .args(args)
+            .args(&img.healthcheck[1..])
+            .env_clear()
+            .envs(&img.env)
+            .env("MAIP_GRPC_PORT", grpc_addr.port().to_string())
             .output()
             .unwrap()
     };
@@ -497,6 +533,24 @@ fn compose_publishes_the_servers_ports_and_prometheus_scrapes_it() {
     let compose = &yaml_docs("deploy/docker-compose.yml")[0];
     let maip = &compose["services"]["maip"];
     assert_eq!(maip["build"]["dockerfile"], "deploy/Dockerfile");
+    // Hardened as the Kubernetes pod is: read-only root, no capabilities, no escalation; the
+    // map store (the image's VOLUME) a volume of its own; a versioned tag.
+    assert_eq!(maip["read_only"], true);
+    assert_eq!(maip["cap_drop"][0], "ALL");
+    assert_eq!(maip["security_opt"][0], "no-new-privileges:true");
+    let store = img.env["MAIP_MAP_STORE"].as_str();
+    assert!(
+        maip["volumes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|v| v.as_str().unwrap().ends_with(&format!(":{store}"))),
+        "{store}"
+    );
+    assert_eq!(
+        maip["image"].as_str().unwrap(),
+        format!("maip:{}", env!("CARGO_PKG_VERSION"))
+    );
     let published: Vec<&str> = maip["ports"]
         .as_array()
         .unwrap()
@@ -707,11 +761,11 @@ fn kustomize_renders_the_base_and_the_secure_overlay_fits_the_server() {
     assert_eq!(rendered, files, "the base renders the four manifests");
 
     let (_, secure) = kustomize("deploy/k8s/overlays/secure");
-    // The overlay changes the Deployment only.
+    // The overlay changes the Deployment and adds the shared map store's claim.
     let others = |docs: &[Value]| -> Vec<Value> {
         let mut v: Vec<Value> = docs
             .iter()
-            .filter(|d| d["kind"] != "Deployment")
+            .filter(|d| d["kind"] != "Deployment" && d["kind"] != "PersistentVolumeClaim")
             .cloned()
             .collect();
         v.sort_by_key(key);
@@ -719,6 +773,27 @@ fn kustomize_renders_the_base_and_the_secure_overlay_fits_the_server() {
     };
     assert_eq!(others(&secure), others(&base));
     let pod = &the_deployment(&secure)["spec"]["template"]["spec"];
+    // Registration is on (an admin token), so every replica mounts one ReadWriteMany store:
+    // a map registered through one is served by all.
+    let claim = secure
+        .iter()
+        .find(|d| d["kind"] == "PersistentVolumeClaim")
+        .expect("the shared map store's claim");
+    assert_eq!(claim["spec"]["accessModes"][0], "ReadWriteMany");
+    let store = pod["volumes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|v| v["name"] == "map-store")
+        .unwrap();
+    assert_eq!(
+        store["persistentVolumeClaim"]["claimName"],
+        claim["metadata"]["name"]
+    );
+    assert!(store.get("emptyDir").is_none(), "{store}");
+    // A fixed image tag, never `latest`.
+    let image = pod["containers"][0]["image"].as_str().unwrap();
+    assert_eq!(image, format!("maip:{}", env!("CARGO_PKG_VERSION")));
     let c = &pod["containers"][0];
     // Every variable it sets is a `maip serve` setting; the TLS files are in the secret's
     // mount; every probe speaks HTTPS.

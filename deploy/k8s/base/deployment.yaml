@@ -43,7 +43,7 @@ spec:
             sizeLimit: 256Mi
       containers:
         - name: maip
-          image: maip:latest
+          image: maip:0.1.0
           imagePullPolicy: IfNotPresent
           ports:
             - name: http

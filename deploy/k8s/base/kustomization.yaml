@@ -7,6 +7,8 @@ resources:
   - service.yaml
   - hpa.yaml
   - pdb.yaml
+# The image of this version (Cargo.toml's; deploy/Dockerfile says how to tag it): a fixed tag,
+# so IfNotPresent never keeps a stale `latest`.
 images:
   - name: maip
-    newTag: latest
+    newTag: 0.1.0

@@ -7,10 +7,12 @@
 #     kubectl apply -k deploy/k8s/overlays/secure
 #
 # The probes then speak HTTPS (the kubelet does not verify the certificate); health and
-# metrics need no key.
+# metrics need no key. With registration on, the replicas share one map store
+# (map-store.yaml: a ReadWriteMany claim in place of the base's per-pod emptyDir).
 apiVersion: kustomize.config.k8s.io/v1beta1
 kind: Kustomization
 resources:
   - ../../base
+  - map-store.yaml
 patches:
   - path: tls-and-keys.yaml

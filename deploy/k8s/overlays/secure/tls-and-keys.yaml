@@ -9,6 +9,11 @@ spec:
         prometheus.io/scheme: https
     spec:
       volumes:
+        # Shared by every replica (map-store.yaml), not the base's emptyDir.
+        - name: map-store
+          emptyDir: null
+          persistentVolumeClaim:
+            claimName: maip-maps
         - name: tls
           secret:
             secretName: maip-tls
@@ -16,6 +21,8 @@ spec:
       containers:
         - name: maip
           env:
+            - name: MAIP_MAP_STORE_RESCAN_S
+              value: "10"
             - name: MAIP_TLS_CERT
               value: /etc/maip/tls/tls.crt
             - name: MAIP_TLS_KEY
