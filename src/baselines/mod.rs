@@ -37,19 +37,21 @@ pub fn ctra(v: &Vehicle, previous: Option<&Vehicle>, steps: usize) -> Future {
     Future { speed, yaw }
 }
 
-/// Frames of history [`ctra_fitted`] fits over (2 s).
-pub const FIT_FRAMES: usize = 10;
+/// Frames of history [`ctra_fitted`] fits its turn rate over (1 s).
+pub const FIT_FRAMES: usize = 5;
+/// Frames whose reported accelerations [`ctra_fitted`] averages.
+pub const ACCEL_FRAMES: usize = 3;
 /// Time constants (s) with which [`ctra_fitted`]'s turn rate and acceleration fade: a turn
 /// ends, a car stops accelerating — held for 3 s, they overshoot.
 pub const TURN_FADE_S: f64 = 1.0;
 pub const ACCEL_FADE_S: f64 = 1.5;
 
-/// CTRA fitted to the history instead of read off the last frame: speed and (unwrapped) yaw
-/// each a least-squares line over the vehicle's last [`FIT_FRAMES`] states `history` (oldest
-/// first, `(seconds before now ≤ 0, state)`, the last now), the lines' values now as the
-/// start and their slopes as acceleration and turn rate, which then fade exponentially
-/// ([`TURN_FADE_S`], [`ACCEL_FADE_S`]). A single noisy frame moves it little; with one state
-/// it is constant velocity.
+/// CTRA with its rates read from the history instead of one frame: from the current speed and
+/// yaw, the turn rate the slope of a least-squares line through the (unwrapped) yaws of the
+/// vehicle's last [`FIT_FRAMES`] states and the acceleration the mean of the last
+/// [`ACCEL_FRAMES`] reported ones, both fading exponentially ([`TURN_FADE_S`],
+/// [`ACCEL_FADE_S`]). `history`: oldest first, `(seconds before now ≤ 0, state)`, the last now.
+/// A single noisy frame moves it little; with one state it holds the current acceleration.
 pub fn ctra_fitted(history: &[(f64, &Vehicle)], steps: usize) -> Future {
     let now = history.last().expect("the vehicle now").1;
     let h = &history[history.len().saturating_sub(FIT_FRAMES)..];
@@ -58,17 +60,17 @@ pub fn ctra_fitted(history: &[(f64, &Vehicle)], steps: usize) -> Future {
         .iter()
         .map(|(_, v)| now.yaw + wrap_angle(v.yaw - now.yaw))
         .collect();
-    let speeds: Vec<f64> = h.iter().map(|(_, v)| v.speed).collect();
     let times: Vec<f64> = h.iter().map(|(t, _)| *t).collect();
-    let (v0, accel) = line_at_zero(&times, &speeds);
-    let (yaw0, rate) = line_at_zero(&times, &yaws);
+    let (_, rate) = line_at_zero(&times, &yaws);
+    let recent = &history[history.len().saturating_sub(ACCEL_FRAMES)..];
+    let accel = recent.iter().map(|(_, v)| v.accel).sum::<f64>() / recent.len() as f64;
     let (mut speed, mut yaw) = (Vec::with_capacity(steps), Vec::with_capacity(steps));
     for k in 1..=steps {
         let t = k as f64 * DT;
         let dv = accel * ACCEL_FADE_S * (1.0 - (-t / ACCEL_FADE_S).exp());
         let dyaw = rate * TURN_FADE_S * (1.0 - (-t / TURN_FADE_S).exp());
-        speed.push((v0 + dv).max(0.0) as f32);
-        yaw.push(wrap_angle(yaw0 + dyaw) as f32);
+        speed.push((now.speed + dv).max(0.0) as f32);
+        yaw.push(wrap_angle(now.yaw + dyaw) as f32);
     }
     Future { speed, yaw }
 }

@@ -69,6 +69,10 @@ pub struct Args {
     /// tracks late; src/dataset/tracker.rs). The recorded future is scored either way.
     #[arg(long, value_enum, default_value_t = Noise::None)]
     noise: Noise,
+    /// A family data set: score only the maps of these groups (comma-separated: train,
+    /// validation, test); by default every group the split has.
+    #[arg(long, value_enum, value_delimiter = ',')]
+    groups: Vec<maip::dataset::MapGroup>,
     /// Also write the scores as JSON here (for a family: per map and per map group, and the
     /// bars' verdicts).
     #[arg(long)]
@@ -339,6 +343,7 @@ fn run_family(a: &Args) -> anyhow::Result<()> {
             family: &family,
             split: a.split,
             rotate: (a.rotate_deg != 0.0).then(|| a.rotate_deg.to_radians()),
+            groups: &a.groups,
         },
         &settings,
         resolution,

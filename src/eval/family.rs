@@ -50,6 +50,8 @@ pub struct FamilySplit<'a> {
     pub split: Split,
     /// An angle in radians, counter-clockwise.
     pub rotate: Option<f64>,
+    /// Only the maps of these groups; empty: every group.
+    pub groups: &'a [MapGroup],
 }
 
 /// Scores `methods` on `data`: the test seeds of the training maps and the test maps (the
@@ -67,10 +69,18 @@ pub fn evaluate_family(
         family,
         split,
         rotate,
+        groups: only,
     } = *data;
     let mut maps = Vec::new();
     let mut merged: Vec<(MapGroup, Vec<Tally>)> = Vec::new();
-    for m in family.maps.iter().filter(|m| m.splits.contains(&split)) {
+    let chosen =
+        |m: &&crate::dataset::family::FamilyMap| only.is_empty() || only.contains(&m.group);
+    for m in family
+        .maps
+        .iter()
+        .filter(|m| m.splits.contains(&split))
+        .filter(chosen)
+    {
         let err = |detail: String| FamilyEvalError::Map {
             map: m.id.clone(),
             detail,

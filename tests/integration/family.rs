@@ -144,6 +144,7 @@ fn a_family_is_scored_alike_by_the_baselines_when_every_map_and_its_scenes_are_t
             family: &built,
             split: Split::Test,
             rotate,
+            groups: &[],
         };
         evaluate_family(
             &methods,
