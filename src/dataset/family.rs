@@ -321,6 +321,24 @@ mod tests {
             let dir = path.parent().unwrap().join(&id);
             Scenario::load(&dir).unwrap_or_else(|e| panic!("{id}: {e}"));
         }
+        // The varied family: the same named maps in the same groups, and every group with
+        // drawn maps of its own.
+        let varied =
+            FamilySpec::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/varied.toml"))
+                .unwrap();
+        assert_eq!(
+            (&varied.train, &varied.validation, &varied.test),
+            (&spec.train, &spec.validation, &spec.test)
+        );
+        let maps = varied.maps();
+        for g in [MapGroup::Train, MapGroup::Validation, MapGroup::Test] {
+            let drawn = maps
+                .iter()
+                .filter(|(group, id)| *group == g && id.starts_with("gen-"))
+                .count();
+            assert!(drawn >= 8, "{} drawn {} maps", g.name(), drawn);
+        }
+        assert!(maps.iter().filter(|(g, _)| *g == MapGroup::Train).count() >= 60);
         let dir = tempfile::tempdir().unwrap();
         let bad = dir.path().join("family.toml");
         std::fs::write(
