@@ -26,6 +26,14 @@ use crate::scene::{Movement, SignalColour};
 pub enum SignalError {
     #[error("the network has no traffic light {0:?}")]
     NoTrafficLight(String),
+    #[error(
+        "junction {junction:?}'s incoming links are controlled by several traffic lights ({lights}); one scenario serves one signal plan"
+    )]
+    SeveralLights { junction: String, lights: String },
+    #[error(
+        "traffic light {tl:?} controls junction {junction:?}'s incoming links but never shows them anything but green: no signal group for the model to be told a colour of (a program this net's netconvert could not build?)"
+    )]
+    NoGroups { tl: String, junction: String },
     #[error("signal group {group:?}: {entry:?} names no held vehicle link of traffic light {tl:?}")]
     NoLinks {
         group: String,
@@ -65,6 +73,9 @@ pub fn check_group_name(name: &str) -> Result<(), String> {
 /// The signal groups of one traffic light (none for an unsignalised junction).
 #[derive(Debug, Clone, Default)]
 pub struct SignalGroups {
+    /// The traffic light's id: the junction's own, or another's where netconvert joined
+    /// several junctions under one light (`joinedS_…`, a divided road's two nodes).
+    light: Option<String>,
     /// Group id → its link indices (non-empty, sorted).
     links: BTreeMap<String, Vec<usize>>,
     /// Link index → its group.
@@ -80,20 +91,55 @@ struct VehicleLink<'a> {
     movement: Option<Movement>,
 }
 
+/// The traffic light controlling `junction`: the `tl` of the connections of its incoming
+/// vehicle lanes, whatever its id (netconvert names a light it joins over several nodes
+/// `joinedS_…`); else a light of the junction's own id; `None` where neither is.
+pub fn light_of(net: &Net, junction: &str) -> Result<Option<String>, SignalError> {
+    let lights: BTreeSet<&str> = net
+        .connections
+        .iter()
+        .filter(|c| {
+            net.edges
+                .get(&c.from)
+                .is_some_and(|e| e.to.as_deref() == Some(junction))
+        })
+        .filter(|c| {
+            net.lanes
+                .get(&format!("{}_{}", c.from, c.from_lane))
+                .is_some_and(|l| l.vehicle)
+        })
+        .filter_map(|c| c.tl.as_deref())
+        .collect();
+    match lights.len() {
+        0 => Ok(net.tl_logic(junction).map(|_| junction.to_owned())),
+        1 => Ok(lights.first().map(|l| (*l).to_owned())),
+        _ => Err(SignalError::SeveralLights {
+            junction: junction.to_owned(),
+            lights: lights.into_iter().collect::<Vec<_>>().join(", "),
+        }),
+    }
+}
+
 impl SignalGroups {
-    /// The groups of traffic light `tl` (the junction's id), named by `names` where they
-    /// name them (group id → incoming edges or `edge:movement`). A junction without a
-    /// traffic light has no groups, and then `names` must be empty.
+    /// The groups of the traffic light controlling `junction` ([`light_of`]), named by
+    /// `names` where they name them (group id → incoming edges or `edge:movement`). A
+    /// junction without a traffic light has no groups, and then `names` must be empty; one
+    /// whose light shows its vehicle links no colour but green is refused, never served as
+    /// unsignalised.
     pub fn new(
         net: &Net,
-        tl: &str,
+        junction: &str,
         names: &BTreeMap<String, Vec<String>>,
     ) -> Result<Self, SignalError> {
-        let Some(logic) = net.tl_logic(tl) else {
-            return if names.is_empty() {
-                Ok(Self::default())
-            } else {
-                Err(SignalError::NoTrafficLight(tl.to_owned()))
+        let light = light_of(net, junction)?;
+        let Some((tl, logic)) = light
+            .as_deref()
+            .and_then(|tl| Some((tl, net.tl_logic(tl)?)))
+        else {
+            return match (&light, names.is_empty()) {
+                (Some(tl), _) => Err(SignalError::NoTrafficLight(tl.clone())),
+                (None, true) => Ok(Self::default()),
+                (None, false) => Err(SignalError::NoTrafficLight(junction.to_owned())),
             };
         };
         let colour = |state: &str, index: usize| {
@@ -140,6 +186,12 @@ impl SignalGroups {
                 continue;
             }
             classes.entry(seq).or_default().insert(l.index);
+        }
+        if classes.is_empty() && !vehicle_links.is_empty() {
+            return Err(SignalError::NoGroups {
+                tl: tl.to_owned(),
+                junction: junction.to_owned(),
+            });
         }
         let class_of = |index: usize| classes.iter().position(|(_, m)| m.contains(&index));
 
@@ -196,7 +248,10 @@ impl SignalGroups {
             }
         }
 
-        let mut this = Self::default();
+        let mut this = Self {
+            light: Some(tl.to_owned()),
+            ..Self::default()
+        };
         // Two classes can derive one name (two straight lanes of an approach on signals of
         // their own), or derive a declared one: the later gets `_2`, `_3`, … rather than
         // merging with it.
@@ -229,6 +284,11 @@ impl SignalGroups {
             }
         }
         Ok(this)
+    }
+
+    /// The traffic light's id (what SUMO's signal outputs are keyed by); `None` unsignalised.
+    pub fn light(&self) -> Option<&str> {
+        self.light.as_deref()
     }
 
     /// The group ids, sorted.

@@ -48,7 +48,7 @@ pub fn record(
         .tempdir()
         .map_err(SimError::io(Path::new("temporary directory")))?;
     let out = Outputs::new(work.path());
-    run_sumo(sumo, scenario, settings, &out, !groups.is_empty())?;
+    run_sumo(sumo, scenario, settings, &out, groups.light())?;
 
     let vtypes = read_vtypes(scenario)?;
     let routes = routes::read_vehroutes("vehroute output", open(&out.routes)?)?;
@@ -63,7 +63,7 @@ pub fn record(
         false => Some(TlsStates::read(
             "tls output",
             open(&out.tls)?,
-            &scenario.junction,
+            groups.light().unwrap_or(&scenario.junction),
         )?),
     };
 
@@ -146,17 +146,17 @@ fn run_sumo(
     scenario: &Scenario,
     settings: &RecordSettings,
     out: &Outputs,
-    signalised: bool,
+    light: Option<&str>,
 ) -> Result<(), SimError> {
     // Per-step signal states come from an additional file; SUMO has no option for them.
     let dest = out.tls.display().to_string();
-    let event = match signalised {
-        true => format!(
+    let event = match light {
+        Some(tl) => format!(
             "    <timedEvent type=\"SaveTLSStates\" source=\"{}\" dest=\"{}\"/>\n",
-            quick_xml::escape::escape(scenario.junction.as_str()),
+            quick_xml::escape::escape(tl),
             quick_xml::escape::escape(dest.as_str())
         ),
-        false => String::new(),
+        None => String::new(),
     };
     let additional = format!("<additional>\n{event}</additional>\n");
     std::fs::write(&out.additional, additional).map_err(SimError::io(&out.additional))?;

@@ -383,3 +383,92 @@ fn generated_scenarios_are_one_per_seed_rebuild_and_simulate() {
     }
     assert!(models.len() >= 2, "{models:?}");
 }
+
+/// Two junctions under one traffic light (a divided road's two crossings, as netconvert joins
+/// them; the light's id is neither node's): each is signalised with the light's groups, and
+/// an episode there records that light's colours.
+#[test]
+fn junctions_sharing_one_light_are_signalised_by_it() {
+    let sumo = common::sumo();
+    let dir = tempfile::tempdir().unwrap();
+    let nodes = r#"<nodes>
+    <node id="J1" x="0" y="-5" type="traffic_light" tl="joint"/>
+    <node id="J2" x="0" y="5" type="traffic_light" tl="joint"/>
+    <node id="W1" x="-150" y="-5" type="dead_end"/>
+    <node id="E1" x="150" y="-5" type="dead_end"/>
+    <node id="W2" x="-150" y="5" type="dead_end"/>
+    <node id="E2" x="150" y="5" type="dead_end"/>
+    <node id="N" x="0" y="150" type="dead_end"/>
+    <node id="S" x="0" y="-150" type="dead_end"/>
+</nodes>
+"#;
+    let edges = r#"<edges>
+    <edge id="W1J1" from="W1" to="J1" numLanes="2" speed="13.9"/>
+    <edge id="J1E1" from="J1" to="E1" numLanes="2" speed="13.9"/>
+    <edge id="E2J2" from="E2" to="J2" numLanes="2" speed="13.9"/>
+    <edge id="J2W2" from="J2" to="W2" numLanes="2" speed="13.9"/>
+    <edge id="NJ2" from="N" to="J2" numLanes="1" speed="13.9"/>
+    <edge id="J2N" from="J2" to="N" numLanes="1" speed="13.9"/>
+    <edge id="J2J1" from="J2" to="J1" numLanes="1" speed="13.9"/>
+    <edge id="J1J2" from="J1" to="J2" numLanes="1" speed="13.9"/>
+    <edge id="SJ1" from="S" to="J1" numLanes="1" speed="13.9"/>
+    <edge id="J1S" from="J1" to="S" numLanes="1" speed="13.9"/>
+</edges>
+"#;
+    let cfg = r#"<netconvertConfiguration>
+    <input>
+        <node-files value="d.nod.xml"/>
+        <edge-files value="d.edg.xml"/>
+    </input>
+    <output>
+        <output-file value="d.net.xml"/>
+    </output>
+    <processing>
+        <no-turnarounds value="true"/>
+        <offset.disable-normalization value="true"/>
+    </processing>
+</netconvertConfiguration>
+"#;
+    let files = [
+        ("d.nod.xml".to_owned(), nodes.to_owned()),
+        ("d.edg.xml".to_owned(), edges.to_owned()),
+        ("d.netccfg".to_owned(), cfg.to_owned()),
+    ];
+    let options = maip::scenario::init::Options {
+        id: "divided-light".into(),
+        junction: Some("J1".into()),
+        command: "test".into(),
+        ..Default::default()
+    };
+    let w = maip::scenario::init::write(
+        maip::scenario::init::Source::Plain {
+            sumo: &sumo,
+            files: &files,
+            netccfg: "d.netccfg",
+        },
+        &dir.path().join("divided-light"),
+        &options,
+    )
+    .unwrap();
+    assert!(!w.signal_groups.is_empty(), "served as unsignalised");
+    let net = Net::from_file(&w.scenario.net).unwrap();
+    for junction in ["J1", "J2"] {
+        let groups = SignalGroups::new(&net, junction, &Default::default()).unwrap();
+        assert_eq!(groups.light(), Some("joint"), "{junction}");
+        assert!(!groups.is_empty(), "{junction}");
+    }
+    let e = maip::sim::record(
+        &sumo,
+        &w.scenario,
+        &maip::sim::RecordSettings {
+            seed: 1,
+            duration_s: 30.0,
+            scale: 1.0,
+        },
+    )
+    .unwrap();
+    assert!(
+        e.frames.iter().any(|f| !f.signals.is_empty()),
+        "no colours recorded"
+    );
+}

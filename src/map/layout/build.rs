@@ -67,7 +67,7 @@ impl Layout {
             .get(junction)
             .ok_or_else(|| bad(format!("no junction {junction}")))?;
         let grid = Grid::centred(j.x, j.y, size, resolution).map_err(bad)?;
-        let tl = net.tl_logic(junction);
+        let tl = groups.light().and_then(|l| net.tl_logic(l));
         let mut lanes = vehicle_lanes(net, junction, &grid);
         let (mut links, crossing_links) =
             junction_links(net, junction, tl, groups, &grid, &mut lanes);
