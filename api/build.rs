@@ -1,4 +1,4 @@
-//! Generates the wire layer from `proto/maip/v1/predictor.proto`, the one source of the API:
+//! Generates the wire layer from `../proto/maip/v1/predictor.proto` (the repository's top-level `proto/`), the one source of the API:
 //!
 //! 1. `protoc` (from protoc-bin-vendored: a bare machine needs no system protobuf compiler)
 //!    writes the file-descriptor set, which gRPC reflection serves and steps 2–3 read;
@@ -18,13 +18,13 @@ use prost::Message;
 use prost_types::field_descriptor_proto::{Label, Type};
 use prost_types::{DescriptorProto, FileDescriptorSet};
 
-const PROTO: &str = "proto/maip/v1/predictor.proto";
+const PROTO: &str = "../proto/maip/v1/predictor.proto";
 const PACKAGE: &str = "maip.v1";
 
 type BuildResult<T> = Result<T, Box<dyn std::error::Error>>;
 
 fn main() -> BuildResult<()> {
-    println!("cargo:rerun-if-changed=proto");
+    println!("cargo:rerun-if-changed=../proto");
     let out = PathBuf::from(std::env::var("OUT_DIR")?);
     let descriptor_path = out.join("maip_v1_descriptor.bin");
     let status = Command::new(protoc_bin_vendored::protoc_bin_path()?)
@@ -32,7 +32,7 @@ fn main() -> BuildResult<()> {
             "--include_imports",
             "--include_source_info",
             "-I",
-            "proto",
+            "../proto",
             "-o",
         ])
         .arg(&descriptor_path)

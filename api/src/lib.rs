@@ -1,4 +1,4 @@
-//! The MAIP prediction service's wire layer, generated from `proto/maip/v1/predictor.proto`
+//! The MAIP prediction service's wire layer, generated from the repository's `proto/maip/v1/predictor.proto`
 //! (units and conventions are in its comments): the protobuf messages and the gRPC client and
 //! server stubs (prost, tonic), their proto3 JSON mapping (pbjson: lowerCamelCase names, the
 //! proto names accepted too, enums by name, 64-bit integers as strings, unknown fields

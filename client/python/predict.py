@@ -1,7 +1,7 @@
-"""A MAIP gRPC client in Python, from stubs generated out of api/proto/ by grpcio-tools.
+"""A MAIP gRPC client in Python, from stubs generated out of proto/ by grpcio-tools.
 
-    python -m grpc_tools.protoc -I api/proto --python_out=gen --grpc_python_out=gen \
-        api/proto/maip/v1/predictor.proto
+    python -m grpc_tools.protoc -I proto --python_out=gen --grpc_python_out=gen \
+        proto/maip/v1/predictor.proto
     PYTHONPATH=gen python client/python/predict.py --addr 127.0.0.1:50051 \
         --scene docs/examples/scene.json
 

@@ -1,6 +1,6 @@
 """Generates the gRPC stubs from the service's proto while the package is built.
 
-The proto is `api/proto/maip/v1/predictor.proto` of the repository this directory sits in, or
+The proto is `proto/maip/v1/predictor.proto` of the repository this directory sits in, or
 the copy an sdist carries in `proto/` (`MAIP_PROTO_DIR` names another root). The generated
 modules form the `maip.v1` package (`maip/v1/predictor_pb2.py`, `…_pb2_grpc.py`, with `.pyi`
 stubs and `py.typed`, so type checkers read them), as grpcio-tools lays out the proto's
@@ -25,10 +25,10 @@ PROTO_ROOT = Path(
         next(
             (
                 r
-                for r in (HERE / "proto", HERE.parent.parent / "api" / "proto")
+                for r in (HERE / "proto", HERE.parent.parent / "proto")
                 if (r / PROTO_NAME).exists()
             ),
-            HERE.parent.parent / "api" / "proto",
+            HERE.parent.parent / "proto",
         ),
     )
 )

@@ -1,5 +1,5 @@
 //! The examples a user pastes, run against a real server: the curl script, and the Python
-//! grpcio clients — one from stubs that grpcio-tools generates out of api/proto/ here, one that
+//! grpcio clients — one from stubs that grpcio-tools generates out of proto/ here, one that
 //! knows nothing but what the server's reflection tells it (what grpcurl does; grpcio's
 //! reflection client speaks v1alpha, which the server offers beside v1).
 
@@ -75,10 +75,10 @@ async fn the_python_client_from_generated_stubs_predicts() {
     let gen_dir = tempfile::tempdir().unwrap();
     let out = Command::new(python())
         .args(["-m", "grpc_tools.protoc", "-I"])
-        .arg(root().join("api/proto"))
+        .arg(root().join("proto"))
         .arg(format!("--python_out={}", gen_dir.path().display()))
         .arg(format!("--grpc_python_out={}", gen_dir.path().display()))
-        .arg(root().join("api/proto/maip/v1/predictor.proto"))
+        .arg(root().join("proto/maip/v1/predictor.proto"))
         .output()
         .unwrap();
     ok(out, "grpc_tools.protoc");
@@ -199,13 +199,19 @@ async fn the_python_package_calls_a_server_with_tls_and_a_key_and_retries() {
         .map(|e| e.unwrap().path())
         .find(|p| p.to_string_lossy().ends_with(".tar.gz"))
         .expect("an sdist");
-    let listing = Command::new("tar").arg("-tzf").arg(&tarball).output().unwrap();
+    let listing = Command::new("tar")
+        .arg("-tzf")
+        .arg(&tarball)
+        .output()
+        .unwrap();
     let names: Vec<String> = String::from_utf8_lossy(&listing.stdout)
         .lines()
         .map(str::to_owned)
         .collect();
     assert!(
-        names.iter().any(|n| n.ends_with("proto/maip/v1/predictor.proto")),
+        names
+            .iter()
+            .any(|n| n.ends_with("proto/maip/v1/predictor.proto")),
         "{names:?}"
     );
     // Installed by scripts/test.sh (`pip install client/python`), stubs generated at build.
