@@ -17,6 +17,7 @@ pub mod grpc;
 pub mod http;
 pub mod listen;
 pub mod otel;
+pub mod process;
 pub mod server;
 pub mod settings;
 pub mod telemetry;

@@ -63,6 +63,7 @@ const RPCS: [(&str, &[&str]); 2] = [
 /// HELP text for every series, `maip_build_info`, and the counters of known label sets at 0,
 /// so that a dashboard's `rate()` and an alert on absence work from the first scrape.
 fn describe() {
+    super::process::describe();
     use metrics::{Unit, describe_counter, describe_gauge, describe_histogram};
     describe_counter!(
         "maip_grpc_answers_total",

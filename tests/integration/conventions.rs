@@ -641,6 +641,15 @@ async fn metrics_have_help_build_info_and_zeros_and_count_what_the_decoder_refus
         ),
         Some(1.0)
     );
+    // The process's own series: memory, descriptors, threads.
+    for series in [
+        "process_resident_memory_bytes",
+        "process_open_fds",
+        "process_threads",
+        "process_cpu_seconds_total",
+    ] {
+        assert!(sample(&text, series).is_some_and(|v| v > 0.0), "{series}");
+    }
     // Counters an alert would watch exist before their first event (other tests in this
     // process may have moved them: present is what is checked).
     for series in [

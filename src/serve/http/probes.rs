@@ -44,6 +44,7 @@ pub(super) async fn metrics(State(engine): State<Engine>) -> impl IntoResponse {
     let backlog = engine.backlog();
     metrics::gauge!("maip_backlog_vehicles").set(backlog.vehicles() as f64);
     metrics::gauge!("maip_expected_wait_seconds").set(backlog.expected_wait().as_secs_f64());
+    crate::serve::process::record();
     (
         [(
             axum::http::header::CONTENT_TYPE,
