@@ -671,71 +671,111 @@ fn shape(points: &[[f64; 2]]) -> String {
         .join(" ")
 }
 
+/// One vehicle type's body and limits, before its driver is drawn.
+struct Kind {
+    id: String,
+    class: &'static str,
+    share: f64,
+    length: f64,
+    width: f64,
+    accel: f64,
+    decel: f64,
+    max_speed: f64,
+}
+
 /// The vehicle, walker and bicycle types of one map: five car types of drawn car-following
 /// models and parameters, vans, trucks, buses and motorcycles in a drawn mix.
 pub fn population(rng: &mut StdRng) -> Population {
     let mut cars = String::from("    <vTypeDistribution id=\"cars\">\n");
     let heavy: f64 = rng.random_range(0.05..0.3);
-    // (id, class, share, length, width, accel, decel, max speed m/s)
     let shares = {
         let w: Vec<f64> = (0..4).map(|_| rng.random_range(0.1..1.0)).collect();
         let s: f64 = w.iter().sum();
         w.into_iter().map(|x| x / s * heavy).collect::<Vec<_>>()
     };
-    let mut kinds: Vec<(String, &str, f64, f64, f64, f64, f64, f64)> = Vec::new();
-    for c in 0..5 {
-        kinds.push((
-            format!("car{c}"),
-            "passenger",
-            (1.0 - heavy) / 5.0,
-            rng.random_range(3.6..5.2),
-            rng.random_range(1.6..2.0),
-            rng.random_range(1.8..3.8),
-            rng.random_range(3.5..5.5),
-            55.0,
-        ));
+    let mut kinds: Vec<Kind> = (0..5)
+        .map(|c| Kind {
+            id: format!("car{c}"),
+            class: "passenger",
+            share: (1.0 - heavy) / 5.0,
+            length: rng.random_range(3.6..5.2),
+            width: rng.random_range(1.6..2.0),
+            accel: rng.random_range(1.8..3.8),
+            decel: rng.random_range(3.5..5.5),
+            max_speed: 55.0,
+        })
+        .collect();
+    // (id, class, length, width, accel, decel ranges, max speed m/s)
+    let heavies = [
+        (
+            "van",
+            "delivery",
+            [5.5, 7.0],
+            [2.0, 2.3],
+            [1.4, 2.4],
+            [3.5, 4.5],
+            40.0,
+        ),
+        (
+            "truck",
+            "truck",
+            [8.0, 12.0],
+            [2.5, 2.5],
+            [0.9, 1.5],
+            [3.0, 4.0],
+            25.0,
+        ),
+        (
+            "bus",
+            "bus",
+            [11.0, 13.5],
+            [2.55, 2.55],
+            [1.0, 1.4],
+            [3.0, 4.0],
+            25.0,
+        ),
+        (
+            "moto",
+            "motorcycle",
+            [1.9, 2.4],
+            [0.8, 0.8],
+            [3.0, 5.0],
+            [5.0, 7.0],
+            50.0,
+        ),
+    ];
+    let mut range = |r: [f64; 2]| {
+        if r[0] < r[1] {
+            rng.random_range(r[0]..r[1])
+        } else {
+            r[0]
+        }
+    };
+    for ((id, class, length, width, accel, decel, max_speed), share) in
+        heavies.into_iter().zip(shares)
+    {
+        kinds.push(Kind {
+            id: id.to_owned(),
+            class,
+            share,
+            length: range(length),
+            width: range(width),
+            accel: range(accel),
+            decel: range(decel),
+            max_speed,
+        });
     }
-    kinds.push((
-        "van".into(),
-        "delivery",
-        shares[0],
-        rng.random_range(5.5..7.0),
-        rng.random_range(2.0..2.3),
-        rng.random_range(1.4..2.4),
-        rng.random_range(3.5..4.5),
-        40.0,
-    ));
-    kinds.push((
-        "truck".into(),
-        "truck",
-        shares[1],
-        rng.random_range(8.0..12.0),
-        2.5,
-        rng.random_range(0.9..1.5),
-        rng.random_range(3.0..4.0),
-        25.0,
-    ));
-    kinds.push((
-        "bus".into(),
-        "bus",
-        shares[2],
-        rng.random_range(11.0..13.5),
-        2.55,
-        rng.random_range(1.0..1.4),
-        rng.random_range(3.0..4.0),
-        25.0,
-    ));
-    kinds.push((
-        "moto".into(),
-        "motorcycle",
-        shares[3],
-        rng.random_range(1.9..2.4),
-        0.8,
-        rng.random_range(3.0..5.0),
-        rng.random_range(5.0..7.0),
-        50.0,
-    ));
-    for (id, class, share, length, width, accel, decel, max_speed) in kinds {
+    for Kind {
+        id,
+        class,
+        share,
+        length,
+        width,
+        accel,
+        decel,
+        max_speed,
+    } in kinds
+    {
         let model = ["Krauss", "IDM", "EIDM"][rng.random_range(0..3)];
         let mean: f64 = rng.random_range(0.85..1.15);
         let dev: f64 = rng.random_range(0.03..0.15);
