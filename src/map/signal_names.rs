@@ -26,11 +26,17 @@ const POINTS_16: [&str; 16] = [
     "NNW",
 ];
 
-/// Names for the groups of traffic light `tl` in `groups` (as derived, none declared): name →
+/// Names for the groups of the light controlling `junction` in `groups` (as derived, none declared): name →
 /// the entries `[signal_groups]` takes (an incoming edge, or `edge:s|l|r` where the edge's other
 /// links are in other groups). Empty where the junction has no groups, or where names would not
 /// tell two groups apart.
-pub fn by_compass(net: &Net, tl: &str, groups: &SignalGroups) -> BTreeMap<String, Vec<String>> {
+pub fn by_compass(
+    net: &Net,
+    junction: &str,
+    groups: &SignalGroups,
+) -> BTreeMap<String, Vec<String>> {
+    // The light's id may be another than the junction's (one light over several junctions).
+    let tl = groups.light().unwrap_or(junction);
     // Group → incoming edge → the movements of its links there (`None`: a U-turn).
     let mut held: BTreeMap<&str, BTreeMap<&str, BTreeSet<Option<Movement>>>> = BTreeMap::new();
     // Incoming edge → (movement → the groups of its links).
@@ -111,7 +117,7 @@ pub fn by_compass(net: &Net, tl: &str, groups: &SignalGroups) -> BTreeMap<String
     }
     // By construction each name resolves to its group; checked, so a net this reasoning did not
     // foresee keeps its derived names rather than getting wrong ones.
-    let same = SignalGroups::new(net, tl, &names).is_ok_and(|named| {
+    let same = SignalGroups::new(net, junction, &names).is_ok_and(|named| {
         intended.len() == groups.ids().count()
             && intended
                 .iter()
@@ -120,11 +126,11 @@ pub fn by_compass(net: &Net, tl: &str, groups: &SignalGroups) -> BTreeMap<String
     if same { names } else { BTreeMap::new() }
 }
 
-/// [`by_compass`] for the groups junction `tl`'s program gives; empty where it has none or
-/// they cannot be derived (a registration of the net is then refused with the reason).
-pub fn by_compass_derived(net: &Net, tl: &str) -> BTreeMap<String, Vec<String>> {
-    SignalGroups::new(net, tl, &BTreeMap::new())
-        .map(|groups| by_compass(net, tl, &groups))
+/// [`by_compass`] for the groups of the light controlling `junction`; empty where it has none
+/// or they cannot be derived (a registration of the net is then refused with the reason).
+pub fn by_compass_derived(net: &Net, junction: &str) -> BTreeMap<String, Vec<String>> {
+    SignalGroups::new(net, junction, &BTreeMap::new())
+        .map(|groups| by_compass(net, junction, &groups))
         .unwrap_or_default()
 }
 

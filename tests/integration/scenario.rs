@@ -471,4 +471,16 @@ fn junctions_sharing_one_light_are_signalised_by_it() {
         e.frames.iter().any(|f| !f.signals.is_empty()),
         "no colours recorded"
     );
+    // The colours reach the model: the lights' raster (X2) of a frame differs with them.
+    let (_, groups, layout) = maip::map::load(&w.scenario, 1.0).unwrap();
+    let frame = |colour| maip::scene::Frame {
+        step: 0,
+        time: 0.0,
+        vehicles: vec![],
+        pedestrians: vec![],
+        signals: groups.ids().map(|g| (g.to_owned(), colour)).collect(),
+    };
+    let red = maip::features::dynamic::draw_x2(&layout, &frame(maip::scene::SignalColour::Red));
+    let green = maip::features::dynamic::draw_x2(&layout, &frame(maip::scene::SignalColour::Green));
+    assert!(red != green, "the lights' colours are not drawn");
 }

@@ -198,8 +198,15 @@ fn junction_links(
         // A signal's links carry their index; an unsignalised junction's do not, and their
         // index (the junction's request order, which `foes` uses) comes from the internal lane
         // they enter ([`internal_link_index`]).
+        // The light's links at this junction: a light joined over several junctions (one
+        // plan) also holds the others' links, which are theirs.
+        let here = net
+            .edges
+            .get(&c.from)
+            .is_some_and(|e| e.to.as_deref() == Some(junction))
+            || c.from.starts_with(&format!(":{junction}_"));
         let index = match c.tl.as_deref() {
-            Some(t) if t == junction => c.link_index,
+            Some(t) if Some(t) == groups.light() && here => c.link_index,
             Some(_) => None,
             None if tl.is_none() => internal_link_index(junction, c.via.as_deref()),
             None => None,
