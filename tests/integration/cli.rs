@@ -116,7 +116,8 @@ fn train_without_the_feature_says_how_to_build_it() {
 }
 
 /// What `maip serve` loads by default: the family model, 3 s ahead, trained on exactly the
-/// family's training maps (never a validation or test map), each rasterising as it did then.
+/// varied family's training maps (never a validation or test map; `scenarios/varied.toml`:
+/// the named ones and the drawn ones), each shipped one rasterising as it did then.
 #[test]
 fn the_default_model_looks_3_s_ahead_and_was_trained_on_the_training_maps_only() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -128,10 +129,15 @@ fn the_default_model_looks_3_s_ahead_and_was_trained_on_the_training_maps_only()
     assert_eq!(a.meta.model.horizon, 15);
     assert!((a.meta.dt - 0.2).abs() < 1e-9);
     let family =
-        maip::dataset::family::FamilySpec::load(&root.join("scenarios/family.toml")).unwrap();
+        maip::dataset::family::FamilySpec::load(&root.join("scenarios/varied.toml")).unwrap();
     let mut trained: Vec<&str> = a.meta.maps.iter().map(|m| m.id.as_str()).collect();
     trained.sort();
-    let mut want: Vec<&str> = family.train.iter().map(String::as_str).collect();
+    let maps = family.maps();
+    let mut want: Vec<&str> = maps
+        .iter()
+        .filter(|(g, _)| *g == maip::dataset::MapGroup::Train)
+        .map(|(_, id)| id.as_str())
+        .collect();
     want.sort();
     assert_eq!(trained, want);
     for id in &family.train {
