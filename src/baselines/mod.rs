@@ -92,16 +92,18 @@ fn line_at_zero(t: &[f64], y: &[f64]) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dataset::windows::tests::vehicle;
 
-    /// On a clean constant turn the fit finds the rate and fades it; on one state it is
-    /// constant velocity; a single outlier frame moves it far less than the one-frame CTRA.
+    /// On a clean constant turn the fit finds the rate and fades it, and the reported
+    /// acceleration fades too; on one state it keeps its heading; a single outlier frame moves
+    /// it far less than the one-frame CTRA.
     #[test]
     fn fitted_ctra_reads_the_history_and_fades_its_turn() {
         let states: Vec<Vehicle> = (0..10)
             .map(|k| {
                 let mut v = vehicle("a");
                 (v.yaw, v.speed, v.accel) =
-                    (wrap_angle(3.0 + 0.04 * k as f64), 5.0 + 0.2 * k as f64, 0.0);
+                    (wrap_angle(3.0 + 0.04 * k as f64), 5.0 + 0.2 * k as f64, 0.5);
                 v
             })
             .collect();
@@ -118,11 +120,14 @@ mod tests {
             "{} vs {want}",
             f.yaw[14]
         );
-        let want = 6.8 + 1.0 * ACCEL_FADE_S * (1.0 - (-3.0f64 / ACCEL_FADE_S).exp());
+        // The reported acceleration (0.5 m/s²), faded over 1.5 s.
+        let want = 6.8 + 0.5 * ACCEL_FADE_S * (1.0 - (-3.0f64 / ACCEL_FADE_S).exp());
         assert!((f.speed[14] as f64 - want).abs() < 1e-4);
+        // One state: its heading held (no turn rate to fit), its acceleration fading.
         let one = ctra_fitted(&hist[9..], 3);
-        assert_eq!(one, constant_velocity(&states[9], 3));
-        // A 5° outlier in the current frame of a straight drive.
+        assert_eq!(one.yaw, constant_velocity(&states[9], 3).yaw);
+        // A 5° outlier in the current frame of a straight drive: the fit starts from it, but
+        // turns on by a fraction of what one frame's difference, held for 3 s, turns.
         let mut straight: Vec<Vehicle> = (0..10).map(|_| vehicle("a")).collect();
         straight[9].yaw += 5f64.to_radians();
         let hist: Vec<(f64, &Vehicle)> = straight
@@ -132,9 +137,9 @@ mod tests {
             .collect();
         let fitted = ctra_fitted(&hist, 15).yaw[14] as f64 - straight[0].yaw;
         let raw = ctra(&straight[9], Some(&straight[8]), 15).yaw[14] as f64 - straight[0].yaw;
-        assert!(fitted.abs() < raw.abs() / 10.0, "{fitted} vs {raw}");
+        assert!(fitted.abs() < raw.abs() / 5.0, "{fitted} vs {raw}");
+        assert!(fitted.abs() < 2.0 * 5f64.to_radians(), "{fitted}");
     }
-    use crate::dataset::windows::tests::vehicle;
 
     #[test]
     fn ctra_holds_the_turn_rate_and_the_acceleration() {
