@@ -2,7 +2,7 @@
 # Regenerates docs/results.md (Table I, the displacement metrics, the per-situation breakdown,
 # multimodality and the bar's verdict) and its Fig. 6 pictures from the artifacts in models/:
 # the shipped MAIP (full preset) and every Table I model of scripts/train-table.sh (table
-# preset); then docs/family-results.md (models/maip-family, 3 s, on the family's training and
+# preset); then docs/family-results.md (models/maip-family-v1, 3 s, on the family's training and
 # held-out maps), each with its charts in docs/img/. Builds the data sets first where
 # data/default or data/family is missing (needs SUMO_HOME, see scripts/install-sumo.sh).
 # About 25 min on two cores, the data sets included.
@@ -44,9 +44,9 @@ done
 if [[ ! -f data/family/family.json ]]; then
     "$bin" dataset build --family scenarios/family.toml --out data/family --future 15
 fi
-"$bin" eval --data data/family --horizon 15 --frame-stride 5 --model models/maip-family \
+"$bin" eval --data data/family --horizon 15 --frame-stride 5 --model models/maip-family-v1 \
     --model models/cnn-lstm-family --out docs/family-results.md --chart docs/img/family-horizon.svg
 # The held-out junction of README and docs/data.md, with its 3 s futures.
-"$bin" render --episode data/family/far-origin/test/seed-9001 --frame 400 --model models/maip-family \
+"$bin" render --episode data/family/far-origin/test/seed-9001 --frame 400 --model models/maip-family-v1 \
     --out out/render-far-origin
 cp out/render-far-origin/predictions-400.png docs/img/family-far-origin.png
