@@ -426,9 +426,11 @@ fn eval_writes_the_results_document() {
         .map(|m| m["kind"].clone())
         .collect();
     use serde_json::json;
+    // Four baselines (constant velocity, CTRA, fitted CTRA, IDM), then the two networks.
     assert_eq!(
         kinds,
         [
+            json!(null),
             json!(null),
             json!(null),
             json!(null),
