@@ -7,10 +7,16 @@ use std::process::Command;
 fn main() {
     println!("cargo:rerun-if-env-changed=MAIP_COMMIT");
     println!("cargo:rerun-if-changed=.git/HEAD");
+    // The branch's ref: its own file, or `packed-refs` where a fresh clone packed it (a
+    // path that does not exist would rerun this on every build).
     if let Ok(head) = std::fs::read_to_string(".git/HEAD")
         && let Some(r) = head.trim().strip_prefix("ref: ")
     {
-        println!("cargo:rerun-if-changed=.git/{r}");
+        let loose = format!(".git/{r}");
+        match std::path::Path::new(&loose).exists() {
+            true => println!("cargo:rerun-if-changed={loose}"),
+            false => println!("cargo:rerun-if-changed=.git/packed-refs"),
+        }
     }
     let commit = std::env::var("MAIP_COMMIT")
         .ok()
