@@ -382,30 +382,24 @@ impl Design {
             ),
             Control::Unsignalised(_) => String::new(),
         };
-        format!(
-            r#"<?xml version="1.0" encoding="UTF-8"?>
-<!-- Written by `maip scenario generate` from seed {seed}: netconvert -c {id}.netccfg builds
-     {id}.net.xml from the plain XML sources. -->
-<netconvertConfiguration>
-    <input>
-        <node-files value="{id}.nod.xml"/>
-        <edge-files value="{id}.edg.xml"/>
-        <connection-files value="{id}.con.xml"/>
-    </input>
-    <output>
-        <output-file value="{id}.net.xml"/>
-    </output>
-    <processing>
-        <no-turnarounds value="true"/>
-        <walkingareas value="true"/>
-        <offset.disable-normalization value="true"/>
-{tls}    </processing>
-    <report>
-        <no-warnings value="true"/>
-    </report>
-</netconvertConfiguration>
-"#,
-            seed = self.seed
+        init::netccfg(
+            &format!(
+                "Written by `maip scenario generate` from seed {}: netconvert -c {id}.netccfg builds\n     \
+                 {id}.net.xml from the plain XML sources.",
+                self.seed
+            ),
+            &format!(
+                "        <node-files value=\"{id}.nod.xml\"/>\n        \
+                 <edge-files value=\"{id}.edg.xml\"/>\n        \
+                 <connection-files value=\"{id}.con.xml\"/>\n"
+            ),
+            &format!("{id}.net.xml"),
+            &format!(
+                "    <processing>\n        <no-turnarounds value=\"true\"/>\n        \
+                 <walkingareas value=\"true\"/>\n        \
+                 <offset.disable-normalization value=\"true\"/>\n{tls}    </processing>\n    \
+                 <report>\n        <no-warnings value=\"true\"/>\n    </report>\n"
+            ),
         )
     }
 }

@@ -594,16 +594,26 @@ pub const OSM_OPTIONS: &str = r#"    <processing>
 
 /// A netconvert configuration building `net` from the extract `osm` with [`OSM_OPTIONS`].
 fn osm_netccfg(osm: &str, net: &str) -> String {
+    let (osm, net) = (attr(osm), attr(net));
+    netccfg(
+        &format!(
+            "Written by `maip scenario init`: netconvert -c this file builds {net} from the\n     \
+             OpenStreetMap extract {osm}."
+        ),
+        &format!("        <osm-files value=\"{osm}\"/>\n"),
+        &net,
+        OSM_OPTIONS,
+    )
+}
+
+/// A netconvert configuration: the header comment's text `about`, the `<input>` elements
+/// (indented, one per line), the net it writes, and the option sections after them.
+pub(super) fn netccfg(about: &str, input: &str, net: &str, options: &str) -> String {
     format!(
-        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n\
-         <!-- Written by `maip scenario init`: netconvert -c this file builds {net} from the\n     \
-         OpenStreetMap extract {osm}. -->\n\
-         <netconvertConfiguration>\n    \
-         <input>\n        <osm-files value=\"{osm}\"/>\n    </input>\n    \
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- {about} -->\n<netconvertConfiguration>\n    \
+         <input>\n{input}    </input>\n    \
          <output>\n        <output-file value=\"{net}\"/>\n    </output>\n\
-         {OSM_OPTIONS}</netconvertConfiguration>\n",
-        osm = attr(osm),
-        net = attr(net),
+         {options}</netconvertConfiguration>\n"
     )
 }
 
