@@ -93,7 +93,7 @@ pub fn run(c: Command) -> anyhow::Result<()> {
 fn run_generate(a: GenerateArgs) -> anyhow::Result<()> {
     let sumo = maip::sim::Sumo::locate(a.sumo_home.as_deref())?;
     let id = a.id.clone().unwrap_or_else(|| format!("gen-{}", a.seed));
-    let seeds = init::Seeds {
+    let seeds = maip::scenario::Splits {
         episode_s: a.episode_s,
         train: a.train_seeds.clone(),
         validation: a.validation_seeds.clone(),

@@ -109,8 +109,8 @@ impl Generated {
     }
 
     /// `scenario.toml`'s seeds for a generated map.
-    pub fn episode_seeds(&self) -> crate::scenario::init::Seeds {
-        crate::scenario::init::Seeds {
+    pub fn episode_seeds(&self) -> crate::scenario::Splits {
+        crate::scenario::Splits {
             episode_s: self.episode_s,
             train: self.train_seeds.clone(),
             validation: self.validation_seeds.clone(),

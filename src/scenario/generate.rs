@@ -30,7 +30,8 @@ use std::path::Path;
 use rand::rngs::StdRng;
 use rand::{RngExt, SeedableRng};
 
-use super::init::{self, InitError, Options, Population, Seeds};
+use super::Splits;
+use super::init::{self, InitError, Options, Population};
 use crate::sim::Sumo;
 
 /// Draws of one seed tried before giving up.
@@ -411,7 +412,7 @@ pub fn write(
     seed: u64,
     out: &Path,
     id: &str,
-    seeds: Seeds,
+    seeds: Splits,
     command: &str,
 ) -> Result<(Design, init::Written), GenerateError> {
     let mut last = None;

@@ -17,7 +17,7 @@ use std::io::Read as _;
 use std::path::{Path, PathBuf};
 
 use super::demand::{self, Demand, DemandError};
-use super::{Scenario, ScenarioError};
+use super::{Scenario, ScenarioError, Splits};
 use crate::map::{self, MapError, Net, signal_names};
 use crate::sim::{SimError, Sumo};
 
@@ -99,7 +99,7 @@ pub struct Options {
     /// The `default` density preset's scale (`dense` is three times it).
     pub density: f64,
     /// The seeds of each split and the recorded seconds per episode.
-    pub seeds: Seeds,
+    pub seeds: Splits,
 }
 
 impl Default for Options {
@@ -111,7 +111,7 @@ impl Default for Options {
             command: String::new(),
             population: None,
             density: 1.0,
-            seeds: Seeds::default(),
+            seeds: Splits::default(),
         }
     }
 }
@@ -122,28 +122,6 @@ impl Default for Options {
 pub struct Population {
     pub types: String,
     pub bikes: String,
-}
-
-/// `scenario.toml`'s `[splits]`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Seeds {
-    pub episode_s: f64,
-    pub train: Vec<u64>,
-    pub validation: Vec<u64>,
-    pub test: Vec<u64>,
-}
-
-impl Default for Seeds {
-    /// One training and one validation episode, two test episodes of 1 000 s: enough to score
-    /// a model at a junction of one's own.
-    fn default() -> Self {
-        Self {
-            episode_s: 1000.0,
-            train: vec![1],
-            validation: vec![101],
-            test: vec![9001, 9002],
-        }
-    }
 }
 
 /// What was written.

@@ -63,13 +63,27 @@ impl Split {
     }
 }
 
-#[derive(Debug, Clone, Deserialize)]
+/// `scenario.toml`'s `[splits]`: the seeds of each split and the recorded seconds per episode.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
 pub struct Splits {
     /// Recorded seconds per episode (after the warm-up).
     pub episode_s: f64,
     pub train: Vec<u64>,
     pub validation: Vec<u64>,
     pub test: Vec<u64>,
+}
+
+impl Default for Splits {
+    /// What `maip scenario init` writes: one training and one validation episode, two test
+    /// episodes of 1 000 s — enough to score a model at a junction of one's own.
+    fn default() -> Self {
+        Self {
+            episode_s: 1000.0,
+            train: vec![1],
+            validation: vec![101],
+            test: vec![9001, 9002],
+        }
+    }
 }
 
 impl Splits {

@@ -320,7 +320,7 @@ fn signal_program_has_two_groups_permissive_lefts_and_free_rights() {
 fn generated_scenarios_are_one_per_seed_rebuild_and_simulate() {
     let sumo = common::sumo();
     let dir = tempfile::tempdir().unwrap();
-    let seeds = maip::scenario::init::Seeds {
+    let seeds = maip::scenario::Splits {
         episode_s: 60.0,
         train: vec![1],
         validation: vec![101],
