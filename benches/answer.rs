@@ -2,7 +2,8 @@
 //! sent — positions integrated and per-step statistics (`serve::response::vehicles`), then the
 //! HTTP body (the generated proto3 JSON mapping, serde_json) or the gRPC message (prost) — and
 //! a client reading each back. For 29 vehicles, K = 20, at T_p = 5 (1 s) and T_p = 15 (3 s, the
-//! shipped model), to set beside `engine/…/29 vehicles, K=20`.
+//! shipped model), in the POINTS layout, the PACKED one and PACKED without positions, to set
+//! beside `engine/…/29 vehicles, K=20`.
 
 mod common;
 
@@ -33,37 +34,76 @@ fn answer(c: &mut Criterion) {
             speed,
             yaw,
         };
-        let mut group = c.benchmark_group(format!("answer/{n} vehicles, K={k}, T_p={steps}"));
-        group.bench_function("trajectories and statistics", |b| {
-            b.iter(|| black_box(response::vehicles(&frames, &targets, black_box(&p), 10).unwrap()))
-        });
-        let body = pb::PredictResponse {
-            map_id: "intersection".into(),
-            model_version: "bench".into(),
-            timestamp: frames[9].time,
-            vehicles: response::vehicles(&frames, &targets, &p, 10).unwrap(),
-            timings: Some(pb::Timings::default()),
-            ..Default::default()
-        };
-        group.bench_function("JSON body", |b| {
-            b.iter(|| black_box(serde_json::to_vec(black_box(&body)).unwrap()))
-        });
-        group.bench_function("protobuf message", |b| {
-            b.iter(|| black_box(black_box(&body).encode_to_vec()))
-        });
-        // A client's side: the same bytes read back into the generated types.
-        let json = serde_json::to_vec(&body).unwrap();
-        group.bench_function("reading the JSON body", |b| {
-            b.iter(|| {
-                black_box(serde_json::from_slice::<pb::PredictResponse>(black_box(&json)).unwrap())
-            })
-        });
-        let wire = body.encode_to_vec();
-        group.bench_function("reading the protobuf message", |b| {
-            b.iter(|| black_box(pb::PredictResponse::decode(black_box(wire.as_slice())).unwrap()))
-        });
-        group.finish();
+        let shapes = [
+            ("points", response::Shape::default()),
+            (
+                "packed",
+                response::Shape {
+                    packed: true,
+                    ..Default::default()
+                },
+            ),
+            (
+                "packed, no positions",
+                response::Shape {
+                    packed: true,
+                    positions: false,
+                    ..Default::default()
+                },
+            ),
+        ];
+        for (name, shape) in shapes {
+            shaped(
+                c,
+                &format!("answer/{n} vehicles, K={k}, T_p={steps}, {name}"),
+                &frames,
+                &targets,
+                &p,
+                shape,
+            );
+        }
     }
+}
+
+/// One shape's answer path, as a group named `name`.
+fn shaped(
+    c: &mut Criterion,
+    name: &str,
+    frames: &[maip::scene::Frame],
+    targets: &[String],
+    p: &Prediction,
+    shape: response::Shape,
+) {
+    let mut group = c.benchmark_group(name);
+    group.bench_function("trajectories and statistics", |b| {
+        b.iter(|| black_box(response::vehicles(frames, targets, black_box(p), 10, shape).unwrap()))
+    });
+    let body = pb::PredictResponse {
+        map_id: "intersection".into(),
+        model_version: "bench".into(),
+        timestamp: frames[9].time,
+        vehicles: response::vehicles(frames, targets, p, 10, shape).unwrap(),
+        timings: Some(pb::Timings::default()),
+        ..Default::default()
+    };
+    group.bench_function("JSON body", |b| {
+        b.iter(|| black_box(serde_json::to_vec(black_box(&body)).unwrap()))
+    });
+    group.bench_function("protobuf message", |b| {
+        b.iter(|| black_box(black_box(&body).encode_to_vec()))
+    });
+    // A client's side: the same bytes read back into the generated types.
+    let json = serde_json::to_vec(&body).unwrap();
+    group.bench_function("reading the JSON body", |b| {
+        b.iter(|| {
+            black_box(serde_json::from_slice::<pb::PredictResponse>(black_box(&json)).unwrap())
+        })
+    });
+    let wire = body.encode_to_vec();
+    group.bench_function("reading the protobuf message", |b| {
+        b.iter(|| black_box(pb::PredictResponse::decode(black_box(wire.as_slice())).unwrap()))
+    });
+    group.finish();
 }
 
 criterion_group!(benches, answer);

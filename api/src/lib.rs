@@ -7,6 +7,7 @@
 
 pub mod codec;
 pub mod encoded;
+pub mod futures;
 mod json;
 pub mod prescan;
 

@@ -173,20 +173,40 @@ fn an_encoded_answer_is_the_message_on_the_wire() {
         map_id: "intersection".into(),
         model_version: "1.0.0".into(),
         timestamp: 180.0,
-        vehicles: vec![VehiclePrediction {
-            vehicle_id: "veh0".into(),
-            samples: vec![Trajectory {
-                points: vec![TrajectoryPoint {
-                    t: 0.2,
-                    speed: 4.5,
-                    yaw: -0.25,
-                    x: 10.0,
-                    y: -3.0,
+        vehicles: vec![
+            VehiclePrediction {
+                vehicle_id: "veh0".into(),
+                samples: vec![Trajectory {
+                    points: vec![TrajectoryPoint {
+                        t: 0.2,
+                        speed: 4.5,
+                        yaw: -0.25,
+                        x: 10.0,
+                        y: -3.0,
+                    }],
                 }],
-            }],
-            stats: vec![StepStats::default()],
-            history_frames: 8,
-        }],
+                stats: vec![StepStats::default()],
+                history_frames: 8,
+                packed: None,
+            },
+            VehiclePrediction {
+                vehicle_id: "veh1".into(),
+                history_frames: 10,
+                packed: Some(PackedFutures {
+                    samples: 2,
+                    steps: 1,
+                    dt: 0.2,
+                    speed: vec![4.5, 5.0],
+                    yaw: vec![-0.25, 0.0],
+                    origin_x: 1e5,
+                    dx: vec![0.9, 1.0],
+                    dy: vec![-0.2, 0.0],
+                    speed_mean: vec![4.75],
+                    ..Default::default()
+                }),
+                ..Default::default()
+            },
+        ],
         timings: Some(Timings {
             batch_vehicles: 7,
             ..Timings::default()
@@ -208,4 +228,73 @@ fn an_encoded_answer_is_the_message_on_the_wire() {
             "cut at {cut}"
         );
     }
+}
+
+/// A vehicle's futures read the same from either layout: the packed arrays widened, their
+/// displacements added to the origin.
+#[test]
+fn both_layouts_read_as_the_same_futures() {
+    let point = |t, speed, yaw, x, y| TrajectoryPoint {
+        t,
+        speed,
+        yaw,
+        x,
+        y,
+    };
+    let points = VehiclePrediction {
+        samples: vec![
+            Trajectory {
+                points: vec![
+                    point(0.2, 4.5, -0.25, 100_000.5, 7.0),
+                    point(0.4, 4.0, -0.5, 100_001.25, 6.5),
+                ],
+            },
+            Trajectory {
+                points: vec![
+                    point(0.2, 5.0, 0.0, 100_001.0, 7.0),
+                    point(0.4, 6.0, 0.0, 100_002.0, 7.0),
+                ],
+            },
+        ],
+        stats: vec![
+            StepStats {
+                t: 0.2,
+                speed_mean: 4.75,
+                ..Default::default()
+            },
+            StepStats {
+                t: 0.4,
+                speed_mean: 5.0,
+                ..Default::default()
+            },
+        ],
+        ..Default::default()
+    };
+    let packed = VehiclePrediction {
+        packed: Some(PackedFutures {
+            samples: 2,
+            steps: 2,
+            dt: 0.2,
+            speed: vec![4.5, 4.0, 5.0, 6.0],
+            yaw: vec![-0.25, -0.5, 0.0, 0.0],
+            origin_x: 100_000.0,
+            origin_y: 7.0,
+            dx: vec![0.5, 1.25, 1.0, 2.0],
+            dy: vec![0.0, -0.5, 0.0, 0.0],
+            speed_mean: vec![4.75, 5.0],
+            speed_std: vec![0.0, 0.0],
+            yaw_mean: vec![0.0, 0.0],
+            yaw_std: vec![0.0, 0.0],
+        }),
+        ..Default::default()
+    };
+    assert_eq!(points.futures(), packed.futures());
+    assert_eq!(points.step_stats(), packed.step_stats());
+    let f = packed.futures();
+    assert_eq!((f.samples, f.steps), (2, 2));
+    assert_eq!(f.sample(&f.x, 1), &[100_001.0, 100_002.0]);
+    // Left out: empty, and a sample of it too.
+    let mut bare = packed.clone();
+    bare.packed.as_mut().unwrap().dx.clear();
+    assert!(bare.futures().sample(&bare.futures().x, 1).is_empty());
 }

@@ -57,8 +57,8 @@ pub fn request(n: usize) -> pb::PredictRequest {
             .collect(),
         options: Some(pb::PredictOptions {
             samples: 20,
-            vehicle_ids: Vec::new(),
             seed: Some(1),
+            ..Default::default()
         }),
     }
 }

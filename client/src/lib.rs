@@ -4,6 +4,7 @@
 //! ([`load`]), map registrations from scenario directories or nets ([`maps`]). Binaries:
 //! `maip-client` (predict, replay, health, map register / delete / list) and `maip-load`.
 
+pub mod answer;
 pub mod error;
 pub mod grpc;
 pub mod http;

@@ -105,23 +105,23 @@ pub fn draw(
     p: &api::PredictResponse,
     path: &Path,
 ) -> Result<(), String> {
+    // Either layout.
+    let mut steps = 0;
     let futures: Vec<Futures> = p
         .vehicles
         .iter()
         .map(|v| {
-            let lines = v
-                .samples
-                .iter()
-                .map(|s| s.points.iter().map(|q| [q.x, q.y]).collect())
+            let f = v.futures();
+            steps = f.steps;
+            let lines = (0..f.samples)
+                .map(|k| {
+                    let (x, y) = (f.sample(&f.x, k), f.sample(&f.y, k));
+                    x.iter().zip(y).map(|(&x, &y)| [x, y]).collect()
+                })
                 .collect();
             (v.vehicle_id.clone(), lines)
         })
         .collect();
-    let steps = p
-        .vehicles
-        .first()
-        .and_then(|v| v.samples.first())
-        .map_or(0, |s| s.points.len());
     let canvas =
         predictions_view(layout, &ep.frames, t, &futures, steps).map_err(|e| e.to_string())?;
     canvas.save(path).map_err(|e| e.to_string())

@@ -51,8 +51,8 @@ async fn start() -> server::Running {
 fn options(seed: Option<u64>) -> api::PredictOptions {
     api::PredictOptions {
         samples: 20,
-        vehicle_ids: Vec::new(),
         seed,
+        ..Default::default()
     }
 }
 

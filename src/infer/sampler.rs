@@ -40,6 +40,13 @@ impl Prediction {
         &self.yaw[self.range(b, k)]
     }
 
+    /// Vehicle `b`'s K samples, sample by sample: speeds and yaws, `[K × T_p]` each.
+    pub fn of_vehicle(&self, b: usize) -> (&[f32], &[f32]) {
+        let per = self.samples * self.steps;
+        let r = b * per..(b + 1) * per;
+        (&self.speed[r.clone()], &self.yaw[r])
+    }
+
     /// The futures of consecutive parts of the batch, `sizes` vehicles each (summing to B).
     pub fn split(&self, sizes: &[usize]) -> Vec<Prediction> {
         let per = self.samples * self.steps;

@@ -624,30 +624,35 @@ impl Engine {
         let (tx, rx) = oneshot::channel();
         self.inner.answers.spawn(move || {
             let _entered = span.entered();
-            let answer =
-                super::response::vehicles(&frames, &scene.targets, &out.prediction, history)
-                    .map(|vehicles| {
-                        let timings = pb::Timings {
-                            queue_ms: ms(out.queue),
-                            inference_ms: ms(out.inference),
-                            features_ms: ms(out.features),
-                            total_ms: ms(started.elapsed()),
-                            batch_vehicles: out.batch_vehicles as u32,
-                        };
-                        Answered::of(
-                            pb::PredictResponse {
-                                map_id: req.map_id,
-                                model_version,
-                                timestamp: scene.timestamp,
-                                vehicles,
-                                timings: Some(timings),
-                                map_version,
-                                vehicles_outside_map: scene.outside,
-                            },
-                            encode,
-                        )
-                    })
-                    .map_err(|e| ServeError::Internal(e.to_string()));
+            let answer = super::response::vehicles(
+                &frames,
+                &scene.targets,
+                &out.prediction,
+                history,
+                scene.shape,
+            )
+            .map(|vehicles| {
+                let timings = pb::Timings {
+                    queue_ms: ms(out.queue),
+                    inference_ms: ms(out.inference),
+                    features_ms: ms(out.features),
+                    total_ms: ms(started.elapsed()),
+                    batch_vehicles: out.batch_vehicles as u32,
+                };
+                Answered::of(
+                    pb::PredictResponse {
+                        map_id: req.map_id,
+                        model_version,
+                        timestamp: scene.timestamp,
+                        vehicles,
+                        timings: Some(timings),
+                        map_version,
+                        vehicles_outside_map: scene.outside,
+                    },
+                    encode,
+                )
+            })
+            .map_err(|e| ServeError::Internal(e.to_string()));
             let _ = tx.send(answer);
         });
         // The deadline holds here too: the pool's threads yield to everything else.

@@ -70,13 +70,37 @@ fn circular_from_sums(s: f64, c: f64, n: usize) -> (f64, f64) {
 )]
 pub struct NonFinite(pub String);
 
-/// The vehicles of one answered job, in `targets` order (the order of the job's batch). Every
-/// number of an answer is finite, or there is no answer.
+/// What an answer holds and how: `PredictOptions`' layout and what it leaves out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shape {
+    /// `PackedFutures` arrays, else a message per point and per step.
+    pub packed: bool,
+    pub samples: bool,
+    pub stats: bool,
+    /// Only ever false with `packed` (validation refuses the rest).
+    pub positions: bool,
+}
+
+impl Default for Shape {
+    /// Everything, as points: the answer of a request without the options.
+    fn default() -> Self {
+        Self {
+            packed: false,
+            samples: true,
+            stats: true,
+            positions: true,
+        }
+    }
+}
+
+/// The vehicles of one answered job, in `targets` order (the order of the job's batch), in
+/// `shape`. Every number of an answer is finite, or there is no answer.
 pub fn vehicles(
     frames: &[Frame],
     targets: &[String],
     p: &Prediction,
     history: usize,
+    shape: Shape,
 ) -> Result<Vec<pb::VehiclePrediction>, NonFinite> {
     let current = frames.last().expect("a validated scene has frames");
     targets
@@ -86,66 +110,173 @@ pub fn vehicles(
             let v = current
                 .vehicle(id)
                 .expect("targets are in the current frame");
-            // Each point's heading once, for its position (as `integrate` moves it) and for
-            // the step's circular statistics: Σ sin, Σ cos over the samples.
-            let mut sums = vec![(0.0, 0.0); p.steps];
-            let samples: Vec<pb::Trajectory> = (0..p.samples)
-                .map(|k| {
-                    let (speed, yaw) = (p.speed(b, k), p.yaw(b, k));
-                    let mut at = (v.x, v.y);
-                    pb::Trajectory {
-                        points: (0..p.steps)
-                            .map(|s| {
-                                let h = heading(yaw[s]);
-                                sums[s].0 += h.0;
-                                sums[s].1 += h.1;
-                                at = step(at, speed[s], h);
-                                // Integration goes on from the unrounded position.
-                                pb::TrajectoryPoint {
-                                    t: offset(s),
-                                    speed: rounded(speed[s] as f64, PER_METRE),
-                                    yaw: rounded(yaw[s] as f64, PER_RADIAN),
-                                    x: rounded(at.0, PER_METRE),
-                                    y: rounded(at.1, PER_METRE),
-                                }
-                            })
-                            .collect(),
-                    }
-                })
-                .collect();
-            let stats: Vec<pb::StepStats> = (0..p.steps)
-                .map(|s| {
-                    let speeds = (0..p.samples).map(|k| p.speed(b, k)[s] as f64);
-                    let (speed_mean, speed_std) = mean_std(speeds);
-                    let (yaw_mean, yaw_std) = circular_from_sums(sums[s].0, sums[s].1, p.samples);
-                    pb::StepStats {
-                        t: offset(s),
-                        speed_mean: rounded(speed_mean, PER_METRE),
-                        speed_std: rounded(speed_std, PER_METRE),
-                        yaw_mean: rounded(yaw_mean, PER_RADIAN),
-                        yaw_std: rounded(yaw_std, PER_RADIAN),
-                    }
-                })
-                .collect();
-            let finite = samples.iter().flat_map(|t| &t.points).all(|q| {
-                q.speed.is_finite() && q.yaw.is_finite() && q.x.is_finite() && q.y.is_finite()
-            }) && stats.iter().all(|q: &pb::StepStats| {
-                q.speed_mean.is_finite()
-                    && q.speed_std.is_finite()
-                    && q.yaw_mean.is_finite()
-                    && q.yaw_std.is_finite()
-            });
-            if !finite {
+            let (speed, yaw) = p.of_vehicle(b);
+            if !speed.iter().chain(yaw).all(|x| x.is_finite()) {
                 return Err(NonFinite(id.clone()));
             }
-            Ok(pb::VehiclePrediction {
+            let futures = Futures::of(speed, yaw, p.samples, p.steps, (v.x, v.y), shape);
+            let mut answer = pb::VehiclePrediction {
                 vehicle_id: id.clone(),
-                samples,
-                stats,
                 history_frames: history_frames(frames, id, history),
-            })
+                ..Default::default()
+            };
+            if shape.packed {
+                let packed = futures.packed(shape);
+                // Narrowed to f32, a displacement or a spread of absurd f32 outputs could
+                // overflow where the f64 points would not.
+                let arrays = [
+                    &packed.dx,
+                    &packed.dy,
+                    &packed.speed_mean,
+                    &packed.speed_std,
+                ];
+                if !arrays.iter().all(|a| a.iter().all(|x| x.is_finite())) {
+                    return Err(NonFinite(id.clone()));
+                }
+                answer.packed = Some(packed);
+            } else {
+                if shape.samples {
+                    answer.samples = futures.points();
+                }
+                if shape.stats {
+                    answer.stats = futures.step_stats();
+                }
+            }
+            Ok(answer)
         })
         .collect()
+}
+
+/// One vehicle's K futures, `[K × T_p]` sample by sample, with what both layouts derive from
+/// them: positions integrated from the current one (f64), and per step the speed's mean and
+/// spread and the yaw's circular ones.
+struct Futures<'a> {
+    speed: &'a [f32],
+    yaw: &'a [f32],
+    samples: usize,
+    steps: usize,
+    origin: (f64, f64),
+    /// `[K × T_p]`; empty where the shape has no positions.
+    at: Vec<(f64, f64)>,
+    /// `[T_p]` each: (speed mean, speed std, yaw mean, yaw std); empty where it has no stats.
+    stats: Vec<(f64, f64, f64, f64)>,
+}
+
+impl<'a> Futures<'a> {
+    fn of(
+        speed: &'a [f32],
+        yaw: &'a [f32],
+        samples: usize,
+        steps: usize,
+        origin: (f64, f64),
+        shape: Shape,
+    ) -> Self {
+        let positions = shape.samples && shape.positions;
+        let mut at = Vec::with_capacity(if positions { samples * steps } else { 0 });
+        // Each point's heading once, for its position (as `integrate` moves it) and for the
+        // step's circular statistics: Σ sin, Σ cos over the samples.
+        let mut sums = vec![(0.0, 0.0); if shape.stats { steps } else { 0 }];
+        if positions || shape.stats {
+            for k in 0..samples {
+                let mut q = origin;
+                for s in 0..steps {
+                    let i = k * steps + s;
+                    let h = heading(yaw[i]);
+                    if shape.stats {
+                        sums[s].0 += h.0;
+                        sums[s].1 += h.1;
+                    }
+                    if positions {
+                        q = step(q, speed[i], h);
+                        at.push(q);
+                    }
+                }
+            }
+        }
+        let stats = sums
+            .iter()
+            .enumerate()
+            .map(|(s, &(sin, cos))| {
+                let (speed_mean, speed_std) =
+                    mean_std((0..samples).map(|k| speed[k * steps + s] as f64));
+                let (yaw_mean, yaw_std) = circular_from_sums(sin, cos, samples);
+                (speed_mean, speed_std, yaw_mean, yaw_std)
+            })
+            .collect();
+        Self {
+            speed,
+            yaw,
+            samples,
+            steps,
+            origin,
+            at,
+            stats,
+        }
+    }
+
+    /// The POINTS layout's samples: numbers rounded (integration went on unrounded).
+    fn points(&self) -> Vec<pb::Trajectory> {
+        (0..self.samples)
+            .map(|k| pb::Trajectory {
+                points: (0..self.steps)
+                    .map(|s| {
+                        let i = k * self.steps + s;
+                        pb::TrajectoryPoint {
+                            t: offset(s),
+                            speed: rounded(self.speed[i] as f64, PER_METRE),
+                            yaw: rounded(self.yaw[i] as f64, PER_RADIAN),
+                            x: rounded(self.at[i].0, PER_METRE),
+                            y: rounded(self.at[i].1, PER_METRE),
+                        }
+                    })
+                    .collect(),
+            })
+            .collect()
+    }
+
+    fn step_stats(&self) -> Vec<pb::StepStats> {
+        self.stats
+            .iter()
+            .enumerate()
+            .map(
+                |(s, &(speed_mean, speed_std, yaw_mean, yaw_std))| pb::StepStats {
+                    t: offset(s),
+                    speed_mean: rounded(speed_mean, PER_METRE),
+                    speed_std: rounded(speed_std, PER_METRE),
+                    yaw_mean: rounded(yaw_mean, PER_RADIAN),
+                    yaw_std: rounded(yaw_std, PER_RADIAN),
+                },
+            )
+            .collect()
+    }
+
+    /// The PACKED layout: the network's f32s as they are, displacements and statistics
+    /// narrowed to f32.
+    fn packed(&self, shape: Shape) -> pb::PackedFutures {
+        let stat = |f: fn(&(f64, f64, f64, f64)) -> f64| -> Vec<f32> {
+            self.stats.iter().map(|q| f(q) as f32).collect()
+        };
+        let (x0, y0) = self.origin;
+        let mut p = pb::PackedFutures {
+            samples: self.samples as u32,
+            steps: self.steps as u32,
+            dt: offset(0),
+            origin_x: self.origin.0,
+            origin_y: self.origin.1,
+            speed_mean: stat(|q| q.0),
+            speed_std: stat(|q| q.1),
+            yaw_mean: stat(|q| q.2),
+            yaw_std: stat(|q| q.3),
+            ..Default::default()
+        };
+        if shape.samples {
+            p.speed = self.speed.to_vec();
+            p.yaw = self.yaw.to_vec();
+            p.dx = self.at.iter().map(|q| (q.0 - x0) as f32).collect();
+            p.dy = self.at.iter().map(|q| (q.1 - y0) as f32).collect();
+        }
+        p
+    }
 }
 
 #[cfg(test)]
@@ -216,11 +347,24 @@ mod tests {
             speed: vec![5.0, 5.0, 5.0, 5.0, 5.0, last],
             yaw: vec![0.0; 6],
         };
-        let ok = vehicles(&frames, &["a".into()], &prediction(5.0), 10).unwrap();
+        let ok = vehicles(
+            &frames,
+            &["a".into()],
+            &prediction(5.0),
+            10,
+            Shape::default(),
+        )
+        .unwrap();
         assert_eq!(ok[0].samples[1].points[2].x, 1.0 + 3.0);
         for bad in [f32::INFINITY, f32::NAN] {
             assert_eq!(
-                vehicles(&frames, &["a".into()], &prediction(bad), 10),
+                vehicles(
+                    &frames,
+                    &["a".into()],
+                    &prediction(bad),
+                    10,
+                    Shape::default()
+                ),
                 Err(NonFinite("a".into()))
             );
         }

@@ -7,6 +7,7 @@ use maip_api::v1 as pb;
 
 use super::error::{ServeError, quote};
 use super::maps::MapEntry;
+use super::response::Shape;
 use crate::scene::{self, DT, SignalColour};
 
 /// Frames must be DT apart within this tolerance, s.
@@ -87,6 +88,8 @@ pub struct Scene {
     pub outside: Vec<String>,
     /// K.
     pub samples: usize,
+    /// What the answer holds, and how.
+    pub shape: Shape,
     pub seed: Option<u64>,
     /// The current frame's timestamp.
     pub timestamp: f64,
@@ -346,8 +349,9 @@ pub fn follows(
     Ok(())
 }
 
-/// The options on their own (a stream takes them before any scene): gives K.
-pub fn options(o: &pb::PredictOptions, limits: &Limits) -> Result<usize, ServeError> {
+/// The options on their own (a stream takes them before any scene): gives K and the answer's
+/// shape.
+pub fn options(o: &pb::PredictOptions, limits: &Limits) -> Result<(usize, Shape), ServeError> {
     let samples = match o.samples {
         0 => limits.default_samples,
         k if k > limits.max_samples => {
@@ -362,7 +366,42 @@ pub fn options(o: &pb::PredictOptions, limits: &Limits) -> Result<usize, ServeEr
     for (j, t) in o.vehicle_ids.iter().enumerate() {
         id(|| format!("options.vehicleIds[{j}]"), t, &mut seen)?;
     }
-    Ok(samples)
+    Ok((samples, shape(o)?))
+}
+
+/// The answer's layout and what it leaves out.
+fn shape(o: &pb::PredictOptions) -> Result<Shape, ServeError> {
+    let packed = match pb::AnswerLayout::try_from(o.layout) {
+        Ok(pb::AnswerLayout::Unspecified | pb::AnswerLayout::Points) => false,
+        Ok(pb::AnswerLayout::Packed) => true,
+        Err(_) => {
+            return Err(ServeError::invalid(
+                "options.layout",
+                format!(
+                    "{} is no layout; ANSWER_LAYOUT_POINTS (1) or ANSWER_LAYOUT_PACKED (2)",
+                    o.layout
+                ),
+            ));
+        }
+    };
+    if o.omit_samples && o.omit_stats {
+        return Err(ServeError::invalid(
+            "options.omitStats",
+            "with omitSamples the answer would hold nothing; leave out one of the two",
+        ));
+    }
+    if o.omit_positions && !packed {
+        return Err(ServeError::invalid(
+            "options.omitPositions",
+            "only with layout ANSWER_LAYOUT_PACKED (a point always has its position)",
+        ));
+    }
+    Ok(Shape {
+        packed,
+        samples: !o.omit_samples,
+        stats: !o.omit_stats,
+        positions: !o.omit_positions,
+    })
 }
 
 /// Checks `req` against `limits` and the map's `rules`.
@@ -431,7 +470,7 @@ pub fn scene(
     }
     let no_options = pb::PredictOptions::default();
     let o = req.options.as_ref().unwrap_or(&no_options);
-    let samples = options(o, limits)?;
+    let (samples, shape) = options(o, limits)?;
     let [x0, y0, x1, y1] = rules.square;
     let inside = |v: &pb::Vehicle| (x0..x1).contains(&v.x) && (y0..y1).contains(&v.y);
     let (targets, outside) = if o.vehicle_ids.is_empty() {
@@ -470,6 +509,7 @@ pub fn scene(
         targets,
         outside,
         samples,
+        shape,
         seed: o.seed,
     })
 }

@@ -227,7 +227,7 @@ fn cases(valid: &pb::PredictRequest) -> Vec<Case> {
             }
         }
     }
-    let options: [(&str, pb::PredictOptions, &str); 5] = [
+    let options: [(&str, pb::PredictOptions, &str); 7] = [
         (
             "a thousand samples",
             pb::PredictOptions {
@@ -268,6 +268,23 @@ fn cases(valid: &pb::PredictRequest) -> Vec<Case> {
             },
             "options.vehicleIds[0]",
         ),
+        (
+            "samples and statistics both left out",
+            pb::PredictOptions {
+                omit_samples: true,
+                omit_stats: true,
+                ..Default::default()
+            },
+            "options.omitStats",
+        ),
+        (
+            "points without positions",
+            pb::PredictOptions {
+                omit_positions: true,
+                ..Default::default()
+            },
+            "options.omitPositions",
+        ),
     ];
     for (what, o, field) in options {
         out.push(Case {
@@ -278,6 +295,19 @@ fn cases(valid: &pb::PredictRequest) -> Vec<Case> {
             json: true,
         });
     }
+    // A layout the proto does not have: protobuf carries the number, JSON has no name for it.
+    out.push(Case {
+        name: "options: an unknown layout".into(),
+        mutate: Box::new(|r| {
+            r.options = Some(pb::PredictOptions {
+                layout: 9,
+                ..Default::default()
+            })
+        }),
+        field: "options.layout".into(),
+        frame: None,
+        json: false,
+    });
     out
 }
 

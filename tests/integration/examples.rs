@@ -255,6 +255,11 @@ async fn the_python_package_calls_a_server_with_tls_and_a_key_and_retries() {
     assert_eq!(got["vehicles"], serde_json::json!(ids));
     assert!(got["samples"].as_array().unwrap().iter().all(|k| k == 5));
     assert_eq!(got["points"], 15);
+    // The packed layout read by `futures`: K × T_p arrays of the points' numbers.
+    assert_eq!(got["packed_shape"], serde_json::json!([5, 15]));
+    let worst = got["packed_max_difference"].as_f64().unwrap();
+    assert!(worst <= 1e-4, "{worst}");
+    assert_eq!(got["bare_shapes"], serde_json::json!([[0, 15], 0]));
     // Ten frames in: an answer for each, the broken third refused alone.
     let stream = got["stream"].as_array().unwrap();
     assert_eq!(stream.len(), 10, "{stream:?}");

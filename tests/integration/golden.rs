@@ -156,8 +156,8 @@ fn a_difference_beyond_the_tolerance_is_found_and_named() {
             samples: vec![pb::Trajectory {
                 points: vec![point(1.0), point(x)],
             }],
-            stats: Vec::new(),
             history_frames: 10,
+            ..Default::default()
         }],
         timings: Some(pb::Timings::default()),
         ..Default::default()

@@ -15,6 +15,7 @@ mod examples;
 mod family;
 mod features;
 mod golden;
+mod layouts;
 mod maps;
 mod osm;
 mod render;

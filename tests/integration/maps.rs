@@ -640,8 +640,8 @@ fn standing(id: &str, x: f64, y: f64) -> pb::PredictRequest {
             .collect(),
         options: Some(pb::PredictOptions {
             samples: 2,
-            vehicle_ids: vec![],
             seed: Some(1),
+            ..Default::default()
         }),
     }
 }

@@ -56,8 +56,8 @@ fn scene(frames: &[Frame], t: usize, id: &str, (dx, dy): (f64, f64)) -> pb::Pred
         frames,
         options: Some(pb::PredictOptions {
             samples: 20,
-            vehicle_ids: Vec::new(),
             seed: Some(7),
+            ..Default::default()
         }),
     }
 }

@@ -55,8 +55,8 @@ pub(crate) fn scene(t: usize, seed: Option<u64>) -> pb::PredictRequest {
         frames: frames.iter().map(maip::scene::Frame::to_wire).collect(),
         options: Some(pb::PredictOptions {
             samples: 20,
-            vehicle_ids: Vec::new(),
             seed,
+            ..Default::default()
         }),
     }
 }
@@ -272,8 +272,8 @@ async fn a_stream_of_recorded_frames_gets_an_answer_per_frame() {
             frame: Some(episode().frames[t].to_wire()),
             options: (t == first).then(|| pb::PredictOptions {
                 samples: 5,
-                vehicle_ids: vec![],
                 seed: Some(3),
+                ..Default::default()
             }),
         })
         .collect();
@@ -323,8 +323,8 @@ async fn a_bad_stream_frame_is_refused_alone_and_the_stream_goes_on() {
         frame: Some(episode().frames[t].to_wire()),
         options: Some(pb::PredictOptions {
             samples: 2,
-            vehicle_ids: vec![],
             seed: Some(3),
+            ..Default::default()
         }),
     };
     let with = |t: usize, f: &dyn Fn(&mut pb::Frame)| {
@@ -755,8 +755,8 @@ async fn every_shipped_map_is_served_and_says_whether_the_model_saw_it() {
                 .collect(),
             options: Some(pb::PredictOptions {
                 samples: 4,
-                vehicle_ids: Vec::new(),
                 seed: Some(1),
+                ..Default::default()
             }),
         };
         let res = post(&running, &req).await;
@@ -1956,8 +1956,8 @@ async fn map_geometry_and_examples_over_both_transports() {
             frames: example.frames[t - 9..=t].to_vec(),
             options: Some(pb::PredictOptions {
                 samples: 2,
-                vehicle_ids: Vec::new(),
                 seed: Some(1),
+                ..Default::default()
             }),
         })
         .await

@@ -11,7 +11,9 @@ import json
 
 import grpc
 
-from maip_client import Client, MaipError
+import numpy as np
+
+from maip_client import Client, MaipError, futures
 
 
 def main() -> None:
@@ -39,6 +41,20 @@ def main() -> None:
         out["vehicles"] = [v.vehicle_id for v in answer.vehicles]
         out["samples"] = [len(v.samples) for v in answer.vehicles]
         out["points"] = len(answer.vehicles[0].samples[0].points)
+        # The same scene and seed in the packed layout: the same numbers as arrays.
+        packed = maip.predict(scene, samples=5, seed=11, packed=True)
+        worst = 0.0
+        for v, w in zip(answer.vehicles, packed.vehicles):
+            fp, fq = futures(v), futures(w)
+            for name in ("speed", "x", "y"):
+                worst = max(worst, float(np.abs(getattr(fp, name) - getattr(fq, name)).max()))
+            turn = np.angle(np.exp(1j * (fp.yaw - fq.yaw)))
+            worst = max(worst, float(np.abs(turn).max()))
+        out["packed_shape"] = list(futures(packed.vehicles[0]).speed.shape)
+        out["packed_max_difference"] = worst
+        bare = maip.predict(scene, samples=5, seed=11, packed=True, omit=["positions", "stats"])
+        first = futures(bare.vehicles[0])
+        out["bare_shapes"] = [list(first.x.shape), len(first.stats)]
         # A stream of the scene's frames, the third one broken (NaN, as proto JSON writes
         # it): refused alone by the server.
         frames = scene["frames"]

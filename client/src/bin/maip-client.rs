@@ -14,6 +14,7 @@ use std::time::Duration;
 
 use anyhow::Context;
 use clap::{Parser, Subcommand, ValueEnum};
+use maip_client::answer::AnswerArgs;
 use maip_client::{Client, GrpcClient, Target, api, maps, replay, scenes};
 
 #[derive(Debug, Parser)]
@@ -62,6 +63,8 @@ enum Command {
         /// Seed, replacing the file's.
         #[arg(long)]
         seed: Option<u64>,
+        #[command(flatten)]
+        answer: AnswerArgs,
         #[arg(long, value_enum, default_value_t = Format::Json)]
         format: Format,
         /// Deadline sent with the request, ms.
@@ -194,6 +197,7 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             scene,
             samples,
             seed,
+            answer,
             format,
             timeout_ms,
         } => {
@@ -205,6 +209,7 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
             if seed.is_some() {
                 options.seed = seed;
             }
+            answer.apply(options);
             let client = Client::connect_with(&target, &calls).await?;
             let answer = client
                 .predict(&req, Some(Duration::from_millis(timeout_ms)))
@@ -245,8 +250,11 @@ async fn run(cli: Cli) -> anyhow::Result<ExitCode> {
                 rate_hz,
                 options: api::PredictOptions {
                     samples,
-                    vehicle_ids: Vec::new(),
                     seed,
+                    // Drawn without the statistics; packed is a third of the bytes.
+                    layout: api::AnswerLayout::Packed as i32,
+                    omit_stats: true,
+                    ..Default::default()
                 },
                 every,
                 out,
@@ -346,15 +354,15 @@ fn table(r: &api::PredictResponse) -> String {
         "vehicle", "hist", "speed m/s", "yaw deg", "end point x, y (m)"
     );
     for v in &r.vehicles {
-        let Some(last) = v.stats.last() else { continue };
-        let k = v.samples.len().max(1) as f64;
-        let end = |f: fn(&api::TrajectoryPoint) -> f64| {
-            v.samples
-                .iter()
-                .filter_map(|t| t.points.last())
-                .map(f)
-                .sum::<f64>()
-                / k
+        // Either layout; without positions (or samples) the end point is NaN.
+        let Some(last) = v.step_stats().last().cloned() else {
+            continue;
+        };
+        let f = v.futures();
+        let end = |values: &[f64]| {
+            let ends = (0..f.samples).filter_map(|k| f.sample(values, k).last());
+            let (n, sum) = ends.fold((0, 0.0), |(n, s), x| (n + 1, s + x));
+            if n == 0 { f64::NAN } else { sum / n as f64 }
         };
         s.push_str(&format!(
             "{:<16} {:>4} {:>8.2} ± {:<5.2} {:>8.1} ± {:<5.1} {:>9.1}, {:<9.1}\n",
@@ -364,8 +372,8 @@ fn table(r: &api::PredictResponse) -> String {
             last.speed_std,
             last.yaw_mean.to_degrees(),
             last.yaw_std.to_degrees(),
-            end(|p| p.x),
-            end(|p| p.y),
+            end(&f.x),
+            end(&f.y),
         ));
     }
     let t = r.timings.unwrap_or_default();
@@ -374,8 +382,8 @@ fn table(r: &api::PredictResponse) -> String {
         r.vehicles.len(),
         r.vehicles
             .first()
-            .and_then(|v| v.stats.last())
-            .map_or(0.0, |s| s.t),
+            .and_then(|v| v.step_stats().last().map(|s| s.t))
+            .unwrap_or(0.0),
         t.total_ms,
         t.queue_ms,
         t.inference_ms

@@ -85,6 +85,8 @@ struct Args {
     /// Seed every request (reproducible sampling).
     #[arg(long)]
     seed: Option<u64>,
+    #[command(flatten)]
+    answer: maip_client::answer::AnswerArgs,
     /// Instead of one run: the highest open-loop rate whose p99 is at most this, ms.
     #[arg(long)]
     sweep_p99_ms: Option<f64>,
@@ -184,11 +186,12 @@ async fn main() -> anyhow::Result<()> {
         .model_info()
         .await
         .with_context(|| format!("asking {addr} for its model"))?;
-    let options = api::PredictOptions {
+    let mut options = api::PredictOptions {
         samples: a.samples,
-        vehicle_ids: Vec::new(),
         seed: a.seed,
+        ..Default::default()
     };
+    a.answer.apply(&mut options);
     let mut episodes = Vec::new();
     for p in &a.episodes {
         episodes.push((p.display().to_string(), scenes::episode(p)?));

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import random
 import time
-from typing import Any, Iterable, Iterator, Mapping, Optional, Tuple, Union
+from typing import TYPE_CHECKING, Any, Iterable, Iterator, Mapping, NamedTuple, Optional, Tuple, Union
 
 import grpc
 from google.protobuf import json_format
@@ -17,7 +17,10 @@ from google.protobuf import json_format
 from maip.v1 import predictor_pb2 as pb
 from maip.v1 import predictor_pb2_grpc as pb_grpc
 
-__all__ = ["Client", "MaipError", "pb", "retryable"]
+if TYPE_CHECKING:
+    import numpy as np
+
+__all__ = ["Client", "Futures", "MaipError", "futures", "pb", "retryable"]
 
 #: The largest answer the client takes, bytes: the server's largest (256 vehicles, K = 100,
 #: 3 s: ~18 MB in the point shape) with room to spare. grpc's default is 4 MiB, which a dense
@@ -143,15 +146,18 @@ class Client:
         *,
         samples: Optional[int] = None,
         seed: Optional[int] = None,
+        packed: Optional[bool] = None,
+        omit: Iterable[str] = (),
         timeout: Optional[float] = None,
     ) -> pb.PredictResponse:
         """K sampled futures for every vehicle of `scene` (its options overridden by
-        `samples` and `seed` where given)."""
+        `samples`, `seed`, `packed` and `omit` where given).
+
+        `packed=True` asks for the PACKED layout (`VehiclePrediction.packed`: flat float
+        arrays, a third of the bytes and read by [`futures`] without a message per point);
+        `omit` leaves out any of "samples", "stats", "positions" (the last: packed only)."""
         request = _request(scene)
-        if samples is not None:
-            request.options.samples = samples
-        if seed is not None:
-            request.options.seed = seed
+        _set_options(request.options, samples, seed, packed, omit)
         return self._call(self._stub.Predict, request, timeout)
 
     def stream(
@@ -161,13 +167,15 @@ class Client:
         *,
         samples: Optional[int] = None,
         seed: Optional[int] = None,
+        packed: Optional[bool] = None,
+        omit: Iterable[str] = (),
     ) -> Iterator[Tuple[int, Union[pb.PredictResponse, MaipError]]]:
         """One `PredictStream`: yields (frame index, prediction) per frame, or (index,
         MaipError) for a frame the server refused (the stream goes on after it). Not retried,
-        and without a deadline: a stream lasts as long as its frames."""
-        options = pb.PredictOptions(samples=samples or 0)
-        if seed is not None:
-            options.seed = seed
+        and without a deadline: a stream lasts as long as its frames. The options as
+        [`predict`]'s."""
+        options = pb.PredictOptions()
+        _set_options(options, samples, seed, packed, omit)
 
         # A frame that does not parse here ends the stream after the frames before it, and
         # is raised then (grpc would report it only as UNKNOWN).
@@ -216,6 +224,89 @@ class Client:
         except grpc.RpcError:
             return False
         return answer == b"\x08\x01"
+
+
+_OMITTABLE = ("samples", "stats", "positions")
+
+
+def _set_options(
+    options: pb.PredictOptions,
+    samples: Optional[int],
+    seed: Optional[int],
+    packed: Optional[bool],
+    omit: Iterable[str],
+) -> None:
+    if samples is not None:
+        options.samples = samples
+    if seed is not None:
+        options.seed = seed
+    if packed is not None:
+        options.layout = pb.ANSWER_LAYOUT_PACKED if packed else pb.ANSWER_LAYOUT_POINTS
+    for what in omit:
+        if what not in _OMITTABLE:
+            raise ValueError(f"omit: {what!r} is none of {', '.join(_OMITTABLE)}")
+        setattr(options, f"omit_{what}", True)
+
+
+class Futures(NamedTuple):
+    """A vehicle's K futures as numpy arrays of shape (K, T_p) — sample k at step s is
+    `[k, s]`, `t[s]` seconds after the current frame — whichever layout the answer came in.
+    An array the request left out has K = 0 rows; `stats` holds the per-step statistics as
+    arrays of shape (T_p,) (empty when left out)."""
+
+    t: "np.ndarray"
+    speed: "np.ndarray"
+    yaw: "np.ndarray"
+    x: "np.ndarray"
+    y: "np.ndarray"
+    stats: Mapping[str, "np.ndarray"]
+
+
+def futures(vehicle: pb.VehiclePrediction) -> Futures:
+    """`vehicle`'s futures as numpy arrays: from the PACKED arrays without a copy per point
+    (float32, positions float64 in the map's frame), or from the POINTS messages (float64)."""
+    import numpy as np
+
+    if vehicle.HasField("packed"):
+        p = vehicle.packed
+        k, steps = p.samples, p.steps
+
+        def grid(values: Any, dtype: Any = np.float32) -> "np.ndarray":
+            a = np.asarray(values, dtype=dtype)
+            return a.reshape(-1, steps) if steps else a.reshape(0, 0)
+
+        stats = {
+            name: np.asarray(getattr(p, name), dtype=np.float32)
+            for name in ("speed_mean", "speed_std", "yaw_mean", "yaw_std")
+        }
+        return Futures(
+            t=np.arange(1, steps + 1) * p.dt,
+            speed=grid(p.speed),
+            yaw=grid(p.yaw),
+            x=grid(p.dx, np.float64) + p.origin_x,
+            y=grid(p.dy, np.float64) + p.origin_y,
+            stats=stats if len(p.speed_mean) else {},
+        )
+    samples = vehicle.samples
+    steps = len(samples[0].points) if samples else len(vehicle.stats)
+
+    def field(name: str) -> "np.ndarray":
+        return np.array(
+            [[getattr(q, name) for q in s.points] for s in samples], dtype=np.float64
+        ).reshape(len(samples), steps)
+
+    stats = {
+        name: np.array([getattr(q, name) for q in vehicle.stats], dtype=np.float64)
+        for name in ("speed_mean", "speed_std", "yaw_mean", "yaw_std")
+    }
+    return Futures(
+        t=np.array([q.t for q in (samples[0].points if samples else vehicle.stats)]),
+        speed=field("speed"),
+        yaw=field("yaw"),
+        x=field("x"),
+        y=field("y"),
+        stats=stats if len(vehicle.stats) else {},
+    )
 
 
 def _request(scene: Scene) -> pb.PredictRequest:
