@@ -135,6 +135,7 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
         settings.api_keys(),
         settings.max_body_bytes,
         settings.max_net_bytes,
+        settings.grpc_answer_compression,
     )
     .await;
     let grpc = tokio::spawn(listen::serve(

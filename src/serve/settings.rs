@@ -24,6 +24,25 @@ pub enum Backend {
     Wgpu,
 }
 
+/// A gRPC answer's compression (`--grpc-answer-compression`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum AnswerCompression {
+    None,
+    Gzip,
+    Zstd,
+}
+
+impl AnswerCompression {
+    /// tonic's encoding, none for `None`.
+    pub fn encoding(self) -> Option<tonic::codec::CompressionEncoding> {
+        match self {
+            Self::None => None,
+            Self::Gzip => Some(tonic::codec::CompressionEncoding::Gzip),
+            Self::Zstd => Some(tonic::codec::CompressionEncoding::Zstd),
+        }
+    }
+}
+
 /// Why a backend's device could not be had.
 #[derive(Debug, thiserror::Error)]
 pub enum BackendError {
@@ -151,6 +170,14 @@ pub struct Settings {
     /// the answer is 408 and the connection is closed.
     #[arg(long, env = "MAIP_BODY_TIMEOUT_MS", default_value_t = 15000)]
     pub body_timeout_ms: u64,
+    /// How gRPC answers are compressed for a client that accepts the encoding (none: never).
+    /// Compressed requests are read either way. Off by default: grpcio and other clients
+    /// accept gzip on every call without asking for it, and gzip costs more than the bytes it
+    /// saves on a LAN — a 46-vehicle answer took a Python caller 51 ms gzipped, 12 ms
+    /// plain, with the prediction itself 8 ms. Worth it on a slow link (zstd is the cheaper).
+    #[arg(long, env = "MAIP_GRPC_ANSWER_COMPRESSION", value_enum,
+        default_value_t = AnswerCompression::None)]
+    pub grpc_answer_compression: AnswerCompression,
     /// Largest request body (HTTP) or message (gRPC), bytes.
     #[arg(long, env = "MAIP_MAX_BODY_BYTES", default_value_t = 4 << 20)]
     pub max_body_bytes: usize,

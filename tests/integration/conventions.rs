@@ -297,39 +297,64 @@ async fn http_takes_and_gives_gzip_and_zstd_bodies_and_counts_the_limit_after_in
     running.shutdown().await;
 }
 
+/// Compressed requests are read; answers are compressed only with the encoding the server was
+/// told to use (`--grpc-answer-compression`), and only for a client that accepts it.
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
-async fn grpc_takes_and_gives_compressed_messages() {
-    let running = start(&settings()).await;
-    let plain = grpc(&running)
+async fn grpc_takes_compressed_messages_and_compresses_answers_where_told() {
+    use maip::serve::settings::AnswerCompression;
+    let plain_server = start(&settings()).await;
+    let plain = grpc(&plain_server)
         .await
         .predict(example())
         .await
         .unwrap()
         .into_inner();
+    let name = |e: CompressionEncoding| match e {
+        CompressionEncoding::Gzip => "gzip",
+        _ => "zstd",
+    };
+    let encoding_of = |r: &tonic::Response<pb::PredictResponse>| {
+        r.metadata()
+            .get("grpc-encoding")
+            .map(|v| v.to_str().unwrap().to_owned())
+    };
+    let same = |r: tonic::Response<pb::PredictResponse>, what: &str| {
+        let (mut answer, mut want) = (r.into_inner(), plain.clone());
+        answer.timings = None;
+        want.timings = None;
+        assert_eq!(answer, want, "{what}");
+    };
+    // The default: a client accepting both gets the answer plain.
     for encoding in [CompressionEncoding::Gzip, CompressionEncoding::Zstd] {
+        let mut client = grpc(&plain_server)
+            .await
+            .send_compressed(encoding)
+            .accept_compressed(CompressionEncoding::Gzip)
+            .accept_compressed(CompressionEncoding::Zstd);
+        let r = client.predict(example()).await.unwrap();
+        assert_eq!(encoding_of(&r), None, "a {} request", name(encoding));
+        same(r, name(encoding));
+    }
+    plain_server.shutdown().await;
+    for (setting, encoding) in [
+        (AnswerCompression::Gzip, CompressionEncoding::Gzip),
+        (AnswerCompression::Zstd, CompressionEncoding::Zstd),
+    ] {
+        let mut s = settings();
+        s.grpc_answer_compression = setting;
+        let running = start(&s).await;
         let mut client = grpc(&running)
             .await
             .send_compressed(encoding)
             .accept_compressed(encoding);
         let r = client.predict(example()).await.unwrap();
-        let name = match encoding {
-            CompressionEncoding::Gzip => "gzip",
-            _ => "zstd",
-        };
-        assert_eq!(
-            r.metadata()
-                .get("grpc-encoding")
-                .map(|v| v.to_str().unwrap()),
-            Some(name),
-            "the answer comes {name}-compressed"
-        );
-        let mut answer = r.into_inner();
-        let mut want = plain.clone();
-        answer.timings = None;
-        want.timings = None;
-        assert_eq!(answer, want, "{name}");
+        assert_eq!(encoding_of(&r).as_deref(), Some(name(encoding)));
+        same(r, name(encoding));
+        // A client that accepts nothing gets it plain.
+        let r = grpc(&running).await.predict(example()).await.unwrap();
+        assert_eq!(encoding_of(&r), None);
+        running.shutdown().await;
     }
-    running.shutdown().await;
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]

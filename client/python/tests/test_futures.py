@@ -49,13 +49,15 @@ class Futures(unittest.TestCase):
         self.assertEqual(a.speed.shape, (2, 2))
         # Sample 1 at step 1, in the map's frame (a float64 origin plus a float32 displacement).
         self.assertEqual(b.x[1, 1], 100002.0)
+        self.assertEqual(b.x.dtype, np.float64)
         np.testing.assert_allclose(a.stats["speed_mean"], b.stats["speed_mean"])
 
     def test_what_was_left_out_has_no_rows(self) -> None:
         v = _packed()
         del v.packed.dx[:]
         del v.packed.dy[:]
-        del v.packed.speed_mean[:]
+        for name in ("speed_mean", "speed_std", "yaw_mean", "yaw_std"):
+            del getattr(v.packed, name)[:]
         f = futures(v)
         self.assertEqual(f.speed.shape, (2, 2))
         self.assertEqual(f.x.shape, (0, 2))

@@ -13,6 +13,7 @@ use tokio_stream::Stream;
 use tonic::{Request, Response, Status};
 
 use super::engine::Engine;
+use super::settings::AnswerCompression;
 use maip_api::encoded::{Encoded, EncodedPredictResponse};
 use maip_api::v1 as pb;
 
@@ -172,6 +173,7 @@ pub async fn routes(
     keys: super::access::ApiKeys,
     max_message_bytes: usize,
     max_net_bytes: usize,
+    answers: AnswerCompression,
 ) -> tonic::service::Routes {
     use tonic::codec::CompressionEncoding::{Gzip, Zstd};
     let (reporter, health) = tonic_health::server::health_reporter();
@@ -215,9 +217,12 @@ pub async fn routes(
     // The net, and room for the rest of the message.
     .max_decoding_message_size(max_net_bytes.saturating_add(64 << 10))
     .accept_compressed(Gzip)
-    .accept_compressed(Zstd)
-    .send_compressed(Gzip)
-    .send_compressed(Zstd);
+    .accept_compressed(Zstd);
+    // Answers compressed only with the encoding the operator chose (settings.rs says why).
+    let admin = match answers.encoding() {
+        Some(e) => admin.send_compressed(e),
+        None => admin,
+    };
     let admin =
         tonic::service::interceptor::InterceptedService::new(admin, move |req: Request<()>| {
             let token = req.metadata().get("authorization").map(|v| v.as_bytes());
@@ -227,9 +232,11 @@ pub async fn routes(
     let predictor = pb::predictor_server::PredictorServer::new(Predictor::new(engine.clone()))
         .max_decoding_message_size(max_message_bytes)
         .accept_compressed(Gzip)
-        .accept_compressed(Zstd)
-        .send_compressed(Gzip)
-        .send_compressed(Zstd);
+        .accept_compressed(Zstd);
+    let predictor = match answers.encoding() {
+        Some(e) => predictor.send_compressed(e),
+        None => predictor,
+    };
     let predictor = BeforeDecoding {
         inner: predictor,
         engine,

@@ -20,6 +20,14 @@ from maip.v1 import predictor_pb2_grpc as pb_grpc
 if TYPE_CHECKING:
     import numpy as np
 
+try:
+    import numpy as _np
+
+    _F32 = _np.dtype("<f4")
+    _EMPTY = _np.zeros(0, dtype=_F32)
+except ImportError:  # futures() needs it; the rest of the client does not
+    _F32 = _EMPTY = None
+
 __all__ = ["Client", "Futures", "MaipError", "futures", "pb", "retryable"]
 
 #: The largest answer the client takes, bytes: the server's largest (256 vehicles, K = 100,
@@ -262,6 +270,60 @@ class Futures(NamedTuple):
     stats: Mapping[str, "np.ndarray"]
 
 
+_STATS = ("speed_mean", "speed_std", "yaw_mean", "yaw_std")
+
+
+def _float_arrays(message: Any) -> dict:
+    """`message`'s non-empty `repeated float` fields as float32 numpy arrays, by name, read from
+    its encoding: proto3 writes such a field packed, as one run of little-endian floats, which
+    numpy takes as it is — converting the field from protobuf's container goes number by
+    number, several times slower."""
+    import numpy as np
+
+    names = _FLOAT_FIELDS.get(message.DESCRIPTOR.full_name)
+    if names is None:
+        names = {
+            f.number: f.name for f in message.DESCRIPTOR.fields if f.type == f.TYPE_FLOAT
+        }
+        _FLOAT_FIELDS[message.DESCRIPTOR.full_name] = names
+    raw = message.SerializeToString()
+    buffer = bytearray(raw)  # writable arrays: one copy per message
+    out = {}
+    i, end = 0, len(raw)
+    while i < end:
+        key, i = (raw[i], i + 1) if raw[i] < 0x80 else _varint(raw, i)
+        wire = key & 7
+        if wire == 2:
+            size, i = (raw[i], i + 1) if raw[i] < 0x80 else _varint(raw, i)
+            name = names.get(key >> 3)
+            if name is not None:
+                out[name] = np.frombuffer(buffer, _F32, size >> 2, i)
+            i += size
+        elif wire == 0:
+            _, i = _varint(raw, i)
+        elif wire == 1:
+            i += 8
+        elif wire == 5:
+            i += 4
+        else:
+            raise ValueError(f"{message.DESCRIPTOR.name}: wire type {wire} in its encoding")
+    return out
+
+
+_FLOAT_FIELDS: dict = {}
+
+
+def _varint(raw: bytes, i: int) -> Tuple[int, int]:
+    value, shift = 0, 0
+    while True:
+        b = raw[i]
+        i += 1
+        value |= (b & 0x7F) << shift
+        if b < 0x80:
+            return value, i
+        shift += 7
+
+
 def futures(vehicle: pb.VehiclePrediction) -> Futures:
     """`vehicle`'s futures as numpy arrays: from the PACKED arrays without a copy per point
     (float32, positions float64 in the map's frame), or from the POINTS messages (float64)."""
@@ -269,23 +331,22 @@ def futures(vehicle: pb.VehiclePrediction) -> Futures:
 
     if vehicle.HasField("packed"):
         p = vehicle.packed
-        k, steps = p.samples, p.steps
+        steps = p.steps
+        arrays = _float_arrays(p)
 
-        def grid(values: Any, dtype: Any = np.float32) -> "np.ndarray":
-            a = np.asarray(values, dtype=dtype)
+        def grid(name: str) -> "np.ndarray":
+            a = arrays.get(name, _EMPTY)
             return a.reshape(-1, steps) if steps else a.reshape(0, 0)
 
-        stats = {
-            name: np.asarray(getattr(p, name), dtype=np.float32)
-            for name in ("speed_mean", "speed_std", "yaw_mean", "yaw_std")
-        }
+        stats = {name: arrays[name] for name in _STATS if name in arrays}
+        # float32 + a Python float stays float32 in numpy 2: widen before adding the origin.
         return Futures(
             t=np.arange(1, steps + 1) * p.dt,
-            speed=grid(p.speed),
-            yaw=grid(p.yaw),
-            x=grid(p.dx, np.float64) + p.origin_x,
-            y=grid(p.dy, np.float64) + p.origin_y,
-            stats=stats if len(p.speed_mean) else {},
+            speed=grid("speed"),
+            yaw=grid("yaw"),
+            x=grid("dx").astype(np.float64) + p.origin_x,
+            y=grid("dy").astype(np.float64) + p.origin_y,
+            stats=stats,
         )
     samples = vehicle.samples
     steps = len(samples[0].points) if samples else len(vehicle.stats)
@@ -297,7 +358,7 @@ def futures(vehicle: pb.VehiclePrediction) -> Futures:
 
     stats = {
         name: np.array([getattr(q, name) for q in vehicle.stats], dtype=np.float64)
-        for name in ("speed_mean", "speed_std", "yaw_mean", "yaw_std")
+        for name in _STATS
     }
     return Futures(
         t=np.array([q.t for q in (samples[0].points if samples else vehicle.stats)]),
