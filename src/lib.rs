@@ -4,7 +4,9 @@
 //! Layout: [`scene`] holds the domain types; [`scenario`] a scenario directory; [`map`] SUMO
 //! network geometry; [`sim`] runs SUMO and records episodes; [`dataset`] stores episodes and cuts
 //! them into per-vehicle windows.
-#![forbid(unsafe_code)]
+// No unsafe code but the call into the host loops compiled for the CPU's instruction set
+// (`model::sparse`, which checks the CPU has it first): allowed there alone.
+#![deny(unsafe_code)]
 
 pub mod baselines;
 pub mod dataset;

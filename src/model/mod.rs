@@ -18,6 +18,7 @@ pub mod config;
 pub mod loss;
 pub mod network;
 pub mod runlog;
+pub mod simd;
 pub mod sparse;
 
 pub use artifact::{Artifact, ArtifactError, ArtifactMeta, MapInfo, TrainingSummary};

@@ -12,6 +12,7 @@ use std::cell::RefCell;
 
 use burn::nn::conv::Conv2d;
 
+use super::simd::Simd;
 use crate::features::SparseRasters;
 
 /// One convolution (groups 1, dilation 1, square kernel, symmetric padding) with its ReLU, as
@@ -149,7 +150,7 @@ impl SparseStack {
                 .flatten()
                 .copied()
                 .collect();
-            scatter(&layer, &input, &mut pre);
+            scatter::<false>(&layer, &input, &mut pre);
             layer.background = pre.dev.iter().map(|v| v.max(0.0)).collect();
             layer.background_pre = pre.dev;
             layers.push(layer);
@@ -176,8 +177,43 @@ impl SparseStack {
     }
 
     /// The stack with its ReLUs over `x`, `b` vehicles of `cin` planes of `n × n` cells each
-    /// (`[b, cin, n, n]` as non-zero cells) → `[b, channels, cells, cells]` dense.
+    /// (`[b, cin, n, n]` as non-zero cells) → `[b, channels, cells, cells]` dense; compiled
+    /// for the instruction set [`Simd::selected`] names.
     pub fn forward(&self, x: &SparseRasters, b: usize) -> Vec<f32> {
+        self.forward_with(Simd::selected(), x, b)
+    }
+
+    /// [`Self::forward`] on the path `simd`, which this CPU must have.
+    #[allow(unsafe_code)]
+    pub fn forward_with(&self, simd: Simd, x: &SparseRasters, b: usize) -> Vec<f32> {
+        assert!(simd.available(), "{} on a CPU without it", simd.name());
+        match simd {
+            // SAFETY: the CPU has the features (asserted above).
+            #[cfg(target_arch = "x86_64")]
+            Simd::Avx512 => unsafe { self.forward_avx512(x, b) },
+            #[cfg(target_arch = "x86_64")]
+            Simd::Avx2 => unsafe { self.forward_avx2(x, b) },
+            _ => self.forward_body::<false>(x, b),
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn forward_avx2(&self, x: &SparseRasters, b: usize) -> Vec<f32> {
+        self.forward_body::<true>(x, b)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
+    fn forward_avx512(&self, x: &SparseRasters, b: usize) -> Vec<f32> {
+        self.forward_body::<true>(x, b)
+    }
+
+    /// The loops, inlined into each path's function to be compiled for its instruction set;
+    /// `FMA`: fused multiply-adds (only where the CPU has them: elsewhere `mul_add` is a
+    /// library call).
+    #[inline(always)]
+    fn forward_body<const FMA: bool>(&self, x: &SparseRasters, b: usize) -> Vec<f32> {
         let first = &self.layers[0];
         assert_eq!(
             (x.planes(), x.plane_len()),
@@ -189,7 +225,7 @@ impl SparseStack {
         let mut out = self.output_background.repeat(b);
         let mut scratch = Scratch::take(&self.layers);
         for (bi, y) in out.chunks_exact_mut(per).enumerate() {
-            self.forward_one(x, bi * first.conv.cin, &mut scratch, y);
+            self.forward_one::<FMA>(x, bi * first.conv.cin, &mut scratch, y);
             scratch.reset();
         }
         scratch.give_back();
@@ -199,7 +235,14 @@ impl SparseStack {
     /// One vehicle, its input planes `first_plane..first_plane + cin` of `x`, into `y`
     /// `[channels, cells, cells]`, which holds the background. Leaves its deviations in `s`
     /// (see [`Scratch::reset`]).
-    fn forward_one(&self, x: &SparseRasters, first_plane: usize, s: &mut Scratch, y: &mut [f32]) {
+    #[inline(always)]
+    fn forward_one<const FMA: bool>(
+        &self,
+        x: &SparseRasters,
+        first_plane: usize,
+        s: &mut Scratch,
+        y: &mut [f32],
+    ) {
         // Layer 1's deviation is the raster itself (its background is zero): its non-zero
         // cells, each with its `cin` planes' values, channels last as the deeper layers'.
         let cin = self.layers[0].conv.cin;
@@ -220,7 +263,7 @@ impl SparseStack {
             let (before, after) = s.layers.split_at_mut(li);
             let input = before.last().unwrap_or(&s.input);
             let here = &mut after[0];
-            scatter(l, input, here);
+            scatter::<FMA>(l, input, here);
             deviate(l, &mut here.dev, &here.active);
         }
         // The last layer's output, channels first: the background (copied in by `forward`),
@@ -239,7 +282,8 @@ impl SparseStack {
 
 /// Adds layer `l`'s pre-activation deviations from `input`'s active cells (`[n, n, cin]`
 /// channels last) into `here` (`[m, m, out]`), marking the output cells they reach active.
-fn scatter(l: &StackLayer, input: &LayerScratch, here: &mut LayerScratch) {
+#[inline(always)]
+fn scatter<const FMA: bool>(l: &StackLayer, input: &LayerScratch, here: &mut LayerScratch) {
     let (n, m, k, out, cin) = (l.n, l.m, l.conv.k, l.conv.out, l.conv.cin);
     for &cell in &input.active {
         let (i, j) = (cell / n, cell % n);
@@ -252,9 +296,9 @@ fn scatter(l: &StackLayer, input: &LayerScratch, here: &mut LayerScratch) {
                 // Channel c's taps for (ti, tj) start at ((c·k + ti)·k + tj)·out.
                 let (base, step) = ((ti * k + tj) * out, k * k * out);
                 match out {
-                    8 => add_taps::<8>(acc, v, &l.conv.taps, base, step),
-                    16 => add_taps::<16>(acc, v, &l.conv.taps, base, step),
-                    _ => add_taps_any(acc, v, &l.conv.taps, base, step),
+                    8 => add_taps::<8, FMA>(acc, v, &l.conv.taps, base, step),
+                    16 => add_taps::<16, FMA>(acc, v, &l.conv.taps, base, step),
+                    _ => add_taps_any::<FMA>(acc, v, &l.conv.taps, base, step),
                 }
             }
         }
@@ -376,13 +420,19 @@ impl Scratch {
 /// through one tap position into one output cell. With the width known the accumulator stays
 /// in registers over the channels instead of being loaded and stored once per channel.
 #[inline(always)]
-fn add_taps<const OUT: usize>(acc: &mut [f32], v: &[f32], taps: &[f32], base: usize, step: usize) {
+fn add_taps<const OUT: usize, const FMA: bool>(
+    acc: &mut [f32],
+    v: &[f32],
+    taps: &[f32],
+    base: usize,
+    step: usize,
+) {
     let acc: &mut [f32; OUT] = (&mut acc[..OUT]).try_into().expect("OUT channels");
     let mut a = *acc;
     for (c, &vc) in v.iter().enumerate() {
         let t: &[f32; OUT] = taps[base + c * step..][..OUT].try_into().expect("OUT taps");
         for (a, &w) in a.iter_mut().zip(t) {
-            *a += vc * w;
+            *a = multiply_add::<FMA>(vc, w, *a);
         }
     }
     *acc = a;
@@ -390,17 +440,30 @@ fn add_taps<const OUT: usize>(acc: &mut [f32], v: &[f32], taps: &[f32], base: us
 
 /// [`add_taps`] for any width.
 #[inline(always)]
-fn add_taps_any(acc: &mut [f32], v: &[f32], taps: &[f32], base: usize, step: usize) {
+fn add_taps_any<const FMA: bool>(
+    acc: &mut [f32],
+    v: &[f32],
+    taps: &[f32],
+    base: usize,
+    step: usize,
+) {
     let out = acc.len();
     for (c, &vc) in v.iter().enumerate() {
         for (a, &w) in acc.iter_mut().zip(&taps[base + c * step..][..out]) {
-            *a += vc * w;
+            *a = multiply_add::<FMA>(vc, w, *a);
         }
     }
 }
 
+/// `a · b + c`, fused (one rounding) with `FMA`.
+#[inline(always)]
+fn multiply_add<const FMA: bool>(a: f32, b: f32, c: f32) -> f32 {
+    if FMA { a.mul_add(b, c) } else { a * b + c }
+}
+
 /// Turns a layer's accumulated input deviations at the active cells into its output's
 /// deviation from the background: ReLU(background_pre + acc) − ReLU(background_pre).
+#[inline(always)]
 fn deviate(l: &StackLayer, acc: &mut [f32], active: &[usize]) {
     let out = l.conv.out;
     for &o in active {
@@ -544,10 +607,22 @@ mod tests {
         let stack = SparseStack::new(&convs, 2, n).unwrap();
         // A call before, on other input: the thread's kept scratch must come back all zeros.
         stack.forward(&SparseRasters::from_dense(&before, n * n), b);
-        let got = stack.forward(&SparseRasters::from_dense(&x, n * n), b);
+        let sparse = SparseRasters::from_dense(&x, n * n);
+        let got = stack.forward_with(Simd::Portable, &sparse, b);
         assert_eq!(got.len(), dense.len());
         for (i, (a, e)) in got.iter().zip(&dense).enumerate() {
             assert!((a - e).abs() < 1e-4, "{cin}x{n}: cell {i}: {a} vs {e}");
+        }
+        // Every path this CPU has gives the portable path's numbers, to rounding (fused
+        // multiply-adds round once where the portable path rounds twice).
+        for simd in Simd::all_available() {
+            let other = stack.forward_with(simd, &sparse, b);
+            let worst = got
+                .iter()
+                .zip(&other)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f32::max);
+            assert!(worst <= 1e-5, "{}: {worst}", simd.name());
         }
         stack.out_shape()
     }

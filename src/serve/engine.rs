@@ -296,6 +296,7 @@ impl Engine {
             default_samples: config.limits.default_samples,
             max_samples: config.limits.max_samples,
             backend: config.backend.clone(),
+            host_simd: crate::model::simd::Simd::selected().name().to_owned(),
         };
         let inputs = InputSettings {
             history: meta.model.history,

@@ -69,6 +69,7 @@ pub async fn start(settings: &Settings) -> Result<Running, StartError> {
         version = %artifact.meta.version,
         commit = super::telemetry::COMMIT,
         backend = settings.backend.name(),
+        host_simd = crate::model::simd::Simd::selected().name(),
         maps = ?maps.ids(),
         "model loaded"
     );

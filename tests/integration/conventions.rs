@@ -394,6 +394,13 @@ async fn unknown_routes_and_methods_answer_json_and_kserve_v2_describes_the_mode
         .json()
         .await
         .unwrap();
+    // The host loops' instruction set, one this CPU runs.
+    let simd = maip::model::simd::Simd::all_available();
+    assert!(
+        simd.iter().any(|s| s.name() == model.host_simd),
+        "{} of {simd:?}",
+        model.host_simd
+    );
     let meta: serde_json::Value = http
         .get(url(&running, &format!("/v2/models/{}", model.name)))
         .send()
