@@ -176,18 +176,18 @@ impl<'a> Futures<'a> {
         // Each point's heading once, for its position (as `integrate` moves it) and for the
         // step's circular statistics: Σ sin, Σ cos over the samples.
         let mut sums = vec![(0.0, 0.0); if shape.stats { steps } else { 0 }];
-        if positions || shape.stats {
-            for k in 0..samples {
+        if steps > 0 && (positions || shape.stats) {
+            for (speeds, yaws) in speed.chunks_exact(steps).zip(yaw.chunks_exact(steps)) {
                 let mut q = origin;
-                for s in 0..steps {
-                    let i = k * steps + s;
-                    let h = heading(yaw[i]);
-                    if shape.stats {
-                        sums[s].0 += h.0;
-                        sums[s].1 += h.1;
+                for (s, (&v, &y)) in speeds.iter().zip(yaws).enumerate() {
+                    let h = heading(y);
+                    // Empty without statistics.
+                    if let Some(sum) = sums.get_mut(s) {
+                        sum.0 += h.0;
+                        sum.1 += h.1;
                     }
                     if positions {
-                        q = step(q, speed[i], h);
+                        q = step(q, v, h);
                         at.push(q);
                     }
                 }
