@@ -10,6 +10,7 @@
 
 pub mod baselines;
 pub mod dataset;
+pub mod durable;
 #[cfg(feature = "engine")]
 pub mod eval;
 pub mod features;

@@ -284,19 +284,12 @@ const GZIP: [u8; 2] = [0x1f, 0x8b];
 
 /// Writes a file and flushes it to disk.
 fn put(path: &Path, body: impl AsRef<[u8]>) -> Result<(), InitError> {
-    let write = || -> std::io::Result<()> {
-        let mut file = std::fs::File::create(path)?;
-        std::io::Write::write_all(&mut file, body.as_ref())?;
-        file.sync_all()
-    };
-    write().map_err(|source| write_error(path, source))
+    crate::durable::write_synced(path, body.as_ref()).map_err(|source| write_error(path, source))
 }
 
 /// Flushes a directory's entries to disk.
 fn sync_dir(dir: &Path) -> Result<(), InitError> {
-    std::fs::File::open(dir)
-        .and_then(|d| d.sync_all())
-        .map_err(|source| write_error(dir, source))
+    crate::durable::sync_dir(dir).map_err(|source| write_error(dir, source))
 }
 
 fn write_error(path: &Path, source: std::io::Error) -> InitError {

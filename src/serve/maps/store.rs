@@ -4,7 +4,6 @@
 //! the new one, never half of either. A restart registers every entry again; an entry that no
 //! longer reads or builds is skipped with a warning naming it, and the rest are served.
 
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
@@ -191,17 +190,7 @@ impl MapStore {
         let tmp = self
             .dir
             .join(format!(".{id}{SUFFIX}.{}-{n}.tmp", std::process::id()));
-        let written = (|| {
-            let mut f = std::fs::File::create(&tmp)?;
-            f.write_all(&map.encode_to_vec())?;
-            f.sync_all()?;
-            std::fs::rename(&tmp, &path)
-        })();
-        if let Err(e) = written {
-            let _ = std::fs::remove_file(&tmp);
-            return Err(io(&path)(e));
-        }
-        self.sync_dir()?;
+        crate::durable::replace_file(&tmp, &path, &map.encode_to_vec()).map_err(io(&path))?;
         let meta = std::fs::metadata(&path).map_err(io(&path))?;
         Ok(Stamp::of(&meta))
     }
@@ -218,9 +207,7 @@ impl MapStore {
 
     /// A rename or removal is durable once the directory is.
     fn sync_dir(&self) -> Result<(), StoreError> {
-        std::fs::File::open(&self.dir)
-            .and_then(|d| d.sync_all())
-            .map_err(io(&self.dir))
+        crate::durable::sync_dir(&self.dir).map_err(io(&self.dir))
     }
 }
 
