@@ -271,6 +271,19 @@ class Futures(NamedTuple):
 
 
 _STATS = ("speed_mean", "speed_std", "yaw_mean", "yaw_std")
+_TIMES: dict = {}
+
+
+def _step_times(steps: int, dt: float) -> "np.ndarray":
+    """`(s + 1) · dt` for each step, made once per (steps, dt) and shared read-only."""
+    t = _TIMES.get((steps, dt))
+    if t is None:
+        import numpy as np
+
+        t = np.arange(1, steps + 1) * dt
+        t.setflags(write=False)
+        _TIMES[(steps, dt)] = t
+    return t
 
 
 def _float_arrays(message: Any) -> dict:
@@ -339,13 +352,13 @@ def futures(vehicle: pb.VehiclePrediction) -> Futures:
             return a.reshape(-1, steps) if steps else a.reshape(0, 0)
 
         stats = {name: arrays[name] for name in _STATS if name in arrays}
-        # float32 + a Python float stays float32 in numpy 2: widen before adding the origin.
+        # float32 + a Python float stays float32 in numpy 2: added in float64.
         return Futures(
-            t=np.arange(1, steps + 1) * p.dt,
+            t=_step_times(steps, p.dt),
             speed=grid("speed"),
             yaw=grid("yaw"),
-            x=grid("dx").astype(np.float64) + p.origin_x,
-            y=grid("dy").astype(np.float64) + p.origin_y,
+            x=np.add(grid("dx"), p.origin_x, dtype=np.float64),
+            y=np.add(grid("dy"), p.origin_y, dtype=np.float64),
             stats=stats,
         )
     samples = vehicle.samples
