@@ -7,6 +7,9 @@
 # on the portable one (MAIP_SIMD=portable). Medians over the rounds; ~4 minutes for 5 rounds.
 #
 #     scripts/speed-ab.sh            # ROUNDS=5, ORT_PYTHON=.venv-ort/bin/python
+#     BEFORE=/tmp/maip-old scripts/speed-ab.sh
+#                                    # the second server an earlier build (its widest path)
+#                                    # instead of this one's portable path
 #
 # The anchor's environment: python3 -m venv .venv-ort &&
 #     .venv-ort/bin/pip install onnxruntime==1.32.0 onnx numpy
@@ -33,8 +36,8 @@ dense=data/dense/seed-9102
 
 pids=()
 trap 'kill "${pids[@]}" 2>/dev/null || true' EXIT
-serve() { # <grpc port> <MAIP_SIMD>
-    MAIP_SIMD="$2" "$bin/maip" serve --host 127.0.0.1 --http-port 0 --grpc-port "$1" \
+serve() { # <grpc port> <MAIP_SIMD> [binary]
+    MAIP_SIMD="$2" "${3:-$bin/maip}" serve --host 127.0.0.1 --http-port 0 --grpc-port "$1" \
         >"$out/serve-$1.log" 2>&1 &
     pids+=($!)
     for _ in $(seq 200); do
@@ -45,7 +48,13 @@ serve() { # <grpc port> <MAIP_SIMD>
     exit 1
 }
 serve 15061 ""         # the widest path this CPU has
-serve 15062 portable   # baseline x86-64
+if [[ -n "${BEFORE:-}" ]]; then
+    serve 15062 "" "$BEFORE" # an earlier build
+    second=before
+else
+    serve 15062 portable     # baseline x86-64
+    second=portable
+fi
 
 for r in $(seq "$rounds"); do
     "$ort" "$perf/maip_ort.py" --conv 8,16,16,16 --vehicles 6,29 --threads 2 >"$out/ort-$r.txt"
@@ -64,9 +73,9 @@ done
 # The table: medians over the rounds of each round's p50.
 simd=$(sed 's/\x1b\[[0-9;]*m//g' "$out/serve-15061.log" | grep -o 'host_simd=[a-z0-9+"]*' |
     head -1 | sed 's/host_simd=//; s/"//g' || true)
-python3 - "$out" "$rounds" "$simd" <<'EOF'
+python3 - "$out" "$rounds" "$simd" "$second" <<'EOF'
 import json, re, statistics, sys
-out, rounds, simd = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+out, rounds, simd, second = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
 med = statistics.median
 ort = {6: [], 29: []}
 for r in range(1, rounds + 1):
@@ -78,7 +87,7 @@ print("| scene | path | layout | ORT bare forward | maip server | maip end to en
 print("|---|---|---|---:|---:|---:|---:|---:|")
 for v in (6, 29):
     o = med(ort[v])
-    for port, path in ((15061, simd), (15062, "portable")):
+    for port, path in ((15061, simd), (15062, second)):
         for layout in ("points", "packed"):
             runs = [json.load(open(f"{out}/maip-{r}-{port}-{layout}-{v}.json")) for r in range(1, rounds + 1)]
             e2e = [x["latency_ms"]["p50"] for x in runs]

@@ -14,7 +14,8 @@ use burn::tensor::{Device, Tensor};
 use crate::features::raster::SparseRasters;
 use crate::features::{Batch, STATE_FEATURES};
 use crate::model::Artifact;
-use crate::model::sparse::{Convolved, SparseBranches};
+use crate::model::head::Encoded;
+use crate::model::sparse::SparseBranches;
 
 /// How CNN2's and CNN3's convolutions are computed: what a user picks (`maip serve
 /// --convolutions`). [`Convolver::new`] turns it into the means.
@@ -60,8 +61,9 @@ impl Convolver {
         matches!(self, Self::Host(_))
     }
 
-    /// `batch` ready for the forward pass: on the host path CNN2 and CNN3 run here and the
-    /// rasters are dropped.
+    /// `batch` ready for the forward pass: on the host path the per-vehicle work runs here
+    /// (CNN2, CNN3, their FC layers, X4's branch: [`SparseBranches::encode`]) and the rasters
+    /// are dropped.
     pub fn prepare(&self, batch: Batch) -> Prepared {
         let Batch {
             ids,
@@ -77,7 +79,7 @@ impl Convolver {
         let vehicles = ids.len();
         let maps = match self {
             Self::Host(branches) => {
-                MapInputs::Convolved(branches.convolve(x1.as_ref(), &x2, &x3, vehicles))
+                MapInputs::Encoded(branches.encode(x1.as_ref(), &x2, &x3, &x4, vehicles))
             }
             Self::Device => MapInputs::Rasters {
                 vehicles,
@@ -128,8 +130,8 @@ enum MapInputs {
         x2: SparseRasters,
         x3: SparseRasters,
     },
-    /// CNN2's and CNN3's outputs, computed on the host.
-    Convolved(Convolved),
+    /// The map branches (and X4's) computed on the host.
+    Encoded(Encoded),
 }
 
 impl MapInputs {
@@ -160,13 +162,7 @@ impl MapInputs {
                 x3.extend(&b);
                 None
             }
-            (MapInputs::Convolved(a), MapInputs::Convolved(b))
-                if (a.cnn2_shape, a.cnn3_shape) == (b.cnn2_shape, b.cnn3_shape)
-                    && a.cnn1.as_ref().map(|c| c.1) == b.cnn1.as_ref().map(|c| c.1) =>
-            {
-                a.extend(b);
-                None
-            }
+            (MapInputs::Encoded(a), MapInputs::Encoded(b)) => a.absorb(b).map(MapInputs::Encoded),
             (_, other) => Some(other),
         }
     }
@@ -225,6 +221,15 @@ impl Prepared {
         &self.mirrored
     }
 
+    /// The batch's branches where the host computed all of them with one head (one run):
+    /// [`Encoded::decode`] may then finish the forward pass there too.
+    pub fn encoded(&self) -> Option<&Encoded> {
+        match self.runs.as_slice() {
+            [MapInputs::Encoded(e)] => Some(e),
+            _ => None,
+        }
+    }
+
     /// X4 on `device`: `[B, T_h, F]`.
     pub fn x4_tensor(&self, device: &Device) -> Tensor<3> {
         Tensor::from_data(
@@ -265,7 +270,7 @@ impl Prepared {
                     let x2 = x2.to_tensor(shape, device);
                     model.map_features(own.as_ref().unwrap_or(st), x2, x3.to_tensor(shape, device))
                 }
-                MapInputs::Convolved(c) => model.map_features_convolved(st, c, device),
+                MapInputs::Encoded(e) => model.map_features_encoded(st, &e, device),
             })
             .collect();
         match parts.len() {

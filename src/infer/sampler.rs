@@ -214,11 +214,22 @@ impl<'a> Sampler<'a> {
         } else {
             Vec::new()
         };
-        let x4 = prepared.x4_tensor(device);
-        let maps = prepared.map_features(self.model, st, device);
         // Samples actually computed: the deterministic variant's are all equal.
         let kc = if self.model.latent() == 0 { 1 } else { k };
         let latent = self.model.latent();
+        // The whole one-pass decode on the host where the batch was prepared there.
+        let host_out = match prepared.encoded() {
+            Some(enc) if !recursive => {
+                let st_row = (!enc.own_static()).then(|| to_vec(st.0.clone()));
+                let z = match latent {
+                    0 => Vec::new(),
+                    _ => noise.draw(b, kc, latent),
+                };
+                enc.decode(st_row.as_deref(), &z, kc)
+            }
+            _ => None,
+        };
+
         let mut z = || {
             (latent > 0).then(|| {
                 let rows = b * kc;
@@ -263,8 +274,15 @@ impl<'a> Sampler<'a> {
         if !recursive {
             // One pass gives all T_p frames, each decoded from the current state. X_out does
             // not depend on z: the encoder runs per vehicle, only the decoder per sample.
-            let x_out = repeat_rows(self.model.fuse(maps, x4), kc);
-            let out = to_vec(self.model.decode(x_out, z()));
+            let out = match host_out {
+                Some(out) => out,
+                None => {
+                    let x4 = prepared.x4_tensor(device);
+                    let maps = prepared.map_features(self.model, st, device);
+                    let x_out = repeat_rows(self.model.fuse(maps, x4), kc);
+                    to_vec(self.model.decode(x_out, z()))
+                }
+            };
             let per = self.model.steps() * TARGET_CHANNELS;
             for step in 0..self.horizon {
                 let frame: Vec<f32> = out
@@ -278,7 +296,7 @@ impl<'a> Sampler<'a> {
             // Recursive: predict one frame, append it to X4 (oldest row dropped), repeat. X̂2
             // and X3 stay those observed, so their branches run once; X4 differs per sample
             // from the second frame on.
-            let maps = repeat_rows(maps, kc);
+            let maps = repeat_rows(prepared.map_features(self.model, st, device), kc);
             let mut rows: Vec<f32> = host_x4
                 .chunks(t * STATE_FEATURES)
                 .flat_map(|v| std::iter::repeat_n(v, kc).flatten().copied())

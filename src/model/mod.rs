@@ -7,6 +7,7 @@
 //! - [`network`]: CNN1..3 + LSTM → X_out (eq. 4), the CVAE encoder and decoder.
 //! - [`loss`]: eq. 5 with the reparameterisation trick.
 //! - [`sparse`]: CNN2's and CNN3's convolutions from the rasters' non-zero cells, on the host.
+//! - [`head`]: the layers after the convolutions (FC, LSTM, decoder) as host loops.
 //! - [`active`]: the same convolutions over a batch's active cells as tensor ops, for
 //!   training (autodiff through them).
 //! - [`artifact`]: the shipped model directory (config + weights + feature statistics).
@@ -15,6 +16,7 @@
 pub mod active;
 pub mod artifact;
 pub mod config;
+pub mod head;
 pub mod loss;
 pub mod network;
 pub mod runlog;

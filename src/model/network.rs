@@ -21,7 +21,8 @@ use burn::tensor::{Device, Tensor};
 
 use super::active::ActivePlan;
 use super::config::ModelConfig;
-use super::sparse::{Convolved, SparseBranches, SparseStack};
+use super::head::Encoded;
+use super::sparse::{SparseBranches, SparseStack};
 
 /// Every convolution's stride; padding is kernel / 2.
 pub(crate) const STRIDE: usize = 2;
@@ -31,7 +32,7 @@ pub(crate) const STRIDE: usize = 2;
 #[derive(Module, Debug)]
 pub struct ConvBranch {
     convs: Vec<Conv2d>,
-    fc: Linear,
+    pub(super) fc: Linear,
 }
 
 impl ConvBranch {
@@ -86,9 +87,9 @@ impl ConvBranch {
 /// flattened history (CNN-CVAE), then FC4.
 #[derive(Module, Debug)]
 pub struct StateBranch {
-    lstm: Option<Lstm>,
+    pub(super) lstm: Option<Lstm>,
     flat: Option<Linear>,
-    fc: Linear,
+    pub(super) fc: Linear,
 }
 
 impl StateBranch {
@@ -124,8 +125,8 @@ impl StateBranch {
 /// Two fully connected layers of `hidden` units (ReLU) and a linear output layer.
 #[derive(Module, Debug)]
 pub struct Mlp {
-    hidden: Vec<Linear>,
-    out: Linear,
+    pub(super) hidden: Vec<Linear>,
+    pub(super) out: Linear,
 }
 
 impl Mlp {
@@ -166,15 +167,15 @@ pub struct Posterior {
 /// MAIP and its variants (which parts exist is decided by `ModelConfig::kind`).
 #[derive(Module, Debug)]
 pub struct Maip {
-    cnn1: ConvBranch,
-    cnn2: ConvBranch,
-    cnn3: ConvBranch,
-    state: StateBranch,
-    fc5: Linear,
+    pub(super) cnn1: ConvBranch,
+    pub(super) cnn2: ConvBranch,
+    pub(super) cnn3: ConvBranch,
+    pub(super) state: StateBranch,
+    pub(super) fc5: Linear,
     /// Q(z | X_out, Y) → [μ, log σ²] (generative variants only; unused at inference).
     encoder: Option<Mlp>,
     /// P(Y | X_out, z) (or X_out alone for the deterministic CNN-LSTM) → `[B, S·2]`.
-    decoder: Mlp,
+    pub(super) decoder: Mlp,
     latent: usize,
     steps: usize,
 }
@@ -284,8 +285,8 @@ impl Maip {
         s1 + self.cnn2.forward(x2) + self.cnn3.forward(x3)
     }
 
-    /// The dynamic branches' convolutions over `cells × cells` rasters, for
-    /// [`Self::map_features_convolved`].
+    /// The per-vehicle branches on the host over `cells × cells` rasters: the dynamic
+    /// branches' convolutions and the layers after them ([`super::head`]).
     /// `egocentric`: CNN1 too, which then runs per vehicle.
     pub fn sparse_branches(&self, cells: usize, egocentric: bool) -> Option<SparseBranches> {
         let cnn1 = match egocentric {
@@ -296,29 +297,28 @@ impl Maip {
             cnn1,
             cnn2: self.cnn2.sparse_stack(cells)?,
             cnn3: self.cnn3.sparse_stack(cells)?,
+            head: std::sync::Arc::new(self.host_head(egocentric)),
         })
     }
 
-    /// [`Self::map_features`] with CNN2's and CNN3's convolutions already computed on the
-    /// host ([`SparseBranches::convolve`]): the branches' FC layers over their outputs. With
-    /// egocentric input CNN1's per-vehicle output came too, and `st` is not read.
-    pub fn map_features_convolved(
+    /// [`Self::map_features`] from the map branches computed on the host
+    /// ([`SparseBranches::encode`]): their sum, plus X1's cached row `st` where the sum does
+    /// not hold CNN1's per-vehicle one.
+    pub fn map_features_encoded(
         &self,
         st: &StaticFeatures,
-        conv: Convolved,
+        enc: &Encoded,
         device: &Device,
     ) -> Tensor<2> {
-        let b = conv.vehicles;
-        let branch = |y: Vec<f32>, [c, m, n]: [usize; 3], cnn: &ConvBranch| {
-            let y = Tensor::<4>::from_data(burn::tensor::TensorData::new(y, [b, c, m, n]), device);
-            cnn.forward_after_convs(y)
-        };
-        let s1 = match conv.cnn1 {
-            Some((y, shape)) => branch(y, shape, &self.cnn1),
-            None => st.0.clone().expand([b as i64, -1]),
-        };
-        s1 + branch(conv.cnn2, conv.cnn2_shape, &self.cnn2)
-            + branch(conv.cnn3, conv.cnn3_shape, &self.cnn3)
+        let [b, u] = [enc.vehicles, enc.maps.len() / enc.vehicles.max(1)];
+        let maps = Tensor::<2>::from_data(
+            burn::tensor::TensorData::new(enc.maps.clone(), [b, u]),
+            device,
+        );
+        match enc.own_static() {
+            true => maps,
+            false => maps + st.0.clone().expand([b as i64, -1]),
+        }
     }
 
     /// X_out = g(W5 (maps + FC4(h(X4))) + b5): `[B, fused_units]`.

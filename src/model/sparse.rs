@@ -9,9 +9,11 @@
 //! Equal to the dense convolutions up to float summation order (tested).
 
 use std::cell::RefCell;
+use std::sync::Arc;
 
 use burn::nn::conv::Conv2d;
 
+use super::head::{Encoded, HostHead};
 use super::simd::Simd;
 use crate::features::SparseRasters;
 
@@ -475,13 +477,16 @@ fn deviate(l: &StackLayer, acc: &mut [f32], active: &[usize]) {
     }
 }
 
-/// The convolution stacks of the per-vehicle branches, taken from a model once: the two
-/// dynamic ones, and CNN1 for a model of egocentric input (whose X1 is per vehicle).
+/// The per-vehicle branches on the host, taken from a model once: the two dynamic convolution
+/// stacks, CNN1's for a model of egocentric input (whose X1 is per vehicle), and the layers
+/// after them ([`HostHead`]).
 #[derive(Debug, Clone)]
 pub struct SparseBranches {
     pub cnn1: Option<SparseStack>,
     pub cnn2: SparseStack,
     pub cnn3: SparseStack,
+    /// The layers after the convolutions.
+    pub head: Arc<HostHead>,
 }
 
 impl SparseBranches {
@@ -507,6 +512,22 @@ impl SparseBranches {
             cnn3: self.cnn3.forward(x3, b),
             cnn3_shape: self.cnn3.out_shape(),
         }
+    }
+}
+
+impl SparseBranches {
+    /// The per-vehicle part of the forward pass for `b` vehicles: [`Self::convolve`], the map
+    /// branches' FC layers over its outputs, and X4's branch over `x4` `[b, T, F]`
+    /// (normalised) where the head decodes in one pass.
+    pub fn encode(
+        &self,
+        x1: Option<&SparseRasters>,
+        x2: &SparseRasters,
+        x3: &SparseRasters,
+        x4: &[f32],
+        b: usize,
+    ) -> Encoded {
+        self.head.encode(&self.convolve(x1, x2, x3, b), x4)
     }
 }
 
