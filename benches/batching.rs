@@ -13,6 +13,11 @@
 //! `MAIP_BENCH_WINDOW_MS` (400); the engine settings are those of `maip serve` (batching on:
 //! `max_batch_vehicles` 128; off: 1). Not a criterion benchmark: it takes no filter, and
 //! `cargo bench` runs it whole (~40 s).
+//!
+//! Only the model worker batches, and on the default path (host convolutions, a network the
+//! host decodes in one pass) requests do not reach it: each runs its own pass on its
+//! rasterising thread (`serve::worker::Direct`), so the two engines are the same and the ratio
+//! measures nothing but noise. `MAIP_BENCH_CONVOLUTIONS=dense` measures the worker's batching.
 // A benchmark that reports its ratios on stdout beside criterion's own output.
 #![allow(clippy::print_stdout)]
 

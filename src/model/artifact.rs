@@ -327,6 +327,13 @@ impl Artifact {
             .clone()
     }
 
+    /// Whether the host computes this network from end to end: its convolutions run there
+    /// and it decodes every frame in one pass ([`super::head::HostHead::decodes`]).
+    pub fn decodes_on_host(&self) -> bool {
+        self.model.steps() >= self.meta.model.horizon
+            && self.sparse_branches().is_some_and(|b| b.head.decodes())
+    }
+
     /// The feature builder for this model's inputs on `layout`: its T_h, X4's normaliser and
     /// its input frame.
     pub fn feature_builder<'l>(

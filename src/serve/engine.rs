@@ -18,7 +18,7 @@ use super::error::{ServeError, quote};
 use super::maps::store::MapStore;
 use super::maps::{MapEntry, MapRegistry};
 use super::validate::{self, Limits, MapRules};
-use super::worker::{self, BatchConfig, Job};
+use super::worker::{self, BatchConfig, Direct, Job, StaticCache};
 use crate::features::{FeatureBuilder, FeatureError, InputFrame, Normalizer};
 use crate::infer::{Convolutions, Convolver, Prepared};
 use crate::model::Artifact;
@@ -69,6 +69,9 @@ struct Inner {
     /// Where CNN2's and CNN3's convolutions run: on the host as each request is rasterised,
     /// or in the worker's forward pass.
     convolver: Convolver,
+    /// The whole pass on the rasterising thread, where the host computes the network
+    /// ([`Direct`]); else the worker runs it.
+    direct: Option<Arc<Direct>>,
     permits: Arc<Semaphore>,
     max_concurrent: usize,
     backlog: Arc<Backlog>,
@@ -159,17 +162,47 @@ fn feature_error(e: FeatureError) -> ServeError {
     }
 }
 
-/// A validated request on its way to the model worker: rasterised on the pool, then queued.
-struct PendingJob {
+/// A validated request on its way to the model worker: rasterised on the pool, then queued
+/// (or, [`Direct`], run and answered there).
+struct PendingJob<T> {
     map: Arc<MapEntry>,
     frames: Arc<Vec<crate::scene::Frame>>,
     targets: Vec<String>,
     samples: usize,
     seed: u64,
     deadline: Option<Instant>,
-    reply: oneshot::Sender<Result<worker::Output, ServeError>>,
+    reply: Reply<T>,
     /// The request's span, for the stages that run on other threads.
     span: tracing::Span,
+}
+
+/// Where a request's result goes.
+enum Reply<T> {
+    /// The network's output, to be answered by the caller (the worker's path).
+    Output(oneshot::Sender<Result<worker::Output, ServeError>>),
+    /// The whole pass and the answer on the rasterising thread.
+    Answer {
+        direct: Arc<Direct>,
+        plan: AnswerPlan<T>,
+        tx: oneshot::Sender<Result<Answered<T>, ServeError>>,
+    },
+}
+
+impl<T> Reply<T> {
+    fn is_closed(&self) -> bool {
+        match self {
+            Self::Output(tx) => tx.is_closed(),
+            Self::Answer { tx, .. } => tx.is_closed(),
+        }
+    }
+
+    /// Answers with `e`.
+    fn fail(self, e: ServeError) {
+        match self {
+            Self::Output(tx) => drop(tx.send(Err(e))),
+            Self::Answer { tx, .. } => drop(tx.send(Err(e))),
+        }
+    }
 }
 
 /// What a request's feature builder takes from the model: T_h, X4's normaliser, the frame.
@@ -189,9 +222,10 @@ impl InputSettings {
     }
 }
 
-impl PendingJob {
+impl<T> PendingJob<T> {
     /// Runs on the rasterising pool: builds the request's inputs and queues them for the
-    /// worker, or answers why not.
+    /// worker, or runs the pass and builds the answer here ([`Reply::Answer`]), or answers
+    /// why not.
     fn rasterise_and_queue(
         self,
         inputs: InputSettings,
@@ -204,7 +238,7 @@ impl PendingJob {
             return; // the caller has gone
         }
         if self.deadline.is_some_and(|d| d <= Instant::now()) {
-            let _ = self.reply.send(Err(ServeError::DeadlineExceeded));
+            self.reply.fail(ServeError::DeadlineExceeded);
             return;
         }
         let started = Instant::now();
@@ -218,13 +252,27 @@ impl PendingJob {
         let inputs = match built {
             Ok(inputs) => inputs,
             Err(e) => {
-                let _ = self.reply.send(Err(feature_error(e)));
+                self.reply.fail(feature_error(e));
                 return;
             }
         };
         let features = started.elapsed();
         drop(features_span);
         metrics::histogram!("maip_features_duration_seconds").record(features.as_secs_f64());
+        let tx = match self.reply {
+            Reply::Output(tx) => tx,
+            Reply::Answer { direct, plan, tx } => {
+                let vehicles = inputs.len();
+                let out = tracing::info_span!(parent: &self.span, "forward", map = %self.map.id, batch_vehicles = vehicles, samples = self.samples)
+                    .in_scope(|| direct.run(&self.map, inputs, self.samples, self.seed, features));
+                // One stage: the pool's threads drain requests at their whole time per vehicle.
+                backlog.rasterised(started.elapsed(), vehicles);
+                let answer = tracing::info_span!(parent: &self.span, "answer", vehicles)
+                    .in_scope(|| out.and_then(|out| plan.build(out)));
+                let _ = tx.send(answer);
+                return;
+            }
+        };
         backlog.rasterised(features, inputs.len());
         let job = Job {
             map: self.map,
@@ -234,7 +282,7 @@ impl PendingJob {
             deadline: self.deadline,
             features,
             enqueued: Instant::now(),
-            reply: self.reply,
+            reply: tx,
             queued: tracing::info_span!(parent: &self.span, "queue"),
             span: self.span,
         };
@@ -327,6 +375,23 @@ impl Engine {
             config.compute_nice,
             "building an answer",
         )?;
+        let artifact = Arc::new(artifact);
+        let cache = StaticCache::shared(config.max_cached_maps);
+        let direct = Direct::new(
+            artifact.clone(),
+            device.clone(),
+            convolver.clone(),
+            cache.clone(),
+        )
+        .map(Arc::new);
+        tracing::info!(
+            forward_pass = if direct.is_some() {
+                "on the rasterising threads"
+            } else {
+                "batched on the model worker"
+            },
+            "where requests run the network"
+        );
         let (queue, _worker) = worker::spawn(
             artifact,
             device,
@@ -334,7 +399,7 @@ impl Engine {
             config.batch,
             convolver.clone(),
             config.queue_capacity,
-            config.max_cached_maps,
+            cache,
             config.compute_nice,
             on_ready,
         )?;
@@ -351,6 +416,7 @@ impl Engine {
                 rasterisers,
                 answers,
                 convolver,
+                direct,
                 permits: Arc::new(Semaphore::new(config.max_concurrent_requests)),
                 max_concurrent: config.max_concurrent_requests,
                 backlog: Backlog::new(threads, config.queue_budget),
@@ -581,19 +647,46 @@ impl Engine {
         // Rasterising is CPU work: off the async threads, in parallel with the model worker.
         // The rasterising thread hands the job to the worker itself, so a request reaches the
         // queue without a trip back through the async threads (which, busy or parked, held a
-        // job ~0.4 ms on average in a `perf sched` trace of the batched closed loop). Every
-        // failure on the way comes back on the same reply channel.
-        let (tx, rx) = oneshot::channel();
-        let frames = Arc::new(scene.frames);
-        let map_version = map.version.clone();
+        // job ~0.4 ms on average in a `perf sched` trace of the batched closed loop); where the
+        // host computes the whole network it runs the pass and builds the answer too
+        // ([`Direct`]). Every failure on the way comes back on the same reply channel.
+        let (frames, targets) = (Arc::new(scene.frames), scene.targets);
+        let plan = AnswerPlan {
+            frames: frames.clone(),
+            targets: targets.clone(),
+            shape: scene.shape,
+            history: self.inner.limits.history,
+            map_id: req.map_id,
+            map_version: map.version.clone(),
+            model_version: self.inner.info.version.clone(),
+            timestamp: scene.timestamp,
+            outside: scene.outside,
+            started,
+            encode,
+        };
+        let (reply, waiting) = match &self.inner.direct {
+            Some(direct) => {
+                let (tx, rx) = oneshot::channel();
+                let reply = Reply::Answer {
+                    direct: direct.clone(),
+                    plan,
+                    tx,
+                };
+                (reply, Waiting::Answer(rx))
+            }
+            None => {
+                let (tx, rx) = oneshot::channel();
+                (Reply::Output(tx), Waiting::Output(rx, plan))
+            }
+        };
         let job = PendingJob {
             map,
-            frames: frames.clone(),
-            targets: scene.targets.clone(),
+            frames,
+            targets,
             samples: scene.samples,
             seed,
             deadline,
-            reply: tx,
+            reply,
             span: tracing::Span::current(),
         };
         let inputs = self.inner.inputs.clone();
@@ -606,67 +699,103 @@ impl Engine {
         });
         // Requests beyond the pool's threads wait for one: the deadline holds there too (and
         // a request given up on is skipped when its turn comes).
-        let answer = match deadline {
-            Some(d) => tokio::time::timeout_at(d.into(), rx)
-                .await
-                .map_err(|_| ServeError::DeadlineExceeded)?,
-            None => rx.await,
-        };
-        let out = answer.map_err(|_| {
+        let dropped = || {
             ServeError::Internal("the request was dropped while rasterising or in the model".into())
-        })??;
-        metrics::histogram!("maip_queue_duration_seconds").record(out.queue.as_secs_f64());
-        backlog.inferred(out.inference, out.batch_vehicles);
-        // The answer — positions integrated, statistics over the samples, the message and its
-        // encoding, and freeing the message's many buffers — on the answer pool.
-        let history = self.inner.limits.history;
-        let model_version = self.inner.info.version.clone();
-        let span = tracing::info_span!("answer", vehicles = scene.targets.len());
-        let (tx, rx) = oneshot::channel();
-        self.inner.answers.spawn(move || {
-            let _entered = span.entered();
-            let answer = super::response::vehicles(
-                &frames,
-                &scene.targets,
-                &out.prediction,
-                history,
-                scene.shape,
-            )
-            .map(|vehicles| {
-                let timings = pb::Timings {
-                    queue_ms: ms(out.queue),
-                    inference_ms: ms(out.inference),
-                    features_ms: ms(out.features),
-                    total_ms: ms(started.elapsed()),
-                    batch_vehicles: out.batch_vehicles as u32,
-                };
-                Answered::of(
-                    pb::PredictResponse {
-                        map_id: req.map_id,
-                        model_version,
-                        timestamp: scene.timestamp,
-                        vehicles,
-                        timings: Some(timings),
-                        map_version,
-                        vehicles_outside_map: scene.outside,
-                    },
-                    encode,
-                )
-            })
-            .map_err(|e| ServeError::Internal(e.to_string()));
-            let _ = tx.send(answer);
-        });
-        // The deadline holds here too: the pool's threads yield to everything else.
-        let answered = match deadline {
-            Some(d) => tokio::time::timeout_at(d.into(), rx)
-                .await
-                .map_err(|_| ServeError::DeadlineExceeded)?,
-            None => rx.await,
-        }
-        .map_err(|_| ServeError::Internal("the answer was dropped while it was built".into()))??;
+        };
+        let answered = match waiting {
+            Waiting::Answer(rx) => within(deadline, rx).await?.map_err(|_| dropped())??,
+            Waiting::Output(rx, plan) => {
+                let out = within(deadline, rx).await?.map_err(|_| dropped())??;
+                backlog.inferred(out.inference, out.batch_vehicles);
+                // The answer — positions integrated, statistics over the samples, the message
+                // and its encoding, and freeing the message's many buffers — on the answer pool.
+                let span = tracing::info_span!("answer", vehicles = plan.targets.len());
+                let (tx, rx) = oneshot::channel();
+                self.inner.answers.spawn(move || {
+                    let _entered = span.entered();
+                    let _ = tx.send(plan.build(out));
+                });
+                // The deadline holds here too: the pool's threads yield to everything else.
+                within(deadline, rx).await?.map_err(|_| {
+                    ServeError::Internal("the answer was dropped while it was built".into())
+                })??
+            }
+        };
         backlog.held(started.elapsed());
         drop(permit);
         Ok(answered)
+    }
+}
+
+/// `rx`'s value, or DEADLINE_EXCEEDED once `deadline` passes.
+async fn within<F: std::future::Future>(
+    deadline: Option<Instant>,
+    rx: F,
+) -> Result<F::Output, ServeError> {
+    match deadline {
+        Some(d) => tokio::time::timeout_at(d.into(), rx)
+            .await
+            .map_err(|_| ServeError::DeadlineExceeded),
+        None => Ok(rx.await),
+    }
+}
+
+/// What a request waits for: its answer, or (from the model worker) the output to build it
+/// from.
+enum Waiting<T> {
+    Answer(oneshot::Receiver<Result<Answered<T>, ServeError>>),
+    Output(
+        oneshot::Receiver<Result<worker::Output, ServeError>>,
+        AnswerPlan<T>,
+    ),
+}
+
+/// Everything a request's answer takes besides the network's output.
+struct AnswerPlan<T> {
+    frames: Arc<Vec<crate::scene::Frame>>,
+    targets: Vec<String>,
+    shape: super::response::Shape,
+    history: usize,
+    map_id: String,
+    map_version: String,
+    model_version: String,
+    timestamp: f64,
+    outside: Vec<String>,
+    started: Instant,
+    encode: fn(pb::PredictResponse) -> T,
+}
+
+impl<T> AnswerPlan<T> {
+    /// The answer from `out`, encoded.
+    fn build(self, out: worker::Output) -> Result<Answered<T>, ServeError> {
+        metrics::histogram!("maip_queue_duration_seconds").record(out.queue.as_secs_f64());
+        let vehicles = super::response::vehicles(
+            &self.frames,
+            &self.targets,
+            &out.prediction,
+            self.history,
+            self.shape,
+        )
+        .map_err(|e| ServeError::Internal(e.to_string()))?;
+        let timings = pb::Timings {
+            queue_ms: ms(out.queue),
+            inference_ms: ms(out.inference),
+            features_ms: ms(out.features),
+            total_ms: ms(self.started.elapsed()),
+            batch_vehicles: out.batch_vehicles as u32,
+        };
+        Ok(Answered::of(
+            pb::PredictResponse {
+                map_id: self.map_id,
+                model_version: self.model_version,
+                timestamp: self.timestamp,
+                vehicles,
+                timings: Some(timings),
+                map_version: self.map_version,
+                vehicles_outside_map: self.outside,
+            },
+            self.encode,
+        ))
     }
 }
 

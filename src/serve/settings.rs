@@ -113,7 +113,9 @@ pub struct Settings {
     pub maps: Vec<PathBuf>,
     #[arg(long, env = "MAIP_BACKEND", value_enum, default_value_t = Backend::Cpu)]
     pub backend: Backend,
-    /// Most vehicles in one forward pass (requests are batched up to it).
+    /// Most vehicles in one forward pass of the model worker (requests are batched up to
+    /// it). The default host path runs each request's pass on its own rasterising thread and
+    /// does not batch.
     #[arg(long, env = "MAIP_MAX_BATCH_VEHICLES", default_value_t = 128)]
     pub max_batch_vehicles: usize,
     /// How long the worker waits for more requests to batch, ms (0: only what is queued).

@@ -3,10 +3,13 @@
 //! `max_batch_vehicles`, waiting at most `max_queue_delay` for more), runs every vehicle of the
 //! same map and K through one forward pass, and answers each job on its oneshot channel.
 //! Jobs whose caller has gone are skipped; jobs past their deadline are answered as such.
+//!
+//! Where the host computes the whole network ([`Direct`]) requests skip the worker: each runs
+//! its forward pass on the thread that prepared it.
 
 use std::panic::AssertUnwindSafe;
-use std::sync::Arc;
 use std::sync::mpsc::{Receiver, SyncSender};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use burn::tensor::Device;
@@ -16,7 +19,7 @@ use tokio::sync::oneshot;
 use super::error::ServeError;
 use super::maps::MapEntry;
 use crate::features::FeatureBuilder;
-use crate::infer::{Convolver, PerPart, Prediction, Prepared, Sampler};
+use crate::infer::{Convolver, FromRng, PerPart, Prediction, Prepared, Sampler};
 use crate::model::{Artifact, StaticFeatures};
 
 /// One request's vehicles, ready for the network.
@@ -50,6 +53,8 @@ pub struct Output {
     pub features: Duration,
     /// Vehicles in the forward pass this job shared.
     pub batch_vehicles: usize,
+    /// Whether the pass ran on the model worker (else on the preparing thread: [`Direct`]).
+    pub on_worker: bool,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -62,7 +67,7 @@ pub struct BatchConfig {
 /// The network on its device. The dynamic branches' convolutions are part of the pass for
 /// jobs prepared with rasters, done already for jobs prepared on the host ([`Prepared`]).
 struct Forward {
-    artifact: Artifact,
+    artifact: Arc<Artifact>,
     device: Device,
     /// The engine's, which prepared every job.
     convolver: Convolver,
@@ -71,7 +76,7 @@ struct Forward {
 /// Each map's static branch (CNN1 → FC1), computed once per map version and kept for the
 /// `capacity` most recently used: a server with many registered maps holds a bounded number,
 /// and rebuilds an evicted one when a request for it comes (a miss: one CNN1 pass).
-struct StaticCache {
+pub struct StaticCache {
     /// By map version (the X1 fingerprint): the features depend on X1 alone, so a replaced
     /// map that rasterises the same keeps them, and one that does not cannot be served stale.
     features: lru::LruCache<String, StaticFeatures>,
@@ -85,10 +90,11 @@ fn cache_gauges(cache: &lru::LruCache<String, StaticFeatures>) {
 }
 
 impl StaticCache {
-    fn new(capacity: std::num::NonZeroUsize) -> Self {
-        Self {
+    /// Shared by the worker and the preparing threads ([`Direct`]).
+    pub fn shared(capacity: std::num::NonZeroUsize) -> Arc<Mutex<Self>> {
+        Arc::new(Mutex::new(Self {
             features: lru::LruCache::new(capacity),
-        }
+        }))
     }
 
     fn get(&mut self, artifact: &Artifact, map: &MapEntry, device: &Device) -> &StaticFeatures {
@@ -135,13 +141,13 @@ pub fn static_features(artifact: &Artifact, map: &MapEntry, device: &Device) -> 
 /// by `convolver`. The thread runs `nice` below the others (`super::priority`).
 #[allow(clippy::too_many_arguments)]
 pub fn spawn(
-    artifact: Artifact,
+    artifact: Arc<Artifact>,
     device: Device,
     maps: Vec<Arc<MapEntry>>,
     config: BatchConfig,
     convolver: Convolver,
     queue_capacity: usize,
-    cached_maps: std::num::NonZeroUsize,
+    cache: Arc<Mutex<StaticCache>>,
     nice: u8,
     on_ready: impl FnOnce() + Send + 'static,
 ) -> std::io::Result<(SyncSender<Job>, std::thread::JoinHandle<()>)> {
@@ -151,12 +157,15 @@ pub fn spawn(
         .spawn(move || {
             // Before any thread of its own (the ops pool, burn's): they inherit it.
             super::priority::lower_this_thread(nice);
-            let mut cache = StaticCache::new(cached_maps);
-            for m in maps.iter().take(cached_maps.get()) {
-                cache.build(&artifact, m, &device);
-                tracing::info!(map = %m.id, version = %m.version, "static features cached");
+            {
+                let mut cache = lock(&cache);
+                let capacity = cache.features.cap().get();
+                for m in maps.iter().take(capacity) {
+                    cache.build(&artifact, m, &device);
+                    tracing::info!(map = %m.id, version = %m.version, "static features cached");
+                }
+                cache_gauges(&cache.features);
             }
-            cache_gauges(&cache.features);
             // With CNN2 and CNN3 done on the host the pass is small ops only; burn's dense
             // convolutions are work worth both cores: they keep rayon's pool.
             let pool = convolver.on_host().then(ops_pool).flatten();
@@ -166,7 +175,7 @@ pub fn spawn(
                 convolver,
             };
             on_ready();
-            let mut work = move || run(&net, &mut cache, &rx, config);
+            let work = move || run(&net, &cache, &rx, config);
             match pool {
                 Some(pool) => pool.install(work),
                 None => work(),
@@ -190,7 +199,13 @@ fn ops_pool() -> Option<rayon::ThreadPool> {
         .ok()
 }
 
-fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfig) {
+/// The cache, whatever a thread that panicked while holding it left (entries are inserted
+/// whole).
+fn lock(cache: &Mutex<StaticCache>) -> std::sync::MutexGuard<'_, StaticCache> {
+    cache.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+fn run(net: &Forward, cache: &Mutex<StaticCache>, rx: &Receiver<Job>, c: BatchConfig) {
     let mut held: Option<Job> = None;
     loop {
         let first = match held.take() {
@@ -224,7 +239,7 @@ fn run(net: &Forward, cache: &mut StaticCache, rx: &Receiver<Job>, c: BatchConfi
     }
 }
 
-fn serve(net: &Forward, cache: &mut StaticCache, jobs: Vec<Job>) {
+fn serve(net: &Forward, cache: &Mutex<StaticCache>, jobs: Vec<Job>) {
     let now = Instant::now();
     let mut live = Vec::with_capacity(jobs.len());
     for mut j in jobs {
@@ -255,7 +270,7 @@ fn serve(net: &Forward, cache: &mut StaticCache, jobs: Vec<Job>) {
     }
 }
 
-fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
+fn run_group(net: &Forward, cache: &Mutex<StaticCache>, mut group: Vec<Job>) {
     let started = Instant::now();
     let (map, k) = (group[0].map.clone(), group[0].samples);
     let sizes: Vec<usize> = group.iter().map(|j| j.inputs.len()).collect();
@@ -273,7 +288,7 @@ fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
         inputs.extend(std::mem::take(&mut j.inputs));
     }
     let result = {
-        let st = cache.get(&net.artifact, &map, &net.device).clone();
+        let st = lock(cache).get(&net.artifact, &map, &net.device).clone();
         let mut noise = PerPart {
             parts: group
                 .iter_mut()
@@ -314,7 +329,81 @@ fn run_group(net: &Forward, cache: &mut StaticCache, mut group: Vec<Job>) {
             inference,
             features: j.features,
             batch_vehicles: total,
+            on_worker: true,
         };
         let _ = j.reply.send(Ok(out));
+    }
+}
+
+/// The whole forward pass on the thread that prepared the request, for a network the host
+/// computes from end to end ([`Direct::new`]): every layer is then a host loop whose cost per
+/// vehicle is the same alone or batched, so a shared pass saves nothing, while the trip
+/// through the worker's queue and back costs two thread hand-offs, and one worker would
+/// serialise what the preparing threads run in parallel. The worker batches the rest (burn's
+/// convolutions, the recursive variant).
+pub struct Direct {
+    artifact: Arc<Artifact>,
+    device: Device,
+    convolver: Convolver,
+    cache: Arc<Mutex<StaticCache>>,
+}
+
+impl Direct {
+    /// `None` unless `convolver` is the host's and the host decodes `artifact`'s network in one
+    /// pass.
+    pub fn new(
+        artifact: Arc<Artifact>,
+        device: Device,
+        convolver: Convolver,
+        cache: Arc<Mutex<StaticCache>>,
+    ) -> Option<Self> {
+        (convolver.on_host() && artifact.decodes_on_host()).then_some(Self {
+            artifact,
+            device,
+            convolver,
+            cache,
+        })
+    }
+
+    /// One request's pass: its vehicles `inputs` (prepared by this convolver), K samples from
+    /// its own seed — the draws it would get batched — `features` its rasterising time.
+    pub fn run(
+        &self,
+        map: &MapEntry,
+        inputs: Prepared,
+        samples: usize,
+        seed: u64,
+        features: Duration,
+    ) -> Result<Output, ServeError> {
+        let started = Instant::now();
+        let vehicles = inputs.len();
+        let st = lock(&self.cache)
+            .get(&self.artifact, map, &self.device)
+            .clone();
+        let mut rng = <StdRng as rand::SeedableRng>::seed_from_u64(seed);
+        let result = std::panic::catch_unwind(AssertUnwindSafe(|| {
+            Sampler::new(&self.artifact, self.convolver.clone()).sample_prepared(
+                &st,
+                inputs,
+                samples,
+                &mut FromRng::new(&mut rng),
+                &self.device,
+            )
+        }));
+        let inference = started.elapsed();
+        metrics::histogram!("maip_inference_duration_seconds").record(inference.as_secs_f64());
+        metrics::histogram!("maip_batch_vehicles").record(vehicles as f64);
+        let prediction = result.map_err(|_| {
+            tracing::error!(vehicles, "the forward pass panicked");
+            ServeError::Internal("the forward pass failed".into())
+        })?;
+        Ok(Output {
+            prediction,
+            queue: Duration::ZERO,
+            inference,
+            features,
+            batch_vehicles: vehicles,
+            on_worker: false,
+        })
     }
 }

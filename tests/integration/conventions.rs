@@ -846,8 +846,10 @@ async fn traces_reach_an_otlp_collector_as_one_trace_under_the_clients_parent() 
     );
     PredictorClient::new(channel).predict(req).await.unwrap();
 
-    // Every stage arrives, in the client's trace, chained to the transport span.
-    let stages = ["validate", "features", "queue", "forward", "answer"];
+    // Every stage arrives, in the client's trace, chained to the transport span. (No `queue`:
+    // on the default host path a request runs its pass on its rasterising thread, not through
+    // the model worker's queue.)
+    let stages = ["validate", "features", "forward", "answer"];
     let mut spans = Vec::new();
     for _ in 0..100 {
         spans = collector.0.lock().unwrap().clone();

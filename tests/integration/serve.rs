@@ -178,9 +178,14 @@ async fn the_server_equals_the_offline_dense_pipeline_with_fresh_static_features
         &mut rng,
         &device,
     );
-    // The server computes CNN2's and CNN3's convolutions sparsely on the host, the offline
-    // pipeline with burn's dense ones: equal up to float summation order.
+    // The server computes the whole network on the host (CNN2's and CNN3's convolutions
+    // sparsely, the layers after them as host loops, each request's pass on its rasterising
+    // thread: no queue, no shared pass), the offline pipeline with burn's dense convolutions
+    // and layers: equal up to float summation order.
     assert_eq!(s.convolutions, maip::serve::Convolutions::Sparse);
+    let timings = served.timings.unwrap_or_default();
+    assert_eq!(timings.batch_vehicles as usize, served.vehicles.len());
+    assert_eq!(timings.queue_ms, 0.0);
     for (b, v) in served.vehicles.iter().enumerate() {
         assert_eq!(v.vehicle_id, ids[b]);
         for (k, s) in v.samples.iter().enumerate() {
@@ -197,14 +202,17 @@ async fn the_server_equals_the_offline_dense_pipeline_with_fresh_static_features
     running.shutdown().await;
 }
 
-/// Concurrent requests share forward passes, and each seeded request still gets exactly the
-/// futures it gets alone.
+/// Concurrent requests share the model worker's forward passes, and each seeded request still
+/// gets exactly the futures it gets alone. (The worker batches where burn runs the network:
+/// here its dense convolutions. With the default host path every request runs its own pass on
+/// its rasterising thread.)
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn batched_requests_equal_unbatched_ones() {
     // The worker waits for more requests once it holds one: with no wait, a loaded 2-core
     // runner could take each request alone before the next is queued (CI saw it once).
     let mut s = settings();
     s.max_queue_delay_ms = 250;
+    s.convolutions = maip::serve::Convolutions::Dense;
     let running = start(&s).await;
     let frames: Vec<usize> = (0..8).map(|i| 20 + 15 * i).collect();
     let mut alone = Vec::new();
