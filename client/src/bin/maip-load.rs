@@ -109,7 +109,8 @@ enum Command {
         /// `label=report.json,report.json,…`; repeat for each line.
         #[arg(long = "series", required = true)]
         series: Vec<String>,
-        /// The x axis: open-loop runs' rate or closed-loop runs' requests in flight.
+        /// The x axis: open-loop runs' rate, closed-loop runs' requests in flight, or the
+        /// runs' vehicles per scene.
         #[arg(long, value_enum)]
         load: load::chart::Load,
         #[arg(long, default_value = "")]

@@ -19,12 +19,15 @@ fn draw<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> Chart
     ChartError::Draw(e.to_string())
 }
 
-/// What the x axis is: the offered rate of open-loop runs, or the requests in flight of
-/// closed-loop ones.
+/// What the x axis is: the offered rate of open-loop runs, the requests in flight of
+/// closed-loop ones, or the vehicles of a run's scenes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum Load {
     Rate,
     Concurrency,
+    /// The vehicles of a scene: each run's mean over the scenes it sent, whatever its loop
+    /// (a sweep of `--vehicles` at one request in flight draws latency against scene size).
+    Vehicles,
 }
 
 impl Load {
@@ -32,6 +35,7 @@ impl Load {
         match (self, r.config.mode) {
             (Self::Rate, Mode::Open { rate }) => Some(rate),
             (Self::Concurrency, Mode::Closed { concurrency }) => Some(concurrency as f64),
+            (Self::Vehicles, _) => Some(r.config.vehicles_per_scene),
             _ => None,
         }
     }
@@ -40,6 +44,7 @@ impl Load {
         match self {
             Self::Rate => "offered rate (requests/s)",
             Self::Concurrency => "requests in flight",
+            Self::Vehicles => "vehicles per scene",
         }
     }
 }
@@ -265,8 +270,11 @@ mod tests {
         assert_eq!(back, grpc.runs[0]);
         // Closed-loop axes need closed-loop runs.
         assert!(matches!(
-            latency_svg(&[grpc], Load::Concurrency, "x"),
+            latency_svg(&[grpc.clone()], Load::Concurrency, "x"),
             Err(ChartError::Empty(..))
         ));
+        // Any run has its scenes' vehicles: 6 a request in these.
+        let svg = latency_svg(&[grpc], Load::Vehicles, "x").unwrap();
+        assert!(svg.contains("vehicles per scene"));
     }
 }
