@@ -170,24 +170,54 @@ impl<'a> Sampler<'a> {
         noise: &mut dyn Noise,
         device: &Device,
     ) -> Prediction {
-        let (b, t) = (prepared.len(), prepared.history());
-        let mirrored = prepared.mirrored().to_vec();
+        let b = prepared.len();
         let k = k.max(1);
-        let mut pred = Prediction {
-            vehicles: b,
-            samples: k,
-            steps: self.horizon,
-            speed: vec![0.0; b * k * self.horizon],
-            yaw: vec![0.0; b * k * self.horizon],
-        };
         if b == 0 {
-            return pred;
+            return Prediction {
+                vehicles: 0,
+                samples: k,
+                steps: self.horizon,
+                speed: Vec::new(),
+                yaw: Vec::new(),
+            };
         }
-        // Each vehicle's current (last) X4 row, not normalised: what its future decodes from.
-        // Egocentric X4 holds the yaw relative to the current one (0 there): its futures
-        // decode from the vehicle's own heading.
+        let mirrored = prepared.mirrored().to_vec();
+        // Samples actually computed: the deterministic variant's are all equal.
+        let kc = if self.model.latent() == 0 { 1 } else { k };
+        let mut rollout = Rollout::new(self, &self.currents(&prepared), k, kc);
+        if self.model.steps() < self.horizon {
+            self.roll_recursively(st, prepared, noise, device, &mut rollout);
+        } else {
+            // One pass gives all T_p frames, each decoded from the current state.
+            let out = self.one_pass(st, prepared, kc, noise, device);
+            let per = self.model.steps() * TARGET_CHANNELS;
+            for step in 0..self.horizon {
+                let frame: Vec<f32> = out
+                    .chunks(per)
+                    .flat_map(|row| &row[step * TARGET_CHANNELS..(step + 1) * TARGET_CHANNELS])
+                    .copied()
+                    .collect();
+                rollout.write(step, &frame, false);
+            }
+        }
+        let mut pred = rollout.pred;
+        // A left-hand map's vehicles were read mirrored: their headings back into its frame.
+        let per = k * self.horizon;
+        for (vb, _) in mirrored.iter().enumerate().filter(|(_, m)| **m) {
+            for y in &mut pred.yaw[vb * per..(vb + 1) * per] {
+                *y = crate::scene::mirrored_yaw(f64::from(*y)) as f32;
+            }
+        }
+        pred
+    }
+
+    /// Each vehicle's current (last) X4 row, not normalised: what its future decodes from.
+    /// Egocentric X4 holds the yaw relative to the current one (0 there): its futures decode
+    /// from the vehicle's own heading.
+    fn currents(&self, prepared: &Prepared) -> Vec<X4Row> {
+        let t = prepared.history();
         let egocentric = self.model_frame == InputFrame::Egocentric;
-        let currents: Vec<X4Row> = prepared
+        prepared
             .x4()
             .chunks(t * STATE_FEATURES)
             .zip(prepared.headings())
@@ -206,131 +236,163 @@ impl<'a> Sampler<'a> {
                     false => row,
                 }
             })
-            .collect();
-        let recursive = self.model.steps() < self.horizon;
-        // The recursive rollout rewrites X4 on the host; the one-pass decode needs no copy.
-        let host_x4 = if recursive {
-            prepared.x4().to_vec()
-        } else {
-            Vec::new()
-        };
-        // Samples actually computed: the deterministic variant's are all equal.
-        let kc = if self.model.latent() == 0 { 1 } else { k };
-        let latent = self.model.latent();
-        // The whole one-pass decode on the host where the batch was prepared there.
-        let host_out = match prepared.encoded() {
-            Some(enc) if !recursive => {
-                let st_row = (!enc.own_static()).then(|| to_vec(st.0.clone()));
-                let z = match latent {
-                    0 => Vec::new(),
-                    _ => noise.draw(b, kc, latent),
-                };
-                enc.decode(st_row.as_deref(), &z, kc)
-            }
-            _ => None,
-        };
+            .collect()
+    }
 
-        let mut z = || {
-            (latent > 0).then(|| {
-                let rows = b * kc;
-                Tensor::from_data(
-                    TensorData::new(noise.draw(b, kc, latent), [rows, latent]),
-                    device,
-                )
-            })
-        };
-        // Per computed row (vehicle b, sample j), the state each frame is decoded from.
-        let mut state: Vec<X4Row> = currents
+    /// `[B · kc, S · 2]`: the one-pass network's outputs for `kc` samples per vehicle, on
+    /// the host where the batch was prepared there ([`Prepared::encoded`]), else on burn.
+    /// X_out does not depend on z: the encoder runs per vehicle, only the decoder per sample.
+    fn one_pass(
+        &self,
+        st: &StaticFeatures,
+        prepared: Prepared,
+        kc: usize,
+        noise: &mut dyn Noise,
+        device: &Device,
+    ) -> Vec<f32> {
+        let (b, latent) = (prepared.len(), self.model.latent());
+        if let Some(enc) = prepared.encoded() {
+            let st_row = (!enc.own_static()).then(|| to_vec(st.0.clone()));
+            let z = match latent {
+                0 => Vec::new(),
+                _ => noise.draw(b, kc, latent),
+            };
+            if let Some(out) = enc.decode(st_row.as_deref(), &z, kc) {
+                return out;
+            }
+        }
+        let x4 = prepared.x4_tensor(device);
+        let maps = prepared.map_features(self.model, st, device);
+        let x_out = repeat_rows(self.model.fuse(maps, x4), kc);
+        to_vec(
+            self.model
+                .decode(x_out, latent_draws(noise, b, kc, latent, device)),
+        )
+    }
+
+    /// The recursive variant: predict one frame, append it to X4 (oldest row dropped),
+    /// repeat. X̂2 and X3 stay those observed, so their branches run once; X4 differs per
+    /// sample from the second frame on.
+    fn roll_recursively(
+        &self,
+        st: &StaticFeatures,
+        prepared: Prepared,
+        noise: &mut dyn Noise,
+        device: &Device,
+        rollout: &mut Rollout<'_>,
+    ) {
+        let (b, t, kc) = (prepared.len(), prepared.history(), rollout.kc);
+        let mut rows: Vec<f32> = prepared
+            .x4()
+            .chunks(t * STATE_FEATURES)
+            .flat_map(|v| std::iter::repeat_n(v, kc).flatten().copied())
+            .collect();
+        let maps = repeat_rows(prepared.map_features(self.model, st, device), kc);
+        let per = self.model.steps() * TARGET_CHANNELS;
+        for step in 0..self.horizon {
+            let x4 = Tensor::<3>::from_data(
+                TensorData::new(rows.clone(), [b * kc, t, STATE_FEATURES]),
+                device,
+            );
+            let z = latent_draws(noise, b, kc, self.model.latent(), device);
+            let out = to_vec(self.model.decode(self.model.fuse(maps.clone(), x4), z));
+            let first: Vec<f32> = out
+                .chunks(per)
+                .flat_map(|row| &row[..TARGET_CHANNELS])
+                .copied()
+                .collect();
+            rollout.write(step, &first, true);
+            for (r, s) in rollout.state.iter().enumerate() {
+                let seq = &mut rows[r * t * STATE_FEATURES..(r + 1) * t * STATE_FEATURES];
+                seq.copy_within(STATE_FEATURES.., 0);
+                let last = &mut seq[(t - 1) * STATE_FEATURES..];
+                last.copy_from_slice(&s.to_array());
+                self.normalizer.apply(last);
+            }
+        }
+    }
+}
+
+/// z for `b · kc` rows on `device`; `None` for the deterministic variant.
+fn latent_draws(
+    noise: &mut dyn Noise,
+    b: usize,
+    kc: usize,
+    latent: usize,
+    device: &Device,
+) -> Option<Tensor<2>> {
+    (latent > 0).then(|| {
+        Tensor::from_data(
+            TensorData::new(noise.draw(b, kc, latent), [b * kc, latent]),
+            device,
+        )
+    })
+}
+
+/// The futures being decoded, frame by frame, from the network's outputs: per computed row
+/// (vehicle b, sample j of `kc`) the state each frame is decoded from, its heading at the
+/// start and the distance its sample has driven so far (as `integrate` moves it), for the
+/// bound on turning.
+struct Rollout<'a> {
+    sampler: &'a Sampler<'a>,
+    pred: Prediction,
+    state: Vec<X4Row>,
+    starts: Vec<f32>,
+    driven: Vec<f32>,
+    /// Requested and computed samples per vehicle (the deterministic variant computes one).
+    k: usize,
+    kc: usize,
+}
+
+impl<'a> Rollout<'a> {
+    fn new(sampler: &'a Sampler<'a>, currents: &[X4Row], k: usize, kc: usize) -> Self {
+        let (b, h) = (currents.len(), sampler.horizon);
+        let state: Vec<X4Row> = currents
             .iter()
             .flat_map(|c| std::iter::repeat_n(*c, kc))
             .collect();
-        // Per computed row, its heading now and the distance its sample has driven so far (as
-        // `integrate` moves it), for the bound on turning.
-        let starts: Vec<f32> = state.iter().map(X4Row::yaw).collect();
-        let mut driven = vec![0f32; state.len()];
-        let mut write = |step: usize, out: &[f32], state: &mut Vec<X4Row>, feed_back: bool| {
-            for (r, s) in state.iter_mut().enumerate() {
-                let o = &out[r * TARGET_CHANNELS..(r + 1) * TARGET_CHANNELS];
-                // The recursive variant outputs one frame per pass: its scale is the first.
-                let scale = self.scales[step.min(self.scales.len() - 1)];
-                let (v, yaw) = decode(s.speed, s.yaw(), [o[0], o[1]], scale);
-                driven[r] += v * DT as f32;
-                let yaw = match self.max_curvature {
-                    Some(k) => bounded_turn(starts[r], yaw, driven[r], k),
-                    None => yaw,
-                };
-                let (vb, j) = (r / kc, r % kc);
-                // Spread computed sample j over every requested sample it stands for.
-                for jj in (j..k).step_by(kc) {
-                    let at = (vb * k + jj) * self.horizon + step;
-                    pred.speed[at] = v;
-                    pred.yaw[at] = yaw;
-                }
-                if feed_back {
-                    *s = advance(s, v, yaw);
-                }
-            }
-        };
-        if !recursive {
-            // One pass gives all T_p frames, each decoded from the current state. X_out does
-            // not depend on z: the encoder runs per vehicle, only the decoder per sample.
-            let out = match host_out {
-                Some(out) => out,
-                None => {
-                    let x4 = prepared.x4_tensor(device);
-                    let maps = prepared.map_features(self.model, st, device);
-                    let x_out = repeat_rows(self.model.fuse(maps, x4), kc);
-                    to_vec(self.model.decode(x_out, z()))
-                }
+        Self {
+            sampler,
+            pred: Prediction {
+                vehicles: b,
+                samples: k,
+                steps: h,
+                speed: vec![0.0; b * k * h],
+                yaw: vec![0.0; b * k * h],
+            },
+            starts: state.iter().map(X4Row::yaw).collect(),
+            driven: vec![0.0; state.len()],
+            state,
+            k,
+            kc,
+        }
+    }
+
+    /// Frame `step` from `out` `[B · kc, 2]` (targets): decoded from each row's state, its
+    /// turning bounded, spread over the requested samples it stands for; `feed_back`: the
+    /// state moves on to it (the recursive rollout).
+    fn write(&mut self, step: usize, out: &[f32], feed_back: bool) {
+        let sm = self.sampler;
+        // The recursive variant outputs one frame per pass: its scale is the first.
+        let scale = sm.scales[step.min(sm.scales.len() - 1)];
+        for (r, s) in self.state.iter_mut().enumerate() {
+            let o = &out[r * TARGET_CHANNELS..(r + 1) * TARGET_CHANNELS];
+            let (v, yaw) = decode(s.speed, s.yaw(), [o[0], o[1]], scale);
+            self.driven[r] += v * DT as f32;
+            let yaw = match sm.max_curvature {
+                Some(k) => bounded_turn(self.starts[r], yaw, self.driven[r], k),
+                None => yaw,
             };
-            let per = self.model.steps() * TARGET_CHANNELS;
-            for step in 0..self.horizon {
-                let frame: Vec<f32> = out
-                    .chunks(per)
-                    .flat_map(|row| &row[step * TARGET_CHANNELS..(step + 1) * TARGET_CHANNELS])
-                    .copied()
-                    .collect();
-                write(step, &frame, &mut state, false);
+            let (vb, j) = (r / self.kc, r % self.kc);
+            for jj in (j..self.k).step_by(self.kc) {
+                let at = (vb * self.k + jj) * sm.horizon + step;
+                self.pred.speed[at] = v;
+                self.pred.yaw[at] = yaw;
             }
-        } else {
-            // Recursive: predict one frame, append it to X4 (oldest row dropped), repeat. X̂2
-            // and X3 stay those observed, so their branches run once; X4 differs per sample
-            // from the second frame on.
-            let maps = repeat_rows(prepared.map_features(self.model, st, device), kc);
-            let mut rows: Vec<f32> = host_x4
-                .chunks(t * STATE_FEATURES)
-                .flat_map(|v| std::iter::repeat_n(v, kc).flatten().copied())
-                .collect();
-            for step in 0..self.horizon {
-                let x4 = Tensor::<3>::from_data(
-                    TensorData::new(rows.clone(), [b * kc, t, STATE_FEATURES]),
-                    device,
-                );
-                let out = to_vec(self.model.decode(self.model.fuse(maps.clone(), x4), z()));
-                let per = self.model.steps() * TARGET_CHANNELS;
-                let first: Vec<f32> = out
-                    .chunks(per)
-                    .flat_map(|row| &row[..TARGET_CHANNELS])
-                    .copied()
-                    .collect();
-                write(step, &first, &mut state, true);
-                for (r, s) in state.iter().enumerate() {
-                    let seq = &mut rows[r * t * STATE_FEATURES..(r + 1) * t * STATE_FEATURES];
-                    seq.copy_within(STATE_FEATURES.., 0);
-                    let last = &mut seq[(t - 1) * STATE_FEATURES..];
-                    last.copy_from_slice(&s.to_array());
-                    self.normalizer.apply(last);
-                }
+            if feed_back {
+                *s = advance(s, v, yaw);
             }
         }
-        // A left-hand map's vehicles were read mirrored: their headings back into its frame.
-        let per = k * self.horizon;
-        for (vb, _) in mirrored.iter().enumerate().filter(|(_, m)| **m) {
-            for y in &mut pred.yaw[vb * per..(vb + 1) * per] {
-                *y = crate::scene::mirrored_yaw(f64::from(*y)) as f32;
-            }
-        }
-        pred
     }
 }
 
