@@ -11,7 +11,7 @@
 //!
 //! The per-vehicle part — the map branches' FC layers and X4's branch — runs where the batch
 //! is prepared (the service's rasterising threads, in parallel); FC5 and the decoder run in
-//! the forward pass ([`HostHead::decode`]).
+//! the forward pass ([`Encoded::decode`]).
 
 use std::sync::Arc;
 
@@ -269,7 +269,7 @@ fn mlp(m: &Mlp) -> [Dense; 3] {
 }
 
 impl HostHead {
-    /// Whether [`Self::decode`] runs: the network decodes every frame in one pass from an LSTM.
+    /// Whether [`Encoded::decode`] runs: the network decodes every frame in one pass from an LSTM.
     pub fn decodes(&self) -> bool {
         self.one_pass.is_some()
     }

@@ -597,20 +597,7 @@ impl Engine {
         encode: fn(pb::PredictResponse) -> T,
     ) -> Result<Answered<T>, ServeError> {
         let started = Instant::now();
-        let permit = self
-            .inner
-            .permits
-            .clone()
-            .try_acquire_owned()
-            .map_err(|_| {
-                metrics::counter!("maip_rejected_total", "reason" => "concurrency").increment(1);
-                ServeError::overloaded(
-                    "the server is at its limit of concurrent requests; retry later",
-                    self.inner
-                        .backlog
-                        .retry_slot(self.inner.backlog.place_wait(self.inner.max_concurrent)),
-                )
-            })?;
+        let permit = self.permit()?;
         let map = self.inner.maps.get(&req.map_id)?;
         let scene = tracing::info_span!("validate", map = %map.id)
             .in_scope(|| validate::scene(&req, &MapRules::of(&map), &self.inner.limits))?;
@@ -644,16 +631,9 @@ impl Engine {
         let seed = scene
             .seed
             .unwrap_or_else(|| mix(self.inner.seeds.fetch_add(1, Ordering::Relaxed)));
-        // Rasterising is CPU work: off the async threads, in parallel with the model worker.
-        // The rasterising thread hands the job to the worker itself, so a request reaches the
-        // queue without a trip back through the async threads (which, busy or parked, held a
-        // job ~0.4 ms on average in a `perf sched` trace of the batched closed loop); where the
-        // host computes the whole network it runs the pass and builds the answer too
-        // ([`Direct`]). Every failure on the way comes back on the same reply channel.
-        let (frames, targets) = (Arc::new(scene.frames), scene.targets);
         let plan = AnswerPlan {
-            frames: frames.clone(),
-            targets: targets.clone(),
+            frames: Arc::new(scene.frames),
+            targets: scene.targets,
             shape: scene.shape,
             history: self.inner.limits.history,
             map_id: req.map_id,
@@ -664,6 +644,43 @@ impl Engine {
             started,
             encode,
         };
+        let waiting = self.submit(map, plan, scene.samples, seed, deadline);
+        let answered = self.answered(waiting, deadline).await?;
+        backlog.held(started.elapsed());
+        drop(permit);
+        Ok(answered)
+    }
+
+    /// A place among the concurrent requests, or RESOURCE_EXHAUSTED with a retry hint.
+    fn permit(&self) -> Result<tokio::sync::OwnedSemaphorePermit, ServeError> {
+        self.inner.permits.clone().try_acquire_owned().map_err(|_| {
+            metrics::counter!("maip_rejected_total", "reason" => "concurrency").increment(1);
+            ServeError::overloaded(
+                "the server is at its limit of concurrent requests; retry later",
+                self.inner
+                    .backlog
+                    .retry_slot(self.inner.backlog.place_wait(self.inner.max_concurrent)),
+            )
+        })
+    }
+
+    /// Puts a validated scene (its frames and targets in `plan`) on the rasterising pool:
+    /// what the request then waits for.
+    fn submit<T: Send + 'static>(
+        &self,
+        map: Arc<MapEntry>,
+        plan: AnswerPlan<T>,
+        samples: usize,
+        seed: u64,
+        deadline: Option<Instant>,
+    ) -> Waiting<T> {
+        // Rasterising is CPU work: off the async threads, in parallel with the model worker.
+        // The rasterising thread hands the job to the worker itself, so a request reaches the
+        // queue without a trip back through the async threads (which, busy or parked, held a
+        // job ~0.4 ms on average in a `perf sched` trace of the batched closed loop); where the
+        // host computes the whole network it runs the pass and builds the answer too
+        // ([`Direct`]). Every failure on the way comes back on the same reply channel.
+        let (frames, targets) = (plan.frames.clone(), plan.targets.clone());
         let (reply, waiting) = match &self.inner.direct {
             Some(direct) => {
                 let (tx, rx) = oneshot::channel();
@@ -683,7 +700,7 @@ impl Engine {
             map,
             frames,
             targets,
-            samples: scene.samples,
+            samples,
             seed,
             deadline,
             reply,
@@ -697,6 +714,17 @@ impl Engine {
         self.inner.rasterisers.spawn(move || {
             job.rasterise_and_queue(inputs, &convolver, threads, &queue, &pool_backlog)
         });
+        waiting
+    }
+
+    /// The answer `waiting` leads to, built on the answer pool where the model worker gave
+    /// only the output; DEADLINE_EXCEEDED once `deadline` passes.
+    async fn answered<T: Send + 'static>(
+        &self,
+        waiting: Waiting<T>,
+        deadline: Option<Instant>,
+    ) -> Result<Answered<T>, ServeError> {
+        let backlog = &self.inner.backlog;
         // Requests beyond the pool's threads wait for one: the deadline holds there too (and
         // a request given up on is skipped when its turn comes).
         let dropped = || {
@@ -721,8 +749,6 @@ impl Engine {
                 })??
             }
         };
-        backlog.held(started.elapsed());
-        drop(permit);
         Ok(answered)
     }
 }

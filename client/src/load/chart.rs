@@ -270,7 +270,7 @@ mod tests {
         assert_eq!(back, grpc.runs[0]);
         // Closed-loop axes need closed-loop runs.
         assert!(matches!(
-            latency_svg(&[grpc.clone()], Load::Concurrency, "x"),
+            latency_svg(std::slice::from_ref(&grpc), Load::Concurrency, "x"),
             Err(ChartError::Empty(..))
         ));
         // Any run has its scenes' vehicles: 6 a request in these.
