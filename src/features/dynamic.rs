@@ -91,10 +91,9 @@ impl FrameRaster {
             .map(|v| vehicle_cells(layout, v))
             .collect();
         let colours = layout.colours(&frame.signals);
-        let x2 = WRITES.with_borrow_mut(|w| {
-            w.fit(layout.grid.len());
+        let x2 = super::writes::with(layout.grid.len(), |w| {
             paint(layout, frame, &colours, &footprints, |c, v| w.set(c, v));
-            w.nonzero()
+            w.take()
         });
         Self {
             x2,
@@ -106,56 +105,6 @@ impl FrameRaster {
     /// The footprint of the frame's `index`-th vehicle.
     pub fn footprint(&self, index: usize) -> &[usize] {
         &self.footprints[index]
-    }
-}
-
-thread_local! {
-    /// Kept between frames (the dense map is 40 kB on the shipped grid).
-    static WRITES: std::cell::RefCell<Writes> = const {
-        std::cell::RefCell::new(Writes { values: Vec::new(), written: Vec::new() })
-    };
-}
-
-/// A dense map of the last value written per cell and a bitmap of the cells written.
-struct Writes {
-    /// Read only where `written` has the cell's bit.
-    values: Vec<f32>,
-    written: Vec<u64>,
-}
-
-impl Writes {
-    /// Sized for `cells`, nothing written. Clearing the bitmap is 157 words on the shipped
-    /// grid; doing it here rather than trusting the last call keeps a panic in between
-    /// harmless.
-    fn fit(&mut self, cells: usize) {
-        if self.values.len() != cells {
-            self.values = vec![0.0; cells];
-            self.written = vec![0; cells.div_ceil(64)];
-        }
-        self.written.fill(0);
-    }
-
-    #[inline]
-    fn set(&mut self, cell: usize, v: f32) {
-        self.values[cell] = v;
-        self.written[cell / 64] |= 1 << (cell % 64);
-    }
-
-    /// The written cells with a non-zero last value, ascending.
-    fn nonzero(&self) -> Vec<(usize, f32)> {
-        let mut out = Vec::new();
-        for (w, &word) in self.written.iter().enumerate() {
-            let mut bits = word;
-            while bits != 0 {
-                let c = w * 64 + bits.trailing_zeros() as usize;
-                bits &= bits - 1;
-                let v = self.values[c];
-                if v != 0.0 {
-                    out.push((c, v));
-                }
-            }
-        }
-        out
     }
 }
 

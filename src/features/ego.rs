@@ -162,8 +162,7 @@ impl Window {
             [u, w]
         });
         let n = self.map.cells;
-        CARRY.with_borrow_mut(|s| {
-            s.fit(self.grid.len());
+        super::writes::with(self.grid.len(), |s| {
             for (c, v) in cells {
                 let [x, y] = self.map.centre(c / n, c % n);
                 let [u, w] = self.pose.image(x, y);
@@ -175,58 +174,6 @@ impl Window {
             }
             s.take()
         })
-    }
-}
-
-thread_local! {
-    static CARRY: std::cell::RefCell<MaxWrites> = const {
-        std::cell::RefCell::new(MaxWrites { values: Vec::new(), written: Vec::new() })
-    };
-}
-
-/// A dense map of the largest value written per cell and a bitmap of the cells written; read
-/// out ascending and cleared as it is read.
-struct MaxWrites {
-    values: Vec<f32>,
-    written: Vec<u64>,
-}
-
-impl MaxWrites {
-    fn fit(&mut self, cells: usize) {
-        if self.values.len() != cells {
-            self.values = vec![0.0; cells];
-            self.written = vec![0; cells.div_ceil(64)];
-        }
-        // Left clean by `take`, unless a panic came between: then clear here.
-        if self.written.iter().any(|&w| w != 0) {
-            self.written.fill(0);
-        }
-    }
-
-    #[inline]
-    fn put_max(&mut self, cell: usize, v: f32) {
-        let (w, bit) = (cell / 64, 1u64 << (cell % 64));
-        if self.written[w] & bit == 0 {
-            self.written[w] |= bit;
-            self.values[cell] = v;
-        } else if v > self.values[cell] {
-            self.values[cell] = v;
-        }
-    }
-
-    fn take(&mut self) -> Vec<(usize, f32)> {
-        let mut out = Vec::new();
-        for (w, word) in self.written.iter_mut().enumerate() {
-            let mut bits = std::mem::take(word);
-            while bits != 0 {
-                let c = w * 64 + bits.trailing_zeros() as usize;
-                bits &= bits - 1;
-                if self.values[c] != 0.0 {
-                    out.push((c, self.values[c]));
-                }
-            }
-        }
-        out
     }
 }
 

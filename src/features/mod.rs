@@ -30,6 +30,7 @@ pub mod mask;
 pub mod raster;
 pub mod state;
 pub mod target;
+mod writes;
 
 #[cfg(feature = "engine")]
 pub use batch::{Batch, BatchTensors, FeatureBuilder};
