@@ -19,7 +19,7 @@ use burn::nn::activation::Activation;
 use burn::nn::{Linear, Lstm};
 
 use super::network::{Maip, Mlp};
-use super::sparse::Convolved;
+use super::sparse::{Convolved, host_bias, host_values};
 
 /// A fully connected layer as host arrays: `y = x W + b`, `W` `[in, out]` row-major as burn
 /// stores it, so a row of `W` is what one input adds to every output.
@@ -34,21 +34,11 @@ struct Dense {
 impl Dense {
     fn new(l: &Linear) -> Self {
         let [input, output] = l.weight.val().dims();
-        let weight = l
-            .weight
-            .val()
-            .into_data()
-            .try_to_vec::<f32>()
-            .expect("f32 weights");
-        let bias = match &l.bias {
-            Some(b) => b.val().into_data().try_to_vec::<f32>().expect("f32 bias"),
-            None => vec![0.0; output],
-        };
         Self {
             input,
             output,
-            weight,
-            bias,
+            weight: host_values(&l.weight),
+            bias: host_bias(&l.bias, output),
         }
     }
 

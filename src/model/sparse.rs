@@ -17,6 +17,24 @@ use super::head::{Encoded, HostHead};
 use super::simd::Simd;
 use crate::features::SparseRasters;
 
+/// A burn parameter's values on the host, row-major in its logical shape.
+pub(super) fn host_values<const D: usize>(
+    p: &burn::module::Param<burn::tensor::Tensor<D>>,
+) -> Vec<f32> {
+    p.val()
+        .into_data()
+        .try_to_vec::<f32>()
+        .expect("the model computes in f32")
+}
+
+/// A layer's bias on the host, zeros for a layer without one.
+pub(super) fn host_bias(
+    b: &Option<burn::module::Param<burn::tensor::Tensor<1>>>,
+    n: usize,
+) -> Vec<f32> {
+    b.as_ref().map_or_else(|| vec![0.0; n], host_values)
+}
+
 /// One convolution (groups 1, dilation 1, square kernel, symmetric padding) with its ReLU, as
 /// host arrays.
 #[derive(Debug, Clone)]
@@ -36,12 +54,7 @@ impl SparseConv {
     pub fn new(conv: &Conv2d, stride: usize, pad: usize) -> Self {
         let [out, cin, k, k2] = conv.weight.val().dims();
         assert_eq!(k, k2, "square kernels");
-        let w = conv
-            .weight
-            .val()
-            .into_data()
-            .try_to_vec::<f32>()
-            .expect("f32 weights");
+        let w = host_values(&conv.weight);
         // [out, cin, k, k] → [cin, k, k, out]
         let mut taps = vec![0.0; w.len()];
         for o in 0..out {
@@ -51,10 +64,7 @@ impl SparseConv {
                 }
             }
         }
-        let bias = match &conv.bias {
-            Some(b) => b.val().into_data().try_to_vec::<f32>().expect("f32 bias"),
-            None => vec![0.0; out],
-        };
+        let bias = host_bias(&conv.bias, out);
         Self {
             out,
             cin,
